@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.24)
+project(InformedSearchStudio VERSION 0.1.0
+        DESCRIPTION "Informed Search: sample-efficient robot skill learning in movement-parameter space"
+        LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(INFOSEARCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(INFOSEARCH_BUILD_BENCHMARKS "Build the benchmarks in tests/bench" ON)
+include(CTest) # provides BUILD_TESTING
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(InfosearchTargets)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(mujoco 2.2 REQUIRED)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts Svg Test Concurrent Network)
+include(InfosearchOpenCV) # Debian ships no OpenCVConfig.cmake without the whole libopencv-dev
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# EGL is opened at run time (dlopen) only, never linked: see sim/src/egl_context.cpp for why.
+find_path(EGL_INCLUDE_DIR EGL/egl.h REQUIRED)
+
+set(INFOSEARCH_RESOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/resources)
+
+add_subdirectory(core)
+add_subdirectory(sim)
+add_subdirectory(hardware)
+add_subdirectory(widgets)
+add_subdirectory(app)
+
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+
+include(packaging/CPackConfig.cmake)

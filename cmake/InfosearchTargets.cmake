@@ -1,0 +1,59 @@
+# Per-target build settings, applied by small functions rather than directory-wide flags.
+
+function(infosearch_set_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+endfunction()
+
+function(infosearch_set_sanitizers target)
+  if(INFOSEARCH_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()
+
+# infosearch_library(<name> SOURCES ... [PUBLIC_LIBS ...] [PRIVATE_LIBS ...])
+# Creates infosearch_<name> with alias infosearch::<name> and include/ as its public include root.
+function(infosearch_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
+  add_library(infosearch_${name} STATIC ${ARG_SOURCES})
+  add_library(infosearch::${name} ALIAS infosearch_${name})
+  target_include_directories(infosearch_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:include>)
+  target_link_libraries(infosearch_${name} PUBLIC ${ARG_PUBLIC_LIBS} PRIVATE ${ARG_PRIVATE_LIBS})
+  set_target_properties(infosearch_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  infosearch_set_warnings(infosearch_${name})
+  infosearch_set_sanitizers(infosearch_${name})
+endfunction()
+
+# infosearch_executable(<name> SOURCES ... LIBS ...)
+function(infosearch_executable name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS})
+  infosearch_set_warnings(${name})
+  infosearch_set_sanitizers(${name})
+endfunction()
+
+# infosearch_add_qtest(<name> SOURCES ... LIBS ... [GUI] [LABELS ...] [TIMEOUT s])
+# One QTest executable registered with CTest. GUI tests run on the offscreen platform; every test knows
+# where resources/ is through INFOSEARCH_RESOURCE_DIR.
+function(infosearch_add_qtest name)
+  cmake_parse_arguments(ARG "GUI" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE Qt6::Test ${ARG_LIBS})
+  target_compile_definitions(${name} PRIVATE
+    INFOSEARCH_RESOURCE_DIR="${INFOSEARCH_RESOURCE_DIR}"
+    INFOSEARCH_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  infosearch_set_warnings(${name})
+  infosearch_set_sanitizers(${name})
+  add_test(NAME ${name} COMMAND ${name})
+  set(env "INFOSEARCH_RESOURCE_DIR=${INFOSEARCH_RESOURCE_DIR}")
+  if(ARG_GUI)
+    list(APPEND env "QT_QPA_PLATFORM=offscreen")
+  endif()
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${env}" TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}")
+endfunction()

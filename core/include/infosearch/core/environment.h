@@ -1,0 +1,47 @@
+// The abstract environment a learner trains against: a MuJoCo simulation, a robot link, or an analytic model.
+//
+// Thread rules:
+// - space() and name() are immutable and may be called from any thread.
+// - execute() is called by one thread at a time (the learner's worker), unless concurrentExecution() returns
+//   true, in which case any number of threads may call it at once (e.g. test-set evaluation on a pool).
+// - abort() may be called from any thread at any time. A running execute() then returns promptly with an
+//   Outcome of kind Unknown and reason "aborted"; every later execute() does the same until clearAbort().
+#pragma once
+
+#include "infosearch/core/outcome.h"
+#include "infosearch/core/parameter_space.h"
+
+#include <atomic>
+#include <optional>
+#include <span>
+#include <string>
+
+namespace infosearch::core {
+
+class Environment {
+public:
+  virtual ~Environment() = default;
+  Environment(const Environment&) = delete;
+  Environment& operator=(const Environment&) = delete;
+
+  virtual std::string name() const = 0;
+  virtual const ParameterSpace& space() const = 0;
+
+  // Executes one trial with the given parameter values (one per dimension of space()). The target, when given,
+  // is only shown (in the scene or to the operator); it never changes the physics.
+  virtual Outcome execute(std::span<const double> parameters, std::optional<Target> target = std::nullopt) = 0;
+
+  virtual bool concurrentExecution() const { return false; }
+
+  virtual void abort() { m_abortRequested.store(true, std::memory_order_release); }
+  void clearAbort() { m_abortRequested.store(false, std::memory_order_release); }
+  bool abortRequested() const { return m_abortRequested.load(std::memory_order_acquire); }
+
+protected:
+  Environment() = default;
+
+private:
+  std::atomic<bool> m_abortRequested{false};
+};
+
+}  // namespace infosearch::core

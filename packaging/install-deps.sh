@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Installs exactly the Debian bookworm packages that the build, the tests and the app need.
+# Idempotent: when every package is present it only checks (dpkg -s) and returns in well under a second.
+set -euo pipefail
+
+PACKAGES=(
+  # toolchain
+  g++ cmake make pkg-config
+  # Qt 6: Widgets, Gui, Test, Concurrent, Network (qt6-base-dev), Charts, Svg, OpenGL
+  qt6-base-dev qt6-charts-dev qt6-svg-dev libqt6opengl6-dev
+  # math and data
+  libeigen3-dev nlohmann-json3-dev
+  # physics and software rendering (OSMesa without Qt Gui, Mesa EGL surfaceless with it); libqhull-dev
+  # because the mujoco CMake config names its include directory
+  libmujoco-dev libqhull-dev libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev
+  # vision
+  libopencv-core-dev libopencv-imgproc-dev libopencv-calib3d-dev libopencv-imgcodecs-dev
+  # robot link
+  libasio-dev
+  # GUI checks and screenshots
+  xvfb xauth imagemagick
+)
+
+missing() {
+  local p out=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg -s "$p" >/dev/null 2>&1 || out+=("$p")
+  done
+  echo "${out[@]:-}"
+}
+
+todo=$(missing)
+if [ -n "$todo" ]; then
+  echo "install-deps: installing: $todo"
+  SUDO=""
+  [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  # Package lists may be absent on a fresh image; refresh them once if the first install attempt cannot resolve.
+  # shellcheck disable=SC2086
+  if ! $SUDO apt-get install -y --no-install-recommends $todo; then
+    $SUDO apt-get update
+    $SUDO apt-get install -y --no-install-recommends $todo
+  fi
+fi
+
+still=$(missing)
+if [ -n "$still" ]; then
+  echo "install-deps: these packages are still not installed: $still" >&2
+  exit 1
+fi
+echo "install-deps: all ${#PACKAGES[@]} packages present"

@@ -1,0 +1,32 @@
+#include "infosearch/sim/osmesa_context.h"
+
+#include <GL/osmesa.h>
+
+#include <stdexcept>
+
+namespace infosearch::sim {
+
+namespace {
+// MuJoCo renders into its own offscreen framebuffer object; the OSMesa buffer only has to exist.
+constexpr int kBufferSide = 16;
+}  // namespace
+
+OsMesaContext::OsMesaContext() : m_buffer(static_cast<size_t>(kBufferSide * kBufferSide * 4)) {
+  OSMesaContext context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+  if (context == nullptr) throw std::runtime_error("OSMesa: OSMesaCreateContextExt failed");
+  m_context = context;
+  makeCurrent();
+}
+
+OsMesaContext::~OsMesaContext() {
+  if (m_context != nullptr) OSMesaDestroyContext(static_cast<OSMesaContext>(m_context));
+}
+
+void OsMesaContext::makeCurrent() {
+  if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(m_context), m_buffer.data(), GL_UNSIGNED_BYTE, kBufferSide,
+                         kBufferSide)) {
+    throw std::runtime_error("OSMesa: OSMesaMakeCurrent failed");
+  }
+}
+
+}  // namespace infosearch::sim
