@@ -1,0 +1,51 @@
+// Exact, incremental Gaussian-process regression whose training inputs are grid points and whose posterior is
+// kept at every grid point (DESIGN.md "Key decisions").
+//
+// State: the Cholesky factor L of K(train, train) + σ_ε² I and A = L⁻¹ K(train, grid) (one row of M values per
+// training point). add() extends L by one row, computes the new row of A in one pass over A (O(N·M)), then
+// variance −= a_new² and each output's mean += a_new · (L⁻¹y)_new — O(M) each. Memory O(N·M); never an M×M
+// matrix. Zero prior mean. Posterior variances are clamped at 0; a non-positive Cholesky pivot is guarded.
+//
+// Not thread-safe for writing; const methods may be called concurrently when no add() runs.
+#pragma once
+
+#include "infosearch/core/kernel.h"
+#include "infosearch/core/parameter_space.h"
+
+#include <cstddef>
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace infosearch::core {
+
+class GridGp {
+public:
+  // `outputs` is the number of regressed outputs (0 for a variance-only GP such as the uncertainty model).
+  GridGp(const ParameterSpace& space, const Kernel& kernel, std::size_t outputs);
+  ~GridGp();
+  GridGp(GridGp&&) noexcept;
+  GridGp& operator=(GridGp&&) noexcept;
+  GridGp(const GridGp&);
+  GridGp& operator=(const GridGp&);
+
+  // Adds one observation at grid point `gridIndex`; targets.size() must equal outputs().
+  // Throws std::invalid_argument on a bad index or wrong number of targets.
+  void add(std::size_t gridIndex, std::span<const double> targets);
+
+  std::size_t size() const;     // number of training points
+  std::size_t outputs() const;
+  const std::vector<std::size_t>& trainingIndices() const;
+
+  // Posterior variance at every grid point (length M), ≥ 0. Prior variance σ_f² before any add().
+  std::span<const double> variance() const;
+  // Posterior mean of output `o` at every grid point (length M). Zero before any add().
+  std::span<const double> mean(std::size_t output) const;
+  double meanVariance() const;  // average of variance() over the grid
+
+private:
+  struct State;
+  std::unique_ptr<State> m_state;
+};
+
+}  // namespace infosearch::core

@@ -1,0 +1,27 @@
+// Inverting the task models for a target (SPEC 2.6): a full scan of the grid for
+//   argmin_x sqrt((1 − δ)(θ(x) − θ_d)² + δ(L(x) − L_d)²)  subject to penalty(x) < ε,
+// relaxing ε by epsilonStep up to epsilonMax; if nothing qualifies even then, the target is unreachable.
+#pragma once
+
+#include "infosearch/core/learner_config.h"
+#include "infosearch/core/outcome.h"
+
+#include <cstddef>
+#include <span>
+
+namespace infosearch::core {
+
+struct InverseResult {
+  bool reachable = false;
+  std::size_t index = 0;          // chosen grid point (valid if reachable)
+  double predictedAngle = 0.0;    // model prediction at the chosen point
+  double predictedDistance = 0.0;
+  double modelError = 0.0;        // the weighted model error at the chosen point
+  double epsilonUsed = 0.0;       // the threshold at which a candidate qualified
+};
+
+// `penalty` may be empty (no constraint: every point qualifies). angle/distance/penalty have length M.
+InverseResult invertModel(std::span<const double> angle, std::span<const double> distance,
+                          std::span<const double> penalty, const Target& target, const InverseConfig& config);
+
+}  // namespace infosearch::core

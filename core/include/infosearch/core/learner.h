@@ -1,0 +1,67 @@
+// The learning loop (SPEC 2.5). One Learner owns the parameter space, the uncertainty GP (all trials or
+// successes), the task-model GP over successful trials with two outputs (θ, L), the penalisation, a strategy and
+// one seeded RNG. step() = select → execute → record → update.
+//
+// Determinism: the same space, config (incl. seed) and the same sequence of outcomes give the same selections.
+// Replaying a log = for each logged trial, selectNext() (must return the logged index) then record().
+//
+// Thread rule: a Learner is used by one thread at a time; snapshot() returns an immutable copy for others.
+#pragma once
+
+#include "infosearch/core/environment.h"
+#include "infosearch/core/inverse_model.h"
+#include "infosearch/core/learner_config.h"
+#include "infosearch/core/parameter_space.h"
+#include "infosearch/core/snapshot.h"
+#include "infosearch/core/trial_record.h"
+
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace infosearch::core {
+
+enum class StopReason { TrialBudget, UncertaintyThreshold, GridExhausted };
+std::string toString(StopReason reason);  // "trial budget reached", "mean uncertainty below threshold", ...
+
+class Learner {
+public:
+  // Throws std::invalid_argument on an invalid config (naming the field).
+  Learner(ParameterSpace space, LearnerConfig config);
+  ~Learner();
+  Learner(const Learner&) = delete;
+  Learner& operator=(const Learner&) = delete;
+
+  // One learning step against `environment`; returns the recorded trial. Call only while !stopReason().
+  TrialRecord step(Environment& environment);
+
+  // The two halves of step(), for replay and transfer. selectNext() advances the RNG exactly as step() does.
+  std::size_t selectNext();
+  // Records the outcome of a trial at grid point `index` and updates every model. Unknown outcomes are only
+  // appended to the trial list. Throws std::invalid_argument if `index` was already tried (counted).
+  const TrialRecord& record(std::size_t index, const Outcome& outcome);
+
+  std::optional<StopReason> stopReason() const;
+  const std::vector<TrialRecord>& trials() const;
+  std::size_t countedTrials() const;
+  const ParameterSpace& space() const;
+  const LearnerConfig& config() const;
+  double meanUncertainty() const;
+
+  // The current state, copied (O(M)).
+  SnapshotPtr snapshot() const;
+  // Chooses parameters for a target from the current models (SPEC 2.6).
+  InverseResult invert(const Target& target) const;
+
+  // Called after every record(), on the learner's thread.
+  void setObserver(std::function<void(const TrialRecord&)> observer);
+
+private:
+  struct State;
+  std::unique_ptr<State> m_state;
+};
+
+}  // namespace infosearch::core

@@ -1,0 +1,101 @@
+// Every choice of the method as a plain runtime option (SPEC "Profiles"), with its default beside it. A session
+// stores the whole struct, so results made with different readings can be compared side by side.
+//
+// forProfile(Reference) is the default: what the reference implementation does (the presets were tuned with it).
+// forProfile(Paper) applies the paper's text wherever it differs. Individual fields may then be overridden.
+#pragma once
+
+#include "infosearch/core/kernel.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace infosearch::core {
+
+enum class Profile { Reference, Paper };
+
+enum class StrategyKind { Informed, Random, Uncertainty, Entropy, Bo };
+
+// arg-max with a seeded random tie-break (reference, default), or sampling from the selection function (paper).
+enum class SelectionRule { ArgMax, Sample };
+
+// Failure-bump covariance Σ = cov·diag(s) (SPEC 2.3). Reference: s_d = 1 + (f_d − min f)/max f (wider along
+// repeating dimensions). Paper: s_d = 1 / (1 + (f_d − min f)/max f) (narrower).
+enum class FailureShape { Reference, Paper };
+
+// Per-dimension failure counters: Algorithm 1 decrements a success's values (floored at 0; paper), or recount
+// over failed trials only (reference).
+enum class CounterRule { DecrementOnSuccess, FailuresOnly };
+
+// Which trials train the uncertainty GP (SPEC 2.2): all trials (default) or successes only.
+enum class UncertaintyInputs { AllTrials, SuccessesOnly };
+
+// The uncertainty value used: the posterior standard deviation (reference, default) or the variance (eq. 2).
+enum class UncertaintyMeasure { StandardDeviation, Variance };
+
+// Modified BO acquisition (SPEC 3): the SPEC's well-defined version (default) or the reference's degenerate one.
+enum class BoReading { Standard, Reference };
+
+struct PenalisationConfig {
+  double cov = 10.0;                   // the PIDF covariance coefficient, raw parameter units squared
+  double successCovScale = 0.5;        // success bumps use successCovScale·cov·I (reference 0.5, paper 1.0)
+  FailureShape failureShape = FailureShape::Reference;
+  CounterRule counterRule = CounterRule::FailuresOnly;
+};
+
+struct InverseConfig {
+  double delta = 0.5;          // weight of distance vs angle in the model error
+  double epsilon = 0.1;        // initial penalty threshold: candidates need penalty < ε
+  double epsilonStep = 0.05;   // relaxation step when nothing qualifies
+  double epsilonMax = 1.0;     // beyond this the target is unreachable (1.0 = unconstrained)
+};
+
+struct StoppingConfig {
+  std::size_t maxTrials = 150;                     // counted trials (unknown outcomes do not count)
+  std::optional<double> meanUncertaintyBelow;      // stop when mean uncertainty falls below this
+};
+
+struct LearnerConfig {
+  Profile profile = Profile::Reference;
+  StrategyKind strategy = StrategyKind::Informed;
+  SelectionRule selection = SelectionRule::ArgMax;
+  KernelConfig kernel;
+  PenalisationConfig penalisation;
+  UncertaintyInputs uncertaintyInputs = UncertaintyInputs::AllTrials;
+  UncertaintyMeasure uncertaintyMeasure = UncertaintyMeasure::StandardDeviation;
+  bool constrainBaselines = false;   // keep a penalisation for baselines too (test-time constraint only)
+  BoReading boReading = BoReading::Standard;
+  double boUndecidedBand = 0.1;      // b: add σ_F where |μ_F − 0.5| < b
+  InverseConfig inverse;
+  StoppingConfig stopping;
+  std::uint64_t seed = 1;
+
+  // All options set as the profile says (kernel, cov, stopping and seed keep their defaults).
+  static LearnerConfig forProfile(Profile profile);
+};
+
+// Names used in config.json and on the command line: "reference"/"paper", "informed"/"random"/"uncertainty"/
+// "entropy"/"bo", "argmax"/"sample", ... fromString functions throw std::invalid_argument naming the value and
+// the accepted names.
+std::string toString(Profile value);
+std::string toString(StrategyKind value);
+std::string toString(SelectionRule value);
+std::string toString(FailureShape value);
+std::string toString(CounterRule value);
+std::string toString(UncertaintyInputs value);
+std::string toString(UncertaintyMeasure value);
+std::string toString(BoReading value);
+Profile profileFromString(std::string_view name);
+StrategyKind strategyFromString(std::string_view name);
+
+// JSON form (every field written). fromJson throws std::invalid_argument naming the field path
+// (e.g. "learner.kernel.lengthscale_sq") and what was expected; missing fields take the profile's value.
+nlohmann::json toJson(const LearnerConfig& config);
+LearnerConfig learnerConfigFromJson(const nlohmann::json& json);
+
+}  // namespace infosearch::core
