@@ -1,0 +1,12 @@
+# Benchmarks: built with the project, not run by CTest. Each prints lines "bench: <case> <metric> = <value> <unit>".
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(source ${bench_sources})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE infosearch::core)
+  if(name MATCHES "^bench_sim")
+    target_link_libraries(${name} PRIVATE infosearch::sim)
+  endif()
+  target_compile_definitions(${name} PRIVATE INFOSEARCH_RESOURCE_DIR="${INFOSEARCH_RESOURCE_DIR}")
+  infosearch_set_warnings(${name})
+endforeach()
