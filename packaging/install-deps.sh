@@ -21,10 +21,13 @@ PACKAGES=(
   xvfb xauth imagemagick
 )
 
+# One dpkg-query for all packages keeps the already-installed case fast.
 missing() {
-  local p out=()
+  local p out=() installed
+  installed=$(dpkg-query -W -f='${Package} ${db:Status-Status}\n' "${PACKAGES[@]}" 2>/dev/null \
+    | awk '$2 == "installed" {print $1}')
   for p in "${PACKAGES[@]}"; do
-    dpkg -s "$p" >/dev/null 2>&1 || out+=("$p")
+    grep -qxF "$p" <<<"$installed" || out+=("$p")
   done
   echo "${out[@]:-}"
 }
@@ -43,7 +46,8 @@ if [ -n "$todo" ]; then
   fi
 fi
 
-still=$(missing)
+still=""
+for p in "${PACKAGES[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || still+=" $p"; done
 if [ -n "$still" ]; then
   echo "install-deps: these packages are still not installed: $still" >&2
   exit 1

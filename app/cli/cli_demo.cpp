@@ -1,4 +1,4 @@
-#include "cli_demo.h"
+#include "cli_verbs.h"
 
 #include "infosearch/sim/mujoco_model.h"
 #include "infosearch/sim/offscreen_renderer.h"

@@ -1,16 +1,67 @@
-// infosearch-cli: the headless command line of Informed Search Studio.
-#include "cli_demo.h"
+// infosearch-cli: the headless command line of Informed Search Studio. A thin dispatcher over the verbs.
+#include "cli_error.h"
+#include "cli_verbs.h"
 
 #include <QCoreApplication>
 #include <QTextStream>
 
+#include <exception>
+#include <functional>
+#include <map>
+
+namespace {
+
+const char* kUsage =
+    "usage: infosearch-cli <verb> [options]   (infosearch-cli <verb> --help for each verb)\n"
+    "verbs:\n"
+    "  envs | strategies | presets       what exists\n"
+    "  train                              create a session and learn\n"
+    "  resume DIR                         continue a session\n"
+    "  evaluate DIR                       test-set error of a session's model\n"
+    "  test-target DIR                    hit one target with the learned model\n"
+    "  transfer SRC                       replay successful trials in another environment\n"
+    "  export DIR                         grid functions or learning curves as CSV\n"
+    "  render DIR                         a trial's rollout as PNG / frames\n"
+    "  run-trial                          execute trials from the command line or stdin (JSON out)\n"
+    "  demo                               a short headless demo\n";
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  using namespace infosearch::app;
   QCoreApplication app(argc, argv);
   QCoreApplication::setApplicationName("infosearch-cli");
   QCoreApplication::setApplicationVersion(INFOSEARCH_VERSION);
   const QStringList args = QCoreApplication::arguments();
   const QString verb = args.size() > 1 ? args.at(1) : QString();
-  if (verb == "demo") return infosearch::app::runDemo(args.mid(2));
-  QTextStream(stderr) << "usage: infosearch-cli demo [--resources DIR]\n";
-  return 2;
+  const std::map<QString, std::function<int(const QStringList&)>> verbs = {
+      {"envs", runEnvs},         {"strategies", runStrategies}, {"presets", runPresets},
+      {"train", runTrain},       {"resume", runResume},         {"evaluate", runEvaluate},
+      {"test-target", runTestTarget}, {"transfer", runTransfer}, {"export", runExport},
+      {"render", runRender},     {"run-trial", runRunTrial},    {"demo", runDemo},
+  };
+  QTextStream err(stderr);
+  if (verb == "--help" || verb == "-h" || verb == "help") {
+    QTextStream(stdout) << kUsage;
+    return kExitOk;
+  }
+  if (verb == "--version") {
+    QTextStream(stdout) << "infosearch-cli " << INFOSEARCH_VERSION << '\n';
+    return kExitOk;
+  }
+  const auto found = verbs.find(verb);
+  if (found == verbs.end()) {
+    err << (verb.isEmpty() ? QString("infosearch-cli: no verb given\n") : "infosearch-cli: unknown verb '" + verb + "'\n")
+        << kUsage;
+    return kExitUsage;
+  }
+  try {
+    return found->second(args.mid(2));
+  } catch (const UsageError& error) {
+    err << "infosearch-cli " << verb << ": " << error.what() << '\n';
+    return kExitUsage;
+  } catch (const std::exception& error) {
+    err << "infosearch-cli " << verb << ": error: " << error.what() << '\n';
+    return kExitRuntime;
+  }
 }

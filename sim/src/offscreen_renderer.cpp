@@ -13,6 +13,8 @@ namespace infosearch::sim {
 
 struct OffscreenRenderer::State {
   const mjModel* model = nullptr;
+  mjModel* ownModel = nullptr;  // the private copy when made from a shared model
+  mjData* scratch = nullptr;    // posed from SimStates; made on first use
   std::unique_ptr<GlContext> gl;
   mjvScene scene{};
   mjvOption option{};
@@ -20,38 +22,60 @@ struct OffscreenRenderer::State {
   mjrContext context{};
   int maxWidth = 0;
   int maxHeight = 0;
+
+  State() = default;
+  State(const State&) = delete;
+  State& operator=(const State&) = delete;
+  ~State() {
+    if (scratch != nullptr) mj_deleteData(scratch);
+    if (ownModel != nullptr) mj_deleteModel(ownModel);
+  }
+
+  void init(mjModel* mutableModel, int width, int height, GlContext::Backend backend);
 };
+
+void OffscreenRenderer::State::init(mjModel* mutableModel, int width, int height, GlContext::Backend backend) {
+  if (width < 1 || height < 1) throw std::invalid_argument("OffscreenRenderer: size must be positive");
+  model = mutableModel;
+  maxWidth = width;
+  maxHeight = height;
+  mutableModel->vis.global.offwidth = std::max(mutableModel->vis.global.offwidth, width);
+  mutableModel->vis.global.offheight = std::max(mutableModel->vis.global.offheight, height);
+  gl = GlContext::create(backend);
+
+  mjv_defaultScene(&scene);
+  mjv_defaultOption(&option);
+  mjv_defaultCamera(&camera);
+  mjr_defaultContext(&context);
+  mjv_makeScene(model, &scene, 2000);
+  try {
+    mjr_makeContext(model, &context, mjFONTSCALE_100);
+  } catch (...) {
+    mjv_freeScene(&scene);
+    throw;
+  }
+  mjr_setBuffer(mjFB_OFFSCREEN, &context);
+  if (context.currentBuffer != mjFB_OFFSCREEN) {
+    mjr_freeContext(&context);
+    mjv_freeScene(&scene);
+    throw std::runtime_error("OffscreenRenderer: offscreen framebuffer not available on " +
+                             GlContext::name(gl->backend()));
+  }
+}
 
 OffscreenRenderer::OffscreenRenderer(mjModel* model, int maxWidth, int maxHeight, GlContext::Backend backend)
     : m_state(std::make_unique<State>()) {
   installMujocoErrorHandlers();
-  if (maxWidth < 1 || maxHeight < 1) throw std::invalid_argument("OffscreenRenderer: size must be positive");
-  State& s = *m_state;
-  s.model = model;
-  s.maxWidth = maxWidth;
-  s.maxHeight = maxHeight;
-  model->vis.global.offwidth = std::max(model->vis.global.offwidth, maxWidth);
-  model->vis.global.offheight = std::max(model->vis.global.offheight, maxHeight);
-  s.gl = GlContext::create(backend);
+  m_state->init(model, maxWidth, maxHeight, backend);
+}
 
-  mjv_defaultScene(&s.scene);
-  mjv_defaultOption(&s.option);
-  mjv_defaultCamera(&s.camera);
-  mjr_defaultContext(&s.context);
-  mjv_makeScene(model, &s.scene, 2000);
-  try {
-    mjr_makeContext(model, &s.context, mjFONTSCALE_100);
-  } catch (...) {
-    mjv_freeScene(&s.scene);
-    throw;
-  }
-  mjr_setBuffer(mjFB_OFFSCREEN, &s.context);
-  if (s.context.currentBuffer != mjFB_OFFSCREEN) {
-    mjr_freeContext(&s.context);
-    mjv_freeScene(&s.scene);
-    throw std::runtime_error("OffscreenRenderer: offscreen framebuffer not available on " +
-                             GlContext::name(s.gl->backend()));
-  }
+OffscreenRenderer::OffscreenRenderer(const mjModel* model, int maxWidth, int maxHeight, GlContext::Backend backend)
+    : m_state(std::make_unique<State>()) {
+  installMujocoErrorHandlers();
+  // The copy is owned by the state from here on, so a failing init() frees it too.
+  m_state->ownModel = mj_copyModel(nullptr, model);
+  if (m_state->ownModel == nullptr) throw std::runtime_error("OffscreenRenderer: cannot copy the model");
+  m_state->init(m_state->ownModel, maxWidth, maxHeight, backend);
 }
 
 OffscreenRenderer::~OffscreenRenderer() {
@@ -96,6 +120,40 @@ RgbImage OffscreenRenderer::render(const mjData* data, int cameraId, int width, 
     std::memcpy(bottom, row.data(), stride);
   }
   return image;
+}
+
+RgbImage OffscreenRenderer::renderState(const SimState& state, int cameraId, int width, int height) {
+  State& s = *m_state;
+  if (s.scratch == nullptr) s.scratch = mj_makeData(s.model);
+  mjData* d = s.scratch;
+  if (state.qpos.size() != static_cast<size_t>(s.model->nq) ||
+      state.mocapPos.size() != static_cast<size_t>(3 * s.model->nmocap)) {
+    throw std::invalid_argument("OffscreenRenderer: state does not match the model (qpos or mocap size)");
+  }
+  std::copy(state.qpos.begin(), state.qpos.end(), d->qpos);
+  if (state.qvel.size() == static_cast<size_t>(s.model->nv)) std::copy(state.qvel.begin(), state.qvel.end(), d->qvel);
+  std::copy(state.mocapPos.begin(), state.mocapPos.end(), d->mocap_pos);
+  d->time = state.time;
+  // Positions of bodies, geoms, cameras and lights; no dynamics are needed to draw.
+  mj_kinematics(s.model, d);
+  mj_camlight(s.model, d);
+  return render(d, cameraId, width, height);
+}
+
+std::vector<RgbImage> OffscreenRenderer::renderFrames(std::span<const SimState> states, int cameraId, int width,
+                                                      int height) {
+  std::vector<RgbImage> images;
+  images.reserve(states.size());
+  for (const SimState& state : states) images.push_back(renderState(state, cameraId, width, height));
+  return images;
+}
+
+TablePlaneMapping OffscreenRenderer::tableMapping(int cameraId, int width, int height, double planeZ) {
+  State& s = *m_state;
+  if (s.scratch == nullptr) s.scratch = mj_makeData(s.model);
+  mj_kinematics(s.model, s.scratch);
+  mj_camlight(s.model, s.scratch);
+  return TablePlaneMapping::fromCamera(s.model, s.scratch, cameraId, width, height, planeZ);
 }
 
 }  // namespace infosearch::sim

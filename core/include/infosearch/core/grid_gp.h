@@ -43,6 +43,15 @@ public:
   std::span<const double> mean(std::size_t output) const;
   double meanVariance() const;  // average of variance() over the grid
 
+  // Diagnostics for benchmarks: what the last add() touched and what A holds now (counts of doubles). Rows of A
+  // are stored over their support only (kernel locality), so these are far below N·M for small lengthscales.
+  struct Work {
+    std::size_t rowValuesRead = 0;  // entries of earlier rows of A combined into the new row
+    std::size_t newRowValues = 0;   // entries of the new row computed (its support box before trimming)
+    std::size_t storedValues = 0;   // entries of A held after the add
+  };
+  Work lastAddWork() const;
+
 private:
   struct State;
   std::unique_ptr<State> m_state;

@@ -1,6 +1,14 @@
 // Inverting the task models for a target (SPEC 2.6): a full scan of the grid for
 //   argmin_x sqrt((1 − δ)(θ(x) − θ_d)² + δ(L(x) − L_d)²)  subject to penalty(x) < ε,
 // relaxing ε by epsilonStep up to epsilonMax; if nothing qualifies even then, the target is unreachable.
+//
+// Threshold levels: ε_k = epsilon + k·epsilonStep, the last one clamped to epsilonMax; the first level at which
+// any point qualifies is used (reported as epsilonUsed). At a level < 1 a point qualifies if penalty < level.
+// At a level ≥ 1 every point qualifies — the penalty never exceeds 1 (it is clipped there), so epsilonMax ≥ 1
+// means "unconstrained": points clipped to exactly 1 are admitted too and no target is ever unreachable.
+// Among qualifying points the lowest model error wins, ties going to the lowest grid index. Two O(M) passes,
+// no sorting. Throws std::invalid_argument on δ outside [0, 1], ε <= 0, step <= 0, epsilonMax < ε, or lengths
+// that differ.
 #pragma once
 
 #include "infosearch/core/learner_config.h"

@@ -19,6 +19,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,8 @@ public:
   const TrialRecord& record(std::size_t index, const Outcome& outcome);
 
   std::optional<StopReason> stopReason() const;
+  // Replaces the stopping rules (e.g. a larger budget when resuming); nothing else changes.
+  void setStopping(StoppingConfig stopping);
   const std::vector<TrialRecord>& trials() const;
   std::size_t countedTrials() const;
   const ParameterSpace& space() const;
@@ -58,6 +61,18 @@ public:
 
   // Called after every record(), on the learner's thread.
   void setObserver(std::function<void(const TrialRecord&)> observer);
+
+  // --- additions beyond the first agreed API ---
+  // Degenerate selections (SPEC 2.3: the selection function had no mass on untried points, so the pick fell
+  // back to the highest uncertainty): how many so far, and whether the latest selectNext() was one.
+  std::size_t degenerateSelections() const;
+  bool lastSelectionDegenerate() const;
+  // Receives one human-readable line per notable event (currently: each degenerate selection), on the
+  // learner's thread. Empty by default.
+  void setLogSink(std::function<void(const std::string&)> sink);
+  // The penalty P over the grid (Penalisation, penalisation.h), or nullopt if this learner keeps none
+  // (a baseline without constrainBaselines). Valid until the next record().
+  std::optional<std::span<const double>> penalty() const;
 
 private:
   struct State;

@@ -6,9 +6,25 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstddef>
+#include <optional>
 #include <string>
 
 namespace infosearch::core {
+
+// Where a transferred session's first trials came from (SPEC 2.7). Those trials were not chosen by the learner's
+// selection but replayed from the source, so Session::replay() records the leading log lines marked as
+// transferred (extras "transfer_source_trial") without the selection check. config.json key "transfer".
+struct TransferOrigin {
+  // The extras key of a transferred trial: its trial number in the source session.
+  static constexpr const char* kSourceTrialExtra = "transfer_source_trial";
+
+  std::string sourceDirectory;    // the source session's directory, as given to transferSession()
+  std::string sourceEnvironment;  // the source session's environment name
+  std::size_t sourceSuccesses = 0;  // successful source trials that were to be replayed
+
+  bool operator==(const TransferOrigin&) const = default;
+};
 
 struct SessionConfig {
   static constexpr int kFormatVersion = 1;
@@ -20,6 +36,7 @@ struct SessionConfig {
   LearnerConfig learner;
   std::size_t evalEvery = 0;                                // 0: no periodic evaluation
   std::string testSet = "sim-paper";
+  std::optional<TransferOrigin> transfer;                   // set only for sessions made by transferSession()
 };
 
 nlohmann::json toJson(const SessionConfig& config);

@@ -1,0 +1,16 @@
+// Exit statuses of infosearch-cli and the exception that carries a usage/input error to main().
+#pragma once
+
+#include <stdexcept>
+
+namespace infosearch::app {
+
+enum ExitStatus { kExitOk = 0, kExitRuntime = 1, kExitUsage = 2 };
+
+// Bad usage or bad input (argument, config, session file): exit status 2 with a one-line reason.
+class UsageError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace infosearch::app

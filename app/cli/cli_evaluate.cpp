@@ -1,0 +1,98 @@
+// `evaluate`: the test-set error of a session's model; `test-target`: one target, chosen and executed.
+#include "cli_error.h"
+#include "cli_verbs.h"
+#include "environment_factory.h"
+#include "session_access.h"
+#include "verb_parser.h"
+
+#include "infosearch/core/evaluation.h"
+#include "infosearch/core/test_set.h"
+
+#include <QTextStream>
+
+namespace infosearch::app {
+
+namespace {
+QString formatParams(const std::vector<double>& values) {
+  QStringList parts;
+  for (double v : values) parts << QString::number(v, 'g', 6);
+  return parts.join(',');
+}
+}  // namespace
+
+int runEvaluate(const QStringList& args) {
+  VerbParser verb("evaluate", "Evaluate a session's model on its test set.", "DIR");
+  verb.addValue("at-trial", "Use the model as it was after the first K logged trials.", "K");
+  verb.addValue("test-set", "Test set (default: the session's): sim-paper | robot-paper.", "NAME");
+  verb.addValue("threads", "Threads for executing the tests (default 2).", "N", "2");
+  verb.addFlag("rows", "Print one line per target.");
+  verb.addFlag("save", "Append the result to the session's evaluations.jsonl.");
+  if (!verb.parse(args)) return kExitOk;
+  core::Session session = openSession(verb.singlePositional("session directory"));
+  std::optional<std::size_t> upTo;
+  if (auto k = verb.optionalInteger("at-trial", 0)) upTo = static_cast<std::size_t>(*k);
+  auto learner = replaySession(session, upTo);
+  core::TestSet tests;
+  try {
+    tests = core::TestSet::preset(verb.isSet("test-set") ? verb.value("test-set").toStdString()
+                                                          : session.config().testSet);
+  } catch (const std::invalid_argument& error) {
+    throw UsageError(std::string("evaluate: ") + error.what());
+  }
+  auto environment = createEnvironment(session.config());
+  const auto summary =
+      core::evaluate(*learner, *environment, tests, static_cast<int>(verb.integerValue("threads", 1)));
+  QTextStream out(stdout);
+  if (verb.isSet("rows")) {
+    for (const core::TestRow& row : summary.rows) {
+      out << QString("target angle %1 distance %2: %3").arg(row.target.angle).arg(row.target.distance)
+                 .arg(QString::fromStdString(row.status));
+      if (!row.failed) out << QString(" error %1 cm").arg(row.error, 0, 'f', 2);
+      out << '\n';
+    }
+  }
+  std::size_t unreachable = 0;
+  for (const auto& row : summary.rows) unreachable += row.unreachable ? 1 : 0;
+  out << QString("evaluation at trial %1 on %2 (%3 targets): mean error %4 cm, std %5 cm, failed tests %6 "
+                 "(%7 unreachable)\n")
+             .arg(summary.trial).arg(QString::fromStdString(tests.name)).arg(summary.rows.size())
+             .arg(summary.meanError, 0, 'f', 2).arg(summary.stdError, 0, 'f', 2).arg(summary.failed).arg(unreachable);
+  if (verb.isSet("save")) session.appendEvaluation(summary);
+  return kExitOk;
+}
+
+int runTestTarget(const QStringList& args) {
+  VerbParser verb("test-target", "Invert the session's model for one target and execute the chosen trial.", "DIR");
+  verb.addValue("angle", "Target angle (degrees).", "A");
+  verb.addValue("distance", "Target distance (cm).", "L");
+  verb.addValue("at-trial", "Use the model as it was after the first K logged trials.", "K");
+  if (!verb.parse(args)) return kExitOk;
+  const core::Target target{verb.doubleValue("angle"), verb.doubleValue("distance")};
+  core::Session session = openSession(verb.singlePositional("session directory"));
+  std::optional<std::size_t> upTo;
+  if (auto k = verb.optionalInteger("at-trial", 0)) upTo = static_cast<std::size_t>(*k);
+  auto learner = replaySession(session, upTo);
+  const core::InverseResult choice = learner->invert(target);
+  QTextStream out(stdout);
+  if (!choice.reachable) {
+    out << QString("target angle %1 distance %2: unreachable (no grid point below the penalty threshold)\n")
+               .arg(target.angle).arg(target.distance);
+    return kExitOk;
+  }
+  const auto params = learner->space().values(choice.index);
+  out << "chosen parameters: " << formatParams(params) << " (grid index " << choice.index << ")\n";
+  out << QString("predicted: angle %1 deg, distance %2 cm\n").arg(choice.predictedAngle, 0, 'f', 2)
+             .arg(choice.predictedDistance, 0, 'f', 2);
+  auto environment = createEnvironment(session.config());
+  const core::Outcome outcome = environment->execute(params, target);
+  if (!outcome.isSuccess()) {
+    out << "achieved: trial failed (" << QString::fromStdString(outcome.status()) << ")\n";
+    return kExitOk;
+  }
+  out << QString("achieved: angle %1 deg, distance %2 cm\n").arg(outcome.angle, 0, 'f', 2).arg(outcome.distance, 0, 'f', 2);
+  out << QString("error: %1 cm\n").arg(core::polarDistance(target.angle, target.distance, outcome.angle,
+                                                           outcome.distance), 0, 'f', 2);
+  return kExitOk;
+}
+
+}  // namespace infosearch::app

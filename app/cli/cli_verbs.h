@@ -1,0 +1,22 @@
+// The verbs of infosearch-cli. Each takes the arguments after the verb, prints to stdout/stderr and returns the
+// exit status (0 ok, 1 runtime failure); bad usage or input throws UsageError (exit 2).
+#pragma once
+
+#include <QStringList>
+
+namespace infosearch::app {
+
+int runEnvs(const QStringList& args);
+int runStrategies(const QStringList& args);
+int runPresets(const QStringList& args);
+int runTrain(const QStringList& args);
+int runResume(const QStringList& args);
+int runEvaluate(const QStringList& args);
+int runTestTarget(const QStringList& args);
+int runTransfer(const QStringList& args);
+int runExport(const QStringList& args);
+int runRender(const QStringList& args);
+int runRunTrial(const QStringList& args);
+int runDemo(const QStringList& args);
+
+}  // namespace infosearch::app

@@ -1,0 +1,16 @@
+// Informed search (SPEC 2.4): selection = goodness × uncertainty = (1 − P)·UIDF.
+#pragma once
+
+#include "infosearch/core/strategy.h"
+
+namespace infosearch::core {
+
+class InformedStrategy final : public Strategy {
+public:
+  StrategyKind kind() const override { return StrategyKind::Informed; }
+  bool usesPenalisation() const override { return true; }
+  // Throws std::logic_error if the context carries no penalisation.
+  std::vector<double> scores(const SelectionContext& context) const override;
+};
+
+}  // namespace infosearch::core

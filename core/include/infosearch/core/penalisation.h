@@ -1,0 +1,70 @@
+// The penalisation function (PIDF, SPEC 2.3), kept as the reference keeps it: a penalty P over the grid.
+//
+//   P starts at 1/M everywhere (M = grid size). The goodness the selection function uses is 1 − P.
+//   A failed trial at c adds       b_F(x) = exp(−½ Σ_d (x_d − c_d)² / (cov·s_d))      (peak 1),
+//   a successful trial at c subtracts b_S(x) = exp(−½ |x − c|² / (successCovScale·cov)) (peak 1),
+//   and after every trial P is clipped to [1/M, 1]. Distances are in raw parameter units.
+// Each bump is added once, with the shape s in force when its trial is recorded (after that trial's counter
+// update); earlier bumps are not re-shaped. Clipping after every trial makes the order of trials matter,
+// exactly as in an incremental update of the reference's array.
+//
+// Counters c_d(v): per dimension d and value index v, the failed trials whose d-th value is v.
+//   CounterRule::FailuresOnly:       a success changes nothing (= recounting over failed trials);
+//   CounterRule::DecrementOnSuccess: a success decrements its own values' counters, floored at 0 (Algorithm 1).
+// f_d = max_v c_d(v). Failure shape, with F = max_d f_d and m = min_d f_d:
+//   FailureShape::Reference: s_d = 1 + (f_d − m)/F        (wider along dimensions whose values repeat)
+//   FailureShape::Paper:     s_d = 1 / (1 + (f_d − m)/F)  (narrower there)
+//   and s_d = 1 for every d while F = 0 (no failure counted yet, or all decremented away).
+//
+// Locality: a bump is evaluated only inside the box where every per-dimension factor can exceed
+// exp(−½·kCutoffExponent) ≈ 1e-14, so a trial costs O(box) instead of O(M); with a wide covariance (e.g.
+// cov = 10 rad² on the 2-link grid) the box is the whole grid. Values outside the box would change P by less
+// than that, below anything the selection or the inverse threshold can see.
+#pragma once
+
+#include "infosearch/core/learner_config.h"
+#include "infosearch/core/parameter_space.h"
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace infosearch::core {
+
+class Penalisation {
+public:
+  // exp(−½·64.5) ≈ 9.7e-15: beyond this exponent a bump factor is treated as 0.
+  static constexpr double kCutoffExponent = 64.5;
+
+  // Throws std::invalid_argument if cov <= 0 or successCovScale <= 0.
+  Penalisation(const ParameterSpace& space, PenalisationConfig config);
+  // The constructor's check on its own, naming the field.
+  static void validate(const PenalisationConfig& config);
+
+  void addFailure(std::size_t index);
+  void addSuccess(std::size_t index);
+
+  std::span<const double> penalty() const { return m_penalty; }  // P, length M, in [1/M, 1]
+  double penalty(std::size_t index) const { return m_penalty[index]; }
+  double goodness(std::size_t index) const { return 1.0 - m_penalty[index]; }
+  double floor() const { return m_floor; }  // 1/M
+
+  // c_d(v): counters()[d][v].
+  const std::vector<std::vector<int>>& counters() const { return m_counters; }
+  // s_d from the current counters (the shape the next failure bump will use).
+  std::vector<double> failureShape() const;
+  const PenalisationConfig& config() const { return m_config; }
+
+private:
+  // Adds sign·bump with per-dimension variances `variances` centred on grid point `index`, then clips.
+  void applyBump(std::size_t index, std::span<const double> variances, double sign);
+
+  ParameterSpace m_space;
+  PenalisationConfig m_config;
+  double m_floor;
+  std::vector<double> m_penalty;
+  std::vector<std::vector<int>> m_counters;
+  std::vector<std::size_t> m_strides;
+};
+
+}  // namespace infosearch::core

@@ -1,0 +1,35 @@
+// The uncertainty function (UIDF, SPEC 2.2) and the mechanics of choosing the next trial from a selection
+// function (SIDF, SPEC 2.4): normalising over untried points, arg-max with an exact seeded tie-break, sampling,
+// and the degenerate fallback (SPEC 2.3). Strategies decide *what* the scores are; this decides how a point is
+// picked from them, so every strategy consumes the RNG the same way for the same rule.
+#pragma once
+
+#include "infosearch/core/learner_config.h"
+#include "infosearch/core/random_draw.h"
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace infosearch::core {
+
+// The uncertainty as used for selection: sqrt(variance) or the variance itself, per point.
+std::vector<double> uncertaintyFromVariance(std::span<const double> variance, UncertaintyMeasure measure);
+
+// Sum of `scores` over untried points (tried[i] == 0), counting only finite positive values.
+double untriedMass(std::span<const double> scores, std::span<const unsigned char> tried);
+
+// scores / (sum over untried) at untried points, 0 at tried points. All zeros if the mass is 0 (degenerate).
+std::vector<double> normaliseOverUntried(std::span<const double> scores, std::span<const unsigned char> tried);
+
+// The untried point with the largest value. Ties (exact ==) are broken uniformly with ONE uniformIndex draw
+// over the tied set in index order, so two score vectors with the same arg-max set give the same pick and leave
+// the RNG in the same state. NaNs are never chosen unless every untried value is NaN.
+// Throws std::logic_error if every point is tried.
+std::size_t argMaxUntried(std::span<const double> values, std::span<const unsigned char> tried, Rng& rng);
+
+// Draws an untried point with probability ∝ max(score, 0) (one uniformUnit draw). Throws std::logic_error if
+// the untried mass is 0 (callers fall back first) or every point is tried.
+std::size_t sampleUntried(std::span<const double> scores, std::span<const unsigned char> tried, Rng& rng);
+
+}  // namespace infosearch::core

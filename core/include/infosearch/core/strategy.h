@@ -1,0 +1,64 @@
+// A way of choosing the next trial (SPEC 2.4, 3): informed search or one of the baselines.
+//
+// A strategy owns only what is particular to it (e.g. modified BO's own GP); the learner owns the shared
+// models and hands them over read-only in a SelectionContext. A strategy answers two questions:
+//   scores(): the (unnormalised, ≥ 0) selection function over the grid — no randomness, so a snapshot can show
+//             it without disturbing the RNG;
+//   pick():   one untried point from those scores, drawing from the learner's RNG.
+// The learner normalises the scores over untried points; if they have no mass there (degenerate selection,
+// SPEC 2.3) it does not call pick() but falls back to the highest uncertainty itself.
+//
+// Thread rule: used by the learner's thread only.
+#pragma once
+
+#include "infosearch/core/learner_config.h"
+#include "infosearch/core/outcome.h"
+#include "infosearch/core/parameter_space.h"
+#include "infosearch/core/random_draw.h"
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace infosearch::core {
+
+class Penalisation;
+
+struct SelectionContext {
+  const ParameterSpace& space;
+  SelectionRule rule;
+  std::span<const unsigned char> tried;  // 1 where a counted trial was executed
+  std::span<const double> uncertainty;   // the uncertainty function (std or variance, per config)
+  std::span<const double> variance;      // the uncertainty GP's posterior variance
+  const Penalisation* penalisation;      // null unless the learner maintains one
+};
+
+// What a strategy hears after every counted trial.
+struct TrialFeedback {
+  std::size_t index = 0;
+  bool failed = false;
+  double meanUncertaintyBefore = 0.0;  // ū_{t−1}
+  double meanUncertaintyAfter = 0.0;   // ū_t
+};
+
+class Strategy {
+public:
+  virtual ~Strategy() = default;
+
+  virtual StrategyKind kind() const = 0;
+  // True if selection multiplies by the penalisation's goodness (informed search only).
+  virtual bool usesPenalisation() const { return false; }
+
+  // The selection function before normalisation, length M, finite and ≥ 0 where it matters (untried points).
+  virtual std::vector<double> scores(const SelectionContext& context) const = 0;
+
+  // One untried point. Default: arg-max with the exact seeded tie-break, or a draw ∝ scores (per the rule).
+  virtual std::size_t pick(const SelectionContext& context, std::span<const double> scores, Rng& rng) const;
+
+  virtual void observe(const TrialFeedback& feedback) { (void)feedback; }
+
+protected:
+  Strategy() = default;
+};
+
+}  // namespace infosearch::core

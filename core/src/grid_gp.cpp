@@ -1,0 +1,303 @@
+#include "infosearch/core/grid_gp.h"
+
+#include "grid_box.h"
+#include "kernel_formula.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+namespace infosearch::core {
+
+namespace {
+
+// Kernel values below this fraction of σ_f² are treated as exactly 0: that bounds each kernel row to a box.
+constexpr double kKernelCutoff = 1e-17;
+// Entries of A below this (times σ_f, A's unit) are dropped from a row's stored box, and rows whose
+// contribution |l_j|·max|A_j| is below it are skipped; both errors are far below the 1e-9 agreement with the
+// dense solve even after amplification by 1/pivot.
+constexpr double kRowTolerance = 1e-17;
+// Guard for the Cholesky pivot²: only rounding can bring it this low (it is ≥ σ_ε² in exact arithmetic).
+constexpr double kPivotFloor = 1e-15;
+
+// One row j of A = L⁻¹ K(train, grid), stored over its support box only.
+struct Row {
+  detail::GridBox box;
+  std::vector<double> values;  // row-major over box
+  double maxAbs = 0.0;
+};
+
+}  // namespace
+
+struct GridGp::State {
+  ParameterSpace space;
+  Kernel kernel;
+  detail::KernelFormula formula;
+  std::size_t outputs;
+  detail::GridBox grid;                    // the whole grid as a box
+  std::vector<int> halfWidth;              // kernel support half-width in cells per dimension
+  std::vector<std::vector<double>> coords; // coords[d][i] = value i of dimension d
+  double tolerance;                        // kRowTolerance · σ_f
+
+  std::vector<Row> rows;
+  std::vector<std::vector<double>> z;      // z[o] = L⁻¹ y_o, one entry per training point
+  std::vector<std::size_t> training;
+  std::vector<double> variance;
+  std::vector<std::vector<double>> means;
+  double varianceSum;
+  Work work;
+
+  // Scratch reused by add() (not state in the mathematical sense).
+  std::vector<double> l;
+  std::vector<double> a;
+  std::vector<std::vector<double>> factors;
+  std::vector<double> runScratch;
+
+  State(const ParameterSpace& s, const Kernel& k, std::size_t outs)
+      : space(s), kernel(k), formula(k.config(), s.dimensions()), outputs(outs),
+        tolerance(kRowTolerance * std::sqrt(k.config().signalVariance)), z(outs),
+        variance(s.size(), k.config().signalVariance), means(outs, std::vector<double>(s.size(), 0.0)),
+        varianceSum(k.config().signalVariance * static_cast<double>(s.size())) {
+    const std::size_t dims = s.dimensions();
+    grid.lo.assign(dims, 0);
+    grid.hi.resize(dims);
+    halfWidth.resize(dims);
+    coords.resize(dims);
+    factors.resize(dims);
+    const double cutoff = std::sqrt(kernel.cutoffSquaredDistance(kKernelCutoff));
+    for (std::size_t d = 0; d < dims; ++d) {
+      const Dimension& dim = s.dimension(d);
+      grid.hi[d] = dim.count - 1;
+      for (int i = 0; i < dim.count; ++i) coords[d].push_back(dim.value(i));
+      const double cells = dim.step() > 0.0 ? cutoff / dim.step() : 0.0;
+      halfWidth[d] = cells >= dim.count ? dim.count : static_cast<int>(cells);
+    }
+  }
+
+  detail::GridBox kernelBox(std::span<const int> cell) const {
+    detail::GridBox box{std::vector<int>(cell.begin(), cell.end()), std::vector<int>(cell.begin(), cell.end())};
+    for (std::size_t d = 0; d < box.dims(); ++d) {
+      box.lo[d] = std::max(0, cell[d] - halfWidth[d]);
+      box.hi[d] = std::min(grid.hi[d], cell[d] + halfWidth[d]);
+    }
+    return box;
+  }
+
+  void fillKernelRow(const detail::GridBox& box, std::span<const int> cell, double* out);
+  detail::GridBox shrink(const detail::GridBox& box, const double* values) const;
+};
+
+// k(cell, ·) over `box`, row-major. Squared distances are separable per dimension, so each dimension's terms are
+// computed once; for SE the kernel itself is a product of 1-D factors and needs no exp() per cell.
+void GridGp::State::fillKernelRow(const detail::GridBox& box, std::span<const int> cell, double* out) {
+  const std::size_t dims = box.dims();
+  const bool separable = formula.type == KernelType::SquaredExponential;
+  for (std::size_t d = 0; d < dims; ++d) {
+    std::vector<double>& f = factors[d];
+    f.resize(box.extent(d));
+    const double centre = coords[d][static_cast<std::size_t>(cell[d])];
+    for (std::size_t j = 0; j < f.size(); ++j) {
+      const double diff = coords[d][static_cast<std::size_t>(box.lo[d]) + j] - centre;
+      f[j] = separable ? std::exp(-diff * diff * formula.seScale) : diff * diff;
+    }
+  }
+  if (separable) {
+    for (double& v : factors[0]) v *= formula.signalVariance;
+  }
+  const std::vector<double>& last = factors[dims - 1];
+  const std::size_t runLength = last.size();
+  const std::size_t runs = box.volume() / runLength;
+  runScratch.resize(runLength);
+  std::vector<int> index(dims, 0);  // relative to box.lo; only dimensions before the last are used
+  for (std::size_t r = 0; r < runs; ++r) {
+    double* dst = out + r * runLength;
+    if (separable) {
+      double prefix = 1.0;
+      for (std::size_t d = 0; d + 1 < dims; ++d) prefix *= factors[d][static_cast<std::size_t>(index[d])];
+      for (std::size_t j = 0; j < runLength; ++j) dst[j] = prefix * last[j];
+    } else {
+      double prefix = 0.0;
+      for (std::size_t d = 0; d + 1 < dims; ++d) prefix += factors[d][static_cast<std::size_t>(index[d])];
+      for (std::size_t j = 0; j < runLength; ++j) runScratch[j] = prefix + last[j];
+      formula.evaluate(runScratch.data(), dst, runLength);
+    }
+    for (std::size_t d = dims - 1; d > 0; --d) {
+      if (++index[d - 1] < static_cast<int>(box.extent(d - 1))) break;
+      index[d - 1] = 0;
+    }
+  }
+  if (separable) {  // factors are reused by the next call; undo the σ_f² scaling for clarity of state
+    for (double& v : factors[0]) v /= formula.signalVariance;
+  }
+}
+
+// The smallest box inside `box` holding every entry with |value| ≥ tolerance: peel off boundary slabs whose
+// entries are all below it. A dense row stops at the first large entry of each face, so this is cheap.
+detail::GridBox GridGp::State::shrink(const detail::GridBox& box, const double* values) const {
+  detail::GridBox out = box;
+  const auto slabNegligible = [&](std::size_t d, int at) {
+    detail::GridBox slab = out;
+    slab.lo[d] = slab.hi[d] = at;
+    return detail::forEachRun(box, slab, [&](std::size_t offset, std::size_t, std::size_t length) {
+      for (std::size_t j = 0; j < length; ++j) {
+        if (std::abs(values[offset + j]) >= tolerance) return false;
+      }
+      return true;
+    });
+  };
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t d = 0; d < out.dims(); ++d) {
+      while (out.lo[d] < out.hi[d] && slabNegligible(d, out.lo[d])) {
+        ++out.lo[d];
+        changed = true;
+      }
+      while (out.hi[d] > out.lo[d] && slabNegligible(d, out.hi[d])) {
+        --out.hi[d];
+        changed = true;
+      }
+    }
+  }
+  return out;
+}
+
+GridGp::GridGp(const ParameterSpace& space, const Kernel& kernel, std::size_t outputs)
+    : m_state(std::make_unique<State>(space, kernel, outputs)) {
+  if (kernel.dimensions() != space.dimensions()) {
+    throw std::invalid_argument("GridGp: kernel has " + std::to_string(kernel.dimensions()) +
+                                " dimensions, parameter space " + std::to_string(space.dimensions()));
+  }
+}
+
+GridGp::~GridGp() = default;
+GridGp::GridGp(GridGp&&) noexcept = default;
+GridGp& GridGp::operator=(GridGp&&) noexcept = default;
+GridGp::GridGp(const GridGp& other) : m_state(std::make_unique<State>(*other.m_state)) {}
+GridGp& GridGp::operator=(const GridGp& other) {
+  if (this != &other) m_state = std::make_unique<State>(*other.m_state);
+  return *this;
+}
+
+void GridGp::add(std::size_t gridIndex, std::span<const double> targets) {
+  State& s = *m_state;
+  if (gridIndex >= s.space.size()) {
+    throw std::invalid_argument("GridGp::add: grid index " + std::to_string(gridIndex) + " outside the grid of " +
+                                std::to_string(s.space.size()) + " points");
+  }
+  if (targets.size() != s.outputs) {
+    throw std::invalid_argument("GridGp::add: " + std::to_string(targets.size()) + " targets given, " +
+                                std::to_string(s.outputs) + " outputs expected");
+  }
+  const std::vector<int> cell = s.space.multiIndex(gridIndex);
+  const std::size_t n = s.rows.size();
+
+  // New row of L: l = L⁻¹ k(train, x) is column x of A, i.e. entry x of every stored row (0 outside its box).
+  s.l.assign(n, 0.0);
+  double lDotL = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Row& row = s.rows[i];
+    if (row.box.contains(cell)) {
+      s.l[i] = row.values[row.box.offsetOf(cell)];
+      lDotL += s.l[i] * s.l[i];
+    }
+  }
+  const KernelConfig& config = s.kernel.config();
+  const double prior = config.signalVariance + config.noise;
+  const double pivot = std::sqrt(std::max(prior - lDotL, kPivotFloor * prior));
+
+  // The new row lives on the new point's kernel box plus the boxes of the rows it mixes in.
+  detail::GridBox box = s.kernelBox(cell);
+  std::vector<std::size_t> active;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (std::abs(s.l[i]) * s.rows[i].maxAbs >= s.tolerance) {
+      active.push_back(i);
+      box.merge(s.rows[i].box);
+    }
+  }
+  s.a.resize(box.volume());
+  double* a = s.a.data();
+  s.fillKernelRow(box, cell, a);
+  s.work.rowValuesRead = 0;
+  s.work.newRowValues = s.a.size();
+  for (const std::size_t i : active) {
+    s.work.rowValuesRead += s.rows[i].values.size();
+    const double li = s.l[i];
+    const double* src = s.rows[i].values.data();
+    detail::forEachRun(box, s.rows[i].box, [&](std::size_t offset, std::size_t subOffset, std::size_t length) {
+      double* dst = a + offset;
+      const double* in = src + subOffset;
+      for (std::size_t j = 0; j < length; ++j) dst[j] -= li * in[j];
+      return true;
+    });
+  }
+  const double inverse = 1.0 / pivot;
+  for (std::size_t j = 0; j < s.a.size(); ++j) a[j] *= inverse;
+
+  // z_new = (y − l·z) / pivot for each output; then var −= a², mean += z_new · a over the box.
+  std::vector<double> zNew(s.outputs);
+  for (std::size_t o = 0; o < s.outputs; ++o) {
+    double dot = 0.0;
+    for (std::size_t i = 0; i < n; ++i) dot += s.l[i] * s.z[o][i];
+    zNew[o] = (targets[o] - dot) * inverse;
+  }
+  double varianceChange = 0.0;
+  detail::forEachRun(s.grid, box, [&](std::size_t offset, std::size_t subOffset, std::size_t length) {
+    double* var = s.variance.data() + offset;
+    const double* in = a + subOffset;
+    double change = 0.0;
+    for (std::size_t j = 0; j < length; ++j) {
+      const double updated = std::max(var[j] - in[j] * in[j], 0.0);
+      change += updated - var[j];
+      var[j] = updated;
+    }
+    varianceChange += change;
+    for (std::size_t o = 0; o < s.outputs; ++o) {
+      double* mean = s.means[o].data() + offset;
+      const double zo = zNew[o];
+      for (std::size_t j = 0; j < length; ++j) mean[j] += zo * in[j];
+    }
+    return true;
+  });
+  s.varianceSum += varianceChange;
+
+  // Store the row over the box of its non-negligible entries only.
+  Row row;
+  row.box = s.shrink(box, a);
+  if (row.box == box) {
+    row.values.assign(a, a + s.a.size());
+  } else {
+    row.values.resize(row.box.volume());
+    detail::forEachRun(box, row.box, [&](std::size_t offset, std::size_t subOffset, std::size_t length) {
+      std::copy(a + offset, a + offset + length, row.values.begin() + static_cast<std::ptrdiff_t>(subOffset));
+      return true;
+    });
+  }
+  for (const double v : row.values) row.maxAbs = std::max(row.maxAbs, std::abs(v));
+  s.work.storedValues += row.values.size();
+  s.rows.push_back(std::move(row));
+  for (std::size_t o = 0; o < s.outputs; ++o) s.z[o].push_back(zNew[o]);
+  s.training.push_back(gridIndex);
+}
+
+std::size_t GridGp::size() const { return m_state->training.size(); }
+std::size_t GridGp::outputs() const { return m_state->outputs; }
+const std::vector<std::size_t>& GridGp::trainingIndices() const { return m_state->training; }
+std::span<const double> GridGp::variance() const { return m_state->variance; }
+
+std::span<const double> GridGp::mean(std::size_t output) const {
+  if (output >= m_state->outputs) {
+    throw std::out_of_range("GridGp::mean: output " + std::to_string(output) + " of " +
+                            std::to_string(m_state->outputs));
+  }
+  return m_state->means[output];
+}
+
+GridGp::Work GridGp::lastAddWork() const { return m_state->work; }
+
+double GridGp::meanVariance() const {
+  return std::max(0.0, m_state->varianceSum) / static_cast<double>(m_state->space.size());
+}
+
+}  // namespace infosearch::core

@@ -1,0 +1,96 @@
+// Inverse model (SPEC 2.6). Threshold semantics (also stated in inverse_model.h):
+//   levels ε_k = epsilon + k·epsilonStep (k = 0, 1, …), the last one clamped to epsilonMax;
+//   at a level ε < 1 a point qualifies if penalty < ε; at a level ε ≥ 1 every point qualifies (the penalty
+//   never exceeds 1, and "1.0 = unconstrained" must admit points clipped to exactly 1);
+//   the first level at which anything qualifies is used; if none does, the target is unreachable.
+// Two O(M) passes, no sorting: the smallest penalty fixes the level, then an arg-min of the model error among
+// the points below it (ties: the lowest index).
+#include "infosearch/core/inverse_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+namespace infosearch::core {
+
+namespace {
+
+void validate(const InverseConfig& config) {
+  if (!(config.delta >= 0.0 && config.delta <= 1.0)) {
+    throw std::invalid_argument("learner.inverse.delta: must be in [0, 1], got " + std::to_string(config.delta));
+  }
+  if (!(config.epsilon > 0.0)) {
+    throw std::invalid_argument("learner.inverse.epsilon: must be > 0, got " + std::to_string(config.epsilon));
+  }
+  if (!(config.epsilonStep > 0.0)) {
+    throw std::invalid_argument("learner.inverse.epsilon_step: must be > 0, got " +
+                                std::to_string(config.epsilonStep));
+  }
+  if (!(config.epsilonMax >= config.epsilon)) {
+    throw std::invalid_argument("learner.inverse.epsilon_max: must be >= epsilon, got " +
+                                std::to_string(config.epsilonMax));
+  }
+}
+
+// The first threshold level at which a point with penalty `lowest` qualifies, if any.
+std::optional<double> firstQualifyingLevel(double lowest, const InverseConfig& config) {
+  // Jump close to the answer (a tiny step must not mean millions of iterations), one level early to absorb
+  // rounding, then walk.
+  const double skipped = std::floor((lowest - config.epsilon) / config.epsilonStep) - 1.0;
+  double k = std::isfinite(skipped) ? std::max(0.0, skipped) : 0.0;
+  for (;; k += 1.0) {
+    const double level = std::min(config.epsilon + k * config.epsilonStep, config.epsilonMax);
+    if (level >= 1.0 || lowest < level) return level;
+    if (level >= config.epsilonMax) return std::nullopt;
+  }
+}
+
+}  // namespace
+
+InverseResult invertModel(std::span<const double> angle, std::span<const double> distance,
+                          std::span<const double> penalty, const Target& target, const InverseConfig& config) {
+  validate(config);
+  if (angle.size() != distance.size() || (!penalty.empty() && penalty.size() != angle.size())) {
+    throw std::invalid_argument("invertModel: angle, distance and penalty must have the same length");
+  }
+  InverseResult result;
+  if (angle.empty()) return result;
+
+  double level = config.epsilon;
+  bool constrained = !penalty.empty();
+  if (constrained) {
+    const double lowest = *std::min_element(penalty.begin(), penalty.end());
+    const std::optional<double> found = firstQualifyingLevel(lowest, config);
+    if (!found) return result;  // unreachable
+    level = *found;
+    constrained = level < 1.0;
+  }
+
+  const double wAngle = 1.0 - config.delta;
+  const double wDistance = config.delta;
+  double bestSquared = std::numeric_limits<double>::infinity();
+  std::optional<std::size_t> best;
+  for (std::size_t i = 0; i < angle.size(); ++i) {
+    if (constrained && !(penalty[i] < level)) continue;
+    const double da = angle[i] - target.angle;
+    const double dl = distance[i] - target.distance;
+    const double squared = wAngle * da * da + wDistance * dl * dl;
+    if (!best || squared < bestSquared) {
+      bestSquared = squared;
+      best = i;
+    }
+  }
+  if (!best) return result;
+  result.reachable = true;
+  result.index = *best;
+  result.predictedAngle = angle[*best];
+  result.predictedDistance = distance[*best];
+  result.modelError = std::sqrt(bestSquared);
+  result.epsilonUsed = level;
+  return result;
+}
+
+}  // namespace infosearch::core

@@ -1,0 +1,186 @@
+#include "json_object_reader.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace infosearch::core::detail {
+
+namespace {
+
+const char* ruleText(NumberRule rule) {
+  switch (rule) {
+    case NumberRule::Finite: return "a finite number";
+    case NumberRule::Positive: return "a positive number";
+    case NumberRule::NonNegative: return "a number >= 0";
+    case NumberRule::UnitInterval: return "a number in [0, 1]";
+  }
+  return "a number";
+}
+
+bool satisfies(double value, NumberRule rule) {
+  if (!std::isfinite(value)) return false;
+  switch (rule) {
+    case NumberRule::Finite: return true;
+    case NumberRule::Positive: return value > 0.0;
+    case NumberRule::NonNegative: return value >= 0.0;
+    case NumberRule::UnitInterval: return value >= 0.0 && value <= 1.0;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::string describeJsonValue(const nlohmann::json& value) {
+  // dump() may throw on invalid UTF-8; replace so that an error message never becomes a second error.
+  std::string text = value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  constexpr std::size_t kMaxLength = 60;
+  if (text.size() > kMaxLength) text = text.substr(0, kMaxLength) + "...";
+  return text;
+}
+
+const nlohmann::json& JsonObjectReader::emptyObject() {
+  static const nlohmann::json empty = nlohmann::json::object();
+  return empty;
+}
+
+JsonObjectReader::JsonObjectReader(const nlohmann::json& json, std::string path)
+    : m_json(json), m_path(std::move(path)) {
+  if (!m_json.is_object()) {
+    throw std::invalid_argument((m_path.empty() ? std::string("document") : "field \"" + m_path + "\"") +
+                                ": expected a JSON object, got " + describeJsonValue(m_json));
+  }
+}
+
+bool JsonObjectReader::has(std::string_view key) const { return m_json.contains(key); }
+
+std::string JsonObjectReader::fieldPath(std::string_view key) const {
+  return m_path.empty() ? std::string(key) : m_path + "." + std::string(key);
+}
+
+void JsonObjectReader::fail(std::string_view key, std::string_view expected) const {
+  const auto it = m_json.find(key);
+  const std::string got = it == m_json.end() ? "nothing (the field is missing)" : describeJsonValue(*it);
+  throw std::invalid_argument("field \"" + fieldPath(key) + "\": expected " + std::string(expected) + ", got " +
+                              got);
+}
+
+const nlohmann::json* JsonObjectReader::raw(std::string_view key) {
+  const auto it = m_json.find(key);
+  if (it == m_json.end()) return nullptr;
+  m_read.emplace(key);
+  return &*it;
+}
+
+double JsonObjectReader::number(std::string_view key, NumberRule rule, double fallback) {
+  if (!has(key)) return fallback;
+  return requiredNumber(key, rule);
+}
+
+double JsonObjectReader::requiredNumber(std::string_view key, NumberRule rule) {
+  const nlohmann::json* value = raw(key);
+  if (value == nullptr || !value->is_number()) fail(key, ruleText(rule));
+  const double number = value->get<double>();
+  if (!satisfies(number, rule)) fail(key, ruleText(rule));
+  return number;
+}
+
+std::optional<double> JsonObjectReader::nullableNumber(std::string_view key, NumberRule rule,
+                                                       std::optional<double> fallback) {
+  const nlohmann::json* value = raw(key);
+  if (value == nullptr) return fallback;
+  if (value->is_null()) return std::nullopt;
+  if (!value->is_number() || !satisfies(value->get<double>(), rule)) {
+    fail(key, std::string(ruleText(rule)) + " or null");
+  }
+  return value->get<double>();
+}
+
+long long JsonObjectReader::requiredInteger(std::string_view key, long long min, long long max) {
+  const nlohmann::json* value = raw(key);
+  const std::string expected = "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+  if (value == nullptr) fail(key, expected);
+  if (value->is_number_unsigned()) {
+    const auto u = value->get<std::uint64_t>();
+    if (u > static_cast<std::uint64_t>(max) || (min > 0 && u < static_cast<std::uint64_t>(min))) {
+      fail(key, expected);
+    }
+    return static_cast<long long>(u);
+  }
+  if (value->is_number_integer()) {
+    const auto i = value->get<long long>();
+    if (i < min || i > max) fail(key, expected);
+    return i;
+  }
+  // A hand-edited "5.0" is still the integer 5; anything with a fractional part is not.
+  if (value->is_number_float()) {
+    const double d = value->get<double>();
+    if (std::isfinite(d) && d == std::floor(d) && d >= static_cast<double>(min) && d <= static_cast<double>(max)) {
+      return static_cast<long long>(d);
+    }
+  }
+  fail(key, expected);
+}
+
+std::uint64_t JsonObjectReader::unsignedInteger(std::string_view key, std::uint64_t min, std::uint64_t fallback) {
+  const nlohmann::json* value = raw(key);
+  if (value == nullptr) return fallback;
+  const std::string expected = "an integer >= " + std::to_string(min);
+  if (value->is_number_unsigned()) {
+    const auto u = value->get<std::uint64_t>();
+    if (u < min) fail(key, expected);
+    return u;
+  }
+  if (value->is_number_integer()) {
+    const auto i = value->get<long long>();
+    if (i < 0 || static_cast<std::uint64_t>(i) < min) fail(key, expected);
+    return static_cast<std::uint64_t>(i);
+  }
+  if (value->is_number_float()) {
+    const double d = value->get<double>();
+    // 2^53: beyond it a double no longer names one integer, so a seed written that way is ambiguous.
+    if (std::isfinite(d) && d == std::floor(d) && d >= static_cast<double>(min) && d <= 9007199254740992.0) {
+      return static_cast<std::uint64_t>(d);
+    }
+  }
+  fail(key, expected);
+}
+
+bool JsonObjectReader::boolean(std::string_view key, bool fallback) {
+  const nlohmann::json* value = raw(key);
+  if (value == nullptr) return fallback;
+  if (!value->is_boolean()) fail(key, "true or false");
+  return value->get<bool>();
+}
+
+std::string JsonObjectReader::string(std::string_view key, std::string fallback, bool allowEmpty) {
+  if (!has(key)) return fallback;
+  return requiredString(key, allowEmpty);
+}
+
+std::string JsonObjectReader::requiredString(std::string_view key, bool allowEmpty) {
+  const nlohmann::json* value = raw(key);
+  const char* expected = allowEmpty ? "a string" : "a non-empty string";
+  if (value == nullptr || !value->is_string()) fail(key, expected);
+  std::string text = value->get<std::string>();
+  if (!allowEmpty && text.empty()) fail(key, expected);
+  return text;
+}
+
+JsonObjectReader JsonObjectReader::object(std::string_view key) {
+  const nlohmann::json* value = raw(key);
+  if (value == nullptr) return JsonObjectReader(emptyObject(), fieldPath(key));
+  if (!value->is_object()) fail(key, "a JSON object");
+  return JsonObjectReader(*value, fieldPath(key));
+}
+
+void JsonObjectReader::rejectUnknownKeys() const {
+  for (auto it = m_json.begin(); it != m_json.end(); ++it) {
+    if (m_read.find(it.key()) == m_read.end()) {
+      throw std::invalid_argument("field \"" + fieldPath(it.key()) + "\": unknown field (misspelt, or from a newer " +
+                                  "version?)");
+    }
+  }
+}
+
+}  // namespace infosearch::core::detail

@@ -1,0 +1,234 @@
+// The learning loop (learner.h, SPEC 2.5).
+#include "infosearch/core/learner.h"
+
+#include "infosearch/core/grid_gp.h"
+#include "infosearch/core/kernel.h"
+#include "infosearch/core/penalisation.h"
+#include "infosearch/core/random_draw.h"
+#include "infosearch/core/selection_function.h"
+#include "infosearch/core/strategy.h"
+#include "infosearch/core/strategy_factory.h"
+
+#include <array>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace infosearch::core {
+
+std::string toString(StopReason reason) {
+  switch (reason) {
+    case StopReason::TrialBudget: return "trial budget reached";
+    case StopReason::UncertaintyThreshold: return "mean uncertainty below threshold";
+    case StopReason::GridExhausted: return "every grid point tried";
+  }
+  return "unknown stop reason";
+}
+
+namespace {
+
+LearnerConfig validated(LearnerConfig config) {
+  if (config.stopping.meanUncertaintyBelow && !(*config.stopping.meanUncertaintyBelow > 0.0)) {
+    throw std::invalid_argument("learner.stopping.mean_uncertainty_below: must be > 0, got " +
+                                std::to_string(*config.stopping.meanUncertaintyBelow));
+  }
+  if (!(config.boUndecidedBand >= 0.0)) {
+    throw std::invalid_argument("learner.bo_undecided_band: must be >= 0, got " +
+                                std::to_string(config.boUndecidedBand));
+  }
+  const InverseConfig& inv = config.inverse;
+  if (!(inv.delta >= 0.0 && inv.delta <= 1.0)) throw std::invalid_argument("learner.inverse.delta: must be in [0, 1]");
+  if (!(inv.epsilon > 0.0)) throw std::invalid_argument("learner.inverse.epsilon: must be > 0");
+  if (!(inv.epsilonStep > 0.0)) throw std::invalid_argument("learner.inverse.epsilon_step: must be > 0");
+  if (!(inv.epsilonMax >= inv.epsilon)) throw std::invalid_argument("learner.inverse.epsilon_max: must be >= epsilon");
+  return config;
+}
+
+}  // namespace
+
+struct Learner::State {
+  State(ParameterSpace s, LearnerConfig c)
+      : space(std::move(s)),
+        config(validated(std::move(c))),
+        kernel(config.kernel, space.dimensions()),
+        taskModel(space, kernel, 2),
+        strategy(makeStrategy(space, config)),
+        rng(config.seed),
+        tried(space.size(), 0) {
+    if (config.uncertaintyInputs == UncertaintyInputs::AllTrials) uncertaintyModel.emplace(space, kernel, 0);
+    if (strategy->usesPenalisation() || config.constrainBaselines) {
+      penalisation.emplace(space, config.penalisation);
+    } else {
+      Penalisation::validate(config.penalisation);  // rejected even when this strategy keeps none
+    }
+    refreshUncertainty();
+    updateStopReason();
+  }
+
+  ParameterSpace space;
+  LearnerConfig config;
+  Kernel kernel;
+  GridGp taskModel;                       // successes only; outputs θ, L
+  std::optional<GridGp> uncertaintyModel; // all trials; absent when the UIDF is the task model's own variance
+  std::optional<Penalisation> penalisation;
+  std::unique_ptr<Strategy> strategy;
+  Rng rng;
+
+  std::vector<TrialRecord> trials;
+  std::vector<unsigned char> tried;
+  std::size_t counted = 0;
+  std::size_t successes = 0;
+  std::size_t failures = 0;
+  std::vector<double> uncertainty;  // the UIDF as used for selection
+  double meanUncertainty = 0.0;
+  bool lastDegenerate = false;
+  std::size_t degenerateCount = 0;
+  std::optional<StopReason> stopReason;
+  std::function<void(const TrialRecord&)> observer;
+  std::function<void(const std::string&)> log;
+
+  std::span<const double> uncertaintyVariance() const {
+    return uncertaintyModel ? uncertaintyModel->variance() : taskModel.variance();
+  }
+
+  void refreshUncertainty() {
+    uncertainty = uncertaintyFromVariance(uncertaintyVariance(), config.uncertaintyMeasure);
+    meanUncertainty = std::accumulate(uncertainty.begin(), uncertainty.end(), 0.0) /
+                      static_cast<double>(uncertainty.size());
+  }
+
+  SelectionContext context() const {
+    return SelectionContext{space, config.selection, tried, uncertainty, uncertaintyVariance(),
+                            penalisation ? &*penalisation : nullptr};
+  }
+
+  void updateStopReason() {
+    if (counted >= config.stopping.maxTrials) {
+      stopReason = StopReason::TrialBudget;
+    } else if (config.stopping.meanUncertaintyBelow && meanUncertainty < *config.stopping.meanUncertaintyBelow) {
+      stopReason = StopReason::UncertaintyThreshold;
+    } else if (counted >= space.size()) {
+      stopReason = StopReason::GridExhausted;
+    }
+  }
+};
+
+Learner::Learner(ParameterSpace space, LearnerConfig config)
+    : m_state(std::make_unique<State>(std::move(space), std::move(config))) {}
+
+Learner::~Learner() = default;
+
+TrialRecord Learner::step(Environment& environment) {
+  if (!(environment.space() == m_state->space)) {
+    throw std::invalid_argument("learner: environment '" + environment.name() + "' has a different parameter space");
+  }
+  const std::size_t index = selectNext();
+  const Outcome outcome = environment.execute(m_state->space.values(index));
+  return record(index, outcome);
+}
+
+std::size_t Learner::selectNext() {
+  State& s = *m_state;
+  if (s.counted >= s.space.size()) throw std::logic_error("learner: every grid point has been tried");
+  const SelectionContext context = s.context();
+  const std::vector<double> scores = s.strategy->scores(context);
+  s.lastDegenerate = !(untriedMass(scores, s.tried) > 0.0);
+  if (!s.lastDegenerate) return s.strategy->pick(context, scores, s.rng);
+  // SPEC 2.3: the selection function is zero on every untried point (e.g. the penalty clipped to 1 everywhere).
+  ++s.degenerateCount;
+  if (s.log) {
+    s.log("degenerate selection before trial " + std::to_string(s.trials.size() + 1) +
+          ": falling back to the highest uncertainty among untried points");
+  }
+  return argMaxUntried(s.uncertainty, s.tried, s.rng);
+}
+
+const TrialRecord& Learner::record(std::size_t index, const Outcome& outcome) {
+  State& s = *m_state;
+  if (index >= s.space.size()) {
+    throw std::invalid_argument("learner: grid index " + std::to_string(index) + " out of range (grid has " +
+                                std::to_string(s.space.size()) + " points)");
+  }
+  if (s.tried[index]) {
+    throw std::invalid_argument("learner: grid point " + std::to_string(index) + " was already tried");
+  }
+  s.trials.push_back(TrialRecord{s.trials.size() + 1, index, s.space.values(index), outcome});
+  if (!outcome.isUnknown()) {
+    const double before = s.meanUncertainty;
+    s.tried[index] = 1;
+    ++s.counted;
+    if (outcome.isSuccess()) {
+      ++s.successes;
+      const std::array<double, 2> observed{outcome.angle, outcome.distance};
+      s.taskModel.add(index, observed);
+      if (s.penalisation) s.penalisation->addSuccess(index);
+    } else {
+      ++s.failures;
+      if (s.penalisation) s.penalisation->addFailure(index);
+    }
+    if (s.uncertaintyModel) s.uncertaintyModel->add(index, std::span<const double>{});
+    s.refreshUncertainty();
+    s.strategy->observe(TrialFeedback{index, outcome.isFailure(), before, s.meanUncertainty});
+    s.updateStopReason();
+  }
+  if (s.observer) s.observer(s.trials.back());
+  return s.trials.back();
+}
+
+std::optional<StopReason> Learner::stopReason() const { return m_state->stopReason; }
+
+void Learner::setStopping(StoppingConfig stopping) {
+  m_state->config.stopping = std::move(stopping);
+  m_state->stopReason.reset();
+  m_state->updateStopReason();
+}
+const std::vector<TrialRecord>& Learner::trials() const { return m_state->trials; }
+std::size_t Learner::countedTrials() const { return m_state->counted; }
+const ParameterSpace& Learner::space() const { return m_state->space; }
+const LearnerConfig& Learner::config() const { return m_state->config; }
+double Learner::meanUncertainty() const { return m_state->meanUncertainty; }
+std::size_t Learner::degenerateSelections() const { return m_state->degenerateCount; }
+bool Learner::lastSelectionDegenerate() const { return m_state->lastDegenerate; }
+void Learner::setObserver(std::function<void(const TrialRecord&)> observer) { m_state->observer = std::move(observer); }
+void Learner::setLogSink(std::function<void(const std::string&)> sink) { m_state->log = std::move(sink); }
+
+std::optional<std::span<const double>> Learner::penalty() const {
+  if (!m_state->penalisation) return std::nullopt;
+  return m_state->penalisation->penalty();
+}
+
+SnapshotPtr Learner::snapshot() const {
+  const State& s = *m_state;
+  const auto copy = [](std::span<const double> values) { return std::vector<double>(values.begin(), values.end()); };
+  // The selection function the next selectNext() would use (computing scores draws nothing from the RNG).
+  std::vector<double> selection = s.counted < s.space.size()
+                                      ? normaliseOverUntried(s.strategy->scores(s.context()), s.tried)
+                                      : std::vector<double>(s.space.size(), 0.0);
+  return std::make_shared<const Snapshot>(Snapshot{
+      s.space,
+      s.config,
+      s.trials,
+      s.counted,
+      s.successes,
+      s.failures,
+      s.penalisation ? copy(s.penalisation->penalty()) : std::vector<double>{},
+      s.uncertainty,
+      std::move(selection),
+      copy(s.taskModel.mean(0)),
+      copy(s.taskModel.mean(1)),
+      copy(s.taskModel.variance()),
+      s.tried,
+      s.meanUncertainty,
+      s.lastDegenerate,
+      s.stopReason ? std::optional<std::string>(toString(*s.stopReason)) : std::nullopt,
+  });
+}
+
+InverseResult Learner::invert(const Target& target) const {
+  const State& s = *m_state;
+  const std::span<const double> penalty =
+      s.penalisation ? s.penalisation->penalty() : std::span<const double>{};
+  return invertModel(s.taskModel.mean(0), s.taskModel.mean(1), penalty, target, s.config.inverse);
+}
+
+}  // namespace infosearch::core

@@ -1,0 +1,39 @@
+#include "infosearch/core/preset.h"
+
+#include <stdexcept>
+
+namespace infosearch::core {
+
+void Preset::applyTo(LearnerConfig& config) const {
+  config.strategy = strategy;
+  config.kernel.type = kernel;
+  config.kernel.lengthscaleSq = lengthscaleSq;
+  config.penalisation.cov = cov;
+  config.stopping.maxTrials = trials;
+}
+
+const std::vector<Preset>& presets() {
+  using enum KernelType;
+  static const std::vector<Preset> table = {
+      {"paper-2link", "2-link reacher, informed search (reference config)", "reacher2", StrategyKind::Informed,
+       SquaredExponential, 0.001, 10.0, 150, 150},
+      {"paper-5link", "5-link reacher, informed search (reference config)", "reacher5", StrategyKind::Informed,
+       RationalQuadratic, 0.01, 5.0, 300, 7},
+      {"paper-5link-bo", "5-link reacher, modified BO (reference config)", "reacher5", StrategyKind::Bo,
+       SquaredExponential, 0.01, 0.1, 300, 7},
+      {"paper-robot", "robot, informed search (2020 reference config)", "robot", StrategyKind::Informed,
+       SquaredExponential, 0.01, 0.1, 100, 5},
+  };
+  return table;
+}
+
+const Preset& presetByName(std::string_view name) {
+  std::string known;
+  for (const Preset& preset : presets()) {
+    if (preset.name == name) return preset;
+    known += (known.empty() ? "" : ", ") + preset.name;
+  }
+  throw std::invalid_argument("unknown preset '" + std::string(name) + "' (known: " + known + ")");
+}
+
+}  // namespace infosearch::core

@@ -1,0 +1,225 @@
+// Session directories (session.h). Write-side rules, so that nothing recorded is lost or rewritten:
+// - config.json is written whole through a temporary file + fsync + rename (durable_write.h);
+// - trials.jsonl and evaluations.jsonl are only ever appended to, one fsync'd write per record
+//   (append_only_file.h); a torn last line from a crash is left in place and marked (jsonl_log.h);
+// - create(force = true) is the one exception: it replaces config.json and starts both logs empty, because the
+//   caller asked for a new session in that directory.
+#include "infosearch/core/session.h"
+
+#include "append_only_file.h"
+#include "durable_write.h"
+#include "jsonl_log.h"
+#include "log_records.h"
+
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+
+namespace infosearch::core {
+
+namespace {
+
+constexpr const char* kConfigFile = "config.json";
+constexpr const char* kTrialsFile = "trials.jsonl";
+constexpr const char* kEvaluationsFile = "evaluations.jsonl";
+
+std::string jsonParseMessage(const nlohmann::json::parse_error& error) {
+  std::string text = error.what();
+  const auto end = text.find("] ");
+  return end == std::string::npos ? text : text.substr(end + 2);
+}
+
+SessionConfig readConfig(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SessionError(path.string() + ": cannot open (is this a session directory?)");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw SessionError(path.string() + ": not valid JSON: " + jsonParseMessage(e));
+  }
+  try {
+    return sessionConfigFromJson(json);
+  } catch (const std::invalid_argument& e) {
+    throw SessionError(path.string() + ": " + e.what());
+  }
+}
+
+// One log file: its writer (opened on the first append, so that reading a session never locks it) and what the
+// next append must write first.
+struct LogFile {
+  std::filesystem::path path;
+  detail::JsonlLog log;
+  std::unique_ptr<detail::AppendOnlyFile> writer;
+  bool tailUnknown = false;  // an append failed part-way: re-read the file's tail before the next one
+
+  void append(const nlohmann::json& record) {
+    if (tailUnknown) {
+      log = detail::JsonlLog::read(path);
+      tailUnknown = false;
+    }
+    if (!writer) writer = std::make_unique<detail::AppendOnlyFile>(path);
+    // One write for prefix and record: a crash cannot separate a torn line's marker from the record after it.
+    const std::string bytes = log.prefixForNextAppend() + record.dump() + '\n';
+    try {
+      writer->append(bytes);
+    } catch (...) {
+      tailUnknown = true;
+      throw;
+    }
+    log.noteAppended();
+  }
+};
+
+}  // namespace
+
+struct Session::State {
+  std::filesystem::path directory;
+  SessionConfig config;
+  std::vector<TrialRecord> trials;
+  std::vector<EvaluationSummary> evaluations;
+  std::vector<std::string> warnings;
+  LogFile trialsLog;
+  LogFile evaluationsLog;
+};
+
+Session::Session(std::unique_ptr<State> state) : m_state(std::move(state)) {}
+Session::~Session() = default;
+Session::Session(Session&&) noexcept = default;
+Session& Session::operator=(Session&&) noexcept = default;
+
+Session Session::create(const std::filesystem::path& directory, const SessionConfig& config, bool force) {
+  std::error_code ec;
+  std::filesystem::create_directories(directory, ec);
+  if (ec) throw SessionError(directory.string() + ": cannot create directory: " + ec.message());
+  if (!force) {
+    for (const char* name : {kConfigFile, kTrialsFile, kEvaluationsFile}) {
+      if (std::filesystem::exists(directory / name)) {
+        throw SessionError(directory.string() + " already holds a session (" + name +
+                           " exists); open it to resume, or create with force to replace it");
+      }
+    }
+  }
+  auto state = std::make_unique<State>();
+  state->directory = directory;
+  // Round-trip through JSON before writing anything: an invalid value is refused with its field named, and the
+  // in-memory config is exactly what open() will read back.
+  const nlohmann::json json = toJson(config);
+  try {
+    state->config = sessionConfigFromJson(json);
+  } catch (const std::invalid_argument& e) {
+    throw SessionError((directory / kConfigFile).string() + ": invalid config: " + e.what());
+  }
+  detail::writeFileAtomically(directory / kConfigFile, json.dump(2) + '\n');
+  // Empty logs replace any old ones (force) atomically, so a crash leaves either the old or the new session.
+  detail::writeFileAtomically(directory / kTrialsFile, "");
+  detail::writeFileAtomically(directory / kEvaluationsFile, "");
+  state->trialsLog.path = directory / kTrialsFile;
+  state->evaluationsLog.path = directory / kEvaluationsFile;
+  return Session(std::move(state));
+}
+
+Session Session::open(const std::filesystem::path& directory) {
+  auto state = std::make_unique<State>();
+  state->directory = directory;
+  state->config = readConfig(directory / kConfigFile);
+
+  state->trialsLog.path = directory / kTrialsFile;
+  state->trialsLog.log = detail::JsonlLog::read(state->trialsLog.path);
+  for (const auto& line : state->trialsLog.log.records()) {
+    try {
+      state->trials.push_back(detail::trialFromJson(line.value, state->config.space, state->trials.size() + 1));
+    } catch (const std::invalid_argument& e) {
+      throw SessionError(state->trialsLog.path.string() + " line " + std::to_string(line.number) + ": " + e.what());
+    }
+  }
+
+  state->evaluationsLog.path = directory / kEvaluationsFile;
+  state->evaluationsLog.log = detail::JsonlLog::read(state->evaluationsLog.path);
+  for (const auto& line : state->evaluationsLog.log.records()) {
+    try {
+      state->evaluations.push_back(detail::evaluationFromJson(line.value));
+    } catch (const std::invalid_argument& e) {
+      throw SessionError(state->evaluationsLog.path.string() + " line " + std::to_string(line.number) + ": " +
+                         e.what());
+    }
+  }
+  for (const LogFile* file : {&state->trialsLog, &state->evaluationsLog}) {
+    state->warnings.insert(state->warnings.end(), file->log.warnings().begin(), file->log.warnings().end());
+  }
+  return Session(std::move(state));
+}
+
+const std::filesystem::path& Session::directory() const { return m_state->directory; }
+const SessionConfig& Session::config() const { return m_state->config; }
+const std::vector<TrialRecord>& Session::loggedTrials() const { return m_state->trials; }
+const std::vector<EvaluationSummary>& Session::loggedEvaluations() const { return m_state->evaluations; }
+const std::vector<std::string>& Session::warnings() const { return m_state->warnings; }
+
+std::unique_ptr<Learner> Session::replay(std::optional<std::size_t> upToTrial) const {
+  const SessionConfig& config = m_state->config;
+  std::unique_ptr<Learner> learner;
+  try {
+    learner = std::make_unique<Learner>(config.space, config.learner);
+  } catch (const std::invalid_argument& e) {
+    throw SessionError((m_state->directory / kConfigFile).string() + ": " + e.what());
+  }
+  const std::vector<TrialRecord>& trials = m_state->trials;
+  const std::size_t count = upToTrial ? std::min(*upToTrial, trials.size()) : trials.size();
+  // A transferred session starts with trials replayed from its source rather than selected (SPEC 2.7); they are
+  // recorded as logged. Only the leading run of them counts, so a later line cannot skip the check.
+  bool inTransferPrefix = config.transfer.has_value();
+  for (std::size_t k = 0; k < count; ++k) {
+    const TrialRecord& logged = trials[k];
+    const bool transferred =
+        inTransferPrefix && logged.outcome.extras.contains(TransferOrigin::kSourceTrialExtra);
+    if (!transferred) {
+      inTransferPrefix = false;
+      std::size_t picked = 0;
+      try {
+        picked = learner->selectNext();
+      } catch (const std::exception& e) {
+        throw SessionError("session diverged at trial " + std::to_string(logged.trial) +
+                           ": selection failed (" + e.what() + "), log has index " + std::to_string(logged.index));
+      }
+      if (picked != logged.index) {
+        throw SessionError("session diverged at trial " + std::to_string(logged.trial) + ": selection picked index " +
+                           std::to_string(picked) + ", log has " + std::to_string(logged.index));
+      }
+    }
+    try {
+      learner->record(logged.index, logged.outcome);
+    } catch (const std::invalid_argument& e) {
+      throw SessionError(m_state->trialsLog.path.string() + " trial " + std::to_string(logged.trial) +
+                         ": cannot be replayed: " + e.what());
+    }
+  }
+  return learner;
+}
+
+void Session::appendTrial(const TrialRecord& record) {
+  const std::size_t expected = m_state->trials.size() + 1;
+  const std::string where = m_state->trialsLog.path.string();
+  if (record.trial != expected) {
+    throw SessionError(where + ": cannot append trial " + std::to_string(record.trial) + ": the log holds " +
+                       std::to_string(expected - 1) + " trials, so the next is trial " + std::to_string(expected));
+  }
+  nlohmann::json line;
+  try {
+    line = detail::trialToJson(record, m_state->config.space);
+  } catch (const std::invalid_argument& e) {
+    throw SessionError(where + ": cannot append trial " + std::to_string(record.trial) + ": " + e.what());
+  }
+  m_state->trialsLog.append(line);
+  // Keep what a later open() would read back (params filled in from the grid when the record had none).
+  m_state->trials.push_back(detail::trialFromJson(line, m_state->config.space, expected));
+}
+
+void Session::appendEvaluation(const EvaluationSummary& summary) {
+  const nlohmann::json line = toJson(summary, true);
+  m_state->evaluationsLog.append(line);
+  m_state->evaluations.push_back(detail::evaluationFromJson(line));
+}
+
+}  // namespace infosearch::core

@@ -1,0 +1,116 @@
+// config.json of a session (session_config.h):
+//   {"format_version": 1, "environment": "...", "environment_options": {...},
+//    "parameter_space": {"dimensions": [{"name", "unit", "lo", "hi", "count"}, ...]},
+//    "learner": {... learner_config_json.cpp ...}, "eval_every": k, "test_set": "sim-paper",
+//    "transfer": {"source_directory", "source_environment", "source_successes"}   (transferred sessions only)}
+#include "infosearch/core/session_config.h"
+
+#include "json_object_reader.h"
+
+#include <limits>
+#include <stdexcept>
+
+namespace infosearch::core {
+
+namespace {
+
+using detail::JsonObjectReader;
+using detail::NumberRule;
+
+constexpr const char* kSpaceRoot = "parameter_space";
+
+ParameterSpace readSpace(const nlohmann::json& json, const std::string& path) {
+  JsonObjectReader reader(json, path);
+  const nlohmann::json* dims = reader.raw("dimensions");
+  if (dims == nullptr || !dims->is_array() || dims->empty()) {
+    reader.fail("dimensions", "a non-empty array of {\"name\", \"unit\", \"lo\", \"hi\", \"count\"}");
+  }
+  std::vector<Dimension> dimensions;
+  for (std::size_t d = 0; d < dims->size(); ++d) {
+    JsonObjectReader dim((*dims)[d], reader.fieldPath("dimensions") + "[" + std::to_string(d) + "]");
+    Dimension out;
+    out.name = dim.requiredString("name", true);
+    out.unit = dim.string("unit", "", true);
+    out.lo = dim.requiredNumber("lo", NumberRule::Finite);
+    out.hi = dim.requiredNumber("hi", NumberRule::Finite);
+    out.count = static_cast<int>(dim.requiredInteger("count", 1, std::numeric_limits<int>::max()));
+    dim.rejectUnknownKeys();
+    dimensions.push_back(std::move(out));
+  }
+  reader.rejectUnknownKeys();
+  try {
+    return ParameterSpace(std::move(dimensions));
+  } catch (const std::invalid_argument& e) {
+    // The space's own message names the dimension (index and name) and the rule it breaks.
+    throw std::invalid_argument("field \"" + reader.fieldPath("dimensions") + "\": " + e.what());
+  }
+}
+
+}  // namespace
+
+nlohmann::json toJson(const ParameterSpace& space) {
+  nlohmann::json dims = nlohmann::json::array();
+  for (const Dimension& d : space.allDimensions()) {
+    dims.push_back({{"name", d.name}, {"unit", d.unit}, {"lo", d.lo}, {"hi", d.hi}, {"count", d.count}});
+  }
+  return {{"dimensions", dims}};
+}
+
+ParameterSpace parameterSpaceFromJson(const nlohmann::json& json) { return readSpace(json, kSpaceRoot); }
+
+nlohmann::json toJson(const SessionConfig& config) {
+  nlohmann::json out = {
+      {"format_version", config.formatVersion},
+      {"environment", config.environment},
+      {"environment_options", config.environmentOptions},
+      {"parameter_space", toJson(config.space)},
+      {"learner", toJson(config.learner)},
+      {"eval_every", config.evalEvery},
+      {"test_set", config.testSet},
+  };
+  if (config.transfer) {
+    out["transfer"] = {{"source_directory", config.transfer->sourceDirectory},
+                       {"source_environment", config.transfer->sourceEnvironment},
+                       {"source_successes", config.transfer->sourceSuccesses}};
+  }
+  return out;
+}
+
+SessionConfig sessionConfigFromJson(const nlohmann::json& json) {
+  JsonObjectReader reader(json, "");
+  SessionConfig out;
+  // The version decides how everything else is read, so it is checked before any other field.
+  const nlohmann::json* version = reader.raw("format_version");
+  if (version == nullptr || !version->is_number_integer()) reader.fail("format_version", "an integer");
+  if (version->get<long long>() != SessionConfig::kFormatVersion) {
+    throw std::invalid_argument("field \"format_version\": version " + detail::describeJsonValue(*version) +
+                                " is not supported (this build reads version " +
+                                std::to_string(SessionConfig::kFormatVersion) + ")");
+  }
+  out.formatVersion = SessionConfig::kFormatVersion;
+  out.environment = reader.requiredString("environment", false);
+  if (const nlohmann::json* options = reader.raw("environment_options")) {
+    if (!options->is_object()) reader.fail("environment_options", "a JSON object");
+    out.environmentOptions = *options;
+  }
+  const nlohmann::json* space = reader.raw(kSpaceRoot);
+  if (space == nullptr) reader.fail(kSpaceRoot, "a JSON object with \"dimensions\"");
+  out.space = readSpace(*space, kSpaceRoot);
+  const nlohmann::json* learner = reader.raw("learner");
+  out.learner = learnerConfigFromJson(learner != nullptr ? *learner : nlohmann::json::object());
+  out.evalEvery = static_cast<std::size_t>(reader.unsignedInteger("eval_every", 0, out.evalEvery));
+  out.testSet = reader.string("test_set", out.testSet, false);
+  if (reader.has("transfer")) {
+    JsonObjectReader transfer = reader.object("transfer");
+    TransferOrigin origin;
+    origin.sourceDirectory = transfer.requiredString("source_directory", false);
+    origin.sourceEnvironment = transfer.requiredString("source_environment", true);
+    origin.sourceSuccesses = static_cast<std::size_t>(transfer.unsignedInteger("source_successes", 0, 0));
+    transfer.rejectUnknownKeys();
+    out.transfer = std::move(origin);
+  }
+  reader.rejectUnknownKeys();
+  return out;
+}
+
+}  // namespace infosearch::core

@@ -1,0 +1,12 @@
+#include "infosearch/core/strategy.h"
+
+#include "infosearch/core/selection_function.h"
+
+namespace infosearch::core {
+
+std::size_t Strategy::pick(const SelectionContext& context, std::span<const double> scores, Rng& rng) const {
+  if (context.rule == SelectionRule::Sample) return sampleUntried(scores, context.tried, rng);
+  return argMaxUntried(scores, context.tried, rng);
+}
+
+}  // namespace infosearch::core

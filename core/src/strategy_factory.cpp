@@ -1,0 +1,25 @@
+#include "infosearch/core/strategy_factory.h"
+
+#include "infosearch/core/bo_strategy.h"
+#include "infosearch/core/entropy_strategy.h"
+#include "infosearch/core/informed_strategy.h"
+#include "infosearch/core/random_strategy.h"
+#include "infosearch/core/uncertainty_strategy.h"
+
+#include <stdexcept>
+
+namespace infosearch::core {
+
+std::unique_ptr<Strategy> makeStrategy(const ParameterSpace& space, const LearnerConfig& config) {
+  switch (config.strategy) {
+    case StrategyKind::Informed: return std::make_unique<InformedStrategy>();
+    case StrategyKind::Random: return std::make_unique<RandomStrategy>();
+    case StrategyKind::Uncertainty: return std::make_unique<UncertaintyStrategy>();
+    case StrategyKind::Entropy: return std::make_unique<EntropyStrategy>();
+    case StrategyKind::Bo:
+      return std::make_unique<BoStrategy>(space, config.kernel, config.boReading, config.boUndecidedBand);
+  }
+  throw std::invalid_argument("learner.strategy: unknown strategy kind");
+}
+
+}  // namespace infosearch::core

@@ -1,0 +1,7 @@
+<!-- reacher2-heavy-tip: 2-link ReacherOneShot striker, heavy puck, only the fingertip collides (the reference's contact bits) (docs/environments.md). -->
+<mujoco model="reacher2-heavy-tip">
+  <include file="reacher_parts/arena.xml"/>
+  <include file="reacher_parts/contact_fingertip.xml"/>
+  <include file="reacher_parts/arm2.xml"/>
+  <include file="reacher_parts/puck_heavy.xml"/>
+</mujoco>

@@ -1,0 +1,7 @@
+<!-- reacher5-heavy: 5-link ReacherOneShot striker, heavy puck, every link collides with the walls (docs/environments.md). -->
+<mujoco model="reacher5-heavy">
+  <include file="reacher_parts/arena.xml"/>
+  <include file="reacher_parts/contact_whole_arm.xml"/>
+  <include file="reacher_parts/arm5.xml"/>
+  <include file="reacher_parts/puck_heavy.xml"/>
+</mujoco>

@@ -1,0 +1,7 @@
+<!-- reacher5-tip: 5-link ReacherOneShot striker, basic puck, only the fingertip collides (the reference's contact bits) (docs/environments.md). -->
+<mujoco model="reacher5-tip">
+  <include file="reacher_parts/arena.xml"/>
+  <include file="reacher_parts/contact_fingertip.xml"/>
+  <include file="reacher_parts/arm5.xml"/>
+  <include file="reacher_parts/puck_basic.xml"/>
+</mujoco>

@@ -1,0 +1,231 @@
+// Benchmark of the learning step (SPEC 7): per-trial cost of selection + every model update through the Learner,
+// the GP updates alone with their effective memory bandwidth, the dense from-scratch recompute the reference
+// does every trial, model inversion, and peak memory. Each case runs in a forked child so VmHWM is per case.
+// Prints lines "bench: <case> <metric> = <value> <unit>".
+#include "infosearch/core/dense_gp.h"
+#include "infosearch/core/grid_gp.h"
+#include "infosearch/core/learner.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <numeric>
+#include <random>
+#include <string>
+#include <vector>
+
+using namespace infosearch::core;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+void report(const std::string& name, const std::string& metric, double value, const char* unit) {
+  std::printf("bench: %s %s = %.4g %s\n", name.c_str(), metric.c_str(), value, unit);
+  std::fflush(stdout);
+}
+
+// Peak resident set of this process (VmHWM), in MiB.
+double peakMemoryMiB() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  }
+  return 0.0;
+}
+
+struct Case {
+  std::string name;
+  std::vector<Dimension> dims;
+  KernelType kernel;
+  double lengthscaleSq;
+  double cov;
+  std::size_t trials;
+  std::size_t denseEvery;  // 0: no dense reference; k: time the dense recompute after every k-th trial
+  bool invert;
+};
+
+// A smooth "puck position" of the parameters: angle in [-65, 30] degrees, distance in [5, 35] cm.
+Outcome outcomeAt(const ParameterSpace& space, std::size_t index) {
+  const std::vector<double> x = space.values(index);
+  double a = 0.0;
+  double b = 0.0;
+  for (std::size_t d = 0; d < x.size(); ++d) {
+    const double scale = space.dimension(d).hi - space.dimension(d).lo;
+    const double u = scale > 0.0 ? (x[d] - space.dimension(d).lo) / scale : 0.0;
+    a += std::sin(2.0 * u + static_cast<double>(d));
+    b += std::cos(1.5 * u - 0.5 * static_cast<double>(d));
+  }
+  const auto n = static_cast<double>(x.size());
+  return Outcome::success(-17.5 + 47.5 * a / n, 20.0 + 15.0 * b / n);
+}
+
+struct Trial {
+  std::size_t index;
+  Outcome outcome;
+};
+
+void runCase(const Case& c) {
+  const ParameterSpace space(c.dims);
+  LearnerConfig config = LearnerConfig::forProfile(Profile::Reference);
+  config.kernel = KernelConfig{c.kernel, 1.0, c.lengthscaleSq, 5e-5};
+  config.penalisation.cov = c.cov;
+  config.stopping.maxTrials = c.trials;
+  config.seed = 7;
+  std::mt19937_64 rng(42);
+  std::bernoulli_distribution succeeds(0.3);
+
+  // 1. The Learner: select + record (penalisation, uncertainty GP, task-model GP, selection state).
+  std::vector<Trial> trials;
+  std::vector<double> perTrial;
+  {
+    Learner learner(space, config);
+    for (std::size_t t = 0; t < c.trials; ++t) {
+      const bool success = succeeds(rng);
+      const auto start = Clock::now();
+      const std::size_t index = learner.selectNext();
+      const Outcome outcome = success ? outcomeAt(space, index) : Outcome::failure(failure::kCollision);
+      learner.record(index, outcome);
+      perTrial.push_back(secondsSince(start));
+      trials.push_back({index, outcome});
+    }
+    const double mean = std::accumulate(perTrial.begin(), perTrial.end(), 0.0) / static_cast<double>(c.trials);
+    report(c.name, "trial_mean", mean * 1e3, "ms");
+    report(c.name, "trial_last", perTrial.back() * 1e3, "ms");
+    report(c.name, "peak_memory", peakMemoryMiB(), "MiB");
+    if (c.denseEvery == 0 && !c.invert) {
+      // nothing else to keep the learner for
+    }
+    if (c.invert) {
+      std::vector<Target> targets;
+      for (int angle = -65; angle <= 30; angle += 5) {
+        for (int distance = 5; distance <= 35; distance += 5) targets.push_back({double(angle), double(distance)});
+      }
+      std::size_t reachable = 0;
+      const auto start = Clock::now();
+      for (const Target& target : targets) reachable += learner.invert(target).reachable ? 1 : 0;
+      report(c.name, "invert_" + std::to_string(targets.size()) + "_targets", secondsSince(start) * 1e3, "ms");
+      report(c.name, "invert_reachable", static_cast<double>(reachable), "targets");
+    }
+    std::size_t successes = 0;
+    for (const Trial& trial : trials) successes += trial.outcome.isSuccess() ? 1 : 0;
+    report(c.name, "successes", static_cast<double>(successes), "trials");
+  }
+
+  // 2. The two GP updates alone, replaying the same trials, and the bytes they touch: rows of A read, the new
+  //    row written, and the grid vectors (variance, each output's mean) read and written over its box.
+  const Kernel kernel(config.kernel, space.dimensions());
+  double gpSeconds = 0.0;
+  double lastGpSeconds = 0.0;
+  double bytes = 0.0;
+  std::size_t stored = 0;
+  {
+    GridGp all(space, kernel, 0);
+    GridGp task(space, kernel, 2);
+    for (const Trial& trial : trials) {
+      const auto start = Clock::now();
+      all.add(trial.index, {});
+      if (trial.outcome.isSuccess()) {
+        const double y[2] = {trial.outcome.angle, trial.outcome.distance};
+        task.add(trial.index, y);
+      }
+      lastGpSeconds = secondsSince(start);
+      gpSeconds += lastGpSeconds;
+      const auto count = [&](const GridGp& gp, std::size_t outputs) {
+        const GridGp::Work w = gp.lastAddWork();
+        bytes += 8.0 * (double(w.rowValuesRead) + double(w.newRowValues) * (1.0 + 2.0 * double(1 + outputs)));
+      };
+      count(all, 0);
+      if (trial.outcome.isSuccess()) count(task, 2);
+    }
+    stored = all.lastAddWork().storedValues + task.lastAddWork().storedValues;
+  }
+  report(c.name, "gp_update_mean", gpSeconds / static_cast<double>(trials.size()) * 1e3, "ms");
+  report(c.name, "gp_update_last", lastGpSeconds * 1e3, "ms");
+  report(c.name, "gp_bandwidth", bytes / gpSeconds / 1e9, "GB/s");
+  report(c.name, "gp_stored_rows", double(stored) * 8.0 / double(1 << 20), "MiB");
+  report(c.name, "gp_dense_rows_equivalent", double(trials.size()) * 1.3 * double(space.size()) * 8.0 / double(1 << 20),
+         "MiB");
+
+  // 3. The reference's from-scratch recompute after a trial: both GPs (all trials; successes with 2 outputs).
+  if (c.denseEvery > 0) {
+    std::vector<std::size_t> allIndices;
+    std::vector<std::size_t> successIndices;
+    std::vector<std::vector<double>> successTargets(2);
+    double denseSeconds = 0.0;
+    double lastDense = 0.0;
+    std::size_t samples = 0;
+    for (std::size_t t = 0; t < trials.size(); ++t) {
+      allIndices.push_back(trials[t].index);
+      if (trials[t].outcome.isSuccess()) {
+        successIndices.push_back(trials[t].index);
+        successTargets[0].push_back(trials[t].outcome.angle);
+        successTargets[1].push_back(trials[t].outcome.distance);
+      }
+      if ((t + 1) % c.denseEvery != 0 && t + 1 != trials.size()) continue;
+      const auto start = Clock::now();
+      const DensePosterior uncertainty = densePosterior(space, kernel, allIndices, {});
+      const DensePosterior model = densePosterior(space, kernel, successIndices, successTargets);
+      lastDense = secondsSince(start);
+      denseSeconds += lastDense;
+      ++samples;
+      if (uncertainty.variance.empty() || model.means.size() != 2) std::printf("dense: unexpected result\n");
+    }
+    const double denseMean = denseSeconds / static_cast<double>(samples);
+    const double learnerMean = std::accumulate(perTrial.begin(), perTrial.end(), 0.0) / double(perTrial.size());
+    report(c.name, "dense_trial_mean", denseMean * 1e3, "ms");
+    report(c.name, "dense_trial_last", lastDense * 1e3, "ms");
+    report(c.name, "dense_sampled_every", double(c.denseEvery), "trials");
+    report(c.name, "speedup_vs_dense", denseMean / learnerMean, "x");
+    report(c.name, "gp_speedup_vs_dense", denseMean / (gpSeconds / double(trials.size())), "x");
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<Dimension> twoLink{{"q1", "rad", -1.57, 1.57, 150}, {"q2", "rad", -3.14, 3.14, 150}};
+  std::vector<Dimension> fiveLink{{"q1", "rad", -1.57, 1.57, 7}};
+  for (int d = 2; d <= 5; ++d) fiveLink.push_back({"q" + std::to_string(d), "rad", -3.14, 3.14, 7});
+  const std::vector<Dimension> big{{"q1", "rad", -1.57, 1.57, 1000}, {"q2", "rad", -3.14, 3.14, 1000}};
+  const std::vector<Dimension> robot{{"l_x", "m", -0.30, 0.10, 5}, {"l_y", "m", -0.10, 0.10, 5},
+                                     {"r_x", "m", 0.0, 0.17, 5},   {"r_y", "m", -0.10, 0.50, 5},
+                                     {"w", "rad", -0.97, 0.40, 6}, {"s", "", 0.5, 1.0, 5}};
+  // In increasing order of memory; each in its own process anyway.
+  const std::vector<Case> cases{
+      {"d_robot_18750_se_0.01", robot, KernelType::SquaredExponential, 0.01, 0.1, 100, 0, false},
+      {"a_2link_150x150_se_0.001", twoLink, KernelType::SquaredExponential, 0.001, 10.0, 150, 1, true},
+      {"b_5link_7^5_rq_0.01", fiveLink, KernelType::RationalQuadratic, 0.01, 5.0, 300, 5, false},
+      {"c_2link_1000x1000_se_0.001", big, KernelType::SquaredExponential, 0.001, 10.0, 300, 0, false},
+  };
+  const std::string only = argc > 1 ? argv[1] : "";
+  for (const Case& c : cases) {
+    if (!only.empty() && c.name.rfind(only, 0) != 0) continue;
+    std::fflush(stdout);
+    const pid_t child = fork();
+    if (child == 0) {
+      try {
+        runCase(c);
+      } catch (const std::exception& error) {
+        std::printf("bench: %s error = %s\n", c.name.c_str(), error.what());
+        std::fflush(stdout);
+        _exit(1);
+      }
+      std::fflush(stdout);
+      _exit(0);
+    }
+    int status = 0;
+    waitpid(child, &status, 0);
+  }
+  return 0;
+}
