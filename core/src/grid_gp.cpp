@@ -221,16 +221,39 @@ void GridGp::add(std::size_t gridIndex, std::span<const double> targets) {
   s.fillKernelRow(box, cell, a);
   s.work.rowValuesRead = 0;
   s.work.newRowValues = s.a.size();
-  for (const std::size_t i : active) {
-    s.work.rowValuesRead += s.rows[i].values.size();
-    const double li = s.l[i];
-    const double* src = s.rows[i].values.data();
-    detail::forEachRun(box, s.rows[i].box, [&](std::size_t offset, std::size_t subOffset, std::size_t length) {
-      double* dst = a + offset;
-      const double* in = src + subOffset;
-      for (std::size_t j = 0; j < length; ++j) dst[j] -= li * in[j];
-      return true;
-    });
+  // a −= Σ l_i A_i. Rows sharing one box (the rule for wide kernels, where every row spans the grid) go four at
+  // a time, so the accumulator is read and written once per four rows and the pass stays bound by reading A.
+  for (std::size_t k = 0; k < active.size();) {
+    const Row& first = s.rows[active[k]];
+    std::size_t end = k + 1;
+    while (end < active.size() && end - k < 4 && s.rows[active[end]].box == first.box) ++end;
+    if (end - k == 4) {
+      const double l0 = s.l[active[k]], l1 = s.l[active[k + 1]], l2 = s.l[active[k + 2]], l3 = s.l[active[k + 3]];
+      const double* r0 = first.values.data();
+      const double* r1 = s.rows[active[k + 1]].values.data();
+      const double* r2 = s.rows[active[k + 2]].values.data();
+      const double* r3 = s.rows[active[k + 3]].values.data();
+      detail::forEachRun(box, first.box, [&](std::size_t offset, std::size_t sub, std::size_t length) {
+        double* dst = a + offset;
+        for (std::size_t j = 0; j < length; ++j) {
+          dst[j] -= (l0 * r0[sub + j] + l1 * r1[sub + j]) + (l2 * r2[sub + j] + l3 * r3[sub + j]);
+        }
+        return true;
+      });
+    } else {
+      for (std::size_t q = k; q < end; ++q) {
+        const double li = s.l[active[q]];
+        const double* src = s.rows[active[q]].values.data();
+        detail::forEachRun(box, s.rows[active[q]].box, [&](std::size_t offset, std::size_t sub, std::size_t length) {
+          double* dst = a + offset;
+          const double* in = src + sub;
+          for (std::size_t j = 0; j < length; ++j) dst[j] -= li * in[j];
+          return true;
+        });
+      }
+    }
+    for (std::size_t q = k; q < end; ++q) s.work.rowValuesRead += s.rows[active[q]].values.size();
+    k = end;
   }
   const double inverse = 1.0 / pivot;
   for (std::size_t j = 0; j < s.a.size(); ++j) a[j] *= inverse;

@@ -103,9 +103,6 @@ void runCase(const Case& c) {
     report(c.name, "trial_mean", mean * 1e3, "ms");
     report(c.name, "trial_last", perTrial.back() * 1e3, "ms");
     report(c.name, "peak_memory", peakMemoryMiB(), "MiB");
-    if (c.denseEvery == 0 && !c.invert) {
-      // nothing else to keep the learner for
-    }
     if (c.invert) {
       std::vector<Target> targets;
       for (int angle = -65; angle <= 30; angle += 5) {
@@ -196,7 +193,7 @@ void runCase(const Case& c) {
 int main(int argc, char** argv) {
   const std::vector<Dimension> twoLink{{"q1", "rad", -1.57, 1.57, 150}, {"q2", "rad", -3.14, 3.14, 150}};
   std::vector<Dimension> fiveLink{{"q1", "rad", -1.57, 1.57, 7}};
-  for (int d = 2; d <= 5; ++d) fiveLink.push_back({"q" + std::to_string(d), "rad", -3.14, 3.14, 7});
+  for (int d = 2; d <= 5; ++d) fiveLink.push_back({std::string("q").append(std::to_string(d)), "rad", -3.14, 3.14, 7});
   const std::vector<Dimension> big{{"q1", "rad", -1.57, 1.57, 1000}, {"q2", "rad", -3.14, 3.14, 1000}};
   const std::vector<Dimension> robot{{"l_x", "m", -0.30, 0.10, 5}, {"l_y", "m", -0.10, 0.10, 5},
                                      {"r_x", "m", 0.0, 0.17, 5},   {"r_y", "m", -0.10, 0.50, 5},

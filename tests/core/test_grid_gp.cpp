@@ -21,7 +21,7 @@ ParameterSpace space2d(int n) {
 
 ParameterSpace space5d(int n) {
   std::vector<Dimension> dims{{"q1", "rad", -1.57, 1.57, n}};
-  for (int d = 2; d <= 5; ++d) dims.push_back({"q" + std::to_string(d), "rad", -3.14, 3.14, n});
+  for (int d = 2; d <= 5; ++d) dims.push_back({std::string("q").append(std::to_string(d)), "rad", -3.14, 3.14, n});
   return ParameterSpace(std::move(dims));
 }
 

@@ -6,6 +6,8 @@
 #include "infosearch/sim/offscreen_renderer.h"
 #include "infosearch/sim/striker_environment.h"
 
+#include <mujoco/mujoco.h>
+
 #include <QString>
 
 #include <cmath>

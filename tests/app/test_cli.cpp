@@ -1,0 +1,220 @@
+// infosearch-cli end to end on small budgets: train → resume → evaluate → test-target → export → render →
+// transfer, then bad arguments and corrupted sessions (exit 2, a clear message, files untouched).
+#include <nlohmann/json.hpp>
+
+#include <QCryptographicHash>
+#include <QDir>
+#include <QFile>
+#include <QImage>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+namespace {
+
+struct Run {
+  int status = -1;
+  QString out;
+  QString err;
+};
+
+Run cli(const QStringList& args, const QByteArray& input = {}) {
+  QProcess process;
+  process.setProgram(INFOSEARCH_CLI);
+  process.setArguments(args);
+  process.start();
+  if (!input.isEmpty()) process.write(input);
+  process.closeWriteChannel();
+  process.waitForFinished(600000);
+  return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1,
+          QString::fromUtf8(process.readAllStandardOutput()), QString::fromUtf8(process.readAllStandardError())};
+}
+
+QByteArray readAll(const QString& path) {
+  QFile file(path);
+  return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+}
+
+QByteArray digestOf(const QString& directory) {
+  QCryptographicHash hash(QCryptographicHash::Sha256);
+  for (const QString& name : QDir(directory).entryList(QDir::Files, QDir::Name)) {
+    hash.addData(name.toUtf8());
+    hash.addData(readAll(directory + "/" + name));
+  }
+  return hash.result();
+}
+
+QList<nlohmann::json> jsonLines(const QString& path) {
+  QList<nlohmann::json> lines;
+  for (const QByteArray& line : readAll(path).split('\n')) {
+    if (!line.isEmpty()) lines << nlohmann::json::parse(line.toStdString());
+  }
+  return lines;
+}
+
+}  // namespace
+
+class TestCli : public QObject {
+  Q_OBJECT
+private slots:
+  void initTestCase() { QVERIFY(m_dir.isValid()); }
+
+  void listsWhatExists() {
+    const Run envs = cli({"envs"});
+    QCOMPARE(envs.status, 0);
+    for (const char* name : {"reacher2", "reacher5", "reacher2-nl", "reacher5-nl", "reacher2-tip"}) {
+      QVERIFY2(envs.out.contains(QRegularExpression(QString("^%1 ").arg(name), QRegularExpression::MultilineOption)),
+               name);
+    }
+    QVERIFY(cli({"strategies"}).out.contains("informed"));
+    QVERIFY(cli({"presets"}).out.contains("paper-2link"));
+    for (const char* verb : {"train", "resume", "evaluate", "test-target", "transfer", "export", "render",
+                             "run-trial", "envs", "strategies", "presets"}) {
+      const Run help = cli({verb, "--help"});
+      QCOMPARE(help.status, 0);
+      QVERIFY2(help.out.contains("Usage:"), verb);
+    }
+  }
+
+  void trainResumeEvaluateExportRenderTransfer() {
+    const QString session = m_dir.filePath("s");
+    Run train = cli({"train", "--env", "reacher2", "--resolution", "20", "--strategy", "informed", "--trials", "12",
+                     "--seed", "3", "--eval-every", "6", "--out", session});
+    QVERIFY2(train.status == 0, qPrintable(train.err));
+    QVERIFY(train.out.contains("stopped: trial budget reached after 12 trials"));
+    const auto config = nlohmann::json::parse(readAll(session + "/config.json").toStdString());
+    QCOMPARE(config["environment"].get<std::string>(), std::string("reacher2"));
+    QCOMPARE(jsonLines(session + "/trials.jsonl").size(), 12);
+    QCOMPARE(jsonLines(session + "/evaluations.jsonl").size(), 2);
+
+    // Resume to a larger budget: the first 12 lines stay byte-identical, 6 more follow.
+    const QByteArray before = readAll(session + "/trials.jsonl");
+    const Run resume = cli({"resume", session, "--trials", "18"});
+    QVERIFY2(resume.status == 0, qPrintable(resume.err));
+    const QByteArray after = readAll(session + "/trials.jsonl");
+    QVERIFY(after.startsWith(before));
+    QCOMPARE(jsonLines(session + "/trials.jsonl").size(), 18);
+
+    // Same seed, same config, uninterrupted → the same 18 trials.
+    const QString straight = m_dir.filePath("straight");
+    QCOMPARE(cli({"train", "--env", "reacher2", "--resolution", "20", "--trials", "18", "--seed", "3", "--out",
+                  straight}).status, 0);
+    QCOMPARE(readAll(straight + "/trials.jsonl"), after);
+
+    const Run evaluate = cli({"evaluate", session});
+    QVERIFY2(evaluate.status == 0, qPrintable(evaluate.err));
+    QVERIFY(evaluate.out.contains("evaluation at trial 18 on sim-paper (140 targets): mean error"));
+    const Run early = cli({"evaluate", session, "--at-trial", "6"});
+    QVERIFY(early.out.contains("evaluation at trial 6"));
+
+    const Run target = cli({"test-target", session, "--angle", "-10", "--distance", "20"});
+    QVERIFY2(target.status == 0, qPrintable(target.err));
+    QVERIFY(target.out.contains("chosen parameters:") || target.out.contains("unreachable"));
+    if (target.out.contains("chosen parameters:")) QVERIFY(target.out.contains("predicted: angle"));
+
+    const QString csv = m_dir.filePath("selection.csv");
+    QCOMPARE(cli({"export", session, "--what", "uncertainty", "--csv", csv}).status, 0);
+    const QList<QByteArray> rows = readAll(csv).trimmed().split('\n');
+    QCOMPARE(rows.size(), 1 + 400);
+    QCOMPARE(rows.front(), QByteArray("index,dq0,dq1,uncertainty"));
+    QVERIFY(rows[1].startsWith("0,-1.57"));
+    const QString curves = m_dir.filePath("curves.csv");
+    QCOMPARE(cli({"export", session, "--curves", curves}).status, 0);
+    QCOMPARE(readAll(curves).trimmed().split(QChar(10).toLatin1()).size(), 1 + 3);  // evaluations at 6, 12, 18
+
+    const QString png = m_dir.filePath("trial.png");
+    const Run render = cli({"render", session, "--trial", "1", "--png", png, "--width", "320", "--height", "240"});
+    QVERIFY2(render.status == 0, qPrintable(render.err));
+    QImage image(png);
+    QCOMPARE(image.size(), QSize(320, 240));
+    const QString frames = m_dir.filePath("frames");
+    QCOMPARE(cli({"render", session, "--trial", "2", "--frames", frames, "--stride", "25", "--width", "160",
+                  "--height", "120"}).status, 0);
+    QVERIFY(QDir(frames).entryList({"frame_*.png"}).size() >= 2);
+
+    const QString transferred = m_dir.filePath("t");
+    const Run transfer = cli({"transfer", session, "--env", "reacher2-heavy", "--out", transferred, "--quiet"});
+    QVERIFY2(transfer.status == 0, qPrintable(transfer.err));
+    std::size_t successes = 0;
+    for (const auto& line : jsonLines(session + "/trials.jsonl")) successes += line["status"] == "success" ? 1 : 0;
+    QCOMPARE(static_cast<std::size_t>(jsonLines(transferred + "/trials.jsonl").size()), successes);
+  }
+
+  void runTrialAnswersJsonPerLine() {
+    const Run one = cli({"run-trial", "--env", "reacher2", "--params", "0,0", "--json"});
+    QCOMPARE(one.status, 0);
+    const auto outcome = nlohmann::json::parse(one.out.toStdString());
+    QCOMPARE(outcome["status"].get<std::string>(), std::string("no_contact"));
+    const Run stream = cli({"run-trial", "--env", "reacher2", "--params", "-"}, "0,0\n1,2,3\n0,0\n");
+    QCOMPARE(stream.status, 2);  // one bad line
+    const QStringList lines = stream.out.trimmed().split('\n');
+    QCOMPARE(lines.size(), 3);
+    QVERIFY(lines[1].contains("\"error\""));
+    QCOMPARE(lines[0], lines[2]);  // deterministic
+  }
+
+  void badUsageGivesExitTwoAndLeavesFilesUntouched() {
+    const QString session = m_dir.filePath("bad");
+    QCOMPARE(cli({"train", "--env", "reacher2", "--resolution", "10", "--trials", "5", "--out", session}).status, 0);
+    const QByteArray digest = digestOf(session);
+
+    const QList<QStringList> bad = {
+        {"train", "--env", "reacher2", "--trials", "5", "--out", session},  // existing session
+        {"train", "--env", "nope", "--out", m_dir.filePath("x")},
+        {"train", "--env", "reacher2", "--trials", "many", "--out", m_dir.filePath("x")},
+        {"train", "--env", "reacher2", "--kernel", "cubic", "--out", m_dir.filePath("x")},
+        {"train", "--bogus-flag"},
+        {"resume", m_dir.filePath("missing")},
+        {"evaluate", session, "--at-trial", "-1"},
+        {"test-target", session, "--angle", "x", "--distance", "3"},
+        {"export", session, "--what", "nonsense", "--csv", m_dir.filePath("n.csv")},
+        {"render", session, "--trial", "99", "--png", m_dir.filePath("n.png")},
+        {"run-trial", "--env", "reacher2", "--params", "1"},
+        {"no-such-verb"},
+    };
+    for (const QStringList& args : bad) {
+      const Run run = cli(args);
+      QVERIFY2(run.status == 2, qPrintable(args.join(' ') + " -> " + QString::number(run.status) + " " + run.err));
+      const QStringList errLines = run.err.trimmed().split('\n');
+      QVERIFY2(!run.err.trimmed().isEmpty(), qPrintable(args.join(' ')));
+      QVERIFY2(errLines.front().startsWith("infosearch-cli"), qPrintable(run.err));
+    }
+    QCOMPARE(digestOf(session), digest);
+    QVERIFY(!QDir(m_dir.filePath("x")).exists() || !QFile::exists(m_dir.filePath("x") + "/trials.jsonl"));
+  }
+
+  void corruptedSessionGivesExitTwoNamingFileAndLine() {
+    const QString session = m_dir.filePath("corrupt");
+    QCOMPARE(cli({"train", "--env", "reacher2", "--resolution", "10", "--trials", "6", "--out", session}).status, 0);
+    QFile log(session + "/trials.jsonl");
+    QByteArray lines = readAll(log.fileName());
+    const int second = lines.indexOf('\n') + 1;
+    lines.insert(second, "{\"trial\": 2, \"index\": oops}\n");
+    QVERIFY(log.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    log.write(lines);
+    log.close();
+    const QByteArray digest = digestOf(session);
+    for (const QStringList& args : QList<QStringList>{{"resume", session, "--trials", "10"}, {"evaluate", session}}) {
+      const Run run = cli(args);
+      QCOMPARE(run.status, 2);
+      QVERIFY2(run.err.contains("trials.jsonl") && run.err.contains("line 2"), qPrintable(run.err));
+    }
+    QCOMPARE(digestOf(session), digest);
+
+    const QString broken = m_dir.filePath("badconfig");
+    QCOMPARE(cli({"train", "--env", "reacher2", "--resolution", "10", "--trials", "2", "--out", broken}).status, 0);
+    QFile config(broken + "/config.json");
+    QVERIFY(config.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    config.write("{\"format_version\": 1, \"environment\": ");
+    config.close();
+    const Run run = cli({"resume", broken});
+    QCOMPARE(run.status, 2);
+    QVERIFY2(run.err.contains("config.json"), qPrintable(run.err));
+  }
+
+private:
+  QTemporaryDir m_dir;
+};
+
+QTEST_APPLESS_MAIN(TestCli)
+#include "test_cli.moc"
