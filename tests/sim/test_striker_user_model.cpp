@@ -46,10 +46,13 @@ const std::string kValidModel = R"(<mujoco model="mini">
 </mujoco>
 )";
 
+// Replaces every occurrence (a renamed joint must be renamed in its actuator too).
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  if (at == std::string::npos) throw std::logic_error("test model lacks: " + from);
-  return text.replace(at, from.size(), to);
+  if (text.find(from) == std::string::npos) throw std::logic_error("test model lacks: " + from);
+  for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
+    text.replace(at, from.size(), to);
+  }
+  return text;
 }
 
 }  // namespace
@@ -95,7 +98,7 @@ private slots:
     const Case cases[] = {
         {"no_puck.xml", replaced(kValidModel, R"(<body name="puck")", R"(<body name="ball")"),
          "'puck'"},
-        {"no_joint1.xml", replaced(kValidModel, R"(name="joint1")", R"(name="elbow")"), "'joint1'"},
+        {"no_joint1.xml", replaced(kValidModel, R"("joint1")", R"("elbow")"), "'joint1'"},
         {"no_puck_y.xml", replaced(kValidModel, R"(name="puck_y")", R"(name="py")"), "'puck_y'"},
         {"no_steps.xml", replaced(kValidModel, R"(<numeric name="control_steps" data="50"/>)", ""), "'control_steps'"},
         {"no_start.xml", replaced(kValidModel, R"(<numeric name="start_pose" data="-1 2"/>)", ""), "'start_pose'"},
@@ -112,7 +115,6 @@ private slots:
         StrikerEnvironment::fromFile(path);
         QFAIL(qPrintable(QString("%1 was accepted").arg(c.file)));
       } catch (const std::invalid_argument& error) {
-        qInfo("%s", error.what());
         const QString message = error.what();
         QVERIFY2(message.contains(c.mentions), qPrintable(message));
         QVERIFY2(message.contains(QString::fromStdString(path.string())), qPrintable(message));
