@@ -52,7 +52,8 @@ int runTransfer(const QStringList& args) {
                                      stream << "replayed trial " << record.trial << " index " << record.index << ": "
                                             << QString::fromStdString(record.outcome.status()) << '\n';
                                      stream.flush();
-                                   });
+                                   },
+                                   choice.options);
   } catch (const core::SessionError& error) {
     throw UsageError(error.what());
   }

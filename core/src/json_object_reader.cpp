@@ -39,6 +39,12 @@ std::string describeJsonValue(const nlohmann::json& value) {
   return text;
 }
 
+std::string parseErrorMessage(const nlohmann::json::parse_error& error) {
+  std::string text = error.what();
+  const auto end = text.find("] ");
+  return text.starts_with('[') && end != std::string::npos ? text.substr(end + 2) : text;
+}
+
 const nlohmann::json& JsonObjectReader::emptyObject() {
   static const nlohmann::json empty = nlohmann::json::object();
   return empty;

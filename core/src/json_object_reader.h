@@ -66,5 +66,7 @@ private:
 
 // The shortest useful rendering of a JSON value for an error message (long values are cut).
 std::string describeJsonValue(const nlohmann::json& value);
+// A parse error's message without nlohmann's "[json.exception.parse_error.101] " id, which means nothing to a user.
+std::string parseErrorMessage(const nlohmann::json::parse_error& error);
 
 }  // namespace infosearch::core::detail

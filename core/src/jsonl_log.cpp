@@ -12,16 +12,6 @@ namespace infosearch::core::detail {
 
 namespace {
 
-// nlohmann's messages start with "[json.exception.parse_error.101] "; the id means nothing to a user.
-std::string parseMessage(const nlohmann::json::parse_error& error) {
-  std::string text = error.what();
-  if (!text.empty() && text.front() == '[') {
-    const auto end = text.find("] ");
-    if (end != std::string::npos) text = text.substr(end + 2);
-  }
-  return text;
-}
-
 bool isBlank(const std::string& line) { return line.find_first_not_of(" \t\r") == std::string::npos; }
 
 bool isMarkerFor(const nlohmann::json& value, std::size_t line) {
@@ -63,7 +53,7 @@ JsonlLog JsonlLog::read(const std::filesystem::path& path) {
     try {
       value = nlohmann::json::parse(line);
     } catch (const nlohmann::json::parse_error& e) {
-      error = parseMessage(e);
+      error = parseErrorMessage(e);
     }
 
     if (malformed) {

@@ -8,6 +8,7 @@
 
 #include "append_only_file.h"
 #include "durable_write.h"
+#include "json_object_reader.h"
 #include "jsonl_log.h"
 #include "log_records.h"
 
@@ -23,12 +24,6 @@ constexpr const char* kConfigFile = "config.json";
 constexpr const char* kTrialsFile = "trials.jsonl";
 constexpr const char* kEvaluationsFile = "evaluations.jsonl";
 
-std::string jsonParseMessage(const nlohmann::json::parse_error& error) {
-  std::string text = error.what();
-  const auto end = text.find("] ");
-  return end == std::string::npos ? text : text.substr(end + 2);
-}
-
 SessionConfig readConfig(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SessionError(path.string() + ": cannot open (is this a session directory?)");
@@ -37,7 +32,7 @@ SessionConfig readConfig(const std::filesystem::path& path) {
   try {
     json = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    throw SessionError(path.string() + ": not valid JSON: " + jsonParseMessage(e));
+    throw SessionError(path.string() + ": not valid JSON: " + detail::parseErrorMessage(e));
   }
   try {
     return sessionConfigFromJson(json);
@@ -204,6 +199,16 @@ void Session::appendTrial(const TrialRecord& record) {
   if (record.trial != expected) {
     throw SessionError(where + ": cannot append trial " + std::to_string(record.trial) + ": the log holds " +
                        std::to_string(expected - 1) + " trials, so the next is trial " + std::to_string(expected));
+  }
+  // A second counted trial at one grid point could never be replayed (the learner never repeats a point).
+  if (!record.outcome.isUnknown()) {
+    for (const TrialRecord& earlier : m_state->trials) {
+      if (earlier.index == record.index && !earlier.outcome.isUnknown()) {
+        throw SessionError(where + ": cannot append trial " + std::to_string(record.trial) + ": grid point " +
+                           std::to_string(record.index) + " was already tried at trial " +
+                           std::to_string(earlier.trial));
+      }
+    }
   }
   nlohmann::json line;
   try {

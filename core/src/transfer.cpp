@@ -1,7 +1,8 @@
 // Task transfer (transfer.h, SPEC 2.7).
 #include "infosearch/core/transfer.h"
 
-#include <algorithm>
+#include <memory>
+#include <stdexcept>
 
 namespace infosearch::core {
 
@@ -64,8 +65,14 @@ TransferResult transferSession(const Session& source, Environment& environment, 
   config.environment = environmentName;
   if (environmentOptions) config.environmentOptions = *environmentOptions;
   config.transfer = TransferOrigin{source.directory().string(), sourceConfig.environment, successes.size()};
+  // The learner first: if it refuses the config, no half-made session is left behind.
+  std::unique_ptr<Learner> learner;
+  try {
+    learner = std::make_unique<Learner>(config.space, config.learner);
+  } catch (const std::invalid_argument& e) {
+    throw SessionError("transfer: the source session's config is not usable: " + std::string(e.what()));
+  }
   Session target = Session::create(targetDirectory, config, force);
-  Learner learner(config.space, config.learner);
 
   TransferResult result;
   for (const TrialRecord* sourceTrial : successes) {
@@ -77,7 +84,7 @@ TransferResult transferSession(const Session& source, Environment& environment, 
       Outcome outcome = environment.execute(sourceTrial->params);
       if (!outcome.extras.is_object()) outcome.extras = nlohmann::json::object();
       outcome.extras[TransferOrigin::kSourceTrialExtra] = sourceTrial->trial;
-      const TrialRecord& recorded = learner.record(sourceTrial->index, outcome);
+      const TrialRecord& recorded = learner->record(sourceTrial->index, outcome);
       target.appendTrial(recorded);
       if (onTrial) onTrial(recorded);
       if (!outcome.isUnknown()) {

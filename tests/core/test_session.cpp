@@ -345,6 +345,36 @@ private slots:
     QCOMPARE(back.rows[1].target.angle, 30.0);
   }
 
+  void aTornEvaluationLineIsSkippedAndMarked() {
+    QTemporaryDir tmp;
+    const fs::path dir = pathOf(tmp);
+    AnalyticStriker striker(20, 20);
+    writeSession(dir, striker, 1);
+    EvaluationSummary summary;
+    summary.trial = 1;
+    summary.meanError = 3.0;
+    {
+      Session session = Session::open(dir);
+      session.appendEvaluation(summary);
+      session.appendEvaluation(summary);
+    }
+    const fs::path log = dir / "evaluations.jsonl";
+    const std::string whole = readBytes(log);
+    const std::string torn = whole.substr(0, whole.size() - 10);
+    writeBytes(log, torn);
+    {
+      Session session = Session::open(dir);
+      QCOMPARE(session.loggedEvaluations().size(), std::size_t{1});
+      QCOMPARE(session.warnings().size(), std::size_t{1});
+      QVERIFY(QString::fromStdString(session.warnings().front()).contains("evaluations.jsonl line 2"));
+      session.appendEvaluation(summary);
+    }
+    QCOMPARE(readBytes(log).substr(0, torn.size()), torn);
+    const Session reopened = Session::open(dir);
+    QCOMPARE(reopened.loggedEvaluations().size(), std::size_t{2});
+    QCOMPARE(reopened.loggedTrials().size(), std::size_t{1});
+  }
+
   void unknownOutcomesAreLoggedReplayedAndDoNotCount() {
     QTemporaryDir tmp;
     const fs::path dir = pathOf(tmp);
@@ -423,6 +453,8 @@ private slots:
     QVERIFY(errorOf([&] { session.appendTrial(ambiguous); }).contains("failure reason"));
     TrialRecord outside{4, 400, {}, Outcome::failure(failure::kCollision)};
     QVERIFY(errorOf([&] { session.appendTrial(outside); }).contains("outside the grid"));
+    TrialRecord repeat{4, session.loggedTrials()[1].index, {}, Outcome::failure(failure::kCollision)};
+    QVERIFY(errorOf([&] { session.appendTrial(repeat); }).contains("already tried at trial 2"));
     QCOMPARE(readBytes(dir / "trials.jsonl"), before);
     QCOMPARE(session.loggedTrials().size(), std::size_t{3});
   }

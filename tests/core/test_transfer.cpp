@@ -167,6 +167,37 @@ private slots:
     QVERIFY(reopened.warnings().empty());
   }
 
+  void unknownOutcomesAreRetriedAndReplayable() {
+    // The link drops on executions 2 and 3: the second source success is executed three times.
+    class FlakyMarble final : public Environment {
+    public:
+      std::string name() const override { return "flaky-marble"; }
+      const ParameterSpace& space() const override { return m_inner.space(); }
+      Outcome execute(std::span<const double> p, std::optional<Target> t = std::nullopt) override {
+        ++m_calls;
+        if (m_calls == 2 || m_calls == 3) return Outcome::unknown(failure::kLinkLost);
+        return m_inner.execute(p, t);
+      }
+
+    private:
+      MarbleStriker m_inner;
+      int m_calls = 0;
+    } flaky;
+    const Session source = Session::open(m_source);
+    const fs::path target = pathOf(m_tmp) / "flaky";
+    const TransferResult result = transferSession(source, flaky, flaky.name(), target);
+    QCOMPARE(result.unknown, std::size_t{2});
+    const Session transferred = Session::open(target);
+    QCOMPARE(transferred.loggedTrials().size(), result.replayed + 2);
+    const std::vector<TrialRecord>& logged = transferred.loggedTrials();
+    QVERIFY(logged[1].outcome.isUnknown() && logged[2].outcome.isUnknown() && !logged[3].outcome.isUnknown());
+    QCOMPARE(logged[1].index, logged[3].index);
+    Learner manual(transferred.config().space, transferred.config().learner);
+    for (const TrialRecord& t : logged) manual.record(t.index, t.outcome);
+    const std::string difference = snapshotDifference(*transferred.replay()->snapshot(), *manual.snapshot());
+    QVERIFY2(difference.empty(), difference.c_str());
+  }
+
   void aDifferentSpaceIsRefused() {
     const Session source = Session::open(m_source);
     AnalyticStriker coarse(10, 20);

@@ -2,12 +2,26 @@
 // starts) and evaluations.jsonl. The learner's state is rebuilt by replaying trials.jsonl.
 //
 // trials.jsonl line: {"trial": k, "index": i, "params": [...], "status": "success"|reason|"unknown",
-//                     "angle": θ, "distance": L (successes only), "extras": {...}}
-// evaluations.jsonl line: {"trial": k, "mean_error", "std_error", "failed", "rows": [...]}
+//                     "angle": θ, "distance": L (successes only), "reason": why (unknowns only), "extras": {...}}
+// evaluations.jsonl line: core::toJson(EvaluationSummary) — {"trial": k, "mean_error", "std_error", "failed",
+//                     "rows": [...]}
 //
 // Errors (SessionError) name the file and, for logs, the 1-based line. A truncated last line (a crash
-// mid-write) is reported in warnings() and skipped; nothing already written is ever rewritten or truncated.
-// create() refuses an existing session unless `force`.
+// mid-write) is reported in warnings() and skipped; nothing already written is ever rewritten or truncated:
+// the next append ends the torn line with '\n' and writes a marker line {"skipped_line": K, "note": ...} before
+// its record, so the torn bytes stay where they were and later reads skip exactly that line (with a warning).
+// Any other malformed line is an error.
+// create() refuses a directory holding config.json, trials.jsonl or evaluations.jsonl unless `force`; with
+// force it replaces config.json and starts both logs empty (each file replaced atomically).
+// Writing: whole files go to a temporary file, are fsync'd and renamed into place; log records are appended with
+// O_APPEND in one write() and fsync'd before appendTrial()/appendEvaluation() return. The first append takes an
+// exclusive flock() on the log, so a second writer (process or Session object) gets a SessionError.
+// appendTrial() requires record.trial == loggedTrials().size() + 1 and a failure reason other than "success" /
+// "unknown" (which would read back as something else); it writes nothing if the record is refused.
+//
+// Transferred sessions (config().transfer set, see transfer.h): their leading trials carrying
+// extras["transfer_source_trial"] were replayed from the source, not selected, so replay() records them without
+// the selection check; every later trial is checked as usual.
 #pragma once
 
 #include "infosearch/core/evaluation.h"
@@ -43,8 +57,9 @@ public:
   const std::vector<EvaluationSummary>& loggedEvaluations() const;
   const std::vector<std::string>& warnings() const;  // e.g. "trials.jsonl line 41: truncated last line skipped"
 
-  // Rebuilds a learner by replaying the log (at most `upToTrial` log lines if given). Throws SessionError
-  // "session diverged at trial K" if a re-run selection does not pick the logged index.
+  // Rebuilds a learner by replaying the log (at most `upToTrial` logged trials if given). Throws SessionError
+  // "session diverged at trial K: selection picked index X, log has Y" if a re-run selection does not pick the
+  // logged index.
   std::unique_ptr<Learner> replay(std::optional<std::size_t> upToTrial = std::nullopt) const;
 
   // Appends one line and fsyncs before returning.
