@@ -8,7 +8,9 @@
 namespace infosearch::core {
 
 namespace {
-double standardNormalCdf(double z) { return 0.5 * std::erfc(-z / std::numbers::sqrt2); }
+double standardNormalCdf(double z) {
+  return 0.5 * std::erfc(-z / std::numbers::sqrt2);
+}
 
 double improvementProbability(double mean, double best, double scale) {
   if (scale > 0.0) return standardNormalCdf((mean - best) / scale);
@@ -16,8 +18,7 @@ double improvementProbability(double mean, double best, double scale) {
 }
 }  // namespace
 
-BoStrategy::BoStrategy(const ParameterSpace& space, const KernelConfig& kernel, BoReading reading,
-                       double undecidedBand)
+BoStrategy::BoStrategy(const ParameterSpace& space, const KernelConfig& kernel, BoReading reading, double undecidedBand)
     : m_kernel(kernel, space.dimensions()), m_model(space, m_kernel, 2), m_reading(reading), m_band(undecidedBand) {}
 
 void BoStrategy::observe(const TrialFeedback& feedback) {

@@ -123,9 +123,8 @@ nlohmann::json toJson(const EvaluationSummary& summary, bool withRows) {
   if (!withRows) return out;
   nlohmann::json rows = nlohmann::json::array();
   for (const TestRow& row : summary.rows) {
-    nlohmann::json item = {{"target_angle", row.target.angle},
-                           {"target_distance", row.target.distance},
-                           {"status", row.status}};
+    nlohmann::json item = {
+        {"target_angle", row.target.angle}, {"target_distance", row.target.distance}, {"status", row.status}};
     if (row.choice.reachable) {
       item["index"] = row.choice.index;
       item["predicted_angle"] = row.choice.predictedAngle;

@@ -26,8 +26,7 @@ void validate(const InverseConfig& config) {
     throw std::invalid_argument("learner.inverse.epsilon: must be > 0, got " + std::to_string(config.epsilon));
   }
   if (!(config.epsilonStep > 0.0)) {
-    throw std::invalid_argument("learner.inverse.epsilon_step: must be > 0, got " +
-                                std::to_string(config.epsilonStep));
+    throw std::invalid_argument("learner.inverse.epsilon_step: must be > 0, got " + std::to_string(config.epsilonStep));
   }
   if (!(config.epsilonMax >= config.epsilon)) {
     throw std::invalid_argument("learner.inverse.epsilon_max: must be >= epsilon, got " +

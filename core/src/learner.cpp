@@ -18,9 +18,12 @@ namespace infosearch::core {
 
 std::string toString(StopReason reason) {
   switch (reason) {
-    case StopReason::TrialBudget: return "trial budget reached";
-    case StopReason::UncertaintyThreshold: return "mean uncertainty below threshold";
-    case StopReason::GridExhausted: return "every grid point tried";
+    case StopReason::TrialBudget:
+      return "trial budget reached";
+    case StopReason::UncertaintyThreshold:
+      return "mean uncertainty below threshold";
+    case StopReason::GridExhausted:
+      return "every grid point tried";
   }
   return "unknown stop reason";
 }
@@ -68,8 +71,8 @@ struct Learner::State {
   ParameterSpace space;
   LearnerConfig config;
   Kernel kernel;
-  GridGp taskModel;                       // successes only; outputs θ, L
-  std::optional<GridGp> uncertaintyModel; // all trials; absent when the UIDF is the task model's own variance
+  GridGp taskModel;                        // successes only; outputs θ, L
+  std::optional<GridGp> uncertaintyModel;  // all trials; absent when the UIDF is the task model's own variance
   std::optional<Penalisation> penalisation;
   std::unique_ptr<Strategy> strategy;
   Rng rng;
@@ -93,13 +96,13 @@ struct Learner::State {
 
   void refreshUncertainty() {
     uncertainty = uncertaintyFromVariance(uncertaintyVariance(), config.uncertaintyMeasure);
-    meanUncertainty = std::accumulate(uncertainty.begin(), uncertainty.end(), 0.0) /
-                      static_cast<double>(uncertainty.size());
+    meanUncertainty =
+        std::accumulate(uncertainty.begin(), uncertainty.end(), 0.0) / static_cast<double>(uncertainty.size());
   }
 
   SelectionContext context() const {
-    return SelectionContext{space, config.selection, tried, uncertainty, uncertaintyVariance(),
-                            penalisation ? &*penalisation : nullptr};
+    return SelectionContext{space,       config.selection,      tried,
+                            uncertainty, uncertaintyVariance(), penalisation ? &*penalisation : nullptr};
   }
 
   void updateStopReason() {
@@ -175,22 +178,42 @@ const TrialRecord& Learner::record(std::size_t index, const Outcome& outcome) {
   return s.trials.back();
 }
 
-std::optional<StopReason> Learner::stopReason() const { return m_state->stopReason; }
+std::optional<StopReason> Learner::stopReason() const {
+  return m_state->stopReason;
+}
 
 void Learner::setStopping(StoppingConfig stopping) {
   m_state->config.stopping = std::move(stopping);
   m_state->stopReason.reset();
   m_state->updateStopReason();
 }
-const std::vector<TrialRecord>& Learner::trials() const { return m_state->trials; }
-std::size_t Learner::countedTrials() const { return m_state->counted; }
-const ParameterSpace& Learner::space() const { return m_state->space; }
-const LearnerConfig& Learner::config() const { return m_state->config; }
-double Learner::meanUncertainty() const { return m_state->meanUncertainty; }
-std::size_t Learner::degenerateSelections() const { return m_state->degenerateCount; }
-bool Learner::lastSelectionDegenerate() const { return m_state->lastDegenerate; }
-void Learner::setObserver(std::function<void(const TrialRecord&)> observer) { m_state->observer = std::move(observer); }
-void Learner::setLogSink(std::function<void(const std::string&)> sink) { m_state->log = std::move(sink); }
+const std::vector<TrialRecord>& Learner::trials() const {
+  return m_state->trials;
+}
+std::size_t Learner::countedTrials() const {
+  return m_state->counted;
+}
+const ParameterSpace& Learner::space() const {
+  return m_state->space;
+}
+const LearnerConfig& Learner::config() const {
+  return m_state->config;
+}
+double Learner::meanUncertainty() const {
+  return m_state->meanUncertainty;
+}
+std::size_t Learner::degenerateSelections() const {
+  return m_state->degenerateCount;
+}
+bool Learner::lastSelectionDegenerate() const {
+  return m_state->lastDegenerate;
+}
+void Learner::setObserver(std::function<void(const TrialRecord&)> observer) {
+  m_state->observer = std::move(observer);
+}
+void Learner::setLogSink(std::function<void(const std::string&)> sink) {
+  m_state->log = std::move(sink);
+}
 
 std::optional<std::span<const double>> Learner::penalty() const {
   if (!m_state->penalisation) return std::nullopt;
@@ -226,8 +249,7 @@ SnapshotPtr Learner::snapshot() const {
 
 InverseResult Learner::invert(const Target& target) const {
   const State& s = *m_state;
-  const std::span<const double> penalty =
-      s.penalisation ? s.penalisation->penalty() : std::span<const double>{};
+  const std::span<const double> penalty = s.penalisation ? s.penalisation->penalty() : std::span<const double>{};
   return invertModel(s.taskModel.mean(0), s.taskModel.mean(1), penalty, target, s.config.inverse);
 }
 

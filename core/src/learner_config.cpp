@@ -15,8 +15,7 @@ std::string nameOf(const std::array<std::pair<Enum, const char*>, N>& table, Enu
   for (const auto& [key, name] : table) {
     if (key == value) return name;
   }
-  throw std::invalid_argument("learner config: enum value " + std::to_string(static_cast<int>(value)) +
-                              " has no name");
+  throw std::invalid_argument("learner config: enum value " + std::to_string(static_cast<int>(value)) + " has no name");
 }
 
 template <typename Enum, std::size_t N>
@@ -73,27 +72,47 @@ LearnerConfig LearnerConfig::forProfile(Profile profile) {
   LearnerConfig config;
   config.profile = profile;
   if (profile == Profile::Paper) {
-    config.selection = SelectionRule::Sample;                 // "sampled from" the SIDF (2.4)
-    config.penalisation.successCovScale = 1.0;                // eq. (1): success bumps use cov·I
-    config.penalisation.failureShape = FailureShape::Paper;   // narrower along repeating dimensions
+    config.selection = SelectionRule::Sample;                           // "sampled from" the SIDF (2.4)
+    config.penalisation.successCovScale = 1.0;                          // eq. (1): success bumps use cov·I
+    config.penalisation.failureShape = FailureShape::Paper;             // narrower along repeating dimensions
     config.penalisation.counterRule = CounterRule::DecrementOnSuccess;  // Algorithm 1
-    config.uncertaintyMeasure = UncertaintyMeasure::Variance; // eq. (2)
+    config.uncertaintyMeasure = UncertaintyMeasure::Variance;           // eq. (2)
     // uncertaintyInputs stays AllTrials: the paper's text says the UIDF is updated for failed trials too.
     // boReading stays Standard: SPEC 3 makes the well-defined acquisition the default under both profiles.
   }
   return config;
 }
 
-std::string toString(Profile value) { return nameOf(kProfiles, value); }
-std::string toString(StrategyKind value) { return nameOf(kStrategies, value); }
-std::string toString(SelectionRule value) { return nameOf(kSelectionRules, value); }
-std::string toString(FailureShape value) { return nameOf(kFailureShapes, value); }
-std::string toString(CounterRule value) { return nameOf(kCounterRules, value); }
-std::string toString(UncertaintyInputs value) { return nameOf(kUncertaintyInputs, value); }
-std::string toString(UncertaintyMeasure value) { return nameOf(kUncertaintyMeasures, value); }
-std::string toString(BoReading value) { return nameOf(kBoReadings, value); }
+std::string toString(Profile value) {
+  return nameOf(kProfiles, value);
+}
+std::string toString(StrategyKind value) {
+  return nameOf(kStrategies, value);
+}
+std::string toString(SelectionRule value) {
+  return nameOf(kSelectionRules, value);
+}
+std::string toString(FailureShape value) {
+  return nameOf(kFailureShapes, value);
+}
+std::string toString(CounterRule value) {
+  return nameOf(kCounterRules, value);
+}
+std::string toString(UncertaintyInputs value) {
+  return nameOf(kUncertaintyInputs, value);
+}
+std::string toString(UncertaintyMeasure value) {
+  return nameOf(kUncertaintyMeasures, value);
+}
+std::string toString(BoReading value) {
+  return nameOf(kBoReadings, value);
+}
 
-Profile profileFromString(std::string_view name) { return valueOf(kProfiles, name, "profile"); }
-StrategyKind strategyFromString(std::string_view name) { return valueOf(kStrategies, name, "strategy"); }
+Profile profileFromString(std::string_view name) {
+  return valueOf(kProfiles, name, "profile");
+}
+StrategyKind strategyFromString(std::string_view name) {
+  return valueOf(kStrategies, name, "strategy");
+}
 
 }  // namespace infosearch::core

@@ -15,6 +15,8 @@ std::size_t uniformIndex(Rng& rng, std::size_t n) {
   }
 }
 
-double uniformUnit(Rng& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+double uniformUnit(Rng& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
 
 }  // namespace infosearch::core

@@ -8,7 +8,9 @@
 namespace infosearch::core {
 
 namespace {
-bool positiveFinite(double v) { return std::isfinite(v) && v > 0.0; }
+bool positiveFinite(double v) {
+  return std::isfinite(v) && v > 0.0;
+}
 }  // namespace
 
 std::vector<double> uncertaintyFromVariance(std::span<const double> variance, UncertaintyMeasure measure) {
@@ -50,9 +52,7 @@ std::size_t argMaxUntried(std::span<const double> values, std::span<const unsign
     anyNumber = true;
   }
   if (!anyUntried) throw std::logic_error("argMaxUntried: every grid point has been tried");
-  const auto isCandidate = [&](std::size_t i) {
-    return !tried[i] && (anyNumber ? values[i] == best : true);
-  };
+  const auto isCandidate = [&](std::size_t i) { return !tried[i] && (anyNumber ? values[i] == best : true); };
   std::size_t ties = 0;
   for (std::size_t i = 0; i < values.size(); ++i) ties += isCandidate(i) ? 1 : 0;
   std::size_t k = uniformIndex(rng, ties);

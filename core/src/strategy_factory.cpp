@@ -12,10 +12,14 @@ namespace infosearch::core {
 
 std::unique_ptr<Strategy> makeStrategy(const ParameterSpace& space, const LearnerConfig& config) {
   switch (config.strategy) {
-    case StrategyKind::Informed: return std::make_unique<InformedStrategy>();
-    case StrategyKind::Random: return std::make_unique<RandomStrategy>();
-    case StrategyKind::Uncertainty: return std::make_unique<UncertaintyStrategy>();
-    case StrategyKind::Entropy: return std::make_unique<EntropyStrategy>();
+    case StrategyKind::Informed:
+      return std::make_unique<InformedStrategy>();
+    case StrategyKind::Random:
+      return std::make_unique<RandomStrategy>();
+    case StrategyKind::Uncertainty:
+      return std::make_unique<UncertaintyStrategy>();
+    case StrategyKind::Entropy:
+      return std::make_unique<EntropyStrategy>();
     case StrategyKind::Bo:
       return std::make_unique<BoStrategy>(space, config.kernel, config.boReading, config.boUndecidedBand);
   }

@@ -23,7 +23,9 @@ TestSet TestSet::grid(std::string name, std::vector<double> angles, std::vector<
   return set;
 }
 
-TestSet TestSet::simulationPaper() { return grid("sim-paper", arithmetic(-65.0, 5.0, 20), arithmetic(5.0, 5.0, 7)); }
+TestSet TestSet::simulationPaper() {
+  return grid("sim-paper", arithmetic(-65.0, 5.0, 20), arithmetic(5.0, 5.0, 7));
+}
 
 TestSet TestSet::robotPaper() {
   return grid("robot-paper", {0.0, 10.0, 15.0, 20.0}, {100.0, 120.0, 150.0, 175.0, 200.0, 250.0, 300.0});

@@ -30,11 +30,21 @@ public:
     const auto index = *m_space.nearestIndex(parameters);
     Outcome out;
     switch (index) {
-      case 0: out = Outcome::success(1.0, 10.0); break;
-      case 1: out = Outcome::success(20.0, 12.0); break;
-      case 2: out = Outcome::failure(failure::kCollision); break;
-      case 3: out = Outcome::failure(failure::kNoContact); break;
-      default: out = Outcome::success(0.0, 0.0); break;
+      case 0:
+        out = Outcome::success(1.0, 10.0);
+        break;
+      case 1:
+        out = Outcome::success(20.0, 12.0);
+        break;
+      case 2:
+        out = Outcome::failure(failure::kCollision);
+        break;
+      case 3:
+        out = Outcome::failure(failure::kNoContact);
+        break;
+      default:
+        out = Outcome::success(0.0, 0.0);
+        break;
     }
     if (!m_concurrent) m_inside.fetch_sub(1);
     return out;
@@ -94,8 +104,8 @@ private slots:
     QVERIFY(environment.sawTarget());
 
     const double e0 = 2.0 * 10.0 * std::sin(0.5 * std::numbers::pi / 180.0);  // (0°,10) vs (1°,10)
-    const double e1 = 2.0;                                                   // (20°,10) vs (20°,12)
-    const double e3 = 0.5;                                                   // (0°,0.5) vs the origin
+    const double e1 = 2.0;                                                    // (20°,10) vs (20°,12)
+    const double e3 = 0.5;                                                    // (0°,0.5) vs the origin
     QVERIFY(std::abs(summary.rows[0].error - e0) < 1e-12);
     QVERIFY(std::abs(summary.rows[1].error - e1) < 1e-12);
     QVERIFY(std::abs(summary.rows[3].error - e3) < 1e-12);

@@ -26,7 +26,9 @@ struct Result {
 };
 
 // Targets inside the striker's reachable outcomes (checked in reachableTargets()).
-TestSet reachableTargetSet() { return TestSet::grid("striker", {-40, -30, -20, -10, 0, 10}, {12, 16, 20, 24, 28}); }
+TestSet reachableTargetSet() {
+  return TestSet::grid("striker", {-40, -30, -20, -10, 0, 10}, {12, 16, 20, 24, 28});
+}
 
 Result runOnce(StrategyKind kind, std::uint64_t seed) {
   test::AnalyticStriker environment;
@@ -57,8 +59,9 @@ private slots:
         const Outcome o = test::AnalyticStriker::outcomeAt(x[0], x[1]);
         if (o.isSuccess()) best = std::min(best, polarDistance(target.angle, target.distance, o.angle, o.distance));
       }
-      QVERIFY2(best < 2.0, qPrintable(QString("target (%1, %2): nearest outcome %3 cm")
-                                          .arg(target.angle).arg(target.distance).arg(best)));
+      QVERIFY2(best < 2.0,
+               qPrintable(
+                   QString("target (%1, %2): nearest outcome %3 cm").arg(target.angle).arg(target.distance).arg(best)));
     }
   }
 
@@ -68,10 +71,11 @@ private slots:
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
       const Result informed = runOnce(StrategyKind::Informed, seed);
       const Result random = runOnce(StrategyKind::Random, seed);
-      qInfo("seed %d: informed %zu successes, mean error %.2f cm (%zu failed tests); "
-            "random %zu successes, mean error %.2f cm (%zu failed tests)",
-            int(seed), informed.successes, informed.meanError, informed.failedTests, random.successes,
-            random.meanError, random.failedTests);
+      qInfo(
+          "seed %d: informed %zu successes, mean error %.2f cm (%zu failed tests); "
+          "random %zu successes, mean error %.2f cm (%zu failed tests)",
+          int(seed), informed.successes, informed.meanError, informed.failedTests, random.successes, random.meanError,
+          random.failedTests);
       QVERIFY(std::isfinite(informed.meanError) && std::isfinite(random.meanError));
       informedSuccesses += informed.successes;
       randomSuccesses += random.successes;

@@ -135,7 +135,8 @@ private slots:
     QCOMPARE(snap->meanUncertainty, learner.meanUncertainty());
     // The selection is the normalised (1 − P)·σ over untried points.
     double mass = 0.0;
-    for (std::size_t i = 0; i < m; ++i) mass += snap->tried[i] ? 0.0 : (1.0 - snap->penalisation[i]) * snap->uncertainty[i];
+    for (std::size_t i = 0; i < m; ++i)
+      mass += snap->tried[i] ? 0.0 : (1.0 - snap->penalisation[i]) * snap->uncertainty[i];
     for (std::size_t i = 0; i < m; ++i) {
       const double expected = snap->tried[i] ? 0.0 : (1.0 - snap->penalisation[i]) * snap->uncertainty[i] / mass;
       QVERIFY(std::abs(snap->selection[i] - expected) < 1e-15);
@@ -178,8 +179,8 @@ private slots:
     QVERIFY(r.reachable);
     QVERIFY(snap->penalisation[r.index] < r.epsilonUsed);
     QCOMPARE(r.predictedAngle, snap->angle[r.index]);
-    const InverseResult direct = invertModel(snap->angle, snap->distance, snap->penalisation, target,
-                                             learner.config().inverse);
+    const InverseResult direct =
+        invertModel(snap->angle, snap->distance, snap->penalisation, target, learner.config().inverse);
     QCOMPARE(direct.index, r.index);
   }
 

@@ -14,12 +14,14 @@ namespace {
 
 // 5×5 grid, dimension 0 in steps of 1 (0..4), dimension 1 in steps of 0.5 (0..2): unequal steps so the
 // shape s_d is visible.
-ParameterSpace grid5() { return ParameterSpace({Dimension{"a", "", 0.0, 4.0, 5}, Dimension{"b", "", 0.0, 2.0, 5}}); }
+ParameterSpace grid5() {
+  return ParameterSpace({Dimension{"a", "", 0.0, 4.0, 5}, Dimension{"b", "", 0.0, 2.0, 5}});
+}
 
 struct Event {
-  int i, j;      // value indices
+  int i, j;  // value indices
   bool failure;
-  double s0, s1; // the hand-derived failure shape in force for this failure (unused for successes)
+  double s0, s1;  // the hand-derived failure shape in force for this failure (unused for successes)
 };
 
 // Reference implementation of the formulas, written out per point over the whole grid (no boxes, no
@@ -44,7 +46,9 @@ std::vector<double> handPenalty(const std::vector<Event>& events, double cov, do
   return p;
 }
 
-std::size_t at(int i, int j) { return static_cast<std::size_t>(i * 5 + j); }
+std::size_t at(int i, int j) {
+  return static_cast<std::size_t>(i * 5 + j);
+}
 
 }  // namespace
 
@@ -80,8 +84,8 @@ private slots:
     QTest::newRow("failures-only") << int(CounterRule::FailuresOnly) << std::vector<int>{0, 3, 0, 0, 0}
                                    << std::vector<int>{1, 0, 0, 1, 1};
     // S(1,2) takes c0(1) from 2 to 1 and c1(2) stays 0 (floored); S(0,0) floors c0(0) and clears c1(0).
-    QTest::newRow("decrement-on-success") << int(CounterRule::DecrementOnSuccess) << std::vector<int>{0, 2, 0, 0, 0}
-                                          << std::vector<int>{0, 0, 0, 1, 1};
+    QTest::newRow("decrement-on-success")
+        << int(CounterRule::DecrementOnSuccess) << std::vector<int>{0, 2, 0, 0, 0} << std::vector<int>{0, 0, 0, 1, 1};
   }
   void countersFollowTheRule() {
     QFETCH(int, rule);
@@ -110,10 +114,10 @@ private slots:
     //   3rd failure, failures-only: f = (3, 1) → reference s0 = 1 + 2/3; paper s0 = 1/(1 + 2/3) = 0.6.
     //   3rd failure, decrement:     c0(1) went 2 → 1 at S(1,2), back to 2 now: f = (2, 1) → as the 2nd.
     //   s1 = 1 + (1 − 1)/max = 1 throughout.
-    QTest::newRow("reference/failures-only") << int(FailureShape::Reference) << int(CounterRule::FailuresOnly) << 0.5
-                                             << 1.0 + 2.0 / 3.0;
-    QTest::newRow("reference/decrement") << int(FailureShape::Reference) << int(CounterRule::DecrementOnSuccess)
-                                         << 0.5 << 1.5;
+    QTest::newRow("reference/failures-only")
+        << int(FailureShape::Reference) << int(CounterRule::FailuresOnly) << 0.5 << 1.0 + 2.0 / 3.0;
+    QTest::newRow("reference/decrement") << int(FailureShape::Reference) << int(CounterRule::DecrementOnSuccess) << 0.5
+                                         << 1.5;
     QTest::newRow("paper/failures-only") << int(FailureShape::Paper) << int(CounterRule::FailuresOnly) << 1.0 << 0.6;
     QTest::newRow("paper/decrement") << int(FailureShape::Paper) << int(CounterRule::DecrementOnSuccess) << 1.0
                                      << 1.0 / 1.5;
@@ -146,7 +150,10 @@ private slots:
       for (std::size_t k = 0; k < 25; ++k) {
         if (std::abs(pen.penalty(k) - expected[k]) > 1e-13) {
           QFAIL(qPrintable(QString("cov %1, point %2: got %3, hand %4")
-                               .arg(cov).arg(k).arg(pen.penalty(k), 0, 'g', 17).arg(expected[k], 0, 'g', 17)));
+                               .arg(cov)
+                               .arg(k)
+                               .arg(pen.penalty(k), 0, 'g', 17)
+                               .arg(expected[k], 0, 'g', 17)));
         }
       }
     }

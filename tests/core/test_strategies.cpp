@@ -2,6 +2,8 @@
 // right reason; entropy ≡ uncertainty under arg-max; the degenerate-selection fallback; constrain-baselines.
 #include "analytic_striker.h"
 
+#include "infosearch/core/bo_strategy.h"
+#include "infosearch/core/dense_gp.h"
 #include "infosearch/core/learner.h"
 #include "infosearch/core/random_draw.h"
 #include "infosearch/core/selection_function.h"
@@ -19,6 +21,7 @@ using namespace infosearch::core;
 
 Q_DECLARE_METATYPE(infosearch::core::StrategyKind)
 Q_DECLARE_METATYPE(infosearch::core::SelectionRule)
+Q_DECLARE_METATYPE(infosearch::core::BoReading)
 
 namespace {
 
@@ -97,6 +100,71 @@ private slots:
       QCOMPARE(pick, expected);
       QCOMPARE(rng(), mirror());  // same RNG state afterwards
     }
+  }
+
+  void samplingFollowsTheScores() {
+    // Untried scores 1 : 3 : 6 (index 2 has 0, index 4 is tried): frequencies within 1% of 0.1, 0.3, 0.6.
+    const std::vector<double> scores{1.0, 3.0, 0.0, 6.0, 100.0};
+    const std::vector<unsigned char> tried{0, 0, 0, 0, 1};
+    Rng rng(42);
+    std::vector<int> counts(5, 0);
+    const int draws = 200000;
+    for (int k = 0; k < draws; ++k) ++counts[sampleUntried(scores, tried, rng)];
+    QCOMPARE(counts[2], 0);
+    QCOMPARE(counts[4], 0);
+    QVERIFY(std::abs(counts[0] / double(draws) - 0.1) < 0.01);
+    QVERIFY(std::abs(counts[1] / double(draws) - 0.3) < 0.01);
+    QVERIFY(std::abs(counts[3] / double(draws) - 0.6) < 0.01);
+  }
+
+  void boAcquisitionMatchesFormula_data() {
+    QTest::addColumn<BoReading>("reading");
+    QTest::newRow("standard") << BoReading::Standard;
+    QTest::newRow("reference") << BoReading::Reference;
+  }
+  void boAcquisitionMatchesFormula() {
+    // The acquisition recomputed from a from-scratch dense GP posterior (dense_gp.h) and SPEC 3's formulas.
+    QFETCH(BoReading, reading);
+    const ParameterSpace space({Dimension{"x", "", 0.0, 1.0, 41}});
+    KernelConfig kernel;
+    kernel.lengthscaleSq = 0.01;
+    const double band = 0.1;
+    BoStrategy bo(space, kernel, reading, band);
+    const std::vector<TrialFeedback> feedback{{10, true, 1.0, 0.96}, {30, false, 0.96, 0.90}, {20, false, 0.90, 0.87}};
+    std::vector<unsigned char> tried(space.size(), 0);
+    for (const TrialFeedback& f : feedback) {
+      bo.observe(f);
+      tried[f.index] = 1;
+    }
+    const std::vector<double> uncertainty(space.size(), 1.0), variance(space.size(), 1.0);
+    const SelectionContext context{space, SelectionRule::ArgMax, tried, uncertainty, variance, nullptr};
+    const std::vector<double> scores = bo.scores(context);
+
+    const std::vector<std::size_t> train{10, 30, 20};
+    const std::vector<std::vector<double>> targets{{0.04, 0.06, 0.03}, {1.0, 0.0, 0.0}};
+    const DensePosterior dense = densePosterior(space, Kernel(kernel, 1), train, targets);
+    const double best = 0.06;
+    const auto phi = [](double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); };
+    int undecided = 0;
+    for (std::size_t i = 0; i < space.size(); ++i) {
+      if (tried[i]) continue;
+      const double sigma = std::sqrt(dense.variance[i]);
+      const double muD = dense.means[0][i], muF = dense.means[1][i];
+      double expected = 0.0;
+      if (reading == BoReading::Standard) {
+        if (muF < 0.5) expected += phi((muD - best) / sigma);
+        if (std::abs(muF - 0.5) < band) {
+          expected += sigma;
+          ++undecided;
+        }
+      } else {
+        const double p = phi((muD - best) / std::sqrt(sigma));
+        if (p > 0.5 && muF < 0.5) expected += p;
+      }
+      QVERIFY2(std::abs(scores[i] - expected) < 1e-8,
+               qPrintable(QString("point %1: %2 vs %3").arg(i).arg(scores[i]).arg(expected)));
+    }
+    if (reading == BoReading::Standard) QVERIFY(undecided > 0);  // the σ_F term is exercised
   }
 
   void neverRepeatsAndIsDeterministic_data() { addStrategyRows(); }
@@ -229,8 +297,7 @@ private slots:
     QCOMPARE(snap->penalisation.size(), environment.space().size());
     const InverseResult withConstraint = constrained->invert(target);
     QVERIFY(withConstraint.reachable);
-    QVERIFY(snap->penalisation[withConstraint.index] < withConstraint.epsilonUsed ||
-            withConstraint.epsilonUsed >= 1.0);
+    QVERIFY(snap->penalisation[withConstraint.index] < withConstraint.epsilonUsed || withConstraint.epsilonUsed >= 1.0);
     QVERIFY(unconstrained.reachable);
   }
 };

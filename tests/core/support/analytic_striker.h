@@ -24,8 +24,7 @@ public:
 
   std::string name() const override { return "analytic-striker"; }
   const core::ParameterSpace& space() const override { return m_space; }
-  core::Outcome execute(std::span<const double> parameters,
-                        std::optional<core::Target> target = std::nullopt) override;
+  core::Outcome execute(std::span<const double> parameters, std::optional<core::Target> target = std::nullopt) override;
   bool concurrentExecution() const override { return true; }
 
   // The outcome without counting an execution (for test oracles).

@@ -31,7 +31,7 @@ public:
 
 private:
   Kernel m_kernel;  // kept alive beside the GP in case it holds a reference
-  GridGp m_model;  // outputs: 0 = Δu, 1 = failure indicator
+  GridGp m_model;   // outputs: 0 = Δu, 1 = failure indicator
   BoReading m_reading;
   double m_band;
   std::optional<double> m_bestDecrease;

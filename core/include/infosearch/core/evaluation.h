@@ -29,8 +29,8 @@ struct TestRow {
 
 struct EvaluationSummary {
   std::size_t trial = 0;        // counted trials when evaluated
-  double meanError = 0.0;       // over non-failed tests
-  double stdError = 0.0;        // population std over non-failed tests
+  double meanError = 0.0;       // over non-failed tests; NaN if every test failed (null in JSON)
+  double stdError = 0.0;        // population std over non-failed tests; NaN if every test failed
   std::size_t failed = 0;
   std::vector<TestRow> rows;
 };
@@ -38,10 +38,15 @@ struct EvaluationSummary {
 // Euclidean distance (cm) between two polar positions (θ degrees, L cm) in the SPEC's frame.
 double polarDistance(double angleA, double distanceA, double angleB, double distanceB);
 
-// Executes in parallel on `threads` threads when environment.concurrentExecution(), else sequentially.
+// Executes in parallel on `threads` threads when environment.concurrentExecution(), else sequentially. Each
+// row depends only on its target, so the result is the same for any thread count. The learner must not be
+// modified while this runs.
 EvaluationSummary evaluate(const Learner& learner, Environment& environment, const TestSet& tests,
                            int threads = 1);
 
+// {"trial", "mean_error", "std_error", "failed", "rows": [{"target_angle", "target_distance", "status", "index",
+//  "predicted_angle", "predicted_distance", "achieved_angle", "achieved_distance", "error"}]}; quantities a row
+// does not have (unreachable: index and predictions; failed: achieved and error) are null.
 nlohmann::json toJson(const EvaluationSummary& summary, bool withRows = true);
 
 }  // namespace infosearch::core

@@ -25,7 +25,8 @@ struct Snapshot {
   // Each of length M = space.size().
   std::vector<double> penalisation;  // penalty P in [0, 1] (1 − goodness); empty if the strategy keeps none
   std::vector<double> uncertainty;   // the uncertainty function as used for selection (std or variance)
-  std::vector<double> selection;     // the selection function, normalised to sum 1 (all 0 if degenerate)
+  std::vector<double> selection;     // the selection function, normalised to sum 1 over untried points (all 0 if
+                                     // degenerate), for the current state: what the next selectNext() uses
   std::vector<double> angle;         // task model posterior mean θ (degrees)
   std::vector<double> distance;      // task model posterior mean L (cm)
   std::vector<double> modelVariance; // task model posterior variance (successes only)
