@@ -13,6 +13,25 @@
 namespace infosearch::app {
 
 namespace {
+// Failed tests split by whether the environment can physically reach the target at all (SPEC 4.1), and by why
+// they failed (no grid point qualified for the model, or the executed trial failed).
+QString failedTestBreakdown(const core::EvaluationSummary& summary, const core::Environment& environment) {
+  std::size_t reachable = 0, failedReachable = 0, unknown = 0, failedUnknown = 0, physical = 0, failedPhysical = 0;
+  std::size_t modelUnreachable = 0;
+  for (const core::TestRow& row : summary.rows) {
+    modelUnreachable += row.unreachable ? 1 : 0;
+    const std::optional<bool> can = environment.canReach(row.target);
+    std::size_t& total = !can ? unknown : (*can ? reachable : physical);
+    std::size_t& failed = !can ? failedUnknown : (*can ? failedReachable : failedPhysical);
+    ++total;
+    failed += row.failed ? 1 : 0;
+  }
+  QString text = QString("failed tests: %1 of %2 physically reachable targets, %3 of %4 physically unreachable")
+                     .arg(failedReachable).arg(reachable).arg(failedPhysical).arg(physical);
+  if (unknown > 0) text += QString(", %1 of %2 not known").arg(failedUnknown).arg(unknown);
+  return text + QString("; %1 with no qualifying grid point").arg(modelUnreachable);
+}
+
 QString formatParams(const std::vector<double>& values) {
   QStringList parts;
   for (double v : values) parts << QString::number(v, 'g', 6);
@@ -51,12 +70,10 @@ int runEvaluate(const QStringList& args) {
       out << '\n';
     }
   }
-  std::size_t unreachable = 0;
-  for (const auto& row : summary.rows) unreachable += row.unreachable ? 1 : 0;
-  out << QString("evaluation at trial %1 on %2 (%3 targets): mean error %4 cm, std %5 cm, failed tests %6 "
-                 "(%7 unreachable)\n")
+  out << QString("evaluation at trial %1 on %2 (%3 targets): mean error %4 cm, std %5 cm, failed tests %6\n")
              .arg(summary.trial).arg(QString::fromStdString(tests.name)).arg(summary.rows.size())
-             .arg(summary.meanError, 0, 'f', 2).arg(summary.stdError, 0, 'f', 2).arg(summary.failed).arg(unreachable);
+             .arg(summary.meanError, 0, 'f', 2).arg(summary.stdError, 0, 'f', 2).arg(summary.failed);
+  out << failedTestBreakdown(summary, *environment) << '\n';
   if (verb.isSet("save")) session.appendEvaluation(summary);
   return kExitOk;
 }

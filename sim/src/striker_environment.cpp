@@ -100,6 +100,21 @@ SimState StrikerEnvironment::initialState(std::optional<core::Target> target) co
   return capture(data.get(), 0);
 }
 
+std::optional<bool> StrikerEnvironment::canReach(const core::Target& target) const {
+  const mjModel* m = m_model.get();
+  const auto world = m_spec.worldFromTarget(target);
+  const auto start = m_spec.puckStart();
+  const char* names[2] = {"puck_x", "puck_y"};
+  for (int axis = 0; axis < 2; ++axis) {
+    const int joint = mj_name2id(m, mjOBJ_JOINT, names[axis]);
+    if (joint < 0 || !m->jnt_limited[joint]) continue;
+    // A slide's coordinate is the puck's displacement from its start along that world axis.
+    const double displacement = world[static_cast<size_t>(axis)] - start[static_cast<size_t>(axis)];
+    if (displacement < m->jnt_range[2 * joint] || displacement > m->jnt_range[2 * joint + 1]) return false;
+  }
+  return true;
+}
+
 TablePlaneMapping StrikerEnvironment::tableMapping(int width, int height, std::optional<double> planeZ) const {
   if (m_spec.topCamera() < 0) throw std::invalid_argument(m_model.path().string() + " has no camera 'top'");
   const mjModel* m = m_model.get();

@@ -33,6 +33,13 @@ public:
 
   virtual bool concurrentExecution() const { return false; }
 
+  // Whether the puck can physically come to rest at `target` at all (e.g. inside its slide range), or nullopt
+  // when the environment cannot tell. Only used to report failed tests on reachable and unreachable targets apart.
+  virtual std::optional<bool> canReach(const Target& target) const {
+    (void)target;
+    return std::nullopt;
+  }
+
   virtual void abort() { m_abortRequested.store(true, std::memory_order_release); }
   void clearAbort() { m_abortRequested.store(false, std::memory_order_release); }
   bool abortRequested() const { return m_abortRequested.load(std::memory_order_acquire); }

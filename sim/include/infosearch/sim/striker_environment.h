@@ -45,6 +45,9 @@ public:
   core::Outcome execute(std::span<const double> parameters,
                         std::optional<core::Target> target = std::nullopt) override;
   bool concurrentExecution() const override { return true; }
+  // False when the target lies outside the puck's slide range (SPEC 4.1: some paper targets cannot be reached
+  // in the basic variant); true otherwise.
+  std::optional<bool> canReach(const core::Target& target) const override;
 
   // Runs the trial as execute() does and also records the state every `frameStride` control steps.
   Rollout rollout(std::span<const double> parameters, std::optional<core::Target> target = std::nullopt,
