@@ -5,11 +5,33 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#if defined(__SSE2__)
+#include <xmmintrin.h>
+#endif
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
 
 namespace infosearch::core {
+
+namespace {
+// With small lengthscales most kernel values are tiny, and the solve's products of them fall into the subnormal
+// range, where x86 arithmetic is ~100× slower. Values below 1e-308 cannot matter here, so flush them to zero
+// while this function runs (restoring the caller's mode).
+class FlushSubnormals {
+public:
+#if defined(__SSE2__)
+  FlushSubnormals() : m_saved(_mm_getcsr()) { _mm_setcsr(m_saved | 0x8040); }  // FTZ | DAZ
+  ~FlushSubnormals() { _mm_setcsr(m_saved); }
+  FlushSubnormals(const FlushSubnormals&) = delete;
+  FlushSubnormals& operator=(const FlushSubnormals&) = delete;
+
+private:
+  unsigned int m_saved;
+#endif
+};
+}  // namespace
 
 DensePosterior densePosterior(const ParameterSpace& space, const Kernel& kernel,
                               std::span<const std::size_t> trainingIndices,
@@ -37,6 +59,7 @@ DensePosterior densePosterior(const ParameterSpace& space, const Kernel& kernel,
   out.means.assign(targets.size(), std::vector<double>(m, 0.0));
   if (n == 0) return out;
 
+  const FlushSubnormals flush;
   const detail::KernelFormula formula(kernel.config(), dims);
   const auto nn = static_cast<Eigen::Index>(n);
   const auto mm = static_cast<Eigen::Index>(m);
@@ -58,9 +81,6 @@ DensePosterior densePosterior(const ParameterSpace& space, const Kernel& kernel,
     for (Eigen::Index d = 0; d < grid.rows(); ++d) squared += (grid.row(d).transpose() - grid(d, at)).square();
     formula.evaluate(squared.data(), cross.row(i).data(), m);
   }
-  // Values this small cannot matter, but as subnormals they make the triangular solve many times slower.
-  const double negligible = 1e-150 * signalVariance;
-  cross = (cross.array().abs() < negligible).select(0.0, cross);
   Eigen::MatrixXd train(nn, nn);
   for (Eigen::Index j = 0; j < nn; ++j) {
     for (Eigen::Index i = 0; i < nn; ++i) {

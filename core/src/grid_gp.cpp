@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <stdexcept>
 #include <string>
 
@@ -127,9 +126,6 @@ void GridGp::State::fillKernelRow(const detail::GridBox& box, std::span<const in
       if (++index[d - 1] < static_cast<int>(box.extent(d - 1))) break;
       index[d - 1] = 0;
     }
-  }
-  if (separable) {  // factors are reused by the next call; undo the σ_f² scaling for clarity of state
-    for (double& v : factors[0]) v /= formula.signalVariance;
   }
 }
 

@@ -6,6 +6,7 @@
 #include "infosearch/core/grid_gp.h"
 #include "infosearch/core/learner.h"
 
+#include <malloc.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -191,6 +192,10 @@ void runCase(const Case& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Keep freed memory in the process: otherwise every large allocation of the dense reference (and of the
+  // learner's per-trial vectors) pays page faults, which would flatter the speed-up.
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   const std::vector<Dimension> twoLink{{"q1", "rad", -1.57, 1.57, 150}, {"q2", "rad", -3.14, 3.14, 150}};
   std::vector<Dimension> fiveLink{{"q1", "rad", -1.57, 1.57, 7}};
   for (int d = 2; d <= 5; ++d) fiveLink.push_back({std::string("q").append(std::to_string(d)), "rad", -3.14, 3.14, 7});

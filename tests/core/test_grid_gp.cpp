@@ -4,6 +4,10 @@
 
 #include <QtTest/QtTest>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -41,6 +45,15 @@ class TestGridGp : public QObject {
   Q_OBJECT
 
 private slots:
+  void initTestCase() {
+#if defined(__GLIBC__)
+    // The dense reference allocates its N×M matrices afresh each call; keep freed memory in the process instead
+    // of returning it to the kernel, or page faults dominate this test's run time.
+    mallopt(M_MMAP_THRESHOLD, 1 << 30);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
+  }
+
   void priorBeforeAnyAdd() {
     const ParameterSpace space = space2d(7);
     const Kernel kernel({KernelType::RationalQuadratic, 2.5, 0.1, 5e-5}, 2);
@@ -106,6 +119,28 @@ private slots:
     QCOMPARE(gp.variance()[20], copy.variance()[20]);
   }
 
+  // The diagnostics reflect kernel locality: far-apart trials with a tiny lengthscale share nothing, a wide
+  // kernel makes every row span the grid.
+  void workCountsReflectLocality() {
+    const ParameterSpace fine = space2d(100);
+    GridGp local(fine, Kernel({KernelType::SquaredExponential, 1.0, 0.001, 5e-5}, 2), 0);
+    local.add(fine.index(std::vector<int>{10, 10}), {});
+    const std::size_t first = local.lastAddWork().storedValues;
+    QVERIFY(first > 1 && first < fine.size() / 10);
+    local.add(fine.index(std::vector<int>{90, 90}), {});
+    QCOMPARE(local.lastAddWork().rowValuesRead, std::size_t{0});
+    QCOMPARE(local.lastAddWork().storedValues, 2 * first);  // same box shape, nothing mixed in
+    local.add(fine.index(std::vector<int>{11, 10}), {});     // next to the first trial
+    QCOMPARE(local.lastAddWork().rowValuesRead, first);
+
+    const ParameterSpace coarse = space2d(20);
+    GridGp wide(coarse, Kernel({KernelType::RationalQuadratic, 1.0, 0.1, 5e-5}, 2), 0);
+    for (std::size_t i : {0, 57, 399}) wide.add(i, {});
+    QCOMPARE(wide.lastAddWork().rowValuesRead, 2 * coarse.size());
+    QCOMPARE(wide.lastAddWork().newRowValues, coarse.size());
+    QCOMPARE(wide.lastAddWork().storedValues, 3 * coarse.size());
+  }
+
   void matchesDenseAfterEveryAddition_data() {
     QTest::addColumn<int>("grid");
     QTest::addColumn<int>("kernel");
@@ -114,7 +149,8 @@ private slots:
     const char* kernelNames[] = {"se", "rq", "matern52"};
     for (int grid : {Grid2d, Grid5d, Grid2dCluster}) {
       for (int k = 0; k < 3; ++k) {
-        for (double sl2 : {0.01, 0.1}) {
+        for (double sl2 : {0.001, 0.01, 0.1}) {
+          if (sl2 == 0.001 && grid == Grid5d) continue;  // on 6^5 it adds nothing over 0.01 (no two rows overlap)
           QTest::addRow("%s-%s-%g", gridNames[grid], kernelNames[k], sl2) << grid << k << sl2;
         }
       }
@@ -178,6 +214,57 @@ private slots:
     }
     qDebug("worst over %zu additions: |dvar| %.3g, |dmean|/max|y| %.3g", order.size(), worstVariance,
            worstMean / maxAbsY);
+  }
+
+  // Where kernel locality is exploited most: a tiny lengthscale on a fine grid, trials as a random walk (each
+  // within a few cells of an earlier one) so that rows chain into long connected groups whose stored boxes are
+  // trimmed. Checked against the dense solve at a few points (the dense solve is slow at M = 40 000).
+  void sparseChainsMatchDense_data() {
+    QTest::addColumn<int>("kernel");
+    QTest::newRow("se") << int(KernelType::SquaredExponential);
+    QTest::newRow("matern52") << int(KernelType::Matern52);
+  }
+
+  void sparseChainsMatchDense() {
+    QFETCH(int, kernel);
+    const ParameterSpace space = space2d(200);
+    const Kernel k({static_cast<KernelType>(kernel), 1.0, 0.001, 5e-5}, 2);
+    GridGp gp(space, k, 2);
+    std::mt19937_64 rng(77);
+    std::uniform_int_distribution<int> jump(-12, 12);
+    std::vector<std::size_t> trained;
+    std::vector<std::vector<double>> targets(2);
+    std::vector<int> cell{100, 100};
+    while (trained.size() < 150) {
+      if (trained.size() % 50 == 25) cell = {std::uniform_int_distribution<int>(0, 199)(rng), 40};  // a new walk
+      std::vector<int> next = space.multiIndex(trained.empty() ? space.index(cell)
+                                                                : trained[std::uniform_int_distribution<std::size_t>(
+                                                                      0, trained.size() - 1)(rng)]);
+      if (!trained.empty()) {
+        next[0] = std::clamp(next[0] + jump(rng), 0, 199);
+        next[1] = std::clamp(next[1] + jump(rng), 0, 199);
+      }
+      if (trained.size() % 50 == 25) next = cell;
+      const std::size_t index = space.index(next);
+      if (std::find(trained.begin(), trained.end(), index) != trained.end()) continue;
+      const std::vector<double> y = outputsAt(space, index);
+      gp.add(index, y);
+      trained.push_back(index);
+      targets[0].push_back(y[0]);
+      targets[1].push_back(y[1]);
+      if (trained.size() % 50 != 0) continue;
+      const DensePosterior dense = densePosterior(space, k, trained, targets);
+      double dv = 0.0;
+      double dm = 0.0;
+      for (std::size_t g = 0; g < space.size(); ++g) {
+        dv = std::max(dv, std::abs(gp.variance()[g] - dense.variance[g]));
+        for (std::size_t o = 0; o < 2; ++o) dm = std::max(dm, std::abs(gp.mean(o)[g] - dense.means[o][g]));
+      }
+      qDebug("after %zu additions: |dvar| %.3g, |dmean| %.3g; A holds %.3g of N*M values", trained.size(), dv, dm,
+             double(gp.lastAddWork().storedValues) / (double(trained.size()) * double(space.size())));
+      QVERIFY(dv <= 1e-8);
+      QVERIFY(dm <= 1e-8 * 50.0);  // |y| < 50
+    }
   }
 
   // Trials on adjacent cells with a tiny lengthscale and jitter 1e-8: the training kernel is close to singular.
