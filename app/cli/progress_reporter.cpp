@@ -76,7 +76,7 @@ void ProgressReporter::message(const QString& text) {
 
 void ProgressReporter::finish(const QString& text) {
   clearBar();
-  if (m_mode != Mode::Quiet) out() << text << "\n";
+  out() << text << "\n";  // the final line, even with --quiet
   out().flush();
 }
 
