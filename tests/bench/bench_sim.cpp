@@ -1,6 +1,12 @@
 // Simulation throughput: trials per second (single thread) for reacher2 and reacher5, and the wall time to
 // evaluate 140 trials (a stand-in for the 140-target test set: 140 fixed hitting parameter vectors) on 1 and
-// 2 threads. Prints "bench: <case> <metric> = <value> <unit>".
+// 2 threads; then the real thing: the 140-target test set evaluated through the learned model (inversion +
+// execution) on 1 and 2 threads, and a full `train` of reacher2 (150×150, 150 trials, evaluation every 10).
+// Prints "bench: <case> <metric> = <value> <unit>".
+#include "infosearch/core/evaluation.h"
+#include "infosearch/core/learner.h"
+#include "infosearch/core/preset.h"
+#include "infosearch/core/test_set.h"
 #include "infosearch/sim/environment_catalog.h"
 
 #include <chrono>
@@ -43,6 +49,38 @@ double evaluate(StrikerEnvironment& env, const std::vector<std::vector<double>>&
   return seconds(start);
 }
 
+// The paper-2link preset on reacher2: 150 trials of informed search, evaluating the 140 targets every 10 trials,
+// as `infosearch-cli train --preset paper-2link --eval-every 10` does (minus the session file writes).
+void trainReacher2(const std::filesystem::path& models) {
+  auto env = EnvironmentCatalog::create("reacher2", models);
+  infosearch::core::LearnerConfig config = infosearch::core::LearnerConfig::forProfile(infosearch::core::Profile::Reference);
+  infosearch::core::presetByName("paper-2link").applyTo(config);
+  const auto tests = infosearch::core::TestSet::simulationPaper();
+  const auto start = std::chrono::steady_clock::now();
+  infosearch::core::Learner learner(env->space(), config);
+  double evaluationSeconds = 0.0;
+  while (!learner.stopReason()) {
+    learner.step(*env);
+    if (learner.countedTrials() % 10 == 0) {
+      const auto evalStart = std::chrono::steady_clock::now();
+      infosearch::core::evaluate(learner, *env, tests, 2);
+      evaluationSeconds += seconds(evalStart);
+    }
+  }
+  const double total = seconds(start);
+  std::printf("bench: reacher2_train_150x150_n150_eval10 wall_time = %.2f s\n", total);
+  std::printf("bench: reacher2_train_150x150_n150_eval10 evaluation_time = %.2f s\n", evaluationSeconds);
+  for (int threads : {1, 2}) {
+    double best = 1e9;
+    for (int repeat = 0; repeat < 3; ++repeat) {
+      const auto evalStart = std::chrono::steady_clock::now();
+      infosearch::core::evaluate(learner, *env, tests, threads);
+      best = std::min(best, seconds(evalStart));
+    }
+    std::printf("bench: reacher2_testset140_after150 evaluate_%dthreads = %.3f s\n", threads, best);
+  }
+}
+
 }  // namespace
 
 int main() {
@@ -65,5 +103,6 @@ int main() {
       std::printf("bench: %s_140_hits_%dthreads wall_time = %.3f s\n", name, threads, best);
     }
   }
+  trainReacher2(models);
   return 0;
 }
