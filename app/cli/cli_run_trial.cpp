@@ -8,7 +8,6 @@
 
 #include <QTextStream>
 
-#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -48,13 +47,7 @@ int runRunTrial(const QStringList& args) {
   verb.addValue("target", "Target to show in the scene: angle,distance.", "A,L");
   verb.addFlag("json", "Print JSON (the default and only format; accepted for clarity).");
   if (!verb.parse(args)) return kExitOk;
-  EnvironmentChoice choice;
-  if (verb.isSet("env-file")) {
-    choice.name = "file";
-    choice.options["model_file"] = std::filesystem::absolute(verb.value("env-file").toStdString()).string();
-  } else {
-    choice.name = verb.requiredValue("env").toStdString();
-  }
+  EnvironmentChoice choice = environmentChoiceFromFlags(verb.value("env").toStdString(), verb.value("env-file").toStdString());
   std::optional<core::Target> target;
   if (verb.isSet("target")) {
     const auto values = parseNumberList(verb.value("target"), "--target");

@@ -92,17 +92,9 @@ int runTrain(const QStringList& args) {
   }
   config.evalEvery = static_cast<std::size_t>(verb.optionalInteger("eval-every", 0).value_or(0));
 
-  EnvironmentChoice choice;
-  if (verb.isSet("env-file")) {
-    choice.name = "file";
-    choice.options["model_file"] = std::filesystem::absolute(verb.value("env-file").toStdString()).string();
-  } else if (verb.isSet("env")) {
-    choice.name = verb.value("env").toStdString();
-  } else if (preset) {
-    choice.name = preset->environment;
-  } else {
-    throw UsageError("train: --env NAME or --env-file FILE is required");
-  }
+  EnvironmentChoice choice =
+      environmentChoiceFromFlags(verb.value("env").toStdString(), verb.value("env-file").toStdString(),
+                                 preset ? preset->environment : std::string());
   if (verb.isSet("resolution")) {
     nlohmann::json counts = nlohmann::json::array();
     for (double n : parseNumberList(verb.value("resolution"), "--resolution")) {

@@ -9,7 +9,6 @@
 
 #include <QTextStream>
 
-#include <filesystem>
 
 namespace infosearch::app {
 
@@ -25,13 +24,7 @@ int runTransfer(const QStringList& args) {
   verb.addFlag("quiet", "Print only the summary.");
   if (!verb.parse(args)) return kExitOk;
   core::Session source = openSession(verb.singlePositional("source session directory"));
-  EnvironmentChoice choice;
-  if (verb.isSet("env-file")) {
-    choice.name = "file";
-    choice.options["model_file"] = std::filesystem::absolute(verb.value("env-file").toStdString()).string();
-  } else {
-    choice.name = verb.requiredValue("env").toStdString();
-  }
+  EnvironmentChoice choice = environmentChoiceFromFlags(verb.value("env").toStdString(), verb.value("env-file").toStdString());
   // Same parameter space as the source: same resolution.
   if (source.config().environmentOptions.contains("resolution")) {
     choice.options["resolution"] = source.config().environmentOptions["resolution"];

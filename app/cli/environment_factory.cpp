@@ -54,6 +54,20 @@ std::unique_ptr<sim::StrikerEnvironment> load(const std::filesystem::path& file,
 
 }  // namespace
 
+EnvironmentChoice environmentChoiceFromFlags(const std::string& name, const std::string& file,
+                                             const std::string& fallback) {
+  EnvironmentChoice choice;
+  if (!file.empty()) {
+    choice.name = "file";
+    choice.options["model_file"] = std::filesystem::absolute(file).string();
+  } else if (!name.empty() || !fallback.empty()) {
+    choice.name = name.empty() ? fallback : name;
+  } else {
+    throw UsageError("--env NAME or --env-file FILE.xml is required");
+  }
+  return choice;
+}
+
 std::vector<std::pair<std::string, std::string>> environmentCatalog() {
   std::vector<std::pair<std::string, std::string>> out;
   for (const auto& entry : sim::EnvironmentCatalog::entries()) out.emplace_back(entry.name, entry.description);

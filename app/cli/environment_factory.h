@@ -20,6 +20,12 @@ struct EnvironmentChoice {
   nlohmann::json options = nlohmann::json::object();  // {"model_file": path, "resolution": [n, ...]}
 };
 
+// From the --env NAME / --env-file FILE flags (the file wins; it is made absolute so the session can find it
+// again from anywhere). Empty strings mean "not given"; `fallback` is used when neither is; with no fallback
+// either, throws UsageError.
+EnvironmentChoice environmentChoiceFromFlags(const std::string& name, const std::string& file,
+                                             const std::string& fallback = {});
+
 // (name, one-line description) of every environment that can be created by name.
 std::vector<std::pair<std::string, std::string>> environmentCatalog();
 

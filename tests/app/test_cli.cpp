@@ -157,6 +157,26 @@ private slots:
     QCOMPARE(lines[0], lines[2]);  // deterministic
   }
 
+  void userModelFileWorksLikeTheCatalogEntry() {
+    const QString model = INFOSEARCH_RESOURCE_DIR "/models/reacher2.xml";
+    const Run byName = cli({"run-trial", "--env", "reacher2", "--params", "0.523,-1.047"});
+    const Run byFile = cli({"run-trial", "--env-file", model, "--params", "0.523,-1.047"});
+    QCOMPARE(byFile.status, 0);
+    QCOMPARE(byFile.out, byName.out);
+    QVERIFY(byName.out.contains("\"status\":\"success\""));
+
+    // A model that breaks the conventions is rejected, naming what is missing.
+    const QString broken = m_dir.filePath("no_puck.xml");
+    QFile file(broken);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write("<mujoco><worldbody><body name='arm'><joint name='joint0' type='hinge'/>"
+               "<geom type='capsule' size='0.01' fromto='0 0 0 0.1 0 0'/></body></worldbody></mujoco>");
+    file.close();
+    const Run rejected = cli({"run-trial", "--env-file", broken, "--params", "0"});
+    QCOMPARE(rejected.status, 2);
+    QVERIFY2(rejected.err.contains("no_puck.xml") && rejected.err.contains("puck"), qPrintable(rejected.err));
+  }
+
   void badUsageGivesExitTwoAndLeavesFilesUntouched() {
     const QString session = m_dir.filePath("bad");
     QCOMPARE(cli({"train", "--env", "reacher2", "--resolution", "10", "--trials", "5", "--out", session}).status, 0);

@@ -1,4 +1,6 @@
-// Rendering the striker scenes with OSMesa (this process has no Qt Gui, so no libEGL).
+// Rendering the striker scenes. Built twice (tests/sim/CMakeLists.txt): plain, where the process has no Qt Gui
+// and so renders with OSMesa, and with INFOSEARCH_TEST_WITH_QT_GUI, where Qt Gui (and so libEGL) is loaded and
+// rendering must go through EGL surfaceless.
 #include "striker_render_checks.h"
 
 #include <QtTest>
@@ -6,15 +8,23 @@
 using infosearch::sim::GlContext;
 using infosearch::sim::OffscreenRenderer;
 
+namespace {
+#ifdef INFOSEARCH_TEST_WITH_QT_GUI
+constexpr GlContext::Backend kExpectedBackend = GlContext::Backend::EglSurfaceless;
+#else
+constexpr GlContext::Backend kExpectedBackend = GlContext::Backend::OsMesa;
+#endif
+}  // namespace
+
 class TestStrikerRender : public QObject {
   Q_OBJECT
 private slots:
   void initTestCase() {
     m_env = infosearch::sim::EnvironmentCatalog::create("reacher2", INFOSEARCH_RESOURCE_DIR "/models");
-    QCOMPARE(GlContext::automaticBackend(), GlContext::Backend::OsMesa);
+    QCOMPARE(GlContext::automaticBackend(), kExpectedBackend);
     // Made from the shared const model: the renderer enlarges its own copy's buffer, not the environment's.
     m_renderer = std::make_unique<OffscreenRenderer>(m_env->model(), 1920, 1440);
-    QCOMPARE(m_renderer->backend(), GlContext::Backend::OsMesa);
+    QCOMPARE(m_renderer->backend(), kExpectedBackend);
     QCOMPARE(m_env->model()->vis.global.offwidth, 640);
   }
   void puckAppearsWhereTheMappingPredicts() {
@@ -46,5 +56,9 @@ private:
   std::unique_ptr<OffscreenRenderer> m_renderer;
 };
 
+#ifdef INFOSEARCH_TEST_WITH_QT_GUI
+QTEST_MAIN(TestStrikerRender)
+#else
 QTEST_APPLESS_MAIN(TestStrikerRender)
+#endif
 #include "test_striker_render.moc"
