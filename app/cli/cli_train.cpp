@@ -46,6 +46,10 @@ int trainOn(core::Session& session, core::Learner& learner, const VerbParser& ve
                             learner.config().stopping.maxTrials, learner.countedTrials());
   const int threads = static_cast<int>(verb.integerValue("threads", 1));
   const TrainingOutcome outcome = runTraining(session, learner, *environment, progress, threads);
+  if (outcome.degenerateSelections > 0) {
+    progress.message(QString("degenerate selections in this run: %1 (fell back to the highest uncertainty)")
+                         .arg(outcome.degenerateSelections));
+  }
   progress.finish(QString("stopped: %1 after %2 trials (%3 successes, %4 failures); session %5")
                       .arg(QString::fromStdString(outcome.stopReason))
                       .arg(outcome.counted).arg(outcome.successes).arg(outcome.failures)

@@ -14,6 +14,14 @@ TrainingOutcome runTraining(core::Session& session, core::Learner& learner, core
     successes += record.outcome.isSuccess() ? 1 : 0;
     failures += record.outcome.isFailure() ? 1 : 0;
   }
+  // SPEC 2.3: a degenerate selection (zero everywhere untried) is logged; once in the run, then counted at the end.
+  bool degenerateReported = false;
+  learner.setLogSink([&](const std::string& line) {
+    if (degenerateReported) return;
+    degenerateReported = true;
+    progress.message(QString::fromStdString(line) + " (further occurrences are counted, not printed)");
+  });
+  const std::size_t degenerateBefore = learner.degenerateSelections();
   while (!learner.stopReason()) {
     const core::TrialRecord record = learner.step(environment);
     session.appendTrial(record);
@@ -27,7 +35,9 @@ TrainingOutcome runTraining(core::Session& session, core::Learner& learner, core
       progress.evaluation(summary);
     }
   }
+  learner.setLogSink({});
   TrainingOutcome outcome;
+  outcome.degenerateSelections = learner.degenerateSelections() - degenerateBefore;
   outcome.stopReason = learner.stopReason() ? core::toString(*learner.stopReason()) : "aborted";
   outcome.counted = learner.countedTrials();
   outcome.successes = successes;

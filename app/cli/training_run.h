@@ -17,6 +17,7 @@ struct TrainingOutcome {
   std::size_t counted = 0;
   std::size_t successes = 0;
   std::size_t failures = 0;
+  std::size_t degenerateSelections = 0;  // in this run (SPEC 2.3)
 };
 
 TrainingOutcome runTraining(core::Session& session, core::Learner& learner, core::Environment& environment,
