@@ -1,10 +1,8 @@
-# One QTest executable per tests/core/test_*.cpp; shared helpers (e.g. the analytic striker) live in support/.
-file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
-add_library(infosearch_core_test_support STATIC ${support_sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/README.md)
-set_target_properties(infosearch_core_test_support PROPERTIES LINKER_LANGUAGE CXX)
-target_include_directories(infosearch_core_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(infosearch_core_test_support PUBLIC infosearch::core)
-infosearch_set_warnings(infosearch_core_test_support)
+# One QTest executable per tests/core/test_*.cpp; shared helpers (e.g. the analytic striker) are header-only in
+# support/.
+add_library(infosearch_core_test_support INTERFACE)
+target_include_directories(infosearch_core_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(infosearch_core_test_support INTERFACE infosearch::core)
 
 file(GLOB core_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${core_tests})
