@@ -28,12 +28,12 @@ void BoStrategy::observe(const TrialFeedback& feedback) {
   m_bestDecrease = m_bestDecrease ? std::max(*m_bestDecrease, decrease) : decrease;
 }
 
-std::vector<double> BoStrategy::scores(const SelectionContext& context) const {
+void BoStrategy::fillScores(const SelectionContext& context, std::span<double> out) const {
   const std::span<const double> variance = m_model.variance();
   const std::span<const double> muDelta = m_model.mean(0);
   const std::span<const double> muFail = m_model.mean(1);
   const double best = m_bestDecrease.value_or(0.0);
-  std::vector<double> out(variance.size(), 0.0);
+  std::fill(out.begin(), out.end(), 0.0);
   for (std::size_t i = 0; i < out.size(); ++i) {
     if (context.tried[i]) continue;
     const double sigma = std::sqrt(std::max(variance[i], 0.0));
@@ -46,7 +46,6 @@ std::vector<double> BoStrategy::scores(const SelectionContext& context) const {
       if (muFail[i] == 0.5) out[i] += variance[i];
     }
   }
-  return out;
 }
 
 }  // namespace infosearch::core

@@ -13,8 +13,7 @@ double EntropyStrategy::entropy(double variance) {
   return 0.5 * std::log(2.0 * std::numbers::pi * std::numbers::e * std::max(variance, kVarianceFloor));
 }
 
-std::vector<double> EntropyStrategy::scores(const SelectionContext& context) const {
-  std::vector<double> out(context.variance.size());
+void EntropyStrategy::fillScores(const SelectionContext& context, std::span<double> out) const {
   double lowest = std::numeric_limits<double>::infinity();
   double highest = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < out.size(); ++i) {
@@ -26,10 +25,9 @@ std::vector<double> EntropyStrategy::scores(const SelectionContext& context) con
   }
   if (!(highest > lowest)) {
     std::fill(out.begin(), out.end(), 1.0);
-    return out;
+    return;
   }
   for (double& h : out) h = std::max(0.0, h - lowest);
-  return out;
 }
 
 std::size_t EntropyStrategy::pick(const SelectionContext& context, std::span<const double> scores, Rng& rng) const {

@@ -47,6 +47,7 @@ struct GridGp::State {
   std::vector<std::vector<double>> means;
   double varianceSum;
   Work work;
+  std::vector<IndexRun> changedRuns;       // runs of the grid the last add() updated
 
   // Scratch reused by add() (not state in the mathematical sense).
   std::vector<double> l;
@@ -262,7 +263,9 @@ void GridGp::add(std::size_t gridIndex, std::span<const double> targets) {
     zNew[o] = (targets[o] - dot) * inverse;
   }
   double varianceChange = 0.0;
+  s.changedRuns.clear();
   detail::forEachRun(s.grid, box, [&](std::size_t offset, std::size_t subOffset, std::size_t length) {
+    s.changedRuns.push_back(IndexRun{offset, length});
     double* var = s.variance.data() + offset;
     const double* in = a + subOffset;
     double change = 0.0;
@@ -314,6 +317,7 @@ std::span<const double> GridGp::mean(std::size_t output) const {
 }
 
 GridGp::Work GridGp::lastAddWork() const { return m_state->work; }
+std::span<const GridGp::IndexRun> GridGp::lastChangedRuns() const { return m_state->changedRuns; }
 
 double GridGp::meanVariance() const {
   return std::max(0.0, m_state->varianceSum) / static_cast<double>(m_state->space.size());

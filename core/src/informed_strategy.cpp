@@ -6,12 +6,11 @@
 
 namespace infosearch::core {
 
-std::vector<double> InformedStrategy::scores(const SelectionContext& context) const {
+void InformedStrategy::fillScores(const SelectionContext& context, std::span<double> out) const {
   if (context.penalisation == nullptr) throw std::logic_error("informed strategy: no penalisation maintained");
-  std::vector<double> out(context.uncertainty.size());
-  const std::span<const double> penalty = context.penalisation->penalty();
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] = (1.0 - penalty[i]) * context.uncertainty[i];
-  return out;
+  const double* penalty = context.penalisation->penalty().data();
+  const double* uncertainty = context.uncertainty.data();
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = (1.0 - penalty[i]) * uncertainty[i];
 }
 
 }  // namespace infosearch::core

@@ -9,9 +9,10 @@
 #include "infosearch/core/strategy.h"
 #include "infosearch/core/strategy_factory.h"
 
+#include "uncertainty_field.h"
+
 #include <array>
 #include <cmath>
-#include <numeric>
 #include <stdexcept>
 
 namespace infosearch::core {
@@ -64,7 +65,9 @@ struct Learner::State {
     } else {
       Penalisation::validate(config.penalisation);  // rejected even when this strategy keeps none
     }
-    refreshUncertainty();
+    uncertainty.reset(uncertaintyVariance(), config.uncertaintyMeasure);
+    meanUncertainty = uncertainty.mean();
+    scores.resize(space.size());
     updateStopReason();
   }
 
@@ -82,8 +85,9 @@ struct Learner::State {
   std::size_t counted = 0;
   std::size_t successes = 0;
   std::size_t failures = 0;
-  std::vector<double> uncertainty;  // the UIDF as used for selection
+  detail::UncertaintyField uncertainty;  // the UIDF as used for selection
   double meanUncertainty = 0.0;
+  std::vector<double> scores;  // selectNext()'s buffer for the selection function, reused every trial
   bool lastDegenerate = false;
   std::size_t degenerateCount = 0;
   std::optional<StopReason> stopReason;
@@ -94,15 +98,17 @@ struct Learner::State {
     return uncertaintyModel ? uncertaintyModel->variance() : taskModel.variance();
   }
 
-  void refreshUncertainty() {
-    uncertainty = uncertaintyFromVariance(uncertaintyVariance(), config.uncertaintyMeasure);
-    meanUncertainty =
-        std::accumulate(uncertainty.begin(), uncertainty.end(), 0.0) / static_cast<double>(uncertainty.size());
+  // After a trial's GP adds: the UIDF changed only where the GP it comes from changed.
+  void refreshUncertainty(bool taskModelChanged) {
+    const GridGp* source = uncertaintyModel ? &*uncertaintyModel : (taskModelChanged ? &taskModel : nullptr);
+    if (source == nullptr) return;
+    uncertainty.refresh(source->variance(), source->lastChangedRuns());
+    meanUncertainty = uncertainty.mean();
   }
 
   SelectionContext context() const {
-    return SelectionContext{space,       config.selection,      tried,
-                            uncertainty, uncertaintyVariance(), penalisation ? &*penalisation : nullptr};
+    return SelectionContext{space,          config.selection,      tried,
+                            uncertainty.values(), uncertaintyVariance(), penalisation ? &*penalisation : nullptr};
   }
 
   void updateStopReason() {
@@ -134,16 +140,16 @@ std::size_t Learner::selectNext() {
   State& s = *m_state;
   if (s.counted >= s.space.size()) throw std::logic_error("learner: every grid point has been tried");
   const SelectionContext context = s.context();
-  const std::vector<double> scores = s.strategy->scores(context);
-  s.lastDegenerate = !(untriedMass(scores, s.tried) > 0.0);
-  if (!s.lastDegenerate) return s.strategy->pick(context, scores, s.rng);
+  s.strategy->fillScores(context, s.scores);
+  s.lastDegenerate = !hasUntriedMass(s.scores, s.tried);
+  if (!s.lastDegenerate) return s.strategy->pick(context, s.scores, s.rng);
   // SPEC 2.3: the selection function is zero on every untried point (e.g. the penalty clipped to 1 everywhere).
   ++s.degenerateCount;
   if (s.log) {
     s.log("degenerate selection before trial " + std::to_string(s.trials.size() + 1) +
           ": falling back to the highest uncertainty among untried points");
   }
-  return argMaxUntried(s.uncertainty, s.tried, s.rng);
+  return argMaxUntried(s.uncertainty.values(), s.tried, s.rng);
 }
 
 const TrialRecord& Learner::record(std::size_t index, const Outcome& outcome) {
@@ -170,7 +176,7 @@ const TrialRecord& Learner::record(std::size_t index, const Outcome& outcome) {
       if (s.penalisation) s.penalisation->addFailure(index);
     }
     if (s.uncertaintyModel) s.uncertaintyModel->add(index, std::span<const double>{});
-    s.refreshUncertainty();
+    s.refreshUncertainty(outcome.isSuccess());
     s.strategy->observe(TrialFeedback{index, outcome.isFailure(), before, s.meanUncertainty});
     s.updateStopReason();
   }
@@ -235,7 +241,7 @@ SnapshotPtr Learner::snapshot() const {
       s.successes,
       s.failures,
       s.penalisation ? copy(s.penalisation->penalty()) : std::vector<double>{},
-      s.uncertainty,
+      s.uncertainty.vector(),
       std::move(selection),
       copy(s.taskModel.mean(0)),
       copy(s.taskModel.mean(1)),

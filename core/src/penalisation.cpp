@@ -23,6 +23,10 @@ Penalisation::Penalisation(const ParameterSpace& space, PenalisationConfig confi
   m_penalty.assign(space.size(), m_floor);
   m_counters.resize(space.dimensions());
   m_strides.assign(space.dimensions(), 1);
+  m_first.resize(space.dimensions());
+  m_last.resize(space.dimensions());
+  m_at.resize(space.dimensions());
+  m_factors.resize(space.dimensions());
   for (std::size_t d = 0; d < space.dimensions(); ++d) {
     m_counters[d].assign(static_cast<std::size_t>(space.dimension(d).count), 0);
   }
@@ -72,8 +76,7 @@ void Penalisation::applyBump(std::size_t index, std::span<const double> variance
   const std::size_t dims = m_space.dimensions();
   const std::vector<int> centre = m_space.multiIndex(index);
   // Per dimension: the index window where the factor is non-negligible, and the factor at each index in it.
-  std::vector<int> first(dims), last(dims);
-  std::vector<std::vector<double>> factors(dims);
+  // The bump is separable, so no exp() per cell: it is the outer product of these 1-D factors.
   for (std::size_t d = 0; d < dims; ++d) {
     const Dimension& dim = m_space.dimension(d);
     const double step = dim.step();
@@ -82,30 +85,44 @@ void Penalisation::applyBump(std::size_t index, std::span<const double> variance
       const double reach = std::sqrt(kCutoffExponent * variances[d]) / step;
       if (reach < static_cast<double>(dim.count)) halfWidth = static_cast<int>(std::ceil(reach));
     }
-    first[d] = std::max(0, centre[d] - halfWidth);
-    last[d] = std::min(dim.count - 1, centre[d] + halfWidth);
+    m_first[d] = std::max(0, centre[d] - halfWidth);
+    m_last[d] = std::min(dim.count - 1, centre[d] + halfWidth);
     const double c = dim.value(centre[d]);
-    for (int i = first[d]; i <= last[d]; ++i) {
+    std::vector<double>& factors = m_factors[d];
+    factors.clear();
+    for (int i = m_first[d]; i <= m_last[d]; ++i) {
       const double delta = dim.value(i) - c;
-      factors[d].push_back(std::exp(-0.5 * delta * delta / variances[d]));
+      factors.push_back(std::exp(-0.5 * delta * delta / variances[d]));
     }
   }
-  // Odometer over the box, last dimension fastest (the flat index order).
-  std::vector<int> at(first);
+  // Walk the box as contiguous runs along the last dimension (the flat index order). The product is formed
+  // left to right, 1·f_0·…·f_{D−2} once per run and then ·f_{D−1} per cell, which is the same sequence of
+  // multiplications as a per-cell product over d, so P comes out bit-identical to evaluating cell by cell.
+  const std::size_t lastDim = dims - 1;
+  const std::vector<double>& inner = m_factors[lastDim];
+  const std::size_t runLength = inner.size();
+  std::vector<int>& at = m_at;
+  std::copy(m_first.begin(), m_first.end(), at.begin());
+  const double lo = m_floor;
   for (;;) {
-    std::size_t flat = 0;
-    double bump = 1.0;
-    for (std::size_t d = 0; d < dims; ++d) {
+    std::size_t flat = static_cast<std::size_t>(m_first[lastDim]);
+    double prefix = 1.0;
+    for (std::size_t d = 0; d < lastDim; ++d) {
       flat += static_cast<std::size_t>(at[d]) * m_strides[d];
-      bump *= factors[d][static_cast<std::size_t>(at[d] - first[d])];
+      prefix *= m_factors[d][static_cast<std::size_t>(at[d] - m_first[d])];
     }
-    m_penalty[flat] = std::clamp(m_penalty[flat] + sign * bump, m_floor, 1.0);
-    std::size_t d = dims;
-    while (d > 0) {
-      --d;
-      if (++at[d] <= last[d]) break;
-      at[d] = first[d];
+    double* run = m_penalty.data() + flat;
+    // min(max(v, lo), 1) is std::clamp(v, lo, 1) exactly (same comparisons), written so it vectorises.
+    for (std::size_t j = 0; j < runLength; ++j) {
+      run[j] = std::min(std::max(run[j] + sign * (prefix * inner[j]), lo), 1.0);
+    }
+    // Odometer over the dimensions before the last.
+    std::size_t d = lastDim;
+    for (;;) {
       if (d == 0) return;
+      --d;
+      if (++at[d] <= m_last[d]) break;
+      at[d] = m_first[d];
     }
   }
 }

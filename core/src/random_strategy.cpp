@@ -2,10 +2,12 @@
 
 #include "infosearch/core/selection_function.h"
 
+#include <algorithm>
+
 namespace infosearch::core {
 
-std::vector<double> RandomStrategy::scores(const SelectionContext& context) const {
-  return std::vector<double>(context.tried.size(), 1.0);
+void RandomStrategy::fillScores(const SelectionContext&, std::span<double> out) const {
+  std::fill(out.begin(), out.end(), 1.0);
 }
 
 std::size_t RandomStrategy::pick(const SelectionContext& context, std::span<const double> scores, Rng& rng) const {

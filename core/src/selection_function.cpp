@@ -29,6 +29,24 @@ double untriedMass(std::span<const double> scores, std::span<const unsigned char
   return sum;
 }
 
+bool hasUntriedMass(std::span<const double> scores, std::span<const unsigned char> tried) {
+  // In blocks of 64 points: first a branch-free test on the scores alone (it vectorises; when the answer matters,
+  // in degenerate selections, every score is 0 and this is all that runs), then the tried mask only for a
+  // block with some positive finite score. Exits at the first block with mass.
+  constexpr std::size_t kBlock = 64;
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  for (std::size_t start = 0; start < scores.size(); start += kBlock) {
+    const std::size_t end = std::min(scores.size(), start + kBlock);
+    bool any = false;
+    for (std::size_t i = start; i < end; ++i) any |= (scores[i] > 0.0) & (scores[i] < kInfinity);
+    if (!any) continue;
+    for (std::size_t i = start; i < end; ++i) {
+      if (!tried[i] && positiveFinite(scores[i])) return true;
+    }
+  }
+  return false;
+}
+
 std::vector<double> normaliseOverUntried(std::span<const double> scores, std::span<const unsigned char> tried) {
   std::vector<double> out(scores.size(), 0.0);
   const double mass = untriedMass(scores, tried);
@@ -40,25 +58,52 @@ std::vector<double> normaliseOverUntried(std::span<const double> scores, std::sp
 }
 
 std::size_t argMaxUntried(std::span<const double> values, std::span<const unsigned char> tried, Rng& rng) {
-  // Three O(M) passes (max, count ties, find the k-th tie) instead of sorting the grid.
-  double best = -std::numeric_limits<double>::infinity();
-  bool anyUntried = false;
-  bool anyNumber = false;
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (tried[i]) continue;
-    anyUntried = true;
-    if (std::isnan(values[i])) continue;
-    if (!anyNumber || values[i] > best) best = values[i];
-    anyNumber = true;
+  // Pass 1: the maximum over untried non-NaN values, how often it occurs, and where first. Four interleaved
+  // lanes (i mod 4) each keep their own (max, count, first index) so the loop is branch-free and not one long
+  // dependency chain; merging them gives exactly the sequential answer, since counting equal values and taking
+  // the earliest index do not depend on the order. NaN and tried points fail both comparisons.
+  constexpr std::size_t kLanes = 4;
+  const std::size_t n = values.size();
+  double best[kLanes];
+  std::size_t count[kLanes] = {};
+  std::size_t first[kLanes];
+  for (std::size_t k = 0; k < kLanes; ++k) {
+    best[k] = -std::numeric_limits<double>::infinity();
+    first[k] = n;
   }
-  if (!anyUntried) throw std::logic_error("argMaxUntried: every grid point has been tried");
-  const auto isCandidate = [&](std::size_t i) { return !tried[i] && (anyNumber ? values[i] == best : true); };
+  const auto visit = [&](std::size_t k, std::size_t i) {
+    const double v = tried[i] ? std::numeric_limits<double>::quiet_NaN() : values[i];
+    const bool above = v > best[k];
+    best[k] = above ? v : best[k];
+    first[k] = above ? i : first[k];
+    count[k] = above ? 1 : count[k] + (v == best[k] ? 1 : 0);
+  };
+  std::size_t i = 0;
+  for (; i + kLanes <= n; i += kLanes) {
+    for (std::size_t k = 0; k < kLanes; ++k) visit(k, i + k);
+  }
+  for (std::size_t k = 0; i < n; ++i, ++k) visit(k, i);
+  double top = best[0];
+  for (std::size_t k = 1; k < kLanes; ++k) top = best[k] > top ? best[k] : top;
   std::size_t ties = 0;
-  for (std::size_t i = 0; i < values.size(); ++i) ties += isCandidate(i) ? 1 : 0;
+  std::size_t firstTie = n;
+  for (std::size_t k = 0; k < kLanes; ++k) {
+    if (count[k] == 0 || !(best[k] == top)) continue;
+    ties += count[k];
+    firstTie = std::min(firstTie, first[k]);
+  }
+  // Candidates: the untried points equal to the maximum, or every untried point if all untried values are NaN.
+  const bool allNaN = ties == 0;
+  if (allNaN) {
+    for (std::size_t j = 0; j < n; ++j) ties += tried[j] ? 0 : 1;
+    if (ties == 0) throw std::logic_error("argMaxUntried: every grid point has been tried");
+  }
+  // ONE draw over the tied set in index order; the first tie is known already, the k-th needs pass 2.
   std::size_t k = uniformIndex(rng, ties);
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (!isCandidate(i)) continue;
-    if (k == 0) return i;
+  if (k == 0 && !allNaN) return firstTie;
+  for (std::size_t j = 0; j < n; ++j) {
+    if (tried[j] || !(allNaN || values[j] == top)) continue;
+    if (k == 0) return j;
     --k;
   }
   throw std::logic_error("argMaxUntried: tie count mismatch");

@@ -4,6 +4,12 @@
 
 namespace infosearch::core {
 
+std::vector<double> Strategy::scores(const SelectionContext& context) const {
+  std::vector<double> out(context.tried.size());
+  fillScores(context, out);
+  return out;
+}
+
 std::size_t Strategy::pick(const SelectionContext& context, std::span<const double> scores, Rng& rng) const {
   if (context.rule == SelectionRule::Sample) return sampleUntried(scores, context.tried, rng);
   return argMaxUntried(scores, context.tried, rng);

@@ -1,9 +1,11 @@
 #include "infosearch/core/uncertainty_strategy.h"
 
+#include <algorithm>
+
 namespace infosearch::core {
 
-std::vector<double> UncertaintyStrategy::scores(const SelectionContext& context) const {
-  return std::vector<double>(context.uncertainty.begin(), context.uncertainty.end());
+void UncertaintyStrategy::fillScores(const SelectionContext& context, std::span<double> out) const {
+  std::copy(context.uncertainty.begin(), context.uncertainty.end(), out.begin());
 }
 
 }  // namespace infosearch::core

@@ -23,7 +23,7 @@ public:
   BoStrategy(const ParameterSpace& space, const KernelConfig& kernel, BoReading reading, double undecidedBand);
 
   StrategyKind kind() const override { return StrategyKind::Bo; }
-  std::vector<double> scores(const SelectionContext& context) const override;
+  void fillScores(const SelectionContext& context, std::span<double> out) const override;
   void observe(const TrialFeedback& feedback) override;
 
   const GridGp& model() const { return m_model; }

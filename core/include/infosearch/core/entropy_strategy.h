@@ -18,7 +18,7 @@ public:
   static constexpr double kVarianceFloor = 1e-300;
 
   StrategyKind kind() const override { return StrategyKind::Entropy; }
-  std::vector<double> scores(const SelectionContext& context) const override;
+  void fillScores(const SelectionContext& context, std::span<double> out) const override;
   std::size_t pick(const SelectionContext& context, std::span<const double> scores, Rng& rng) const override;
 
   static double entropy(double variance);

@@ -52,6 +52,15 @@ public:
   };
   Work lastAddWork() const;
 
+  // The cells whose variance and means the last add() changed, as contiguous runs of flat grid indices in
+  // increasing order (empty before any add()). Lets callers refresh values derived from variance() over the
+  // changed block only instead of the whole grid.
+  struct IndexRun {
+    std::size_t offset = 0;
+    std::size_t length = 0;
+  };
+  std::span<const IndexRun> lastChangedRuns() const;
+
 private:
   struct State;
   std::unique_ptr<State> m_state;

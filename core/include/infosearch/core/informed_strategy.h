@@ -10,7 +10,7 @@ public:
   StrategyKind kind() const override { return StrategyKind::Informed; }
   bool usesPenalisation() const override { return true; }
   // Throws std::logic_error if the context carries no penalisation.
-  std::vector<double> scores(const SelectionContext& context) const override;
+  void fillScores(const SelectionContext& context, std::span<double> out) const override;
 };
 
 }  // namespace infosearch::core

@@ -65,6 +65,10 @@ private:
   std::vector<double> m_penalty;
   std::vector<std::vector<int>> m_counters;
   std::vector<std::size_t> m_strides;
+  // Scratch for applyBump (reused so a trial allocates nothing): the box per dimension, the odometer, and the
+  // 1-D bump factors over the box.
+  std::vector<int> m_first, m_last, m_at;
+  std::vector<std::vector<double>> m_factors;
 };
 
 }  // namespace infosearch::core

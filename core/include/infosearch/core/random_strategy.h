@@ -9,7 +9,7 @@ namespace infosearch::core {
 class RandomStrategy final : public Strategy {
 public:
   StrategyKind kind() const override { return StrategyKind::Random; }
-  std::vector<double> scores(const SelectionContext& context) const override;  // 1 everywhere
+  void fillScores(const SelectionContext& context, std::span<double> out) const override;  // 1 everywhere
   std::size_t pick(const SelectionContext& context, std::span<const double> scores, Rng& rng) const override;
 };
 

@@ -19,6 +19,10 @@ std::vector<double> uncertaintyFromVariance(std::span<const double> variance, Un
 // Sum of `scores` over untried points (tried[i] == 0), counting only finite positive values.
 double untriedMass(std::span<const double> scores, std::span<const unsigned char> tried);
 
+// untriedMass(scores, tried) > 0, without the sum: a sum of non-negative terms is positive iff one term is, so
+// this stops at the first untried point with a finite positive score.
+bool hasUntriedMass(std::span<const double> scores, std::span<const unsigned char> tried);
+
 // scores / (sum over untried) at untried points, 0 at tried points. All zeros if the mass is 0 (degenerate).
 std::vector<double> normaliseOverUntried(std::span<const double> scores, std::span<const unsigned char> tried);
 

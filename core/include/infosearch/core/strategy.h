@@ -3,7 +3,8 @@
 // A strategy owns only what is particular to it (e.g. modified BO's own GP); the learner owns the shared
 // models and hands them over read-only in a SelectionContext. A strategy answers two questions:
 //   scores(): the (unnormalised, ≥ 0) selection function over the grid — no randomness, so a snapshot can show
-//             it without disturbing the RNG;
+//             it without disturbing the RNG; fillScores() writes it into a caller's buffer, so the learner's
+//             per-trial selection allocates nothing;
 //   pick():   one untried point from those scores, drawing from the learner's RNG.
 // The learner normalises the scores over untried points; if they have no mass there (degenerate selection,
 // SPEC 2.3) it does not call pick() but falls back to the highest uncertainty itself.
@@ -50,7 +51,9 @@ public:
   virtual bool usesPenalisation() const { return false; }
 
   // The selection function before normalisation, length M, finite and ≥ 0 where it matters (untried points).
-  virtual std::vector<double> scores(const SelectionContext& context) const = 0;
+  std::vector<double> scores(const SelectionContext& context) const;
+  // The same values written into `out` (length M); every entry is overwritten.
+  virtual void fillScores(const SelectionContext& context, std::span<double> out) const = 0;
 
   // One untried point. Default: arg-max with the exact seeded tie-break, or a draw ∝ scores (per the rule).
   virtual std::size_t pick(const SelectionContext& context, std::span<const double> scores, Rng& rng) const;

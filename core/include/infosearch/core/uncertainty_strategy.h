@@ -8,7 +8,7 @@ namespace infosearch::core {
 class UncertaintyStrategy final : public Strategy {
 public:
   StrategyKind kind() const override { return StrategyKind::Uncertainty; }
-  std::vector<double> scores(const SelectionContext& context) const override;
+  void fillScores(const SelectionContext& context, std::span<double> out) const override;
 };
 
 }  // namespace infosearch::core

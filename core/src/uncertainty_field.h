@@ -1,0 +1,45 @@
+// The uncertainty function (UIDF, SPEC 2.2) over the grid as the learner selects with it, and its grid mean,
+// kept current over the cells a GP add() changed instead of being recomputed over the whole grid every trial
+// (private to core/src).
+//
+// The mean is the plain left-to-right sum of the values divided by M, bit-identical to std::accumulate over
+// the whole grid: modified BO regresses the difference of consecutive means, and reordering the sum changes
+// those differences enough to change its trials. Checkpoints of the running sum every kBlock cells let a
+// refresh resume the sum at the first changed cell instead of at 0. Being a function of the current values
+// only, the mean never drifts and a replay of the same trials reproduces it bit for bit.
+#pragma once
+
+#include "infosearch/core/grid_gp.h"
+#include "infosearch/core/learner_config.h"
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace infosearch::core::detail {
+
+class UncertaintyField {
+public:
+  static constexpr std::size_t kBlock = 256;
+
+  // Computes every value from `variance` (a GP's posterior variance over the grid).
+  void reset(std::span<const double> variance, UncertaintyMeasure measure);
+  // Recomputes the values inside `runs` from `variance`, and the mean. Values outside the runs must not have
+  // changed since the last reset()/refresh() (GridGp::lastChangedRuns() guarantees that for one add()).
+  void refresh(std::span<const double> variance, std::span<const GridGp::IndexRun> runs);
+
+  std::span<const double> values() const { return m_values; }
+  const std::vector<double>& vector() const { return m_values; }
+  double mean() const { return m_mean; }
+
+private:
+  // Recomputes the running sum from the start of `block` to the end, and the mean.
+  void sumFrom(std::size_t block);
+
+  UncertaintyMeasure m_measure = UncertaintyMeasure::StandardDeviation;
+  std::vector<double> m_values;
+  std::vector<double> m_checkpoints;  // m_checkpoints[b]: sum of the values before cell b·kBlock
+  double m_mean = 0.0;
+};
+
+}  // namespace infosearch::core::detail
