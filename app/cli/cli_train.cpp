@@ -2,6 +2,7 @@
 #include "cli_error.h"
 #include "cli_verbs.h"
 #include "environment_factory.h"
+#include "interrupt_guard.h"
 #include "session_access.h"
 #include "training_run.h"
 #include "verb_parser.h"
@@ -45,6 +46,7 @@ int trainOn(core::Session& session, core::Learner& learner, const VerbParser& ve
   ProgressReporter progress(ProgressReporter::detectMode(verb.isSet("quiet")),
                             learner.config().stopping.maxTrials, learner.countedTrials());
   const int threads = static_cast<int>(verb.integerValue("threads", 1));
+  const InterruptGuard interrupts(*environment);
   const TrainingOutcome outcome = runTraining(session, learner, *environment, progress, threads);
   if (outcome.degenerateSelections > 0) {
     progress.message(QString("degenerate selections in this run: %1 (fell back to the highest uncertainty)")
@@ -54,6 +56,11 @@ int trainOn(core::Session& session, core::Learner& learner, const VerbParser& ve
                       .arg(QString::fromStdString(outcome.stopReason))
                       .arg(outcome.counted).arg(outcome.successes).arg(outcome.failures)
                       .arg(QString::fromStdString(session.directory().string())));
+  if (interrupts.interrupted()) {
+    QTextStream(stderr) << "infosearch-cli: interrupted; every finished trial is in the log — continue with "
+                        << "`infosearch-cli resume " << QString::fromStdString(session.directory().string()) << "`\n";
+    return kExitRuntime;
+  }
   return kExitOk;
 }
 

@@ -31,6 +31,7 @@ TrainingOutcome runTraining(core::Session& session, core::Learner& learner, core
     if (record.outcome.isUnknown() && record.outcome.reason == core::failure::kAborted) break;
     if (config.evalEvery > 0 && !record.outcome.isUnknown() && learner.countedTrials() % config.evalEvery == 0) {
       const core::EvaluationSummary summary = core::evaluate(learner, environment, tests, threads);
+      if (environment.abortRequested()) break;  // its test trials were cut short: not a result worth keeping
       session.appendEvaluation(summary);
       progress.evaluation(summary);
     }

@@ -177,6 +177,27 @@ private slots:
     QVERIFY2(rejected.err.contains("no_puck.xml") && rejected.err.contains("puck"), qPrintable(rejected.err));
   }
 
+  void interruptLeavesAResumableSession() {
+    const QString session = m_dir.filePath("interrupted");
+    QProcess process;
+    process.setProgram(INFOSEARCH_CLI);
+    process.setArguments({"train", "--env", "reacher2", "--resolution", "40", "--trials", "1000", "--eval-every",
+                          "3", "--out", session});
+    process.start();
+    QVERIFY(process.waitForStarted());
+    // Wait until a few trials are logged, then interrupt as Ctrl-C would.
+    QTRY_VERIFY_WITH_TIMEOUT(jsonLines(session + "/trials.jsonl").size() >= 5, 60000);
+    process.terminate();  // SIGTERM; SIGINT takes the same path
+    QVERIFY(process.waitForFinished(60000));
+    QCOMPARE(process.exitStatus(), QProcess::NormalExit);  // handled, not killed
+    QCOMPARE(process.exitCode(), 1);
+    QVERIFY(QString::fromUtf8(process.readAllStandardError()).contains("resume"));
+    const QList<nlohmann::json> logged = jsonLines(session + "/trials.jsonl");
+    QVERIFY(logged.size() < 1000);
+    const Run resume = cli({"resume", session, "--trials", std::to_string(logged.size() + 3).c_str()});
+    QVERIFY2(resume.status == 0, qPrintable(resume.err));
+  }
+
   void badUsageGivesExitTwoAndLeavesFilesUntouched() {
     const QString session = m_dir.filePath("bad");
     QCOMPARE(cli({"train", "--env", "reacher2", "--resolution", "10", "--trials", "5", "--out", session}).status, 0);
