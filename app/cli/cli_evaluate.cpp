@@ -56,7 +56,7 @@ int runEvaluate(const QStringList& args) {
     tests = core::TestSet::preset(verb.isSet("test-set") ? verb.value("test-set").toStdString()
                                                           : session.config().testSet);
   } catch (const std::invalid_argument& error) {
-    throw UsageError(std::string("evaluate: ") + error.what());
+    throw UsageError(error.what());
   }
   auto environment = createEnvironment(session.config());
   const auto summary =

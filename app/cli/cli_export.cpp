@@ -25,7 +25,7 @@ std::span<const double> pick(const core::Snapshot& snapshot, const QString& what
 
 void openOutput(QFile& file) {
   if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text)) {
-    throw UsageError("export: cannot write " + file.fileName().toStdString() + ": " + file.errorString().toStdString());
+    throw UsageError("cannot write " + file.fileName().toStdString() + ": " + file.errorString().toStdString());
   }
 }
 
@@ -34,13 +34,14 @@ int exportFunction(const core::Session& session, const VerbParser& verb) {
   std::optional<std::size_t> upTo;
   if (auto k = verb.optionalInteger("at-trial", 0)) upTo = static_cast<std::size_t>(*k);
   if (!kFunctions.contains(what)) {
-    throw UsageError("export: --what expects " + kFunctions.join(" | ").toStdString() + ", got '" +
+    throw UsageError("--what expects " + kFunctions.join(" | ").toStdString() + ", got '" +
                      what.toStdString() + "'");
   }
   const core::SnapshotPtr snapshot = replaySession(session, upTo)->snapshot();
   const std::span<const double> values = pick(*snapshot, what);
   const core::ParameterSpace& space = snapshot->space;
   const QString path = verb.requiredValue("csv");
+  refuseSessionFile(session, path);
   QFile file(path);
   openOutput(file);
   QTextStream csv(&file);
@@ -62,6 +63,7 @@ int exportFunction(const core::Session& session, const VerbParser& verb) {
 }
 
 int exportCurves(const core::Session& session, const QString& path) {
+  refuseSessionFile(session, path);
   QFile file(path);
   openOutput(file);
   QTextStream csv(&file);
@@ -97,7 +99,7 @@ int runExport(const QStringList& args) {
   if (!verb.parse(args)) return kExitOk;
   core::Session session = openSession(verb.singlePositional("session directory"));
   if (verb.isSet("curves")) return exportCurves(session, verb.value("curves"));
-  if (!verb.isSet("what")) throw UsageError("export: give --what NAME --csv FILE, or --curves FILE");
+  if (!verb.isSet("what")) throw UsageError("give --what NAME --csv FILE, or --curves FILE");
   return exportFunction(session, verb);
 }
 

@@ -9,6 +9,7 @@
 #include "infosearch/sim/striker_environment.h"
 
 #include <QDir>
+#include <filesystem>
 #include <QImage>
 #include <QTextStream>
 
@@ -22,7 +23,7 @@ QImage toQImage(const sim::RgbImage& image) {
 }
 
 void save(const QImage& image, const QString& path) {
-  if (!image.save(path, "PNG")) throw UsageError("render: cannot write " + path.toStdString());
+  if (!image.save(path, "PNG")) throw UsageError("cannot write " + path.toStdString());
 }
 
 }  // namespace
@@ -40,18 +41,23 @@ int runRender(const QStringList& args) {
   const auto k = static_cast<std::size_t>(verb.integerValue("trial", 1));
   const auto& trials = session.loggedTrials();
   if (k > trials.size()) {
-    throw UsageError("render: --trial " + std::to_string(k) + " but the session has " +
+    throw UsageError("--trial " + std::to_string(k) + " but the session has " +
                      std::to_string(trials.size()) + " trials");
   }
-  if (!verb.isSet("png") && !verb.isSet("frames")) throw UsageError("render: give --png FILE or --frames DIR");
+  if (!verb.isSet("png") && !verb.isSet("frames")) throw UsageError("give --png FILE or --frames DIR");
+  if (verb.isSet("png")) refuseSessionFile(session, verb.value("png"));
+  if (verb.isSet("frames") && std::filesystem::weakly_canonical(verb.value("frames").toStdString()) ==
+                                  std::filesystem::weakly_canonical(session.directory())) {
+    throw UsageError("refusing to write frames into the session directory itself");
+  }
   const int width = static_cast<int>(verb.integerValue("width", 1));
   const int height = static_cast<int>(verb.integerValue("height", 1));
-  if (width > 1920 || height > 1440) throw UsageError("render: at most 1920x1440");
+  if (width > 1920 || height > 1440) throw UsageError("at most 1920x1440");
   const int stride = static_cast<int>(verb.integerValue("stride", 1));
 
   auto environment = createEnvironment(session.config());
   auto* striker = dynamic_cast<sim::StrikerEnvironment*>(environment.get());
-  if (striker == nullptr) throw UsageError("render: environment '" + session.config().environment + "' has no scene");
+  if (striker == nullptr) throw UsageError("environment '" + session.config().environment + "' has no scene");
   const core::TrialRecord& record = trials[k - 1];
   const sim::Rollout rollout = striker->rollout(record.params, std::nullopt, stride);
   sim::OffscreenRenderer renderer(striker->model(), width, height);
@@ -64,7 +70,7 @@ int runRender(const QStringList& args) {
   }
   if (verb.isSet("frames")) {
     QDir dir(verb.value("frames"));
-    if (!dir.exists() && !QDir().mkpath(dir.path())) throw UsageError("render: cannot create " + dir.path().toStdString());
+    if (!dir.exists() && !QDir().mkpath(dir.path())) throw UsageError("cannot create " + dir.path().toStdString());
     int n = 0;
     for (const sim::SimState& state : rollout.frames) {
       save(toQImage(renderer.renderState(state, camera, width, height)),

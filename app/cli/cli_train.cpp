@@ -41,11 +41,13 @@ void addTrainingOptions(VerbParser& verb) {
   verb.addValue("threads", "Threads for test-set evaluation (default 2).", "N", "2");
 }
 
-int trainOn(core::Session& session, core::Learner& learner, const VerbParser& verb) {
+// Read before anything is created or replaced, so a bad value never costs a session.
+int threadsOption(const VerbParser& verb) { return static_cast<int>(verb.integerValue("threads", 1)); }
+
+int trainOn(core::Session& session, core::Learner& learner, const VerbParser& verb, int threads) {
   auto environment = createEnvironment(session.config());
   ProgressReporter progress(ProgressReporter::detectMode(verb.isSet("quiet")),
                             learner.config().stopping.maxTrials, learner.countedTrials());
-  const int threads = static_cast<int>(verb.integerValue("threads", 1));
   const InterruptGuard interrupts(*environment);
   const TrainingOutcome outcome = runTraining(session, learner, *environment, progress, threads);
   if (outcome.degenerateSelections > 0) {
@@ -89,7 +91,6 @@ int runTrain(const QStringList& args) {
   verb.addFlag("force", "Replace an existing session in --out.");
   addTrainingOptions(verb);
   if (!verb.parse(args)) return kExitOk;
-  if (!verb.positionals().isEmpty()) throw UsageError("train: unexpected argument '" + verb.positionals()[0].toStdString() + "'");
 
   std::optional<core::Preset> preset;
   core::SessionConfig config;
@@ -99,7 +100,7 @@ int runTrain(const QStringList& args) {
     config.testSet = verb.isSet("test-set") ? verb.value("test-set").toStdString() : std::string("sim-paper");
     (void)core::TestSet::preset(config.testSet);  // validate the name now, not after training
   } catch (const std::invalid_argument& error) {
-    throw UsageError(std::string("train: ") + error.what());
+    throw UsageError(error.what());
   }
   config.evalEvery = static_cast<std::size_t>(verb.optionalInteger("eval-every", 0).value_or(0));
 
@@ -117,11 +118,19 @@ int runTrain(const QStringList& args) {
     choice.options["resolution"] = nlohmann::json::array({preset->resolution});
   }
   const QString out = verb.requiredValue("out");
+  const int threads = threadsOption(verb);
 
   auto environment = createEnvironment(choice);
   config.environment = choice.name;
   config.environmentOptions = choice.options;
   config.space = environment->space();
+  // The learner checks every option; build it before the session so an invalid one leaves no directory behind.
+  std::unique_ptr<core::Learner> learner;
+  try {
+    learner = std::make_unique<core::Learner>(config.space, config.learner);
+  } catch (const std::invalid_argument& error) {
+    throw UsageError(error.what());
+  }
   core::Session session = [&] {
     try {
       return core::Session::create(out.toStdString(), config, verb.isSet("force"));
@@ -129,8 +138,7 @@ int runTrain(const QStringList& args) {
       throw UsageError(error.what());
     }
   }();
-  auto learner = std::make_unique<core::Learner>(config.space, config.learner);
-  return trainOn(session, *learner, verb);
+  return trainOn(session, *learner, verb, threads);
 }
 
 int runResume(const QStringList& args) {
@@ -138,6 +146,7 @@ int runResume(const QStringList& args) {
   verb.addValue("trials", "Raise the trial budget to N counted trials for this run.", "N");
   addTrainingOptions(verb);
   if (!verb.parse(args)) return kExitOk;
+  const int threads = threadsOption(verb);
   core::Session session = openSession(verb.singlePositional("session directory"));
   auto learner = replaySession(session);
   if (auto trials = verb.optionalInteger("trials", 1)) {
@@ -150,7 +159,7 @@ int runResume(const QStringList& args) {
                         << " (" << learner->countedTrials() << " trials); use --trials N to go on\n";
     return kExitOk;
   }
-  return trainOn(session, *learner, verb);
+  return trainOn(session, *learner, verb, threads);
 }
 
 }  // namespace infosearch::app

@@ -32,7 +32,7 @@ int runTransfer(const QStringList& args) {
   const QString out = verb.requiredValue("out");
   auto environment = createEnvironment(choice);
   if (!(environment->space() == source.config().space)) {
-    throw UsageError("transfer: environment '" + choice.name + "' has a different parameter space than " +
+    throw UsageError("environment '" + choice.name + "' has a different parameter space than " +
                      source.directory().string());
   }
   QTextStream stream(stdout);

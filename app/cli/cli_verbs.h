@@ -17,6 +17,5 @@ int runTransfer(const QStringList& args);
 int runExport(const QStringList& args);
 int runRender(const QStringList& args);
 int runRunTrial(const QStringList& args);
-int runDemo(const QStringList& args);
 
 }  // namespace infosearch::app

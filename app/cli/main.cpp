@@ -22,8 +22,7 @@ const char* kUsage =
     "  transfer SRC                       replay successful trials in another environment\n"
     "  export DIR                         grid functions or learning curves as CSV\n"
     "  render DIR                         a trial's rollout as PNG / frames\n"
-    "  run-trial                          execute trials from the command line or stdin (JSON out)\n"
-    "  demo                               a short headless demo\n";
+    "  run-trial                          execute trials from the command line or stdin (JSON out)\n";
 
 }  // namespace
 
@@ -38,7 +37,7 @@ int main(int argc, char** argv) {
       {"envs", runEnvs},         {"strategies", runStrategies}, {"presets", runPresets},
       {"train", runTrain},       {"resume", runResume},         {"evaluate", runEvaluate},
       {"test-target", runTestTarget}, {"transfer", runTransfer}, {"export", runExport},
-      {"render", runRender},     {"run-trial", runRunTrial},    {"demo", runDemo},
+      {"render", runRender},     {"run-trial", runRunTrial},
   };
   QTextStream err(stderr);
   if (verb == "--help" || verb == "-h" || verb == "help") {

@@ -25,10 +25,23 @@ core::Session openSession(const QString& directory) {
 }
 
 std::unique_ptr<core::Learner> replaySession(const core::Session& session, std::optional<std::size_t> upToTrial) {
+  if (upToTrial && *upToTrial > session.loggedTrials().size()) {
+    throw UsageError("--at-trial " + std::to_string(*upToTrial) + ", but " + session.directory().string() +
+                     " has " + std::to_string(session.loggedTrials().size()) + " logged trials");
+  }
   try {
     return session.replay(upToTrial);
   } catch (const core::SessionError& error) {
     throw UsageError(error.what());
+  }
+}
+
+void refuseSessionFile(const core::Session& session, const QString& path) {
+  const std::filesystem::path target = std::filesystem::weakly_canonical(path.toStdString());
+  for (const char* name : {"config.json", "trials.jsonl", "evaluations.jsonl"}) {
+    if (target == std::filesystem::weakly_canonical(session.directory() / name)) {
+      throw UsageError("refusing to write " + path.toStdString() + ": it is the session's own " + name);
+    }
   }
 }
 

@@ -16,9 +16,13 @@ namespace infosearch::app {
 // Throws UsageError with the session error's message (file and line) when the directory is not a valid session.
 core::Session openSession(const QString& directory);
 
-// Replays the log (optionally only its first `upToTrial` lines); throws UsageError on divergence.
+// Replays the log (optionally only its first `upToTrial` lines); throws UsageError on divergence or when
+// `upToTrial` is beyond the log.
 std::unique_ptr<core::Learner> replaySession(const core::Session& session,
                                              std::optional<std::size_t> upToTrial = std::nullopt);
+
+// Throws UsageError when writing `path` would replace one of the session's own files (config.json, the logs).
+void refuseSessionFile(const core::Session& session, const QString& path);
 
 // Prints the session's warnings (e.g. a truncated last line) to stderr.
 void reportWarnings(const core::Session& session);

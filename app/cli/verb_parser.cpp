@@ -12,7 +12,8 @@ VerbParser::VerbParser(const QString& verb, const QString& description, const QS
     : m_verb(verb) {
   m_parser.setApplicationDescription(description);
   m_parser.addHelpOption();
-  if (!positionalSyntax.isEmpty()) m_parser.addPositionalArgument(positionalSyntax, description, positionalSyntax);
+  m_takesPositionals = !positionalSyntax.isEmpty();
+  if (m_takesPositionals) m_parser.addPositionalArgument(positionalSyntax, description, positionalSyntax);
 }
 
 void VerbParser::addValue(const QString& name, const QString& description, const QString& valueName,
@@ -27,17 +28,20 @@ void VerbParser::addFlag(const QString& name, const QString& description) {
 bool VerbParser::parse(const QStringList& args) {
   QStringList full = args;
   full.prepend("infosearch-cli " + m_verb);
-  if (!m_parser.parse(full)) throw UsageError((m_verb + ": " + m_parser.errorText()).toStdString());
+  if (!m_parser.parse(full)) throw UsageError(m_parser.errorText().toStdString());
   if (m_parser.isSet("help")) {
     QTextStream(stdout) << m_parser.helpText();
     return false;
+  }
+  if (!m_takesPositionals && !m_parser.positionalArguments().isEmpty()) {
+    throw UsageError("unexpected argument '" + m_parser.positionalArguments().front().toStdString() + "'");
   }
   return true;
 }
 
 QString VerbParser::requiredValue(const QString& name) const {
   if (m_parser.value(name).isEmpty()) {  // a default value counts as given
-    throw UsageError(m_verb.toStdString() + ": --" + name.toStdString() + " is required");
+    throw UsageError("--" + name.toStdString() + " is required");
   }
   return m_parser.value(name);
 }
@@ -47,7 +51,7 @@ double VerbParser::doubleValue(const QString& name) const {
   bool ok = false;
   const double value = text.toDouble(&ok);
   if (!ok || !std::isfinite(value)) {
-    throw UsageError(m_verb.toStdString() + ": --" + name.toStdString() + " expects a number, got '" +
+    throw UsageError("--" + name.toStdString() + " expects a number, got '" +
                      text.toStdString() + "'");
   }
   return value;
@@ -58,7 +62,7 @@ long long VerbParser::integerValue(const QString& name, long long min) const {
   bool ok = false;
   const long long value = text.toLongLong(&ok);
   if (!ok || value < min) {
-    throw UsageError(m_verb.toStdString() + ": --" + name.toStdString() + " expects an integer >= " +
+    throw UsageError("--" + name.toStdString() + " expects an integer >= " +
                      std::to_string(min) + ", got '" + text.toStdString() + "'");
   }
   return value;
@@ -77,7 +81,7 @@ std::optional<long long> VerbParser::optionalInteger(const QString& name, long l
 QString VerbParser::singlePositional(const QString& what) const {
   const QStringList args = m_parser.positionalArguments();
   if (args.size() != 1) {
-    throw UsageError(m_verb.toStdString() + ": expects exactly one " + what.toStdString() + " (got " +
+    throw UsageError("expects exactly one " + what.toStdString() + " (got " +
                      std::to_string(args.size()) + "); see --help");
   }
   return args.front();

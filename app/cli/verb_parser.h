@@ -37,6 +37,7 @@ public:
 private:
   QString m_verb;
   QCommandLineParser m_parser;
+  bool m_takesPositionals = false;
 };
 
 // "1.5,-2,3" → {1.5, -2, 3}; throws UsageError naming `what`.

@@ -25,8 +25,10 @@ void validate(const InverseConfig& config) {
   if (!(config.epsilon > 0.0)) {
     throw std::invalid_argument("learner.inverse.epsilon: must be > 0, got " + std::to_string(config.epsilon));
   }
-  if (!(config.epsilonStep > 0.0)) {
-    throw std::invalid_argument("learner.inverse.epsilon_step: must be > 0, got " + std::to_string(config.epsilonStep));
+  // At most 1e15 levels: beyond 2^53 a level counter k would stop changing under k += 1 and the walk never end.
+  if (!(config.epsilonStep > 0.0) || (config.epsilonMax - config.epsilon) / config.epsilonStep > 1e15) {
+    throw std::invalid_argument("learner.inverse.epsilon_step: must be > 0 and at least (epsilon_max - epsilon)/1e15, "
+                                "got " + std::to_string(config.epsilonStep));
   }
   if (!(config.epsilonMax >= config.epsilon)) {
     throw std::invalid_argument("learner.inverse.epsilon_max: must be >= epsilon, got " +

@@ -13,6 +13,7 @@
 
 #include <array>
 #include <cmath>
+#include <cmath>
 #include <stdexcept>
 
 namespace infosearch::core {
@@ -131,8 +132,21 @@ TrialRecord Learner::step(Environment& environment) {
   if (!(environment.space() == m_state->space)) {
     throw std::invalid_argument("learner: environment '" + environment.name() + "' has a different parameter space");
   }
+  // If execute() throws, undo what selecting drew, so that a retry selects as a replay of the log would.
+  State& s = *m_state;
+  const auto rng = s.rng;
+  const auto degenerateCount = s.degenerateCount;
+  const bool lastDegenerate = s.lastDegenerate;
   const std::size_t index = selectNext();
-  const Outcome outcome = environment.execute(m_state->space.values(index));
+  Outcome outcome;
+  try {
+    outcome = environment.execute(s.space.values(index));
+  } catch (...) {
+    s.rng = rng;
+    s.degenerateCount = degenerateCount;
+    s.lastDegenerate = lastDegenerate;
+    throw;
+  }
   return record(index, outcome);
 }
 
@@ -160,6 +174,10 @@ const TrialRecord& Learner::record(std::size_t index, const Outcome& outcome) {
   }
   if (s.tried[index]) {
     throw std::invalid_argument("learner: grid point " + std::to_string(index) + " was already tried");
+  }
+  if (outcome.isSuccess() && !(std::isfinite(outcome.angle) && std::isfinite(outcome.distance))) {
+    throw std::invalid_argument("learner: a success needs a finite angle and distance (grid point " +
+                                std::to_string(index) + ")");
   }
   s.trials.push_back(TrialRecord{s.trials.size() + 1, index, s.space.values(index), outcome});
   if (!outcome.isUnknown()) {

@@ -24,6 +24,10 @@ ParameterSpace::ParameterSpace(std::vector<Dimension> dimensions) : m_dims(std::
       throw std::invalid_argument(describe(d, dim) + ": range [" + std::to_string(dim.lo) + ", " +
                                   std::to_string(dim.hi) + "] needs finite lo <= hi");
     }
+    if (dim.lo == dim.hi && dim.count > 1) {
+      throw std::invalid_argument(describe(d, dim) + ": lo == hi leaves a single value, so count must be 1, got " +
+                                  std::to_string(dim.count));
+    }
     total *= dim.count;
     if (total > static_cast<double>(kMaxSize)) {
       throw std::invalid_argument(describe(d, dim) + ": grid would have more than " + std::to_string(kMaxSize) +

@@ -47,22 +47,40 @@ struct LogFile {
   std::filesystem::path path;
   detail::JsonlLog log;
   std::unique_ptr<detail::AppendOnlyFile> writer;
-  bool tailUnknown = false;  // an append failed part-way: re-read the file's tail before the next one
+  std::uintmax_t expectedSize = 0;  // bytes of the file as this session knows it
+  bool broken = false;              // an append failed part-way: what is on disk is no longer known
+
+  void read() {
+    // Size first: if another process appends between the two calls, the size check in append() notices.
+    expectedSize = currentSize();
+    log = detail::JsonlLog::read(path);
+  }
+
+  std::uintmax_t currentSize() const {
+    std::error_code error;
+    const std::uintmax_t size = std::filesystem::file_size(path, error);
+    return error ? 0 : size;
+  }
 
   void append(const nlohmann::json& record) {
-    if (tailUnknown) {
-      log = detail::JsonlLog::read(path);
-      tailUnknown = false;
+    if (broken) {
+      throw SessionError(path.string() + ": an earlier append failed; reopen the session before appending again");
     }
-    if (!writer) writer = std::make_unique<detail::AppendOnlyFile>(path);
+    if (!writer) writer = std::make_unique<detail::AppendOnlyFile>(path);  // takes the exclusive lock
+    // Under the lock: anything another writer added since we read the file would be contradicted by our lines.
+    if (currentSize() != expectedSize) {
+      throw SessionError(path.string() + ": the log changed since this session was opened (another writer?); "
+                         "reopen the session");
+    }
     // One write for prefix and record: a crash cannot separate a torn line's marker from the record after it.
     const std::string bytes = log.prefixForNextAppend() + record.dump() + '\n';
     try {
       writer->append(bytes);
     } catch (...) {
-      tailUnknown = true;
+      broken = true;
       throw;
     }
+    expectedSize += bytes.size();
     log.noteAppended();
   }
 };
@@ -106,10 +124,13 @@ Session Session::create(const std::filesystem::path& directory, const SessionCon
   } catch (const std::invalid_argument& e) {
     throw SessionError((directory / kConfigFile).string() + ": invalid config: " + e.what());
   }
-  detail::writeFileAtomically(directory / kConfigFile, json.dump(2) + '\n');
-  // Empty logs replace any old ones (force) atomically, so a crash leaves either the old or the new session.
+  // A forced replace must not pull the log from under a process that is still appending to it.
+  if (force && std::filesystem::exists(directory / kTrialsFile)) detail::AppendOnlyFile probe(directory / kTrialsFile);
+  // Empty logs first, the config last: a crash part-way through a forced replace leaves the old config with empty
+  // logs (an empty session, which --force was asked to make anyway), never old trials under a new config.
   detail::writeFileAtomically(directory / kTrialsFile, "");
   detail::writeFileAtomically(directory / kEvaluationsFile, "");
+  detail::writeFileAtomically(directory / kConfigFile, json.dump(2) + '\n');
   state->trialsLog.path = directory / kTrialsFile;
   state->evaluationsLog.path = directory / kEvaluationsFile;
   return Session(std::move(state));
@@ -121,7 +142,7 @@ Session Session::open(const std::filesystem::path& directory) {
   state->config = readConfig(directory / kConfigFile);
 
   state->trialsLog.path = directory / kTrialsFile;
-  state->trialsLog.log = detail::JsonlLog::read(state->trialsLog.path);
+  state->trialsLog.read();
   for (const auto& line : state->trialsLog.log.records()) {
     try {
       state->trials.push_back(detail::trialFromJson(line.value, state->config.space, state->trials.size() + 1));
@@ -131,7 +152,7 @@ Session Session::open(const std::filesystem::path& directory) {
   }
 
   state->evaluationsLog.path = directory / kEvaluationsFile;
-  state->evaluationsLog.log = detail::JsonlLog::read(state->evaluationsLog.path);
+  state->evaluationsLog.read();
   for (const auto& line : state->evaluationsLog.log.records()) {
     try {
       state->evaluations.push_back(detail::evaluationFromJson(line.value));

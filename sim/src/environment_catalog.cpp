@@ -15,8 +15,8 @@ std::vector<EnvironmentInfo> buildEntries() {
   const Puck pucks[] = {
       {"", "basic puck (damping 0.1, slide range +-0.3 m, 2 s)"},
       {"-nl", "\"no limits\" transfer puck (cylinder on the floor, friction 3, damping 1, no range, 10 s)"},
-      {"-heavy", "heavy transfer puck (effective mass ~3.07 kg instead of ~1.07 kg, 2 s)"},
-      {"-damped", "damped transfer puck (slide damping 0.5 instead of 0.1, 2 s)"},
+      {"-heavy", "heavy transfer puck (effective mass ~10.07 kg instead of ~1.07 kg, 2 s)"},
+      {"-damped", "damped transfer puck (slide damping 1.0 instead of 0.1, 2 s)"},
   };
   std::vector<EnvironmentInfo> entries;
   for (const char* arm : {"2", "5"}) {

@@ -79,8 +79,13 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, int maxWidth, int max
 }
 
 OffscreenRenderer::~OffscreenRenderer() {
-  m_state->gl->makeCurrent();
-  mjr_freeContext(&m_state->context);
+  // GL objects can only be freed with the context current; on the wrong thread that fails, and a destructor
+  // must not throw, so they are then left to the context's own destruction.
+  try {
+    m_state->gl->makeCurrent();
+    mjr_freeContext(&m_state->context);
+  } catch (const std::exception&) {
+  }
   mjv_freeScene(&m_state->scene);
 }
 

@@ -159,7 +159,9 @@ core::Outcome StrikerEnvironment::run(std::span<const double> parameters, const 
     }
     for (int sub = 0; sub < skip; ++sub) {
       mj_step(m, d);
-      if (d->warning[mjWARN_BADQACC].number > 0) {
+      // MuJoCo zeroes bad controls and resets a state that blew up: either way the puck position means nothing.
+      if (d->warning[mjWARN_BADQACC].number > 0 || d->warning[mjWARN_BADCTRL].number > 0 ||
+          d->warning[mjWARN_BADQPOS].number > 0 || d->warning[mjWARN_BADQVEL].number > 0) {
         // MuJoCo has reset the state: the puck position would be meaningless.
         return core::Outcome::failure("unstable", {{"step", step}});
       }

@@ -155,6 +155,10 @@ private slots:
     QCOMPARE(lines.size(), 3);
     QVERIFY(lines[1].contains("\"error\""));
     QCOMPARE(lines[0], lines[2]);  // deterministic
+    // Absurd parameters make MuJoCo zero the controls: that is no result, never a "success".
+    const Run absurd = cli({"run-trial", "--env", "reacher2", "--params", "1e300,1e300"});
+    QCOMPARE(absurd.status, 0);
+    QVERIFY2(nlohmann::json::parse(absurd.out.toStdString())["status"] != "success", qPrintable(absurd.out));
   }
 
   void userModelFileWorksLikeTheCatalogEntry() {
@@ -216,6 +220,15 @@ private slots:
         {"render", session, "--trial", "99", "--png", m_dir.filePath("n.png")},
         {"run-trial", "--env", "reacher2", "--params", "1"},
         {"no-such-verb"},
+        // Found in review: each of these once changed or replaced the session's files.
+        {"train", "--env", "reacher2", "--resolution", "10", "--trials", "5", "--out", session, "--force",
+         "--threads", "abc"},
+        {"export", session, "--what", "selection", "--csv", session + "/trials.jsonl"},
+        {"export", session, "--curves", session + "/config.json"},
+        {"render", session, "--trial", "1", "--png", session + "/evaluations.jsonl"},
+        {"evaluate", session, "--at-trial", "1000"},
+        {"envs", "extra"},
+        {"train", "--env", "reacher2", "--noise", "-1", "--out", m_dir.filePath("x")},
     };
     for (const QStringList& args : bad) {
       const Run run = cli(args);
@@ -225,7 +238,7 @@ private slots:
       QVERIFY2(errLines.front().startsWith("infosearch-cli"), qPrintable(run.err));
     }
     QCOMPARE(digestOf(session), digest);
-    QVERIFY(!QDir(m_dir.filePath("x")).exists() || !QFile::exists(m_dir.filePath("x") + "/trials.jsonl"));
+    QVERIFY2(!QDir(m_dir.filePath("x")).exists(), "a refused train left a directory behind");
   }
 
   void corruptedSessionGivesExitTwoNamingFileAndLine() {

@@ -7,6 +7,8 @@
 
 #include <QtTest>
 
+#include <limits>
+
 #include <cmath>
 #include <numeric>
 
@@ -67,6 +69,11 @@ private slots:
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, learner.record(17, Outcome::success(0.0, 10.0)));
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, learner.record(environment.space().size(), Outcome::failure("x")));
     QCOMPARE(learner.trials().size(), std::size_t{1});
+    // A success without a finite position would poison the task model: refused before anything changes.
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             learner.record(18, Outcome::success(std::numeric_limits<double>::quiet_NaN(), 10.0)));
+    QCOMPARE(learner.trials().size(), std::size_t{1});
+    QCOMPARE(learner.countedTrials(), std::size_t{1});
   }
 
   void unknownOutcomesNeitherCountNorMarkTried() {

@@ -106,6 +106,7 @@ private slots:
     QTest::newRow("NaN lo") << 2 << "dimension 1 ('elbow')";
     QTest::newRow("infinite hi") << 3 << "dimension 1 ('elbow')";
     QTest::newRow("absurd total size") << 4 << "dimension 2 ('wrist')";
+    QTest::newRow("lo == hi with count > 1") << 5 << "dimension 1 ('elbow')";
   }
   void invalidSpecsAreRejectedNamingTheDimension() {
     QFETCH(int, bad);
@@ -122,6 +123,7 @@ private slots:
         dims[1].count = 1'000;  // 1e7 points is fine; the third dimension takes it past kMaxSize
         dims[2].count = 10'000;
         break;
+      case 5: dims[1].hi = dims[1].lo; break;  // ten copies of one value: a degenerate grid
       default: QFAIL("no such case");
     }
     const QString message = rejection(dims);

@@ -473,6 +473,23 @@ private slots:
     QCOMPARE(Session::open(dir).loggedTrials().size(), std::size_t{3});
   }
 
+  void aStaleSessionCannotAppendAfterAnotherWriter() {
+    // Found in review: B opened before A appended; once A's lock is gone B must not write a second "trial 3".
+    QTemporaryDir tmp;
+    const fs::path dir = pathOf(tmp);
+    AnalyticStriker striker(20, 20);
+    writeSession(dir, striker, 2);
+    Session stale = Session::open(dir);
+    std::unique_ptr<Learner> learner = stale.replay();
+    const TrialRecord next = learner->step(striker);
+    {
+      Session fresh = Session::open(dir);
+      fresh.appendTrial(next);
+    }
+    QVERIFY(errorOf([&] { stale.appendTrial(next); }).contains("changed since this session was opened"));
+    QCOMPARE(Session::open(dir).loggedTrials().size(), std::size_t{3});
+  }
+
   void openingAMissingSessionIsAClearError() {
     QTemporaryDir tmp;
     const QString error = errorOf([&] { Session::open(pathOf(tmp) / "nothing-here"); });

@@ -1,5 +1,5 @@
-<!-- Heavy puck (a transfer variant): as the basic puck, but slide armature 3, so its effective mass is ~3.07 kg
-     instead of ~1.07 kg: the same swing sends it less far. -->
+<!-- Heavy puck (a transfer variant): as the basic puck, but slide armature 10, so its effective mass is ~10.07 kg
+     instead of ~1.07 kg. -->
 <mujoco>
   <custom>
     <numeric name="control_steps" data="100"/>
@@ -7,8 +7,8 @@
   </custom>
   <worldbody>
     <body name="puck" pos="0 0 0.01">
-      <joint name="puck_x" type="slide" axis="1 0 0" limited="true" range="-0.3 0.3" damping="0.1" armature="3"/>
-      <joint name="puck_y" type="slide" axis="0 1 0" limited="true" range="-0.3 0.3" damping="0.1" armature="3"/>
+      <joint name="puck_x" type="slide" axis="1 0 0" limited="true" range="-0.3 0.3" damping="0.1" armature="10"/>
+      <joint name="puck_y" type="slide" axis="0 1 0" limited="true" range="-0.3 0.3" damping="0.1" armature="10"/>
       <geom name="puck" type="sphere" size="0.025" contype="2" conaffinity="0" rgba="0.10 0.25 0.90 1"/>
     </body>
   </worldbody>
