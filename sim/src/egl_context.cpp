@@ -87,7 +87,12 @@ EglContext::EglContext() {
   EGLContext context = egl.createContext(display, config, EGL_NO_CONTEXT, nullptr);
   if (context == EGL_NO_CONTEXT) throw std::runtime_error(errorText(egl, "eglCreateContext"));
   m_context = context;
-  makeCurrent();
+  try {
+    makeCurrent();
+  } catch (...) {
+    egl.destroyContext(display, context);  // the destructor does not run for a constructor that throws
+    throw;
+  }
 }
 
 EglContext::~EglContext() {

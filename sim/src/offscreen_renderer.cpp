@@ -51,6 +51,7 @@ void OffscreenRenderer::State::init(mjModel* mutableModel, int width, int height
   try {
     mjr_makeContext(model, &context, mjFONTSCALE_100);
   } catch (...) {
+    mjr_freeContext(&context);  // frees whatever was made before the error (safe on a default context)
     mjv_freeScene(&scene);
     throw;
   }

@@ -15,7 +15,12 @@ OsMesaContext::OsMesaContext() : m_buffer(static_cast<size_t>(kBufferSide * kBuf
   OSMesaContext context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (context == nullptr) throw std::runtime_error("OSMesa: OSMesaCreateContextExt failed");
   m_context = context;
-  makeCurrent();
+  try {
+    makeCurrent();
+  } catch (...) {
+    OSMesaDestroyContext(context);  // the destructor does not run for a constructor that throws
+    throw;
+  }
 }
 
 OsMesaContext::~OsMesaContext() {

@@ -125,6 +125,25 @@ TablePlaneMapping StrikerEnvironment::tableMapping(int width, int height, std::o
                                        planeZ.value_or(m_spec.puckStart()[2]));
 }
 
+std::optional<core::Outcome> StrikerEnvironment::armWallCollision(const mjModel* m, const mjData* d, int step,
+                                                                 int physicsStep, int steps) const {
+  for (int c = 0; c < d->ncon; ++c) {
+    const int g1 = d->contact[c].geom1;
+    const int g2 = d->contact[c].geom2;
+    const bool armWall = (m_spec.isArmGeom(g1) && m_spec.isWallGeom(g2)) ||
+                         (m_spec.isArmGeom(g2) && m_spec.isWallGeom(g1));
+    if (!armWall) continue;
+    const int arm = m_spec.isArmGeom(g1) ? g1 : g2;
+    const int wall = arm == g1 ? g2 : g1;
+    return core::Outcome::failure(core::failure::kCollision, {{"step", step},
+                                                              {"physics_step", physicsStep},
+                                                              {"steps", steps},
+                                                              {"arm_geom", geomName(m, arm)},
+                                                              {"wall_geom", geomName(m, wall)}});
+  }
+  return std::nullopt;
+}
+
 core::Outcome StrikerEnvironment::run(std::span<const double> parameters, const std::optional<core::Target>& target,
                                       int frameStride, std::vector<SimState>* frames) {
   const mjModel* m = m_model.get();
@@ -165,26 +184,19 @@ core::Outcome StrikerEnvironment::run(std::span<const double> parameters, const 
         // MuJoCo has reset the state: the puck position would be meaningless.
         return core::Outcome::failure("unstable", {{"step", step}});
       }
-      for (int c = 0; c < d->ncon; ++c) {
-        const int g1 = d->contact[c].geom1;
-        const int g2 = d->contact[c].geom2;
-        const bool armWall = (m_spec.isArmGeom(g1) && m_spec.isWallGeom(g2)) ||
-                             (m_spec.isArmGeom(g2) && m_spec.isWallGeom(g1));
-        if (!armWall) continue;
+      if (auto collision = armWallCollision(m, d, step, step * skip + sub, steps)) {
         if (frames != nullptr) frames->push_back(capture(d, step + 1));
-        const int arm = m_spec.isArmGeom(g1) ? g1 : g2;
-        const int wall = arm == g1 ? g2 : g1;
-        return core::Outcome::failure(core::failure::kCollision, {{"step", step},
-                                                                  {"physics_step", step * skip + sub},
-                                                                  {"steps", steps},
-                                                                  {"arm_geom", geomName(m, arm)},
-                                                                  {"wall_geom", geomName(m, wall)}});
+        return *collision;
       }
     }
     if (frames != nullptr && ((step + 1) % frameStride == 0 || step + 1 == steps)) {
       frames->push_back(capture(d, step + 1));
     }
   }
+
+  // mj_step detects contacts of the state it starts from, so the final state has not been checked yet.
+  mj_forward(m, d);
+  if (auto collision = armWallCollision(m, d, steps - 1, steps * skip, steps)) return *collision;
 
   const double x = d->qpos[m_spec.puckXQpos()] - m->qpos0[m_spec.puckXQpos()];
   const double y = d->qpos[m_spec.puckYQpos()] - m->qpos0[m_spec.puckYQpos()];

@@ -70,6 +70,9 @@ private:
 
   core::Outcome run(std::span<const double> parameters, const std::optional<core::Target>& target, int frameStride,
                     std::vector<SimState>* frames);
+  // A collision outcome for the first arm–wall contact in d->contact, if any.
+  std::optional<core::Outcome> armWallCollision(const mjModel* m, const mjData* d, int step, int physicsStep,
+                                                int steps) const;
   void placeTarget(mjData* data, const std::optional<core::Target>& target) const;
   SimState capture(const mjData* data, int controlStep) const;
   mjData* acquireData();
