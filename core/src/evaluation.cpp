@@ -84,8 +84,16 @@ EvaluationSummary evaluate(const Learner& learner, Environment& environment, con
       }
     };
     std::vector<std::thread> pool;
-    for (std::size_t w = 0; w < workers; ++w) pool.emplace_back(work);
-    for (std::thread& t : pool) t.join();
+    try {
+      for (std::size_t w = 0; w < workers; ++w) pool.emplace_back(work);
+    } catch (...) {
+      // Could not start every worker: the started ones finish the rows (a joinable thread must not be dropped).
+      for (std::thread& t : pool) t.join();
+      if (pool.empty()) throw;
+    }
+    for (std::thread& t : pool) {
+      if (t.joinable()) t.join();
+    }
     if (error) std::rethrow_exception(error);
   }
 

@@ -75,7 +75,8 @@ std::size_t argMaxUntried(std::span<const double> values, std::span<const unsign
     const double v = tried[i] ? std::numeric_limits<double>::quiet_NaN() : values[i];
     const bool above = v > best[k];
     best[k] = above ? v : best[k];
-    first[k] = above ? i : first[k];
+    // (An untried −inf equals the initial best without being above it: it must still set `first`.)
+    first[k] = (above || (v == best[k] && first[k] == n)) ? i : first[k];
     count[k] = above ? 1 : count[k] + (v == best[k] ? 1 : 0);
   };
   std::size_t i = 0;

@@ -10,6 +10,8 @@
 
 #include <QtTest>
 
+#include <limits>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -99,6 +101,19 @@ private slots:
       const std::size_t expected = std::vector<std::size_t>{1, 4, 5}[uniformIndex(mirror, 3)];
       QCOMPARE(pick, expected);
       QCOMPARE(rng(), mirror());  // same RNG state afterwards
+    }
+  }
+
+  void argMaxOverAllMinusInfinityStaysInRange() {
+    // Found in review: untried values all −inf once returned index n.
+    const double inf = std::numeric_limits<double>::infinity();
+    const std::vector<double> values(10, -inf);
+    std::vector<unsigned char> tried(10, 0);
+    tried[0] = 1;
+    for (std::uint64_t seed = 1; seed < 30; ++seed) {
+      Rng rng(seed), mirror(seed);
+      const std::size_t pick = argMaxUntried(values, tried, rng);
+      QCOMPARE(pick, std::size_t{1} + uniformIndex(mirror, 9));
     }
   }
 
