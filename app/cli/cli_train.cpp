@@ -13,6 +13,7 @@
 
 #include <QTextStream>
 
+#include <cmath>
 #include <filesystem>
 
 namespace infosearch::app {
@@ -110,7 +111,10 @@ int runTrain(const QStringList& args) {
   if (verb.isSet("resolution")) {
     nlohmann::json counts = nlohmann::json::array();
     for (double n : parseNumberList(verb.value("resolution"), "--resolution")) {
-      if (n < 1 || n != static_cast<int>(n)) throw UsageError("--resolution: expected positive integers");
+      if (!(n >= 1 && n <= 1e7) || n != std::floor(n)) {
+        throw UsageError("--resolution: expected positive integers, got '" + verb.value("resolution").toStdString() +
+                         "'");
+      }
       counts.push_back(static_cast<int>(n));
     }
     choice.options["resolution"] = counts;
