@@ -191,6 +191,21 @@ void runCase(const Case& c) {
 
 }  // namespace
 
+// The machine's own limit to compare gp_bandwidth with: one thread streaming a 256 MiB array (read + add, the
+// same access pattern as the GP's row pass), best of 5.
+void printMachineBandwidth() {
+  std::vector<double> a(std::size_t{32} << 20, 1.0);
+  std::vector<double> b(a.size(), 2.0);
+  double best = 1e9;
+  for (int repeat = 0; repeat < 5; ++repeat) {
+    const auto start = std::chrono::steady_clock::now();
+    for (std::size_t i = 0; i < a.size(); ++i) a[i] += 0.5 * b[i];
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  const double bytes = 3.0 * sizeof(double) * static_cast<double>(a.size());  // read a, read b, write a
+  std::printf("bench: machine stream_bandwidth_1thread = %.4g GB/s (checksum %g)\n", bytes / best / 1e9, a[12345]);
+}
+
 int main(int argc, char** argv) {
   // Keep freed memory in the process: otherwise every large allocation of the dense reference (and of the
   // learner's per-trial vectors) pays page faults, which would flatter the speed-up.
@@ -211,6 +226,7 @@ int main(int argc, char** argv) {
       {"c_2link_1000x1000_se_0.001", big, KernelType::SquaredExponential, 0.001, 10.0, 300, 0, false},
   };
   const std::string only = argc > 1 ? argv[1] : "";
+  if (only.empty()) printMachineBandwidth();
   for (const Case& c : cases) {
     if (!only.empty() && c.name.rfind(only, 0) != 0) continue;
     std::fflush(stdout);
