@@ -4,3 +4,5 @@ infosearch_library(sim
   PUBLIC_LIBS infosearch::core mujoco::mujoco
   PRIVATE_LIBS PkgConfig::OSMESA ${CMAKE_DL_LIBS})
 target_include_directories(infosearch_sim PRIVATE ${EGL_INCLUDE_DIR})
+# Where the shipped models are in a build tree (EnvironmentFactory::modelDirectory).
+target_compile_definitions(infosearch_sim PRIVATE INFOSEARCH_RESOURCE_DIR="${INFOSEARCH_RESOURCE_DIR}")

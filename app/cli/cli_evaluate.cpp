@@ -1,7 +1,7 @@
 // `evaluate`: the test-set error of a session's model; `test-target`: one target, chosen and executed.
 #include "cli_error.h"
 #include "cli_verbs.h"
-#include "environment_factory.h"
+#include "environment_flags.h"
 #include "session_access.h"
 #include "verb_parser.h"
 

@@ -39,7 +39,7 @@ int exportFunction(const core::Session& session, const VerbParser& verb) {
   }
   const core::SnapshotPtr snapshot = replaySession(session, upTo)->snapshot();
   const std::span<const double> values = pick(*snapshot, what);
-  const core::ParameterSpace& space = snapshot->space;
+  const core::ParameterSpace& space = *snapshot->space;
   const QString path = verb.requiredValue("csv");
   refuseSessionFile(session, path);
   QFile file(path);

@@ -1,6 +1,6 @@
 // `envs`, `strategies`, `presets`: what exists.
 #include "cli_verbs.h"
-#include "environment_factory.h"
+#include "environment_flags.h"
 #include "verb_parser.h"
 
 #include "infosearch/core/kernel.h"

@@ -1,7 +1,7 @@
 // `render`: a logged trial's rollout, drawn offscreen from the top camera, as one PNG or a folder of frames.
 #include "cli_error.h"
 #include "cli_verbs.h"
-#include "environment_factory.h"
+#include "environment_flags.h"
 #include "session_access.h"
 #include "verb_parser.h"
 

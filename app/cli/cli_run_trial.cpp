@@ -1,7 +1,7 @@
 // `run-trial`: execute trials on request and answer in JSON, so other tools can drive our simulator.
 #include "cli_error.h"
 #include "cli_verbs.h"
-#include "environment_factory.h"
+#include "environment_flags.h"
 #include "verb_parser.h"
 
 #include <nlohmann/json.hpp>

@@ -1,7 +1,7 @@
 // `train`: create a session and learn; `resume`: continue a session from its log.
 #include "cli_error.h"
 #include "cli_verbs.h"
-#include "environment_factory.h"
+#include "environment_flags.h"
 #include "interrupt_guard.h"
 #include "session_access.h"
 #include "training_run.h"
@@ -50,13 +50,13 @@ int trainOn(core::Session& session, core::Learner& learner, const VerbParser& ve
   ProgressReporter progress(ProgressReporter::detectMode(verb.isSet("quiet")),
                             learner.config().stopping.maxTrials, learner.countedTrials());
   const InterruptGuard interrupts(*environment);
-  const TrainingOutcome outcome = runTraining(session, learner, *environment, progress, threads);
+  const core::TrainingResult outcome = runTraining(session, learner, *environment, progress, threads);
   if (outcome.degenerateSelections > 0) {
     progress.message(QString("degenerate selections in this run: %1 (fell back to the highest uncertainty)")
                          .arg(outcome.degenerateSelections));
   }
   progress.finish(QString("stopped: %1 after %2 trials (%3 successes, %4 failures); session %5")
-                      .arg(QString::fromStdString(outcome.stopReason))
+                      .arg(QString::fromStdString(outcome.describe()))
                       .arg(outcome.counted).arg(outcome.successes).arg(outcome.failures)
                       .arg(QString::fromStdString(session.directory().string())));
   if (interrupts.interrupted()) {

@@ -1,7 +1,7 @@
 // `transfer`: replay a finished session's successful trials against another environment into a new session.
 #include "cli_error.h"
 #include "cli_verbs.h"
-#include "environment_factory.h"
+#include "environment_flags.h"
 #include "session_access.h"
 #include "verb_parser.h"
 

@@ -1,49 +1,41 @@
 #include "training_run.h"
 
-#include "infosearch/core/test_set.h"
-
 namespace infosearch::app {
 
-TrainingOutcome runTraining(core::Session& session, core::Learner& learner, core::Environment& environment,
-                            ProgressReporter& progress, int threads) {
-  const core::SessionConfig& config = session.config();
-  const core::TestSet tests = core::TestSet::preset(config.testSet);
-  std::size_t successes = 0;
-  std::size_t failures = 0;
-  for (const auto& record : learner.trials()) {
-    successes += record.outcome.isSuccess() ? 1 : 0;
-    failures += record.outcome.isFailure() ? 1 : 0;
+namespace {
+
+// Forwards the loop's events to the progress reporter, counting successes and failures as they come.
+class ProgressObserver final : public core::TrainingObserver {
+public:
+  ProgressObserver(ProgressReporter& progress, const core::Learner& learner) : m_progress(progress) {
+    for (const auto& record : learner.trials()) count(record);
   }
-  // SPEC 2.3: a degenerate selection (zero everywhere untried) is logged; once in the run, then counted at the end.
-  bool degenerateReported = false;
-  learner.setLogSink([&](const std::string& line) {
-    if (degenerateReported) return;
-    degenerateReported = true;
-    progress.message(QString::fromStdString(line) + " (further occurrences are counted, not printed)");
-  });
-  const std::size_t degenerateBefore = learner.degenerateSelections();
-  while (!learner.stopReason()) {
-    const core::TrialRecord record = learner.step(environment);
-    session.appendTrial(record);
-    successes += record.outcome.isSuccess() ? 1 : 0;
-    failures += record.outcome.isFailure() ? 1 : 0;
-    progress.trial(record, learner.countedTrials(), successes, failures, learner.meanUncertainty());
-    if (record.outcome.isUnknown() && record.outcome.reason == core::failure::kAborted) break;
-    if (config.evalEvery > 0 && !record.outcome.isUnknown() && learner.countedTrials() % config.evalEvery == 0) {
-      const core::EvaluationSummary summary = core::evaluate(learner, environment, tests, threads);
-      if (environment.abortRequested()) break;  // its test trials were cut short: not a result worth keeping
-      session.appendEvaluation(summary);
-      progress.evaluation(summary);
-    }
+  void trialRecorded(const core::TrialRecord& record, const core::Learner& learner) override {
+    count(record);
+    m_progress.trial(record, learner.countedTrials(), m_successes, m_failures, learner.meanUncertainty());
   }
-  learner.setLogSink({});
-  TrainingOutcome outcome;
-  outcome.degenerateSelections = learner.degenerateSelections() - degenerateBefore;
-  outcome.stopReason = learner.stopReason() ? core::toString(*learner.stopReason()) : "aborted";
-  outcome.counted = learner.countedTrials();
-  outcome.successes = successes;
-  outcome.failures = failures;
-  return outcome;
+  void evaluationRecorded(const core::EvaluationSummary& summary) override { m_progress.evaluation(summary); }
+  void message(const std::string& line) override { m_progress.message(QString::fromStdString(line)); }
+
+private:
+  void count(const core::TrialRecord& record) {
+    m_successes += record.outcome.isSuccess() ? 1 : 0;
+    m_failures += record.outcome.isFailure() ? 1 : 0;
+  }
+  ProgressReporter& m_progress;
+  std::size_t m_successes = 0;
+  std::size_t m_failures = 0;
+};
+
+}  // namespace
+
+core::TrainingResult runTraining(core::Session& session, core::Learner& learner, core::Environment& environment,
+                                 ProgressReporter& progress, int threads) {
+  ProgressObserver observer(progress, learner);
+  core::TrainingLoop loop(session, learner, environment);
+  core::TrainingOptions options;
+  options.threads = threads;
+  return loop.run(options, &observer);
 }
 
 }  // namespace infosearch::app

@@ -13,22 +13,9 @@
 
 #include <array>
 #include <cmath>
-#include <cmath>
 #include <stdexcept>
 
 namespace infosearch::core {
-
-std::string toString(StopReason reason) {
-  switch (reason) {
-    case StopReason::TrialBudget:
-      return "trial budget reached";
-    case StopReason::UncertaintyThreshold:
-      return "mean uncertainty below threshold";
-    case StopReason::GridExhausted:
-      return "every grid point tried";
-  }
-  return "unknown stop reason";
-}
 
 namespace {
 
@@ -94,6 +81,17 @@ struct Learner::State {
   std::optional<StopReason> stopReason;
   std::function<void(const TrialRecord&)> observer;
   std::function<void(const std::string&)> log;
+
+  // What the previous snapshot shared out, and whether each part changed since (see snapshot()).
+  struct SnapshotCache {
+    std::uint64_t sequence = 0;
+    std::shared_ptr<const ParameterSpace> space;
+    std::shared_ptr<const LearnerConfig> config;
+    SharedField penalty, uncertainty, angle, distance, variance;
+    SharedArray<unsigned char> tried;
+    bool penaltyStale = true, uncertaintyStale = true, taskStale = true, triedStale = true;
+  };
+  mutable SnapshotCache cache;
 
   std::span<const double> uncertaintyVariance() const {
     return uncertaintyModel ? uncertaintyModel->variance() : taskModel.variance();
@@ -197,6 +195,10 @@ const TrialRecord& Learner::record(std::size_t index, const Outcome& outcome) {
     s.refreshUncertainty(outcome.isSuccess());
     s.strategy->observe(TrialFeedback{index, outcome.isFailure(), before, s.meanUncertainty});
     s.updateStopReason();
+    s.cache.triedStale = true;
+    s.cache.penaltyStale = s.cache.penaltyStale || s.penalisation.has_value();
+    s.cache.uncertaintyStale = s.cache.uncertaintyStale || s.uncertaintyModel.has_value() || outcome.isSuccess();
+    s.cache.taskStale = s.cache.taskStale || outcome.isSuccess();
   }
   if (s.observer) s.observer(s.trials.back());
   return s.trials.back();
@@ -208,6 +210,7 @@ std::optional<StopReason> Learner::stopReason() const {
 
 void Learner::setStopping(StoppingConfig stopping) {
   m_state->config.stopping = std::move(stopping);
+  m_state->cache.config.reset();
   m_state->stopReason.reset();
   m_state->updateStopReason();
 }
@@ -246,29 +249,57 @@ std::optional<std::span<const double>> Learner::penalty() const {
 
 SnapshotPtr Learner::snapshot() const {
   const State& s = *m_state;
-  const auto copy = [](std::span<const double> values) { return std::vector<double>(values.begin(), values.end()); };
-  // The selection function the next selectNext() would use (computing scores draws nothing from the RNG).
-  std::vector<double> selection = s.counted < s.space.size()
-                                      ? normaliseOverUntried(s.strategy->scores(s.context()), s.tried)
-                                      : std::vector<double>(s.space.size(), 0.0);
-  return std::make_shared<const Snapshot>(Snapshot{
-      s.space,
-      s.config,
-      s.trials,
-      s.counted,
-      s.successes,
-      s.failures,
-      s.penalisation ? copy(s.penalisation->penalty()) : std::vector<double>{},
-      s.uncertainty.vector(),
-      std::move(selection),
-      copy(s.taskModel.mean(0)),
-      copy(s.taskModel.mean(1)),
-      copy(s.taskModel.variance()),
-      s.tried,
-      s.meanUncertainty,
-      s.lastDegenerate,
-      s.stopReason ? std::optional<std::string>(toString(*s.stopReason)) : std::nullopt,
-  });
+  State::SnapshotCache& c = s.cache;
+  const auto copy = [](std::span<const double> values) {
+    return SharedField(std::vector<double>(values.begin(), values.end()));
+  };
+  if (!c.space) c.space = std::make_shared<const ParameterSpace>(s.space);
+  if (!c.config) c.config = std::make_shared<const LearnerConfig>(s.config);
+  if (c.penaltyStale) c.penalty = s.penalisation ? copy(s.penalisation->penalty()) : SharedField();
+  if (c.uncertaintyStale) c.uncertainty = SharedField(s.uncertainty.vector());
+  if (c.taskStale) {
+    c.angle = copy(s.taskModel.mean(0));
+    c.distance = copy(s.taskModel.mean(1));
+    c.variance = copy(s.taskModel.variance());
+  }
+  if (c.triedStale) c.tried = SharedArray<unsigned char>(s.tried);
+  c.penaltyStale = c.uncertaintyStale = c.taskStale = c.triedStale = false;
+
+  // The selection function the next selectNext() would use, and the point it would pick: computing scores draws
+  // nothing from the RNG, and the pick is made with a copy of it, so the learner's sequence is untouched.
+  std::vector<double> selection(s.space.size(), 0.0);
+  std::optional<std::size_t> nextPick;
+  if (s.counted < s.space.size()) {
+    const SelectionContext context = s.context();
+    const std::vector<double> scores = s.strategy->scores(context);
+    selection = normaliseOverUntried(scores, s.tried);
+    if (!s.stopReason) {
+      Rng rng = s.rng;
+      nextPick = hasUntriedMass(scores, s.tried) ? s.strategy->pick(context, scores, rng)
+                                                 : argMaxUntried(s.uncertainty.values(), s.tried, rng);
+    }
+  }
+  auto snapshot = std::make_shared<Snapshot>();
+  snapshot->sequence = ++c.sequence;
+  snapshot->space = c.space;
+  snapshot->config = c.config;
+  snapshot->trials = s.trials;
+  snapshot->counted = s.counted;
+  snapshot->successes = s.successes;
+  snapshot->failures = s.failures;
+  if (!s.trials.empty()) snapshot->lastIndex = s.trials.back().index;
+  snapshot->nextPick = nextPick;
+  snapshot->penalisation = c.penalty;
+  snapshot->uncertainty = c.uncertainty;
+  snapshot->selection = SharedField(std::move(selection));
+  snapshot->angle = c.angle;
+  snapshot->distance = c.distance;
+  snapshot->modelVariance = c.variance;
+  snapshot->tried = c.tried;
+  snapshot->meanUncertainty = s.meanUncertainty;
+  snapshot->selectionDegenerate = s.lastDegenerate;
+  snapshot->stopReason = s.stopReason;
+  return snapshot;
 }
 
 InverseResult Learner::invert(const Target& target) const {

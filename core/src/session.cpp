@@ -190,7 +190,10 @@ std::unique_ptr<Learner> Session::replay(std::optional<std::size_t> upToTrial) c
     const TrialRecord& logged = trials[k];
     const bool transferred =
         inTransferPrefix && logged.outcome.extras.contains(TransferOrigin::kSourceTrialExtra);
-    if (!transferred) {
+    // A manual trial (a user's "run this trial") was chosen by hand, not by the selection, so it is recorded as
+    // logged; the selection's RNG was not used for it either.
+    const bool manual = logged.outcome.extras.value(Session::kManualTrialExtra, false) == true;
+    if (!transferred && !manual) {
       inTransferPrefix = false;
       std::size_t picked = 0;
       try {

@@ -57,7 +57,16 @@ void StrikerEnvironment::releaseData(mjData* data) {
 }
 
 core::Outcome StrikerEnvironment::execute(std::span<const double> parameters, std::optional<core::Target> target) {
-  return run(parameters, target, 0, nullptr);
+  if (!m_rolloutObserver) return run(parameters, target, 0, nullptr);
+  const Rollout recorded = rollout(parameters, target, m_observerStride);
+  m_rolloutObserver(recorded);
+  return recorded.outcome;
+}
+
+void StrikerEnvironment::setRolloutObserver(RolloutObserver observer, int frameStride) {
+  if (frameStride < 1) throw std::invalid_argument("StrikerEnvironment::setRolloutObserver: frameStride must be >= 1");
+  m_rolloutObserver = std::move(observer);
+  m_observerStride = frameStride;
 }
 
 Rollout StrikerEnvironment::rollout(std::span<const double> parameters, std::optional<core::Target> target,

@@ -109,9 +109,9 @@ private slots:
           replayed.record(t.index, t.outcome);
         }
         const SnapshotPtr a = original.snapshot(), b = replayed.snapshot();
-        QCOMPARE(a->selection, b->selection);
-        QCOMPARE(a->penalisation, b->penalisation);
-        QCOMPARE(a->angle, b->angle);
+        QCOMPARE(a->selection.vector(), b->selection.vector());
+        QCOMPARE(a->penalisation.vector(), b->penalisation.vector());
+        QCOMPARE(a->angle.vector(), b->angle.vector());
         QVERIFY(replayed.stopReason() == StopReason::TrialBudget);
       }
     }
@@ -123,7 +123,7 @@ private slots:
     while (!learner.stopReason()) learner.step(environment);
     const SnapshotPtr snap = learner.snapshot();
     const std::size_t m = environment.space().size();
-    QCOMPARE(snap->space, environment.space());
+    QCOMPARE(*snap->space, environment.space());
     QCOMPARE(snap->trials.size(), std::size_t{25});
     QCOMPARE(snap->counted, std::size_t{25});
     QCOMPARE(snap->successes + snap->failures, std::size_t{25});
@@ -148,7 +148,7 @@ private slots:
       const double expected = snap->tried[i] ? 0.0 : (1.0 - snap->penalisation[i]) * snap->uncertainty[i] / mass;
       QVERIFY(std::abs(snap->selection[i] - expected) < 1e-15);
     }
-    QCOMPARE(snap->stopReason.value_or(""), std::string("trial budget reached"));
+    QVERIFY(snap->stopReason == StopReason::TrialBudget);
     // A snapshot does not move the RNG: selecting after it equals selecting without it.
     Learner a(environment.space(), strikerConfig(3, 10)), b(environment.space(), strikerConfig(3, 10));
     for (int k = 0; k < 10; ++k) {
@@ -165,7 +165,7 @@ private slots:
     Learner learner(environment.space(), config);
     while (!learner.stopReason()) learner.step(environment);
     const SnapshotPtr snap = learner.snapshot();
-    QCOMPARE(snap->uncertainty, snap->modelVariance);  // the task model's own variance
+    QCOMPARE(snap->uncertainty.vector(), snap->modelVariance.vector());  // the task model's own variance
     config.uncertaintyInputs = UncertaintyInputs::AllTrials;
     config.uncertaintyMeasure = UncertaintyMeasure::StandardDeviation;
     Learner all(environment.space(), config);

@@ -99,6 +99,32 @@ class TestSession : public QObject {
   Q_OBJECT
 
 private slots:
+  // A trial chosen by hand (extras "manual") is replayed without the selection check, and the trials after it
+  // replay bit-identically; the same line without the mark is a divergence.
+  void manualTrialsReplay() {
+    QTemporaryDir tmp;
+    const fs::path dir = pathOf(tmp) / "manual";
+    AnalyticStriker environment;
+    Session session = Session::create(dir, makeConfig(environment, 20));
+    Learner learner(session.config().space, session.config().learner);
+    for (int k = 0; k < 5; ++k) session.appendTrial(learner.step(environment));
+    std::size_t chosen = 0;
+    while (learner.snapshot()->tried[chosen] || chosen == *learner.snapshot()->nextPick) ++chosen;
+    Outcome outcome = environment.execute(environment.space().values(chosen));
+    outcome.extras[Session::kManualTrialExtra] = true;
+    session.appendTrial(learner.record(chosen, outcome));
+    for (int k = 0; k < 5; ++k) session.appendTrial(learner.step(environment));
+    const std::string difference = snapshotDifference(*Session::open(dir).replay()->snapshot(), *learner.snapshot());
+    QVERIFY2(difference.empty(), difference.c_str());
+
+    std::string lines = readBytes(dir / "trials.jsonl");
+    const std::string mark = "\"manual\":true";
+    QVERIFY(lines.find(mark) != std::string::npos);
+    lines.replace(lines.find(mark), mark.size(), "\"manuel\":true");
+    writeBytes(dir / "trials.jsonl", lines);
+    QVERIFY(errorOf([&] { (void)Session::open(dir).replay(); }).contains("session diverged at trial 6"));
+  }
+
   void crashMidLineThenResumeIsBitIdentical() {
     QTemporaryDir tmp;
     const fs::path dir = pathOf(tmp);

@@ -196,7 +196,7 @@ private slots:
     QVERIFY(learner->stopReason() == StopReason::TrialBudget);
     QCOMPARE(learner->countedTrials(), std::size_t{60});
     const SnapshotPtr snap = learner->snapshot();
-    QCOMPARE(snap->stopReason.value_or(""), toString(StopReason::TrialBudget));
+    QVERIFY(snap->stopReason == StopReason::TrialBudget);
     const double mass = std::accumulate(snap->selection.begin(), snap->selection.end(), 0.0);
     QVERIFY2(std::abs(mass - 1.0) < 1e-9 || snap->selectionDegenerate, qPrintable(QString::number(mass)));
     for (std::size_t i : first) QCOMPARE(snap->selection[i], 0.0);
@@ -219,7 +219,7 @@ private slots:
     QVERIFY(learner->stopReason() == StopReason::UncertaintyThreshold);
     QVERIFY(learner->countedTrials() < 100);
     QVERIFY(learner->meanUncertainty() < 0.6);
-    QCOMPARE(learner->snapshot()->stopReason.value_or(""), std::string("mean uncertainty below threshold"));
+    QVERIFY(learner->snapshot()->stopReason == StopReason::UncertaintyThreshold);
   }
 
   void stopsWhenGridExhausted_data() { addStrategyRows(); }

@@ -110,6 +110,25 @@ private slots:
     QCOMPARE(stopped.frames.back().controlStep, stopped.outcome.extras.at("step").get<int>() + 1);
   }
 
+  // The execution observer sees the very trial execute() ran: the same outcome, and the frames a rollout records.
+  void rolloutObserverSeesEachExecution() {
+    auto env = load("reacher2");
+    std::vector<infosearch::sim::Rollout> seen;
+    env->setRolloutObserver([&](const infosearch::sim::Rollout& r) { seen.push_back(r); }, 10);
+    const Outcome hit = env->execute(kHit2);
+    const Outcome wall = env->execute(kWall2);
+    QCOMPARE(seen.size(), size_t(2));
+    QVERIFY(bitIdentical(seen[0].outcome, hit));
+    QVERIFY(bitIdentical(seen[1].outcome, wall));
+    const auto direct = env->rollout(kHit2, std::nullopt, 10);
+    QCOMPARE(seen[0].frames.size(), direct.frames.size());
+    QCOMPARE(seen[0].frames.back().qpos, direct.frames.back().qpos);
+    env->setRolloutObserver({});
+    QVERIFY(bitIdentical(env->execute(kHit2), hit));
+    QCOMPARE(seen.size(), size_t(2));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, env->setRolloutObserver({}, 0));
+  }
+
   void concurrentExecutionMatchesSequential() {
     auto env = load("reacher2");
     QVERIFY(env->concurrentExecution());

@@ -48,15 +48,13 @@ inline std::string snapshotDifference(const core::Snapshot& a, const core::Snaps
   }
   if (a.counted != b.counted) return "counted " + std::to_string(a.counted) + " vs " + std::to_string(b.counted);
   if (a.successes != b.successes || a.failures != b.failures) return "success/failure counts differ";
-  const std::pair<const char*, std::pair<const std::vector<double>*, const std::vector<double>*>> vectors[] = {
-      {"penalisation", {&a.penalisation, &b.penalisation}}, {"uncertainty", {&a.uncertainty, &b.uncertainty}},
-      {"selection", {&a.selection, &b.selection}},          {"angle", {&a.angle, &b.angle}},
-      {"distance", {&a.distance, &b.distance}},             {"modelVariance", {&a.modelVariance, &b.modelVariance}},
-  };
-  for (const auto& [name, pair] : vectors) {
-    if (const std::string d = detail::vectorDifference(name, *pair.first, *pair.second); !d.empty()) return d;
+  for (const core::GridFunction function : core::kGridFunctions) {
+    const std::string name = core::toString(function);
+    const std::string d = detail::vectorDifference(name.c_str(), a.field(function).vector(), b.field(function).vector());
+    if (!d.empty()) return d;
   }
-  if (a.tried != b.tried) return "tried flags differ";
+  if (a.tried.vector() != b.tried.vector()) return "tried flags differ";
+  if (a.nextPick != b.nextPick) return "nextPick differs";
   if (!detail::sameBits(a.meanUncertainty, b.meanUncertainty)) return "meanUncertainty differs";
   if (a.selectionDegenerate != b.selectionDegenerate) return "selectionDegenerate differs";
   if (a.stopReason != b.stopReason) return "stopReason differs";

@@ -1,4 +1,4 @@
-// The learning loop (SPEC 2.5). One Learner owns the parameter space, the uncertainty GP (all trials or
+// The learner (docs/method.md, "one learning step"). One Learner owns the parameter space, the uncertainty GP (all trials or
 // successes), the task-model GP over successful trials with two outputs (θ, L), the penalisation, a strategy and
 // one seeded RNG. step() = select → execute → record → update.
 //
@@ -24,9 +24,6 @@
 #include <vector>
 
 namespace infosearch::core {
-
-enum class StopReason { TrialBudget, UncertaintyThreshold, GridExhausted };
-std::string toString(StopReason reason);  // "trial budget reached", "mean uncertainty below threshold", ...
 
 class Learner {
 public:
@@ -54,7 +51,8 @@ public:
   const LearnerConfig& config() const;
   double meanUncertainty() const;
 
-  // The current state, copied (O(M)).
+  // The current state. Grid fields that did not change since this learner's previous snapshot are shared with
+  // it; the others are copied (O(M) each), so call this only when someone will look at the result.
   SnapshotPtr snapshot() const;
   // Chooses parameters for a target from the current models (SPEC 2.6).
   InverseResult invert(const Target& target) const;

@@ -45,6 +45,10 @@ public:
 
 class Session {
 public:
+  // extras["manual"] = true marks a trial a user chose by hand (the GUI's "run this trial"): replay() records it
+  // without re-running the selection, which did not choose it (docs/sessions.md).
+  static constexpr const char* kManualTrialExtra = "manual";
+
   static Session create(const std::filesystem::path& directory, const SessionConfig& config, bool force = false);
   static Session open(const std::filesystem::path& directory);
   ~Session();

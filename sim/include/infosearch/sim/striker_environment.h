@@ -18,6 +18,7 @@
 #include "infosearch/sim/table_plane_mapping.h"
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -52,6 +53,13 @@ public:
   // Runs the trial as execute() does and also records the state every `frameStride` control steps.
   Rollout rollout(std::span<const double> parameters, std::optional<core::Target> target = std::nullopt,
                   int frameStride = 1);
+  // An observer on execution, so a viewer can animate a trial that just ran without simulating it again: when set,
+  // every execute() also records the state every `frameStride` control steps and, after the trial, hands the
+  // rollout to `observer` on the thread that executed it (test-set evaluation may run on several threads at once,
+  // so the observer must be thread-safe). Set or clear it only while no execute() runs.
+  using RolloutObserver = std::function<void(const Rollout& rollout)>;
+  void setRolloutObserver(RolloutObserver observer, int frameStride = 2);
+
   // The scene at the start pose (with the target marker placed when given), for a still picture.
   SimState initialState(std::optional<core::Target> target = std::nullopt) const;
 
@@ -83,7 +91,9 @@ private:
   core::ParameterSpace m_space;
   std::string m_name;
   std::mutex m_poolMutex;
-  std::vector<mjData*> m_pool;  // idle mjData, one per thread that has run a trial at the same time
+  std::vector<mjData*> m_pool;
+  RolloutObserver m_rolloutObserver;
+  int m_observerStride = 2;  // idle mjData, one per thread that has run a trial at the same time
 };
 
 }  // namespace infosearch::sim

@@ -1,0 +1,43 @@
+#include "environment_flags.h"
+
+#include "cli_error.h"
+
+#include "infosearch/sim/environment_catalog.h"
+
+#include <filesystem>
+
+namespace infosearch::app {
+
+EnvironmentChoice environmentChoiceFromFlags(const std::string& name, const std::string& file,
+                                             const std::string& fallback) {
+  EnvironmentChoice choice;
+  if (!file.empty()) {
+    choice.name = sim::EnvironmentFactory::kUserModel;
+    choice.options["model_file"] = std::filesystem::absolute(file).string();
+  } else if (!name.empty() || !fallback.empty()) {
+    choice.name = name.empty() ? fallback : name;
+  } else {
+    throw UsageError("--env NAME or --env-file FILE.xml is required");
+  }
+  return choice;
+}
+
+std::vector<std::pair<std::string, std::string>> environmentCatalog() {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& entry : sim::EnvironmentCatalog::entries()) out.emplace_back(entry.name, entry.description);
+  return out;
+}
+
+std::unique_ptr<sim::StrikerEnvironment> createEnvironment(const EnvironmentChoice& choice) {
+  try {
+    return sim::EnvironmentFactory::create(choice);
+  } catch (const sim::EnvironmentError& error) {
+    throw UsageError(error.what());
+  }
+}
+
+std::unique_ptr<sim::StrikerEnvironment> createEnvironment(const core::SessionConfig& config) {
+  return createEnvironment(EnvironmentChoice{config.environment, config.environmentOptions});
+}
+
+}  // namespace infosearch::app

@@ -1,0 +1,30 @@
+// The CLI's side of environments: --env / --env-file flags → sim::EnvironmentChoice, and creation with errors as
+// UsageError (exit 2). The factory itself is sim::EnvironmentFactory, shared with the GUI.
+#pragma once
+
+#include "infosearch/core/session_config.h"
+#include "infosearch/sim/environment_factory.h"
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace infosearch::app {
+
+using sim::EnvironmentChoice;
+
+// From the --env NAME / --env-file FILE flags (the file wins; it is made absolute so the session can find it
+// again from anywhere). Empty strings mean "not given"; `fallback` is used when neither is; with no fallback
+// either, throws UsageError.
+EnvironmentChoice environmentChoiceFromFlags(const std::string& name, const std::string& file,
+                                             const std::string& fallback = {});
+
+// (name, one-line description) of every environment that can be created by name.
+std::vector<std::pair<std::string, std::string>> environmentCatalog();
+
+// sim::EnvironmentFactory::create with its errors as UsageError.
+std::unique_ptr<sim::StrikerEnvironment> createEnvironment(const EnvironmentChoice& choice);
+std::unique_ptr<sim::StrikerEnvironment> createEnvironment(const core::SessionConfig& config);
+
+}  // namespace infosearch::app
