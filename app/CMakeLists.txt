@@ -7,3 +7,19 @@ target_compile_definitions(infosearch-cli PRIVATE
   INFOSEARCH_VERSION="${PROJECT_VERSION}"
   INFOSEARCH_RESOURCE_DIR="${INFOSEARCH_RESOURCE_DIR}")
 install(TARGETS infosearch-cli RUNTIME DESTINATION bin)
+
+# The desktop application: its classes in a static library (the GUI tests link it), a thin main().
+file(GLOB INFOSEARCH_STUDIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.h)
+list(FILTER INFOSEARCH_STUDIO_SOURCES EXCLUDE REGEX ".*/gui/main\\.cpp$")
+add_library(infosearch_studio STATIC ${INFOSEARCH_STUDIO_SOURCES})
+add_library(infosearch::studio ALIAS infosearch_studio)
+target_include_directories(infosearch_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gui)
+target_link_libraries(infosearch_studio PUBLIC infosearch::core infosearch::sim infosearch::widgets
+  Qt6::Widgets Qt6::Charts Qt6::Svg Qt6::Concurrent)
+set_target_properties(infosearch_studio PROPERTIES AUTOMOC ON)
+infosearch_set_warnings(infosearch_studio)
+infosearch_set_sanitizers(infosearch_studio)
+target_compile_definitions(infosearch_studio PRIVATE INFOSEARCH_VERSION="${PROJECT_VERSION}")
+
+infosearch_executable(infosearch SOURCES gui/main.cpp LIBS infosearch::studio)
+install(TARGETS infosearch RUNTIME DESTINATION bin)

@@ -1,0 +1,147 @@
+// The learning side of the application, on its own thread: the session, its Learner, its Environment, the
+// one TrainingLoop and the offscreen renderer all live in the thread this object is moved to. The GUI talks to
+// it only by queued calls (the public slots, via QMetaObject::invokeMethod or queued connections) and hears from
+// it only by queued signals; no widget touches the learner.
+//
+// Between trials the worker returns to its event loop, so commands are served while it trains: start() runs one
+// trial per event-loop turn. pause() stops between trials; stop() also aborts the trial in flight (recorded as
+// unknown, repeated on resume). Snapshots are produced only when asked for (requestSnapshot, latest wins), so a
+// 1000×1000 session is not copied after every trial; the same for arena frames in "fast" mode.
+//
+// Thread rule: requestSnapshot(), requestFrame() and abortTrial() may be called from any thread; every other
+// member runs on the worker's thread (call the slots queued).
+#pragma once
+
+#include "arena_frame.h"
+#include "arena_geometry.h"
+#include "test_report.h"
+
+#include "infosearch/core/evaluation.h"
+#include "infosearch/core/session.h"
+#include "infosearch/core/snapshot.h"
+#include "infosearch/core/training_loop.h"
+
+#include <QObject>
+#include <QString>
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <vector>
+
+namespace infosearch::sim {
+class OffscreenRenderer;
+class StrikerEnvironment;
+struct Rollout;
+}  // namespace infosearch::sim
+
+namespace infosearch::app {
+
+// What the GUI needs to know of a session it opened.
+struct SessionInfo {
+  QString directory;
+  core::SessionConfig config;
+  std::vector<core::EvaluationSummary> evaluations;  // as logged
+  std::size_t loggedTrials = 0;
+  std::shared_ptr<const ArenaGeometry> geometry;      // null when the scene has no top camera
+  QStringList warnings;                               // e.g. a torn last line skipped
+};
+
+class LearningWorker : public QObject {
+  Q_OBJECT
+public:
+  enum class Speed { Fast, RealTime };
+  Q_ENUM(Speed)
+  enum class State { NoSession, Idle, Running, Finished };
+  Q_ENUM(State)
+
+  // Arena images are rendered at this size.
+  static constexpr int kArenaWidth = 640;
+  static constexpr int kArenaHeight = 480;
+
+  explicit LearningWorker(QObject* parent = nullptr);
+  ~LearningWorker() override;
+
+  // Thread-safe. The next snapshot is published after the trial in flight, or at once when idle.
+  void requestSnapshot();
+  // Thread-safe. In fast mode, the next trial's last frame is rendered and sent (real-time mode sends every frame).
+  void requestFrame();
+  // Thread-safe: cuts the trial in flight short (it is logged as unknown and repeated on resume).
+  void abortTrial();
+
+public slots:
+  void openSession(const QString& directory);
+  void createSession(const QString& directory, const infosearch::core::SessionConfig& config);
+  void closeSession();
+  void start();
+  void pause();
+  void step();
+  void stop();
+  // Starts over: a new session with the same config in a new directory beside this one (nothing is deleted).
+  void reset();
+  void setSpeed(infosearch::app::LearningWorker::Speed speed);
+  void setTrialBudget(int trials);
+  void runTestSet();
+  void testTarget(double angleDeg, double distanceCm);
+  // Executes grid point `index` as a manual trial, logged as such (docs/sessions.md).
+  void runTrial(qulonglong index);
+  // The state after logged trial `trial` (0 = before any), rebuilt by replay: sent as scrubbed().
+  void scrubTo(int trial);
+  // Transfers this (finished) session into environment `environment`: replays its successful trials there into a
+  // new session in `directory` (docs/method.md, transfer), then opens it.
+  void transferTo(const QString& environment, const QString& directory);
+  // Renders logged trial `trial` (1-based) and sends its frames (for a click in the trial table).
+  void showTrial(int trial);
+
+signals:
+  void sessionOpened(const infosearch::app::SessionInfo& info);
+  void snapshotReady(const infosearch::core::SnapshotPtr& snapshot);
+  void scrubbed(const infosearch::core::SnapshotPtr& snapshot, int trial);
+  void framesReady(const QVector<infosearch::app::ArenaFrame>& frames);
+  void evaluationReady(const infosearch::core::EvaluationSummary& summary);
+  void testDone(const infosearch::app::TestReport& report);
+  void stateChanged(infosearch::app::LearningWorker::State state, const QString& message);
+  void failed(const QString& message);
+
+private:
+  class Observer;
+  void runNext();
+  void afterTrial(const core::TrainingResult& result);
+  void publishSnapshot(bool force);
+  void publishPending();
+  void adopt(core::Session session, std::unique_ptr<core::Learner> learner,
+             std::unique_ptr<sim::StrikerEnvironment> environment);
+  sim::OffscreenRenderer& renderer();
+  int frameStride() const;
+  void installRolloutObserver();
+  QVector<ArenaFrame> framesOf(const sim::Rollout& rollout, std::optional<core::Target> target, QString caption,
+                               bool animate);
+  void setState(State state, const QString& message);
+  bool requireSession();
+
+  std::optional<core::Session> m_session;
+  std::unique_ptr<core::Learner> m_learner;
+  std::unique_ptr<sim::StrikerEnvironment> m_environment;
+  std::unique_ptr<core::TrainingLoop> m_loop;
+  std::unique_ptr<Observer> m_observer;
+  std::unique_ptr<sim::OffscreenRenderer> m_renderer;
+  std::shared_ptr<const ArenaGeometry> m_geometry;
+  core::StopToken m_stop;
+  bool m_running = false;
+  Speed m_speed = Speed::Fast;
+  State m_state = State::NoSession;
+
+  std::atomic<bool> m_snapshotWanted{false};
+  std::atomic<bool> m_frameWanted{false};
+  std::mutex m_rolloutMutex;
+  std::unique_ptr<sim::Rollout> m_lastRollout;  // the environment's last execute(), from its rollout observer
+  std::atomic<sim::StrikerEnvironment*> m_abortTarget{nullptr};
+};
+
+}  // namespace infosearch::app
+
+Q_DECLARE_METATYPE(infosearch::app::SessionInfo)
+Q_DECLARE_METATYPE(infosearch::core::SnapshotPtr)
+Q_DECLARE_METATYPE(infosearch::core::EvaluationSummary)
+Q_DECLARE_METATYPE(infosearch::core::SessionConfig)

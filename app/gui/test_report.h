@@ -1,0 +1,30 @@
+// The result of one test against a target (a click on the arena, a typed target): what the inverse model chose,
+// what happened, and the error. Plain values, sent from the learning worker to the GUI.
+#pragma once
+
+#include "infosearch/core/inverse_model.h"
+#include "infosearch/core/outcome.h"
+
+#include <QMetaType>
+#include <QString>
+
+#include <cstddef>
+#include <vector>
+
+namespace infosearch::app {
+
+struct TestReport {
+  core::Target target;
+  core::InverseResult choice;     // choice.reachable false: nothing was executed
+  std::vector<double> parameters; // of choice.index
+  core::Outcome outcome;
+  double error = 0.0;             // cm between target and achieved position (successes only)
+  std::size_t afterTrial = 0;     // counted trials of the model that was inverted
+
+  // One line for the status area, e.g. "target θ −20.0°, L 25.0 cm → achieved θ −18.2°, L 24.1 cm: error 1.9 cm".
+  QString describe() const;
+};
+
+}  // namespace infosearch::app
+
+Q_DECLARE_METATYPE(infosearch::app::TestReport)
