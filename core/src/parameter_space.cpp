@@ -42,11 +42,19 @@ ParameterSpace::ParameterSpace(std::vector<Dimension> dimensions) : m_dims(std::
 
 std::vector<int> ParameterSpace::multiIndex(std::size_t index) const {
   std::vector<int> out(m_dims.size());
+  multiIndex(index, out);
+  return out;
+}
+
+void ParameterSpace::multiIndex(std::size_t index, std::span<int> out) const {
+  if (out.size() != m_dims.size()) {
+    throw std::invalid_argument("parameter space: multi-index buffer has " + std::to_string(out.size()) +
+                                " entries, the space has " + std::to_string(m_dims.size()) + " dimensions");
+  }
   for (std::size_t d = 0; d < m_dims.size(); ++d) {
     out[d] = static_cast<int>(index / m_strides[d]);
     index %= m_strides[d];
   }
-  return out;
 }
 
 std::size_t ParameterSpace::index(std::span<const int> multiIndex) const {

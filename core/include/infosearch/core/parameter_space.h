@@ -37,7 +37,13 @@ public:
   const Dimension& dimension(std::size_t d) const { return m_dims[d]; }
   const std::vector<Dimension>& allDimensions() const { return m_dims; }
 
+  // Distance in flat index between neighbouring values of dimension d (the last dimension has stride 1).
+  std::size_t stride(std::size_t d) const { return m_strides[d]; }
+
   std::vector<int> multiIndex(std::size_t index) const;
+  // The same without allocating: writes one value index per dimension into `out`, which must hold dimensions()
+  // entries (throws std::invalid_argument otherwise).
+  void multiIndex(std::size_t index, std::span<int> out) const;
   std::size_t index(std::span<const int> multiIndex) const;  // throws std::out_of_range
   std::vector<double> values(std::size_t index) const;
   double value(std::size_t index, std::size_t d) const;
