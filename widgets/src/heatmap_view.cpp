@@ -289,6 +289,7 @@ void HeatmapView::setImage(QImage image, double lo, double hi, HeatmapAxis x, He
   m_lo = lo;
   m_hi = hi;
   m_hasRange = std::isfinite(lo) && std::isfinite(hi) && lo <= hi;
+  m_hasNaN = std::any_of(m_values.begin(), m_values.end(), [](double v) { return v != v; });
   m_scaledFor = {};
   invalidateLayout();
 }
@@ -312,24 +313,29 @@ void HeatmapView::clear() {
   m_image = QImage();
   m_markers.clear();
   m_hasRange = false;
+  m_hasNaN = false;
   m_hoverText.clear();
   m_scaledFor = {};
   invalidateLayout();
 }
 
 void HeatmapView::remap() {
+  // One pass for the finite range and whether any cell is NaN (the subtitle says what grey means).
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -lo;
+  bool nan = false;
+  for (const double v : m_values) {
+    nan = nan || v != v;
+    if (!std::isfinite(v)) continue;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  m_hasNaN = nan;
   if (m_fixedRange) {
     m_lo = m_fixedRange->first;
     m_hi = m_fixedRange->second;
     m_hasRange = true;
   } else {
-    double lo = std::numeric_limits<double>::infinity();
-    double hi = -lo;
-    for (const double v : m_values) {
-      if (!std::isfinite(v)) continue;
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
-    }
     m_hasRange = lo <= hi;
     m_lo = m_hasRange ? lo : 0.0;
     m_hi = m_hasRange ? hi : 1.0;
@@ -443,9 +449,7 @@ QString HeatmapView::rangeText() const {
   if (!m_hasRange) return name + QStringLiteral(": no finite values");
   QString text = name + QStringLiteral(": ") + formatRange(m_lo, m_hi);
   if (m_fixedRange) text += QStringLiteral(" (fixed)");
-  if (std::any_of(m_values.begin(), m_values.end(), [](double v) { return std::isnan(v); })) {
-    text += QStringLiteral(", grey = no value");
-  }
+  if (m_hasNaN) text += QStringLiteral(", grey = no value");
   return text;
 }
 
@@ -570,11 +574,41 @@ void HeatmapView::paintEvent(QPaintEvent*) {
     p.setClipRect(map.adjusted(-12, -12, 12, 12));
     p.setRenderHint(QPainter::Antialiasing);
     const double r = std::clamp(0.36 * std::min(cw, ch), 3.5, 8.0);
-    for (const HeatmapMarker& m : m_markers) {
-      if (m.column < 0 || m.row < 0 || m.column >= m_columns || m.row >= m_rows) continue;
-      const QPointF c = cellCentre(m.column, m.row);
-      const QRectF cell(c.x() - cw / 2, c.y() - ch / 2, cw, ch);
-      drawMarker(p, c, r, cell, m.kind, m.projected);
+    const qreal dpr = devicePixelRatioF();
+    if (r != m_spriteRadius || dpr != m_spriteDpr) {
+      // One pre-rendered image per marker kind (solid and projected), so hundreds of trials cost a blit each.
+      const int side = static_cast<int>(std::ceil(2.0 * (1.35 * r + 3.0)));
+      for (int k = 0; k < 5; ++k) {
+        for (int projected = 0; projected < 2; ++projected) {
+          QImage sprite((QSizeF(side, side) * dpr).toSize(), QImage::Format_ARGB32_Premultiplied);
+          sprite.setDevicePixelRatio(dpr);
+          sprite.fill(Qt::transparent);
+          QPainter sp(&sprite);
+          sp.setRenderHint(QPainter::Antialiasing);
+          const QPointF centre(side / 2.0, side / 2.0);
+          drawMarker(sp, centre, r, QRectF(), static_cast<Kind>(k), projected != 0);
+          m_sprites[static_cast<std::size_t>(2 * k + projected)] = sprite;
+        }
+      }
+      m_spriteRadius = r;
+      m_spriteDpr = dpr;
+    }
+    // Trials first, then the next pick and the selection on top of them.
+    for (const bool highlights : {false, true}) {
+      for (const HeatmapMarker& m : m_markers) {
+        if (m.column < 0 || m.row < 0 || m.column >= m_columns || m.row >= m_rows) continue;
+        const bool highlight = m.kind == Kind::NextPick || m.kind == Kind::Selected;
+        if (highlight != highlights) continue;
+        const QPointF c = cellCentre(m.column, m.row);
+        if (m.kind == Kind::Selected) {
+          drawMarker(p, c, r, QRectF(c.x() - cw / 2, c.y() - ch / 2, cw, ch), m.kind, m.projected);
+          continue;
+        }
+        const QImage& sprite =
+            m_sprites[static_cast<std::size_t>(2 * static_cast<int>(m.kind) + (m.projected ? 1 : 0))];
+        const double half = sprite.width() / dpr / 2.0;
+        p.drawImage(QPointF(std::round((c.x() - half) * dpr) / dpr, std::round((c.y() - half) * dpr) / dpr), sprite);
+      }
     }
     p.restore();
 

@@ -15,6 +15,7 @@
 #include <QString>
 #include <QWidget>
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -127,10 +128,14 @@ private:
   double m_lo = 0.0;
   double m_hi = 1.0;
   bool m_hasRange = false;  // false: no finite value to show
+  bool m_hasNaN = false;    // some cell of m_values is NaN
   std::optional<std::pair<double, double>> m_fixedRange;
   std::vector<HeatmapMarker> m_markers;
   QString m_hoverText;
   mutable std::optional<Layout> m_layout;
+  mutable std::array<QImage, 10> m_sprites;  // marker images: 2 × kind + projected, for m_spriteRadius
+  mutable double m_spriteRadius = -1.0;
+  mutable qreal m_spriteDpr = 0.0;
 };
 
 }  // namespace infosearch::widgets
