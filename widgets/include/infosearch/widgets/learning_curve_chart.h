@@ -1,0 +1,84 @@
+// Learning curves of one or more runs: the mean test error (cm) over trials with a ±1 std band on the left axis
+// and the number of failed tests (dashed) on the right axis, one colour per run. A live run is updated in place
+// with setRun() as its evaluations arrive; the legend keeps its order and the run keeps its colour.
+//
+// Evaluations whose mean is NaN (every test failed) leave a gap in the error line and band, because the curve is
+// drawn as one line series per stretch of finite means; they still appear in the failed-tests line.
+//
+// GUI thread only, like every widget.
+#pragma once
+
+#include "infosearch/core/evaluation.h"
+
+#include <QColor>
+#include <QString>
+#include <QtCharts/QChartView>
+
+#include <map>
+#include <vector>
+
+QT_BEGIN_NAMESPACE
+class QAreaSeries;
+class QLineSeries;
+class QValueAxis;
+QT_END_NAMESPACE
+
+namespace infosearch::widgets {
+
+class LearningCurveChart : public QChartView {
+  Q_OBJECT
+public:
+  explicit LearningCurveChart(QWidget* parent = nullptr);
+  ~LearningCurveChart() override;
+
+  // Adds a run (label e.g. "informed · SE 0.001 · cov 10 · seed 1") and returns its id (never reused).
+  int addRun(QString label, std::vector<core::EvaluationSummary> evaluations);
+  // Replaces a run's evaluations; unknown ids are ignored.
+  void setRun(int id, std::vector<core::EvaluationSummary> evaluations);
+  void removeRun(int id);
+  void clearRuns();
+  int runCount() const { return static_cast<int>(m_runs.size()); }
+  std::vector<int> runIds() const;
+
+  // For tests and callers that style around the chart; nullptr / empty for unknown ids.
+  QString runLabel(int id) const;
+  QColor runColor(int id) const;
+  // One line series per stretch of consecutive evaluations with a finite mean, in trial order.
+  std::vector<QLineSeries*> meanSegments(int id) const;
+  // The ±std band of each stretch (same order as meanSegments); upperSeries() = mean + std, lowerSeries() = mean − std.
+  std::vector<QAreaSeries*> bandSegments(int id) const;
+  // Failed tests over trials (right axis); it also carries the run's legend entry.
+  QLineSeries* failedSeries(int id) const;
+
+  QValueAxis* trialAxis() const { return m_axisTrial; }
+  QValueAxis* errorAxis() const { return m_axisError; }
+  QValueAxis* failedAxis() const { return m_axisFailed; }
+
+  // Sets axis to [lo, hi] rounded outwards to a step of 1, 2 or 5 × 10^k giving 4 to 9 intervals, with the tick
+  // count and label decimals to match (integer steps get integer labels). Shared by the project's charts;
+  // QValueAxis::applyNiceNumbers() often leaves only two intervals or doubles the range.
+  static void applyNiceRange(QValueAxis* axis, double lo, double hi);
+
+private:
+  struct Run {
+    QString label;
+    QColor color;
+    std::vector<core::EvaluationSummary> evaluations;
+    std::vector<QLineSeries*> mean;
+    std::vector<QAreaSeries*> band;
+    QLineSeries* failed = nullptr;
+  };
+
+  void rebuild();
+  void rescaleAxes();
+
+  QChart* m_chart = nullptr;
+  QValueAxis* m_axisTrial = nullptr;
+  QValueAxis* m_axisError = nullptr;
+  QValueAxis* m_axisFailed = nullptr;
+  std::map<int, Run> m_runs;
+  int m_nextId = 0;
+  int m_nextColor = 0;
+};
+
+}  // namespace infosearch::widgets

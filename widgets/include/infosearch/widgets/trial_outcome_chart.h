@@ -1,0 +1,55 @@
+// Cumulative successes and failures over the trials of one run (two step lines), optionally with the mean
+// uncertainty of the grid on a second axis. The x axis is the trial's position in the log (TrialRecord::trial);
+// unknown trials advance it but are counted neither as success nor as failure.
+//
+// GUI thread only.
+#pragma once
+
+#include "infosearch/core/trial_record.h"
+
+#include <QtCharts/QChartView>
+
+#include <vector>
+
+QT_BEGIN_NAMESPACE
+class QLineSeries;
+class QValueAxis;
+QT_END_NAMESPACE
+
+namespace infosearch::widgets {
+
+class TrialOutcomeChart : public QChartView {
+  Q_OBJECT
+public:
+  explicit TrialOutcomeChart(QWidget* parent = nullptr);
+  ~TrialOutcomeChart() override;
+
+  void setTrials(const std::vector<core::TrialRecord>& trials);
+  // values[k] = mean uncertainty after the first k trials of the log (values[0]: before any trial). Non-finite
+  // values are skipped. An empty vector hides the uncertainty line and its axis.
+  void setMeanUncertainty(std::vector<double> values);
+
+  // Step lines: for each trial t the series holds (t, count before) and (t, count after) where the count changes,
+  // and ends at the last trial, so the count at trial t is the y of the last point with x <= t.
+  QLineSeries* successSeries() const { return m_successes; }
+  QLineSeries* failureSeries() const { return m_failures; }
+  QLineSeries* uncertaintySeries() const { return m_uncertainty; }
+  QValueAxis* trialAxis() const { return m_axisTrial; }
+  QValueAxis* countAxis() const { return m_axisCount; }
+  QValueAxis* uncertaintyAxis() const { return m_axisUncertainty; }
+
+private:
+  void rescaleAxes();
+
+  QChart* m_chart = nullptr;
+  QLineSeries* m_successes = nullptr;
+  QLineSeries* m_failures = nullptr;
+  QLineSeries* m_uncertainty = nullptr;
+  QValueAxis* m_axisTrial = nullptr;
+  QValueAxis* m_axisCount = nullptr;
+  QValueAxis* m_axisUncertainty = nullptr;
+  double m_lastTrial = 0.0;
+  double m_maxCount = 0.0;
+};
+
+}  // namespace infosearch::widgets

@@ -1,0 +1,271 @@
+#include "infosearch/widgets/learning_curve_chart.h"
+
+#include <QtCharts/QAreaSeries>
+#include <QtCharts/QChart>
+#include <QtCharts/QLegend>
+#include <QtCharts/QLegendMarker>
+#include <QtCharts/QLineSeries>
+#include <QtCharts/QValueAxis>
+
+#include <QFont>
+#include <QPainter>
+#include <QPen>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace infosearch::widgets {
+
+namespace {
+
+// Ten well-separated hues, picked in turn for each new run.
+const std::array<QColor, 10>& runPalette() {
+  static const std::array<QColor, 10> palette{
+      QColor(0x1f, 0x77, 0xb4), QColor(0xd6, 0x27, 0x28), QColor(0x2c, 0xa0, 0x2c), QColor(0xff, 0x7f, 0x0e),
+      QColor(0x94, 0x67, 0xbd), QColor(0x8c, 0x56, 0x4b), QColor(0xe3, 0x77, 0xc2), QColor(0x7f, 0x7f, 0x7f),
+      QColor(0xbc, 0xbd, 0x22), QColor(0x17, 0xbe, 0xcf)};
+  return palette;
+}
+
+}  // namespace
+
+void LearningCurveChart::applyNiceRange(QValueAxis* axis, double lo, double hi) {
+  if (!std::isfinite(lo) || !std::isfinite(hi)) {
+    lo = 0.0;
+    hi = 1.0;
+  }
+  if (hi < lo) std::swap(lo, hi);
+  if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) hi = lo + std::max(1.0, std::abs(lo) * 0.1);
+  const double raw = (hi - lo) / 6.0;
+  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = 10.0 * magnitude;
+  for (double m : {1.0, 2.0, 5.0}) {
+    if (m * magnitude * 8.0 >= hi - lo - 1e-9 * (hi - lo)) {
+      step = m * magnitude;
+      break;
+    }
+  }
+  const double first = std::floor(lo / step + 1e-9) * step;
+  const double last = std::ceil(hi / step - 1e-9) * step;
+  const int intervals = std::max(1, static_cast<int>(std::lround((last - first) / step)));
+  axis->setRange(first, last);
+  axis->setTickCount(intervals + 1);
+  const int decimals = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
+  axis->setLabelFormat(QStringLiteral("%.%1f").arg(decimals));
+}
+
+LearningCurveChart::LearningCurveChart(QWidget* parent) : QChartView(parent) {
+  m_chart = new QChart();
+  m_chart->setTitle(tr("Learning curve"));
+  QFont titleFont = m_chart->titleFont();
+  titleFont.setPointSizeF(titleFont.pointSizeF() * 1.25);
+  titleFont.setBold(true);
+  m_chart->setTitleFont(titleFont);
+  m_chart->setAnimationOptions(QChart::NoAnimation);
+  m_chart->legend()->setAlignment(Qt::AlignBottom);
+  m_chart->legend()->setShowToolTips(true);
+
+  m_axisTrial = new QValueAxis(m_chart);
+  m_axisTrial->setTitleText(tr("trial"));
+  m_axisError = new QValueAxis(m_chart);
+  m_axisError->setTitleText(tr("mean test error [cm] (line, band ±1 std)"));
+  m_axisFailed = new QValueAxis(m_chart);
+  m_axisFailed->setTitleText(tr("failed tests (dashed)"));
+  m_axisFailed->setGridLineVisible(false);  // the left axis draws the grid
+  m_chart->addAxis(m_axisTrial, Qt::AlignBottom);
+  m_chart->addAxis(m_axisError, Qt::AlignLeft);
+  m_chart->addAxis(m_axisFailed, Qt::AlignRight);
+
+  setChart(m_chart);
+  setRenderHint(QPainter::Antialiasing);
+  setMinimumSize(360, 260);
+  rescaleAxes();
+}
+
+LearningCurveChart::~LearningCurveChart() = default;
+
+int LearningCurveChart::addRun(QString label, std::vector<core::EvaluationSummary> evaluations) {
+  const int id = m_nextId++;
+  Run run;
+  run.label = std::move(label);
+  run.color = runPalette()[static_cast<std::size_t>(m_nextColor++) % runPalette().size()];
+  run.evaluations = std::move(evaluations);
+  m_runs.emplace(id, std::move(run));
+  rebuild();
+  return id;
+}
+
+void LearningCurveChart::setRun(int id, std::vector<core::EvaluationSummary> evaluations) {
+  const auto it = m_runs.find(id);
+  if (it == m_runs.end()) return;
+  it->second.evaluations = std::move(evaluations);
+  rebuild();
+}
+
+void LearningCurveChart::removeRun(int id) {
+  if (m_runs.erase(id) == 0) return;
+  rebuild();
+}
+
+void LearningCurveChart::clearRuns() {
+  m_runs.clear();
+  rebuild();
+}
+
+std::vector<int> LearningCurveChart::runIds() const {
+  std::vector<int> ids;
+  for (const auto& [id, run] : m_runs) ids.push_back(id);
+  return ids;
+}
+
+QString LearningCurveChart::runLabel(int id) const {
+  const auto it = m_runs.find(id);
+  return it == m_runs.end() ? QString() : it->second.label;
+}
+
+QColor LearningCurveChart::runColor(int id) const {
+  const auto it = m_runs.find(id);
+  return it == m_runs.end() ? QColor() : it->second.color;
+}
+
+std::vector<QLineSeries*> LearningCurveChart::meanSegments(int id) const {
+  const auto it = m_runs.find(id);
+  return it == m_runs.end() ? std::vector<QLineSeries*>{} : it->second.mean;
+}
+
+std::vector<QAreaSeries*> LearningCurveChart::bandSegments(int id) const {
+  const auto it = m_runs.find(id);
+  return it == m_runs.end() ? std::vector<QAreaSeries*>{} : it->second.band;
+}
+
+QLineSeries* LearningCurveChart::failedSeries(int id) const {
+  const auto it = m_runs.find(id);
+  return it == m_runs.end() ? nullptr : it->second.failed;
+}
+
+// Every change rebuilds all series, bands first, then the error lines, then the failed-tests lines, so no band
+// covers another run's line and the legend (one entry per run, on its failed-tests series) keeps the run order.
+// A run has a few hundred evaluations at most, so this costs far less than a repaint.
+void LearningCurveChart::rebuild() {
+  m_chart->removeAllSeries();  // deletes them
+  for (auto& [id, run] : m_runs) {
+    run.mean.clear();
+    run.band.clear();
+    run.failed = nullptr;
+  }
+
+  std::vector<QAbstractSeries*> ordered;
+  for (auto& [id, run] : m_runs) {
+    QList<QPointF> mean;
+    QList<QPointF> upper;
+    QList<QPointF> lower;
+    const auto closeStretch = [&] {
+      if (mean.isEmpty()) return;
+      auto* line = new QLineSeries();
+      line->append(mean);
+      QPen pen(run.color, 2.0);
+      line->setPen(pen);
+      line->setPointsVisible(true);
+      line->setMarkerSize(3.0);
+      line->setName(run.label);
+      auto* upperLine = new QLineSeries();
+      upperLine->append(upper);
+      auto* lowerLine = new QLineSeries();
+      lowerLine->append(lower);
+      auto* band = new QAreaSeries(upperLine, lowerLine);
+      upperLine->setParent(band);  // deleted with the band
+      lowerLine->setParent(band);
+      QColor fill = run.color;
+      fill.setAlphaF(0.18f);
+      band->setBrush(fill);
+      QColor edge = run.color;
+      edge.setAlphaF(0.35f);
+      band->setPen(QPen(edge, 0.8));
+      band->setName(run.label);
+      run.mean.push_back(line);
+      run.band.push_back(band);
+      mean.clear();
+      upper.clear();
+      lower.clear();
+    };
+    for (const core::EvaluationSummary& e : run.evaluations) {
+      const double x = static_cast<double>(e.trial);
+      if (!std::isfinite(e.meanError)) {
+        closeStretch();
+        continue;
+      }
+      const double s = std::isfinite(e.stdError) ? e.stdError : 0.0;
+      mean.append(QPointF(x, e.meanError));
+      upper.append(QPointF(x, e.meanError + s));
+      lower.append(QPointF(x, e.meanError - s));
+    }
+    closeStretch();
+
+    run.failed = new QLineSeries();
+    for (const core::EvaluationSummary& e : run.evaluations) {
+      run.failed->append(static_cast<double>(e.trial), static_cast<double>(e.failed));
+    }
+    QPen dashed(run.color, 1.6, Qt::DashLine);
+    run.failed->setPen(dashed);
+    run.failed->setName(run.label);
+  }
+
+  for (auto& [id, run] : m_runs) ordered.insert(ordered.end(), run.band.begin(), run.band.end());
+  for (auto& [id, run] : m_runs) ordered.insert(ordered.end(), run.mean.begin(), run.mean.end());
+  for (auto& [id, run] : m_runs) ordered.push_back(run.failed);
+
+  for (QAbstractSeries* series : ordered) {
+    m_chart->addSeries(series);
+    series->attachAxis(m_axisTrial);
+  }
+  for (auto& [id, run] : m_runs) {
+    for (auto* s : run.band) s->attachAxis(m_axisError);
+    for (auto* s : run.mean) s->attachAxis(m_axisError);
+    run.failed->attachAxis(m_axisFailed);
+  }
+
+  // One legend entry per run, in its colour (the failed-tests series always exists, even without finite means).
+  for (QLegendMarker* marker : m_chart->legend()->markers()) marker->setVisible(false);
+  for (auto& [id, run] : m_runs) {
+    for (QLegendMarker* marker : m_chart->legend()->markers(run.failed)) {
+      marker->setVisible(true);
+      marker->setBrush(run.color);
+      marker->setPen(QPen(run.color.darker(130), 1.0));
+    }
+  }
+  rescaleAxes();
+}
+
+void LearningCurveChart::rescaleAxes() {
+  double minTrial = 0.0;
+  double maxTrial = 0.0;
+  double maxError = 0.0;
+  double maxFailed = 0.0;
+  bool any = false;
+  for (const auto& [id, run] : m_runs) {
+    for (const core::EvaluationSummary& e : run.evaluations) {
+      const double x = static_cast<double>(e.trial);
+      minTrial = any ? std::min(minTrial, x) : x;
+      maxTrial = any ? std::max(maxTrial, x) : x;
+      any = true;
+      if (std::isfinite(e.meanError)) {
+        const double s = std::isfinite(e.stdError) ? e.stdError : 0.0;
+        maxError = std::max(maxError, e.meanError + s);
+      }
+      maxFailed = std::max(maxFailed, static_cast<double>(e.failed));
+    }
+  }
+  if (!any || maxTrial <= minTrial) {
+    // One evaluation (or none): centre it in a small range so it is not drawn on the frame.
+    minTrial = any ? std::max(0.0, minTrial - 1.0) : 0.0;
+    maxTrial = any ? maxTrial + 1.0 : 10.0;
+  } else {
+    minTrial = std::min(0.0, minTrial);
+  }
+  applyNiceRange(m_axisTrial, minTrial, maxTrial);
+  applyNiceRange(m_axisError, 0.0, std::max(maxError * 1.02, 1.0));
+  applyNiceRange(m_axisFailed, 0.0, std::max(maxFailed * 1.03, 4.0));
+}
+
+}  // namespace infosearch::widgets
