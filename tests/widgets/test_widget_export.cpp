@@ -51,15 +51,17 @@ EvaluationSummary summary(std::size_t trial, double mean, double stdev, std::siz
   return s;
 }
 
-void fill(LearningCurveChart& chart) {
+// Two decaying runs; returns their ids.
+std::pair<int, int> fill(LearningCurveChart& chart) {
   std::vector<EvaluationSummary> a;
   std::vector<EvaluationSummary> b;
   for (std::size_t t = 10; t <= 200; t += 10) {
     a.push_back(summary(t, 30.0 / (1.0 + 0.05 * double(t)), 4.0 / (1.0 + 0.02 * double(t)), 40 / (1 + t / 20)));
     b.push_back(summary(t, 40.0 / (1.0 + 0.02 * double(t)), 5.0 / (1.0 + 0.01 * double(t)), 60 / (1 + t / 40)));
   }
-  chart.addRun("informed · SE 0.001 · cov 10 · seed 1", a);
-  chart.addRun("random · seed 1", b);
+  const int ida = chart.addRun("informed · SE 0.001 · cov 10 · seed 1", a);
+  const int idb = chart.addRun("random · seed 1", b);
+  return {ida, idb};
 }
 
 int distinctColours(const QImage& image) {
@@ -156,7 +158,7 @@ private slots:
     QFETCH(double, scale);
     LearningCurveChart chart;
     chart.resize(640, 420);
-    fill(chart);
+    const auto [ida, idb] = fill(chart);
     QTemporaryDir dir;
     const QString file = dir.filePath("chart.png");
     ex::savePng(chart, file, scale);
@@ -166,8 +168,8 @@ private slots:
     QVERIFY2(distinctColours(image) > 50, qPrintable(QString::number(distinctColours(image))));
     int runA = 0;
     int runB = 0;
-    const QRgb a = chart.runColor(0).rgb();
-    const QRgb b = chart.runColor(1).rgb();
+    const QRgb a = chart.runColor(ida).rgb();
+    const QRgb b = chart.runColor(idb).rgb();
     for (int y = 0; y < image.height(); ++y) {
       for (int x = 0; x < image.width(); ++x) {
         const QRgb p = image.pixel(x, y) | 0xff000000u;
