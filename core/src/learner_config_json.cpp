@@ -1,12 +1,15 @@
-// JSON form of LearnerConfig (learner_config.h). The names of enum values come from the toString functions in
-// learner_config.cpp / kernel.cpp, and parsing matches against those same functions, so a name is spelt in one
-// place only.
+// JSON form of LearnerConfig (learner_config.h), read and written through the option table (learner_options.h):
+// each option's path, kind and range are stated there once, and the names of enum values come from the toString
+// functions in learner_config.cpp / kernel.cpp.
 #include "infosearch/core/learner_config.h"
+#include "infosearch/core/learner_options.h"
 
 #include "json_object_reader.h"
 
-#include <array>
+#include <map>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace infosearch::core {
 
@@ -15,128 +18,113 @@ namespace {
 using detail::JsonObjectReader;
 using detail::NumberRule;
 
-// Every value of each enum, in declaration order (also the order listed in "expected one of ..." messages).
-constexpr std::array kProfiles{Profile::Reference, Profile::Paper};
-constexpr std::array kStrategies{StrategyKind::Informed, StrategyKind::Random, StrategyKind::Uncertainty,
-                                 StrategyKind::Entropy, StrategyKind::Bo};
-constexpr std::array kSelectionRules{SelectionRule::ArgMax, SelectionRule::Sample};
-constexpr std::array kKernelTypes{KernelType::SquaredExponential, KernelType::RationalQuadratic,
-                                  KernelType::Matern52};
-constexpr std::array kFailureShapes{FailureShape::Reference, FailureShape::Paper};
-constexpr std::array kCounterRules{CounterRule::DecrementOnSuccess, CounterRule::FailuresOnly};
-constexpr std::array kUncertaintyInputs{UncertaintyInputs::AllTrials, UncertaintyInputs::SuccessesOnly};
-constexpr std::array kUncertaintyMeasures{UncertaintyMeasure::StandardDeviation, UncertaintyMeasure::Variance};
-constexpr std::array kBoReadings{BoReading::Standard, BoReading::Reference};
-
-// The JSON key of the whole learner object in config.json; fromJson names fields relative to it so that a message
-// points at the line a user has to edit.
-constexpr const char* kRoot = "learner";
-
-KernelConfig readKernel(JsonObjectReader reader, const KernelConfig& base) {
-  KernelConfig out;
-  out.type = reader.enumeration("type", kKernelTypes, base.type);
-  out.signalVariance = reader.number("signal_variance", NumberRule::Positive, base.signalVariance);
-  out.lengthscaleSq = reader.number("lengthscale_sq", NumberRule::Positive, base.lengthscaleSq);
-  out.noise = reader.number("noise", NumberRule::NonNegative, base.noise);
-  reader.rejectUnknownKeys();
-  return out;
-}
-
-PenalisationConfig readPenalisation(JsonObjectReader reader, const PenalisationConfig& base) {
-  PenalisationConfig out;
-  out.cov = reader.number("cov", NumberRule::Positive, base.cov);
-  out.successCovScale = reader.number("success_cov_scale", NumberRule::Positive, base.successCovScale);
-  out.failureShape = reader.enumeration("failure_shape", kFailureShapes, base.failureShape);
-  out.counterRule = reader.enumeration("counter_rule", kCounterRules, base.counterRule);
-  reader.rejectUnknownKeys();
-  return out;
-}
-
-InverseConfig readInverse(JsonObjectReader reader, const InverseConfig& base) {
-  InverseConfig out;
-  out.delta = reader.number("delta", NumberRule::UnitInterval, base.delta);
-  out.epsilon = reader.number("epsilon", NumberRule::Positive, base.epsilon);
-  out.epsilonStep = reader.number("epsilon_step", NumberRule::Positive, base.epsilonStep);
-  out.epsilonMax = reader.number("epsilon_max", NumberRule::NonNegative, base.epsilonMax);
-  // Relaxing from ε upwards can never reach a maximum below it.
-  if (out.epsilonMax < out.epsilon) {
-    reader.fail("epsilon_max", "a number >= epsilon (" + std::to_string(out.epsilon) + ")");
+NumberRule numberRule(RealRule rule) {
+  switch (rule) {
+    case RealRule::Positive: return NumberRule::Positive;
+    case RealRule::NonNegative: return NumberRule::NonNegative;
+    case RealRule::UnitInterval: return NumberRule::UnitInterval;
   }
-  reader.rejectUnknownKeys();
-  return out;
+  return NumberRule::Finite;
 }
 
-StoppingConfig readStopping(JsonObjectReader reader, const StoppingConfig& base) {
-  StoppingConfig out;
-  out.maxTrials = static_cast<std::size_t>(reader.unsignedInteger("max_trials", 1, base.maxTrials));
-  out.meanUncertaintyBelow =
-      reader.nullableNumber("mean_uncertainty_below", NumberRule::Positive, base.meanUncertaintyBelow);
-  reader.rejectUnknownKeys();
-  return out;
+nlohmann::json jsonOf(const OptionValue& value) {
+  struct Visitor {
+    nlohmann::json operator()(const std::string& name) const { return name; }
+    nlohmann::json operator()(double number) const { return number; }
+    nlohmann::json operator()(std::uint64_t number) const { return number; }
+    nlohmann::json operator()(bool flag) const { return flag; }
+    nlohmann::json operator()(const std::optional<double>& number) const {
+      return number ? nlohmann::json(*number) : nlohmann::json(nullptr);
+    }
+  };
+  return std::visit(Visitor{}, value);
 }
+
+// The option's value in `reader` (the object holding its last key), or nullopt if the key is absent. Throws
+// naming the field path if the value is of the wrong type or out of range.
+std::optional<OptionValue> readOption(JsonObjectReader& reader, const LearnerOption& option) {
+  const std::string& key = option.path.back();
+  if (!reader.has(key)) return std::nullopt;
+  switch (option.kind) {
+    case OptionKind::Enumeration: {
+      const nlohmann::json* value = reader.raw(key);
+      std::string accepted;
+      for (const std::string& name : option.names) {
+        if (value->is_string() && value->get<std::string>() == name) return OptionValue(name);
+        accepted += (accepted.empty() ? "\"" : ", \"") + name + "\"";
+      }
+      reader.fail(key, "one of " + accepted);
+    }
+    case OptionKind::Real: return OptionValue(reader.requiredNumber(key, numberRule(option.rule)));
+    case OptionKind::UnsignedInteger: return OptionValue(reader.unsignedInteger(key, option.minimum, 0));
+    case OptionKind::Boolean: return OptionValue(reader.boolean(key, false));
+    case OptionKind::OptionalReal: return OptionValue(reader.nullableNumber(key, numberRule(option.rule), {}));
+  }
+  return std::nullopt;
+}
+
+// Readers of the learner object and the objects nested in it, created on first use and kept so that unknown keys
+// can be rejected at the end (std::map: its elements never move).
+class NestedReaders {
+public:
+  explicit NestedReaders(const nlohmann::json& json) {
+    m_readers.emplace("", JsonObjectReader(json, std::string(kLearnerJsonRoot)));
+  }
+
+  JsonObjectReader& parentOf(const LearnerOption& option) {
+    std::string prefix;
+    JsonObjectReader* reader = &m_readers.at(prefix);
+    for (std::size_t i = 0; i + 1 < option.path.size(); ++i) {
+      prefix += (prefix.empty() ? "" : ".") + option.path[i];
+      auto it = m_readers.find(prefix);
+      if (it == m_readers.end()) {
+        it = m_readers.emplace(prefix, reader->object(option.path[i])).first;
+        m_order.push_back(prefix);
+      }
+      reader = &it->second;
+    }
+    return *reader;
+  }
+
+  // Nested objects first (in the order they were met), the learner object last.
+  void rejectUnknownKeys() const {
+    for (const std::string& prefix : m_order) m_readers.at(prefix).rejectUnknownKeys();
+    m_readers.at("").rejectUnknownKeys();
+  }
+
+private:
+  std::map<std::string, JsonObjectReader> m_readers;
+  std::vector<std::string> m_order;
+};
 
 }  // namespace
 
 nlohmann::json toJson(const LearnerConfig& config) {
-  nlohmann::json stopping = {{"max_trials", config.stopping.maxTrials}, {"mean_uncertainty_below", nullptr}};
-  if (config.stopping.meanUncertaintyBelow) stopping["mean_uncertainty_below"] = *config.stopping.meanUncertaintyBelow;
-  return {
-      {"profile", toString(config.profile)},
-      {"strategy", toString(config.strategy)},
-      {"selection", toString(config.selection)},
-      {"kernel",
-       {{"type", toString(config.kernel.type)},
-        {"signal_variance", config.kernel.signalVariance},
-        {"lengthscale_sq", config.kernel.lengthscaleSq},
-        {"noise", config.kernel.noise}}},
-      {"penalisation",
-       {{"cov", config.penalisation.cov},
-        {"success_cov_scale", config.penalisation.successCovScale},
-        {"failure_shape", toString(config.penalisation.failureShape)},
-        {"counter_rule", toString(config.penalisation.counterRule)}}},
-      {"uncertainty",
-       {{"inputs", toString(config.uncertaintyInputs)}, {"measure", toString(config.uncertaintyMeasure)}}},
-      {"constrain_baselines", config.constrainBaselines},
-      {"bo", {{"reading", toString(config.boReading)}, {"undecided_band", config.boUndecidedBand}}},
-      {"inverse",
-       {{"delta", config.inverse.delta},
-        {"epsilon", config.inverse.epsilon},
-        {"epsilon_step", config.inverse.epsilonStep},
-        {"epsilon_max", config.inverse.epsilonMax}}},
-      {"stopping", stopping},
-      {"seed", config.seed},
-  };
+  nlohmann::json out = nlohmann::json::object();
+  for (const LearnerOption& option : learnerOptions()) {
+    nlohmann::json* node = &out;
+    for (std::size_t i = 0; i + 1 < option.path.size(); ++i) node = &(*node)[option.path[i]];
+    (*node)[option.path.back()] = jsonOf(option.get(config));
+  }
+  return out;
 }
 
 LearnerConfig learnerConfigFromJson(const nlohmann::json& json) {
-  JsonObjectReader reader(json, kRoot);
+  NestedReaders readers(json);
   // The profile comes first: every field that is absent takes the profile's value.
-  const Profile profile = reader.enumeration("profile", kProfiles, Profile::Reference);
-  const LearnerConfig base = LearnerConfig::forProfile(profile);
+  const LearnerOption& profileOption = learnerOption("profile");
+  LearnerConfig out;
+  if (auto value = readOption(readers.parentOf(profileOption), profileOption)) profileOption.set(out, *value);
+  out = LearnerConfig::forProfile(out.profile);
 
-  LearnerConfig out = base;
-  out.profile = profile;
-  out.strategy = reader.enumeration("strategy", kStrategies, base.strategy);
-  out.selection = reader.enumeration("selection", kSelectionRules, base.selection);
-  out.kernel = readKernel(reader.object("kernel"), base.kernel);
-  out.penalisation = readPenalisation(reader.object("penalisation"), base.penalisation);
-  {
-    JsonObjectReader uncertainty = reader.object("uncertainty");
-    out.uncertaintyInputs = uncertainty.enumeration("inputs", kUncertaintyInputs, base.uncertaintyInputs);
-    out.uncertaintyMeasure = uncertainty.enumeration("measure", kUncertaintyMeasures, base.uncertaintyMeasure);
-    uncertainty.rejectUnknownKeys();
+  for (const LearnerOption& option : learnerOptions()) {
+    if (&option == &profileOption) continue;
+    if (auto value = readOption(readers.parentOf(option), option)) option.set(out, *value);
   }
-  out.constrainBaselines = reader.boolean("constrain_baselines", base.constrainBaselines);
-  {
-    JsonObjectReader bo = reader.object("bo");
-    out.boReading = bo.enumeration("reading", kBoReadings, base.boReading);
-    out.boUndecidedBand = bo.number("undecided_band", NumberRule::UnitInterval, base.boUndecidedBand);
-    bo.rejectUnknownKeys();
+  if (auto problem = crossOptionProblem(out)) {
+    readers.parentOf(*problem->option).fail(problem->option->path.back(), problem->expected);
   }
-  out.inverse = readInverse(reader.object("inverse"), base.inverse);
-  out.stopping = readStopping(reader.object("stopping"), base.stopping);
-  out.seed = reader.unsignedInteger("seed", 0, base.seed);
-  reader.rejectUnknownKeys();
+  readers.rejectUnknownKeys();
   return out;
 }
 

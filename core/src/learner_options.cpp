@@ -1,0 +1,435 @@
+// The learner option table (learner_options.h). Each entry is built by a small helper per kind, from an accessor
+// that names the LearnerConfig field once for both reading and writing.
+#include "infosearch/core/learner_options.h"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+#include <system_error>
+#include <type_traits>
+#include <utility>
+
+namespace infosearch::core {
+
+namespace {
+
+// Every value of each enum, in declaration order (also the order of LearnerOption::names and of messages).
+constexpr std::array kProfiles{Profile::Reference, Profile::Paper};
+constexpr std::array kStrategies{StrategyKind::Informed, StrategyKind::Random, StrategyKind::Uncertainty,
+                                 StrategyKind::Entropy, StrategyKind::Bo};
+constexpr std::array kSelectionRules{SelectionRule::ArgMax, SelectionRule::Sample};
+constexpr std::array kKernelTypes{KernelType::SquaredExponential, KernelType::RationalQuadratic,
+                                  KernelType::Matern52};
+constexpr std::array kFailureShapes{FailureShape::Reference, FailureShape::Paper};
+constexpr std::array kCounterRules{CounterRule::DecrementOnSuccess, CounterRule::FailuresOnly};
+constexpr std::array kUncertaintyInputs{UncertaintyInputs::AllTrials, UncertaintyInputs::SuccessesOnly};
+constexpr std::array kUncertaintyMeasures{UncertaintyMeasure::StandardDeviation, UncertaintyMeasure::Variance};
+constexpr std::array kBoReadings{BoReading::Standard, BoReading::Reference};
+
+// The descriptive part of an entry; the helpers below add the kind, range and accessors.
+struct Meta {
+  std::vector<std::string> path = {};
+  std::string flag = {};
+  std::string label = {};
+  std::string help = {};
+  bool advanced = false;
+  std::string flagSets = {};
+};
+
+LearnerOption start(Meta meta, OptionKind kind) {
+  LearnerOption option;
+  option.path = std::move(meta.path);
+  option.cliFlag = std::move(meta.flag);
+  option.cliFlagSets = std::move(meta.flagSets);
+  option.label = std::move(meta.label);
+  option.help = std::move(meta.help);
+  option.advanced = meta.advanced;
+  option.kind = kind;
+  return option;
+}
+
+// `access` is a generic lambda returning a reference to the field, used on both const and mutable configs.
+template <class E, std::size_t N, class Access>
+LearnerOption enumeration(Meta meta, const std::array<E, N>& values, Access access) {
+  LearnerOption option = start(std::move(meta), OptionKind::Enumeration);
+  for (E value : values) option.names.push_back(toString(value));
+  option.get = [access](const LearnerConfig& c) -> OptionValue { return toString(access(c)); };
+  option.set = [access, values](LearnerConfig& c, const OptionValue& value) {
+    const std::string& name = std::get<std::string>(value);
+    for (E candidate : values) {
+      if (toString(candidate) == name) {
+        access(c) = candidate;
+        return;
+      }
+    }
+    throw std::invalid_argument("learner option: '" + name + "' is not a known name");
+  };
+  return option;
+}
+
+template <class Access>
+LearnerOption real(Meta meta, RealRule rule, Access access) {
+  LearnerOption option = start(std::move(meta), OptionKind::Real);
+  option.rule = rule;
+  option.get = [access](const LearnerConfig& c) -> OptionValue { return static_cast<double>(access(c)); };
+  option.set = [access](LearnerConfig& c, const OptionValue& value) { access(c) = std::get<double>(value); };
+  return option;
+}
+
+template <class Access>
+LearnerOption optionalReal(Meta meta, RealRule rule, Access access) {
+  LearnerOption option = start(std::move(meta), OptionKind::OptionalReal);
+  option.rule = rule;
+  option.get = [access](const LearnerConfig& c) -> OptionValue { return std::optional<double>(access(c)); };
+  option.set = [access](LearnerConfig& c, const OptionValue& value) {
+    access(c) = std::get<std::optional<double>>(value);
+  };
+  return option;
+}
+
+template <class Access>
+LearnerOption unsignedInteger(Meta meta, std::uint64_t minimum, Access access) {
+  LearnerOption option = start(std::move(meta), OptionKind::UnsignedInteger);
+  option.minimum = minimum;
+  option.get = [access](const LearnerConfig& c) -> OptionValue { return static_cast<std::uint64_t>(access(c)); };
+  option.set = [access](LearnerConfig& c, const OptionValue& value) {
+    using Field = std::remove_reference_t<decltype(access(c))>;
+    access(c) = static_cast<Field>(std::get<std::uint64_t>(value));
+  };
+  return option;
+}
+
+template <class Access>
+LearnerOption boolean(Meta meta, Access access) {
+  LearnerOption option = start(std::move(meta), OptionKind::Boolean);
+  option.get = [access](const LearnerConfig& c) -> OptionValue { return static_cast<bool>(access(c)); };
+  option.set = [access](LearnerConfig& c, const OptionValue& value) { access(c) = std::get<bool>(value); };
+  return option;
+}
+
+std::vector<LearnerOption> buildTable() {
+  std::vector<LearnerOption> t;
+  t.push_back(enumeration({.path = {"profile"}, .flag = "profile", .label = "Profile",
+                           .help = "Which reading of the method: the reference implementation's or the paper's text; "
+                                   "the other defaults follow it."},
+                          kProfiles, [](auto& c) -> auto& { return c.profile; }));
+  t.push_back(enumeration({.path = {"strategy"}, .flag = "strategy", .label = "Strategy",
+                           .help = "How the next trial is chosen: informed search or one of the baselines."},
+                          kStrategies, [](auto& c) -> auto& { return c.strategy; }));
+  t.push_back(enumeration({.path = {"selection"}, .flag = "sample", .label = "Selection",
+                           .help = "Take the arg-max of the selection function (seeded tie-break) or sample the next "
+                                   "trial from it.",
+                           .flagSets = "sample"},
+                          kSelectionRules, [](auto& c) -> auto& { return c.selection; }));
+  t.push_back(enumeration({.path = {"kernel", "type"}, .flag = "kernel", .label = "Kernel",
+                           .help = "Covariance function of the Gaussian-process models."},
+                          kKernelTypes, [](auto& c) -> auto& { return c.kernel.type; }));
+  t.push_back(real({.path = {"kernel", "signal_variance"}, .label = "Signal variance σ_f²",
+                    .help = "Kernel amplitude sigma_f^2."},
+                   RealRule::Positive, [](auto& c) -> auto& { return c.kernel.signalVariance; }));
+  t.push_back(real({.path = {"kernel", "lengthscale_sq"}, .flag = "lengthscale-sq", .label = "Lengthscale σ_l²",
+                    .help = "Kernel lengthscale hyperparameter, given as sigma_l^2 (raw parameter units squared)."},
+                   RealRule::Positive, [](auto& c) -> auto& { return c.kernel.lengthscaleSq; }));
+  t.push_back(real({.path = {"kernel", "noise"}, .flag = "noise", .label = "Noise σ_ε²",
+                    .help = "Observation noise / jitter sigma_e^2 added to the training diagonal."},
+                   RealRule::NonNegative, [](auto& c) -> auto& { return c.kernel.noise; }));
+  t.push_back(real({.path = {"penalisation", "cov"}, .flag = "cov", .label = "Penalisation cov",
+                    .help = "Penalisation covariance coefficient (raw parameter units squared)."},
+                   RealRule::Positive, [](auto& c) -> auto& { return c.penalisation.cov; }));
+  t.push_back(real({.path = {"penalisation", "success_cov_scale"}, .label = "Success cov scale",
+                    .help = "Success bumps use this times cov as their covariance."},
+                   RealRule::Positive, [](auto& c) -> auto& { return c.penalisation.successCovScale; }));
+  t.push_back(enumeration({.path = {"penalisation", "failure_shape"}, .label = "Failure shape",
+                           .help = "Failure bumps wider (reference) or narrower (paper) along repeating dimensions.",
+                           .advanced = true},
+                          kFailureShapes, [](auto& c) -> auto& { return c.penalisation.failureShape; }));
+  t.push_back(enumeration({.path = {"penalisation", "counter_rule"}, .label = "Counter rule",
+                           .help = "Per-dimension failure counters: decremented by a success (paper) or counted over "
+                                   "failed trials only (reference).",
+                           .advanced = true},
+                          kCounterRules, [](auto& c) -> auto& { return c.penalisation.counterRule; }));
+  t.push_back(enumeration({.path = {"uncertainty", "inputs"}, .label = "Uncertainty inputs",
+                           .help = "Which trials train the uncertainty model: all trials or successes only."},
+                          kUncertaintyInputs, [](auto& c) -> auto& { return c.uncertaintyInputs; }));
+  t.push_back(enumeration({.path = {"uncertainty", "measure"}, .label = "Uncertainty measure",
+                           .help = "Posterior standard deviation (reference) or variance (paper) as the uncertainty."},
+                          kUncertaintyMeasures, [](auto& c) -> auto& { return c.uncertaintyMeasure; }));
+  t.push_back(boolean({.path = {"constrain_baselines"}, .flag = "constrain-baselines", .label = "Constrain baselines",
+                       .help = "Keep a penalisation for baselines too (test-time constraint only)."},
+                      [](auto& c) -> auto& { return c.constrainBaselines; }));
+  t.push_back(enumeration({.path = {"bo", "reading"}, .label = "BO acquisition",
+                           .help = "Modified BO acquisition: the well-defined standard one or the reference's "
+                                   "degenerate one.",
+                           .advanced = true},
+                          kBoReadings, [](auto& c) -> auto& { return c.boReading; }));
+  t.push_back(real({.path = {"bo", "undecided_band"}, .label = "BO undecided band",
+                    .help = "BO adds the success model's sigma where its mean is within this band of 0.5.",
+                    .advanced = true},
+                   RealRule::UnitInterval, [](auto& c) -> auto& { return c.boUndecidedBand; }));
+  t.push_back(real({.path = {"inverse", "delta"}, .label = "Inverse δ",
+                    .help = "Weight of distance against angle in the inverse model's error.", .advanced = true},
+                   RealRule::UnitInterval, [](auto& c) -> auto& { return c.inverse.delta; }));
+  t.push_back(real({.path = {"inverse", "epsilon"}, .label = "Inverse ε",
+                    .help = "Initial penalty threshold: candidates need a penalty below it.", .advanced = true},
+                   RealRule::Positive, [](auto& c) -> auto& { return c.inverse.epsilon; }));
+  t.push_back(real({.path = {"inverse", "epsilon_step"}, .label = "Inverse ε step",
+                    .help = "Relaxation step of the threshold when no candidate qualifies.", .advanced = true},
+                   RealRule::Positive, [](auto& c) -> auto& { return c.inverse.epsilonStep; }));
+  t.push_back(real({.path = {"inverse", "epsilon_max"}, .label = "Inverse ε max",
+                    .help = "Threshold beyond which a target is unreachable (1 = unconstrained); at least epsilon.",
+                    .advanced = true},
+                   RealRule::NonNegative, [](auto& c) -> auto& { return c.inverse.epsilonMax; }));
+  t.push_back(unsignedInteger({.path = {"stopping", "max_trials"}, .flag = "trials", .label = "Trial budget",
+                               .help = "Stop after this many counted trials (unknown outcomes do not count)."},
+                              1, [](auto& c) -> auto& { return c.stopping.maxTrials; }));
+  t.push_back(optionalReal({.path = {"stopping", "mean_uncertainty_below"}, .flag = "stop-uncertainty",
+                            .label = "Stop below uncertainty",
+                            .help = "Also stop when the mean uncertainty falls below this (none: never)."},
+                           RealRule::Positive, [](auto& c) -> auto& { return c.stopping.meanUncertaintyBelow; }));
+  t.push_back(unsignedInteger({.path = {"seed"}, .flag = "seed", .label = "Seed",
+                               .help = "Random seed of tie-breaks and sampling."},
+                              0, [](auto& c) -> auto& { return c.seed; }));
+  return t;
+}
+
+bool satisfies(double value, RealRule rule) {
+  if (!std::isfinite(value)) return false;
+  switch (rule) {
+    case RealRule::Positive: return value > 0.0;
+    case RealRule::NonNegative: return value >= 0.0;
+    case RealRule::UnitInterval: return value >= 0.0 && value <= 1.0;
+  }
+  return false;
+}
+
+const char* ruleText(RealRule rule) {
+  switch (rule) {
+    case RealRule::Positive: return "> 0";
+    case RealRule::NonNegative: return ">= 0";
+    case RealRule::UnitInterval: return "in [0, 1]";
+  }
+  return "";
+}
+
+std::string_view trimmed(std::string_view text) {
+  constexpr std::string_view kBlanks = " \t\r\n";
+  const auto first = text.find_first_not_of(kBlanks);
+  if (first == std::string_view::npos) return {};
+  const auto last = text.find_last_not_of(kBlanks);
+  return text.substr(first, last - first + 1);
+}
+
+std::optional<double> parseReal(std::string_view text, RealRule rule) {
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() || !satisfies(value, rule)) return std::nullopt;
+  return value;
+}
+
+}  // namespace
+
+std::string shortestRealText(double value) {
+  std::array<char, 64> buffer{};
+  const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  if (error != std::errc()) return std::to_string(value);
+  return std::string(buffer.data(), end);
+}
+
+std::string LearnerOption::key() const {
+  std::string out;
+  for (const std::string& part : path) out += (out.empty() ? "" : ".") + part;
+  return out;
+}
+
+std::string LearnerOption::jsonPath() const { return std::string(kLearnerJsonRoot) + "." + key(); }
+
+bool LearnerOption::cliFlagIsSwitch() const {
+  return !cliFlag.empty() && (kind == OptionKind::Boolean || !cliFlagSets.empty());
+}
+
+std::string LearnerOption::expected() const {
+  switch (kind) {
+    case OptionKind::Enumeration: {
+      std::string out = "one of ";
+      for (std::size_t i = 0; i < names.size(); ++i) out += (i == 0 ? "'" : ", '") + names[i] + "'";
+      return out;
+    }
+    case OptionKind::Real: return std::string("a number ") + ruleText(rule);
+    case OptionKind::UnsignedInteger: return "an integer >= " + std::to_string(minimum);
+    case OptionKind::Boolean: return "true or false";
+    case OptionKind::OptionalReal: return std::string("a number ") + ruleText(rule) + " or 'none'";
+  }
+  return {};
+}
+
+std::string LearnerOption::typeText() const {
+  switch (kind) {
+    case OptionKind::Enumeration: {
+      std::string out;
+      for (const std::string& name : names) out += (out.empty() ? "" : " / ") + name;
+      return out;
+    }
+    case OptionKind::Real: return std::string("real ") + ruleText(rule);
+    case OptionKind::UnsignedInteger: return "integer >= " + std::to_string(minimum);
+    case OptionKind::Boolean: return "true / false";
+    case OptionKind::OptionalReal: return std::string("real ") + ruleText(rule) + " or none";
+  }
+  return {};
+}
+
+std::string LearnerOption::textOf(const OptionValue& value) const {
+  struct Visitor {
+    std::string operator()(const std::string& name) const { return name; }
+    std::string operator()(double number) const { return shortestRealText(number); }
+    std::string operator()(std::uint64_t number) const { return std::to_string(number); }
+    std::string operator()(bool flag) const { return flag ? "true" : "false"; }
+    std::string operator()(const std::optional<double>& number) const {
+      return number ? shortestRealText(*number) : "none";
+    }
+  };
+  return std::visit(Visitor{}, value);
+}
+
+std::string LearnerOption::valueText(const LearnerConfig& config) const { return textOf(get(config)); }
+
+std::optional<OptionValue> LearnerOption::parse(std::string_view raw) const {
+  const std::string_view text = trimmed(raw);
+  switch (kind) {
+    case OptionKind::Enumeration:
+      for (const std::string& name : names) {
+        if (text == name) return OptionValue(name);
+      }
+      return std::nullopt;
+    case OptionKind::Real:
+      if (auto value = parseReal(text, rule)) return OptionValue(*value);
+      return std::nullopt;
+    case OptionKind::UnsignedInteger: {
+      std::uint64_t value = 0;
+      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+      if (text.empty() || error != std::errc() || end != text.data() + text.size() || value < minimum) {
+        return std::nullopt;
+      }
+      return OptionValue(value);
+    }
+    case OptionKind::Boolean:
+      if (text == "true") return OptionValue(true);
+      if (text == "false") return OptionValue(false);
+      return std::nullopt;
+    case OptionKind::OptionalReal:
+      if (text.empty() || text == "none") return OptionValue(std::optional<double>());
+      if (auto value = parseReal(text, rule)) return OptionValue(std::optional<double>(*value));
+      return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+bool LearnerOption::valid(const OptionValue& value) const {
+  switch (kind) {
+    case OptionKind::Enumeration: {
+      const auto* name = std::get_if<std::string>(&value);
+      if (name == nullptr) return false;
+      for (const std::string& known : names) {
+        if (*name == known) return true;
+      }
+      return false;
+    }
+    case OptionKind::Real: {
+      const auto* number = std::get_if<double>(&value);
+      return number != nullptr && satisfies(*number, rule);
+    }
+    case OptionKind::UnsignedInteger: {
+      const auto* number = std::get_if<std::uint64_t>(&value);
+      return number != nullptr && *number >= minimum;
+    }
+    case OptionKind::Boolean: return std::holds_alternative<bool>(value);
+    case OptionKind::OptionalReal: {
+      const auto* number = std::get_if<std::optional<double>>(&value);
+      return number != nullptr && (!number->has_value() || satisfies(**number, rule));
+    }
+  }
+  return false;
+}
+
+void LearnerOption::setFromText(LearnerConfig& config, std::string_view text) const {
+  const std::optional<OptionValue> value = parse(text);
+  if (!value) {
+    throw std::invalid_argument(jsonPath() + ": expected " + expected() + ", got '" + std::string(text) + "'");
+  }
+  set(config, *value);
+}
+
+OptionValue LearnerOption::defaultValue(Profile profile) const {
+  // The profile option's own default is what an absent "profile" means, whichever profile is asked about.
+  if (path.size() == 1 && path.front() == "profile") return get(LearnerConfig::forProfile(Profile::Reference));
+  return get(LearnerConfig::forProfile(profile));
+}
+
+bool LearnerOption::profileDependent() const { return defaultValue(Profile::Reference) != defaultValue(Profile::Paper); }
+
+const std::vector<LearnerOption>& learnerOptions() {
+  static const std::vector<LearnerOption> table = buildTable();
+  return table;
+}
+
+const LearnerOption& learnerOption(std::string_view key) {
+  for (const LearnerOption& option : learnerOptions()) {
+    if (option.key() == key) return option;
+  }
+  throw std::invalid_argument("unknown learner option '" + std::string(key) + "'");
+}
+
+const LearnerOption* learnerOptionByFlag(std::string_view flag) {
+  if (flag.empty()) return nullptr;
+  for (const LearnerOption& option : learnerOptions()) {
+    if (option.cliFlag == flag) return &option;
+  }
+  return nullptr;
+}
+
+std::optional<LearnerOptionProblem> crossOptionProblem(const LearnerConfig& config) {
+  // Relaxing from ε upwards can never reach a maximum below it.
+  if (config.inverse.epsilonMax < config.inverse.epsilon) {
+    return LearnerOptionProblem{&learnerOption("inverse.epsilon_max"),
+                                "a number >= epsilon (" + shortestRealText(config.inverse.epsilon) + ")"};
+  }
+  return std::nullopt;
+}
+
+void checkCrossOptionRules(const LearnerConfig& config) {
+  if (auto problem = crossOptionProblem(config)) {
+    throw std::invalid_argument(problem->option->jsonPath() + ": expected " + problem->expected + ", got '" +
+                                problem->option->valueText(config) + "'");
+  }
+}
+
+std::string learnerOptionsMarkdown() {
+  // `|` would end a table cell; the texts avoid it, but escape anyway so a future help line cannot break the table.
+  auto cell = [](const std::string& text) {
+    std::string out;
+    for (char ch : text) {
+      if (ch == '|') out += '\\';
+      out += ch;
+    }
+    return out;
+  };
+  std::string out = "| option | CLI flag | type / range | default | meaning |\n|---|---|---|---|---|\n";
+  for (const LearnerOption& option : learnerOptions()) {
+    std::string flag = "—";
+    if (!option.cliFlag.empty()) {
+      flag = "`--" + option.cliFlag + "`";
+      if (!option.cliFlagSets.empty()) flag += " (sets `" + option.cliFlagSets + "`)";
+    }
+    std::string fallback = "`";
+    fallback.append(option.textOf(option.defaultValue(Profile::Reference))).append("`");
+    if (option.profileDependent()) {
+      fallback.append(" (reference), `").append(option.textOf(option.defaultValue(Profile::Paper))).append("` (paper)");
+    }
+    out.append("| `").append(option.jsonPath()).append("` | ").append(flag).append(" | ");
+    out.append(cell(option.typeText())).append(" | ").append(fallback).append(" | ").append(cell(option.help));
+    out.append(option.advanced ? " (advanced)" : "").append(" |\n");
+  }
+  return out;
+}
+
+}  // namespace infosearch::core
