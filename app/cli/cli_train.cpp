@@ -7,6 +7,7 @@
 #include "training_run.h"
 #include "verb_parser.h"
 
+#include "infosearch/core/learner_options.h"
 #include "infosearch/core/preset.h"
 #include "infosearch/core/session.h"
 #include "infosearch/core/test_set.h"
@@ -20,21 +21,53 @@ namespace infosearch::app {
 
 namespace {
 
+// One learner flag of `train` applied through the option table (learner_options.h); a bad value names the flag.
+void applyLearnerFlag(const VerbParser& verb, const core::LearnerOption& option, core::LearnerConfig& config) {
+  const QString flag = QString::fromStdString(option.cliFlag);
+  if (flag.isEmpty() || !verb.isSet(flag)) return;
+  const std::string text = !option.cliFlagIsSwitch()       ? verb.value(flag).toStdString()
+                           : option.cliFlagSets.empty() ? std::string("true")
+                                                        : option.cliFlagSets;
+  try {
+    option.setFromText(config, text);
+  } catch (const std::invalid_argument&) {
+    throw std::invalid_argument("--" + option.cliFlag + ": expected " + option.expected() + ", got '" + text + "'");
+  }
+}
+
 core::LearnerConfig learnerConfigFrom(const VerbParser& verb, std::optional<core::Preset> preset) {
-  core::LearnerConfig config = core::LearnerConfig::forProfile(
-      verb.isSet("profile") ? core::profileFromString(verb.value("profile").toStdString()) : core::Profile::Reference);
+  // The profile first (every other default follows it), then the preset, then the other flags over both.
+  const core::LearnerOption& profile = core::learnerOption("profile");
+  core::LearnerConfig config;
+  applyLearnerFlag(verb, profile, config);
+  config = core::LearnerConfig::forProfile(config.profile);
   if (preset) preset->applyTo(config);
-  if (verb.isSet("strategy")) config.strategy = core::strategyFromString(verb.value("strategy").toStdString());
-  if (verb.isSet("kernel")) config.kernel.type = core::kernelTypeFromString(verb.value("kernel").toStdString());
-  if (auto v = verb.optionalDouble("lengthscale-sq")) config.kernel.lengthscaleSq = *v;
-  if (auto v = verb.optionalDouble("cov")) config.penalisation.cov = *v;
-  if (auto v = verb.optionalDouble("noise")) config.kernel.noise = *v;
-  if (auto v = verb.optionalInteger("trials", 1)) config.stopping.maxTrials = static_cast<std::size_t>(*v);
-  if (auto v = verb.optionalInteger("seed", 0)) config.seed = static_cast<std::uint64_t>(*v);
-  if (auto v = verb.optionalDouble("stop-uncertainty")) config.stopping.meanUncertaintyBelow = *v;
-  if (verb.isSet("sample")) config.selection = core::SelectionRule::Sample;
-  if (verb.isSet("constrain-baselines")) config.constrainBaselines = true;
+  for (const core::LearnerOption& option : core::learnerOptions()) {
+    if (&option != &profile) applyLearnerFlag(verb, option, config);
+  }
   return config;
+}
+
+// The learner flags of `train`, one per table entry that has a flag, with the table's help, range and default.
+void addLearnerFlags(VerbParser& verb) {
+  for (const core::LearnerOption& option : core::learnerOptions()) {
+    if (option.cliFlag.empty()) continue;
+    std::string fallback = option.textOf(option.defaultValue(core::Profile::Reference));
+    if (option.profileDependent()) {
+      fallback += " (reference), " + option.textOf(option.defaultValue(core::Profile::Paper)) + " (paper)";
+    }
+    const QString flag = QString::fromStdString(option.cliFlag);
+    if (option.cliFlagIsSwitch()) {
+      const std::string sets = option.cliFlagSets.empty() ? std::string("true") : option.cliFlagSets;
+      verb.addFlag(flag, QString::fromStdString(option.help + " [sets " + sets + "; default " + fallback + "]"));
+      continue;
+    }
+    const char* valueName = option.kind == core::OptionKind::Enumeration       ? "NAME"
+                            : option.kind == core::OptionKind::UnsignedInteger ? "N"
+                                                                               : "X";
+    verb.addValue(flag, QString::fromStdString(option.help + " [" + option.typeText() + "; default " + fallback + "]"),
+                  valueName);
+  }
 }
 
 void addTrainingOptions(VerbParser& verb) {
@@ -73,21 +106,11 @@ int runTrain(const QStringList& args) {
   VerbParser verb("train", "Create a session and learn by trial and error until a stopping rule fires.");
   verb.addValue("env", "Environment name (see `envs`).", "NAME");
   verb.addValue("env-file", "A user's MuJoCo striker model instead of --env (docs/environments.md).", "FILE.xml");
-  verb.addValue("strategy", "informed | random | uncertainty | entropy | bo (default informed).", "NAME");
-  verb.addValue("profile", "reference (default) | paper: which reading of the method.", "NAME");
   verb.addValue("preset", "Hyperparameter preset (see `presets`); later flags override it.", "NAME");
-  verb.addValue("kernel", "se | rq | matern52.", "NAME");
-  verb.addValue("lengthscale-sq", "Kernel lengthscale hyperparameter, given as sigma_l^2.", "X");
-  verb.addValue("cov", "Penalisation covariance coefficient.", "X");
-  verb.addValue("noise", "Observation noise / jitter sigma_e^2 (default 5e-5).", "X");
+  addLearnerFlags(verb);
   verb.addValue("resolution", "Values per dimension: N for all, or N1,N2,... (default: env's or preset's).", "N");
-  verb.addValue("trials", "Trial budget (counted trials).", "N");
-  verb.addValue("seed", "Random seed (default 1).", "S");
   verb.addValue("eval-every", "Evaluate on the test set every K trials (default 0: never).", "K");
   verb.addValue("test-set", "Test set for evaluation: sim-paper (default) | robot-paper.", "NAME");
-  verb.addValue("stop-uncertainty", "Also stop when the mean uncertainty falls below X.", "X");
-  verb.addFlag("sample", "Sample the next trial from the selection function instead of arg-max.");
-  verb.addFlag("constrain-baselines", "Keep a penalisation for baselines (test-time constraint only).");
   verb.addValue("out", "Session directory to create.", "DIR");
   verb.addFlag("force", "Replace an existing session in --out.");
   addTrainingOptions(verb);
