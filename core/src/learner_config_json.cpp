@@ -20,9 +20,12 @@ using detail::NumberRule;
 
 NumberRule numberRule(RealRule rule) {
   switch (rule) {
-    case RealRule::Positive: return NumberRule::Positive;
-    case RealRule::NonNegative: return NumberRule::NonNegative;
-    case RealRule::UnitInterval: return NumberRule::UnitInterval;
+    case RealRule::Positive:
+      return NumberRule::Positive;
+    case RealRule::NonNegative:
+      return NumberRule::NonNegative;
+    case RealRule::UnitInterval:
+      return NumberRule::UnitInterval;
   }
   return NumberRule::Finite;
 }
@@ -55,10 +58,14 @@ std::optional<OptionValue> readOption(JsonObjectReader& reader, const LearnerOpt
       }
       reader.fail(key, "one of " + accepted);
     }
-    case OptionKind::Real: return OptionValue(reader.requiredNumber(key, numberRule(option.rule)));
-    case OptionKind::UnsignedInteger: return OptionValue(reader.unsignedInteger(key, option.minimum, 0));
-    case OptionKind::Boolean: return OptionValue(reader.boolean(key, false));
-    case OptionKind::OptionalReal: return OptionValue(reader.nullableNumber(key, numberRule(option.rule), {}));
+    case OptionKind::Real:
+      return OptionValue(reader.requiredNumber(key, numberRule(option.rule)));
+    case OptionKind::UnsignedInteger:
+      return OptionValue(reader.unsignedInteger(key, option.minimum, 0));
+    case OptionKind::Boolean:
+      return OptionValue(reader.boolean(key, false));
+    case OptionKind::OptionalReal:
+      return OptionValue(reader.nullableNumber(key, numberRule(option.rule), {}));
   }
   return std::nullopt;
 }

@@ -19,8 +19,7 @@ constexpr std::array kProfiles{Profile::Reference, Profile::Paper};
 constexpr std::array kStrategies{StrategyKind::Informed, StrategyKind::Random, StrategyKind::Uncertainty,
                                  StrategyKind::Entropy, StrategyKind::Bo};
 constexpr std::array kSelectionRules{SelectionRule::ArgMax, SelectionRule::Sample};
-constexpr std::array kKernelTypes{KernelType::SquaredExponential, KernelType::RationalQuadratic,
-                                  KernelType::Matern52};
+constexpr std::array kKernelTypes{KernelType::SquaredExponential, KernelType::RationalQuadratic, KernelType::Matern52};
 constexpr std::array kFailureShapes{FailureShape::Reference, FailureShape::Paper};
 constexpr std::array kCounterRules{CounterRule::DecrementOnSuccess, CounterRule::FailuresOnly};
 constexpr std::array kUncertaintyInputs{UncertaintyInputs::AllTrials, UncertaintyInputs::SuccessesOnly};
@@ -110,104 +109,164 @@ LearnerOption boolean(Meta meta, Access access) {
 
 std::vector<LearnerOption> buildTable() {
   std::vector<LearnerOption> t;
-  t.push_back(enumeration({.path = {"profile"}, .flag = "profile", .label = "Profile",
-                           .help = "Which reading of the method: the reference implementation's or the paper's text; "
-                                   "the other defaults follow it."},
-                          kProfiles, [](auto& c) -> auto& { return c.profile; }));
-  t.push_back(enumeration({.path = {"strategy"}, .flag = "strategy", .label = "Strategy",
-                           .help = "How the next trial is chosen: informed search or one of the baselines."},
-                          kStrategies, [](auto& c) -> auto& { return c.strategy; }));
-  t.push_back(enumeration({.path = {"selection"}, .flag = "sample", .label = "Selection",
-                           .help = "Take the arg-max of the selection function (seeded tie-break) or sample the next "
-                                   "trial from it.",
-                           .flagSets = "sample"},
-                          kSelectionRules, [](auto& c) -> auto& { return c.selection; }));
-  t.push_back(enumeration({.path = {"kernel", "type"}, .flag = "kernel", .label = "Kernel",
-                           .help = "Covariance function of the Gaussian-process models."},
-                          kKernelTypes, [](auto& c) -> auto& { return c.kernel.type; }));
-  t.push_back(real({.path = {"kernel", "signal_variance"}, .label = "Signal variance σ_f²",
-                    .help = "Kernel amplitude sigma_f^2."},
-                   RealRule::Positive, [](auto& c) -> auto& { return c.kernel.signalVariance; }));
-  t.push_back(real({.path = {"kernel", "lengthscale_sq"}, .flag = "lengthscale-sq", .label = "Lengthscale σ_l²",
-                    .help = "Kernel lengthscale hyperparameter, given as sigma_l^2 (raw parameter units squared)."},
-                   RealRule::Positive, [](auto& c) -> auto& { return c.kernel.lengthscaleSq; }));
-  t.push_back(real({.path = {"kernel", "noise"}, .flag = "noise", .label = "Noise σ_ε²",
-                    .help = "Observation noise / jitter sigma_e^2 added to the training diagonal."},
-                   RealRule::NonNegative, [](auto& c) -> auto& { return c.kernel.noise; }));
-  t.push_back(real({.path = {"penalisation", "cov"}, .flag = "cov", .label = "Penalisation cov",
-                    .help = "Penalisation covariance coefficient (raw parameter units squared)."},
-                   RealRule::Positive, [](auto& c) -> auto& { return c.penalisation.cov; }));
-  t.push_back(real({.path = {"penalisation", "success_cov_scale"}, .label = "Success cov scale",
-                    .help = "Success bumps use this times cov as their covariance."},
-                   RealRule::Positive, [](auto& c) -> auto& { return c.penalisation.successCovScale; }));
-  t.push_back(enumeration({.path = {"penalisation", "failure_shape"}, .label = "Failure shape",
-                           .help = "Failure bumps wider (reference) or narrower (paper) along repeating dimensions.",
-                           .advanced = true},
-                          kFailureShapes, [](auto& c) -> auto& { return c.penalisation.failureShape; }));
-  t.push_back(enumeration({.path = {"penalisation", "counter_rule"}, .label = "Counter rule",
-                           .help = "Per-dimension failure counters: decremented by a success (paper) or counted over "
-                                   "failed trials only (reference).",
-                           .advanced = true},
-                          kCounterRules, [](auto& c) -> auto& { return c.penalisation.counterRule; }));
-  t.push_back(enumeration({.path = {"uncertainty", "inputs"}, .label = "Uncertainty inputs",
-                           .help = "Which trials train the uncertainty model: all trials or successes only."},
-                          kUncertaintyInputs, [](auto& c) -> auto& { return c.uncertaintyInputs; }));
-  t.push_back(enumeration({.path = {"uncertainty", "measure"}, .label = "Uncertainty measure",
-                           .help = "Posterior standard deviation (reference) or variance (paper) as the uncertainty."},
-                          kUncertaintyMeasures, [](auto& c) -> auto& { return c.uncertaintyMeasure; }));
-  t.push_back(boolean({.path = {"constrain_baselines"}, .flag = "constrain-baselines", .label = "Constrain baselines",
-                       .help = "Keep a penalisation for baselines too (test-time constraint only)."},
-                      [](auto& c) -> auto& { return c.constrainBaselines; }));
-  t.push_back(enumeration({.path = {"bo", "reading"}, .label = "BO acquisition",
-                           .help = "Modified BO acquisition: the well-defined standard one or the reference's "
-                                   "degenerate one.",
-                           .advanced = true},
-                          kBoReadings, [](auto& c) -> auto& { return c.boReading; }));
-  t.push_back(real({.path = {"bo", "undecided_band"}, .label = "BO undecided band",
-                    .help = "BO adds the success model's sigma where its mean is within this band of 0.5.",
-                    .advanced = true},
-                   RealRule::UnitInterval, [](auto& c) -> auto& { return c.boUndecidedBand; }));
-  t.push_back(real({.path = {"inverse", "delta"}, .label = "Inverse δ",
-                    .help = "Weight of distance against angle in the inverse model's error.", .advanced = true},
-                   RealRule::UnitInterval, [](auto& c) -> auto& { return c.inverse.delta; }));
-  t.push_back(real({.path = {"inverse", "epsilon"}, .label = "Inverse ε",
-                    .help = "Initial penalty threshold: candidates need a penalty below it.", .advanced = true},
-                   RealRule::Positive, [](auto& c) -> auto& { return c.inverse.epsilon; }));
-  t.push_back(real({.path = {"inverse", "epsilon_step"}, .label = "Inverse ε step",
-                    .help = "Relaxation step of the threshold when no candidate qualifies.", .advanced = true},
-                   RealRule::Positive, [](auto& c) -> auto& { return c.inverse.epsilonStep; }));
-  t.push_back(real({.path = {"inverse", "epsilon_max"}, .label = "Inverse ε max",
-                    .help = "Threshold beyond which a target is unreachable (1 = unconstrained); at least epsilon.",
-                    .advanced = true},
-                   RealRule::NonNegative, [](auto& c) -> auto& { return c.inverse.epsilonMax; }));
-  t.push_back(unsignedInteger({.path = {"stopping", "max_trials"}, .flag = "trials", .label = "Trial budget",
-                               .help = "Stop after this many counted trials (unknown outcomes do not count)."},
-                              1, [](auto& c) -> auto& { return c.stopping.maxTrials; }));
-  t.push_back(optionalReal({.path = {"stopping", "mean_uncertainty_below"}, .flag = "stop-uncertainty",
-                            .label = "Stop below uncertainty",
-                            .help = "Also stop when the mean uncertainty falls below this (none: never)."},
-                           RealRule::Positive, [](auto& c) -> auto& { return c.stopping.meanUncertaintyBelow; }));
-  t.push_back(unsignedInteger({.path = {"seed"}, .flag = "seed", .label = "Seed",
-                               .help = "Random seed of tie-breaks and sampling."},
-                              0, [](auto& c) -> auto& { return c.seed; }));
+  t.push_back(enumeration(
+      {.path = {"profile"},
+       .flag = "profile",
+       .label = "Profile",
+       .help = "Which reading of the method: the reference implementation's or the paper's text; "
+               "the other defaults follow it."},
+      kProfiles, [](auto& c) -> auto& { return c.profile; }));
+  t.push_back(enumeration(
+      {.path = {"strategy"},
+       .flag = "strategy",
+       .label = "Strategy",
+       .help = "How the next trial is chosen: informed search or one of the baselines."},
+      kStrategies, [](auto& c) -> auto& { return c.strategy; }));
+  t.push_back(enumeration(
+      {.path = {"selection"},
+       .flag = "sample",
+       .label = "Selection",
+       .help = "Take the arg-max of the selection function (seeded tie-break) or sample the next "
+               "trial from it.",
+       .flagSets = "sample"},
+      kSelectionRules, [](auto& c) -> auto& { return c.selection; }));
+  t.push_back(enumeration(
+      {.path = {"kernel", "type"},
+       .flag = "kernel",
+       .label = "Kernel",
+       .help = "Covariance function of the Gaussian-process models."},
+      kKernelTypes, [](auto& c) -> auto& { return c.kernel.type; }));
+  t.push_back(real(
+      {.path = {"kernel", "signal_variance"}, .label = "Signal variance σ_f²", .help = "Kernel amplitude sigma_f^2."},
+      RealRule::Positive, [](auto& c) -> auto& { return c.kernel.signalVariance; }));
+  t.push_back(real(
+      {.path = {"kernel", "lengthscale_sq"},
+       .flag = "lengthscale-sq",
+       .label = "Lengthscale σ_l²",
+       .help = "Kernel lengthscale hyperparameter, given as sigma_l^2 (raw parameter units squared)."},
+      RealRule::Positive, [](auto& c) -> auto& { return c.kernel.lengthscaleSq; }));
+  t.push_back(real(
+      {.path = {"kernel", "noise"},
+       .flag = "noise",
+       .label = "Noise σ_ε²",
+       .help = "Observation noise / jitter sigma_e^2 added to the training diagonal."},
+      RealRule::NonNegative, [](auto& c) -> auto& { return c.kernel.noise; }));
+  t.push_back(real(
+      {.path = {"penalisation", "cov"},
+       .flag = "cov",
+       .label = "Penalisation cov",
+       .help = "Penalisation covariance coefficient (raw parameter units squared)."},
+      RealRule::Positive, [](auto& c) -> auto& { return c.penalisation.cov; }));
+  t.push_back(real(
+      {.path = {"penalisation", "success_cov_scale"},
+       .label = "Success cov scale",
+       .help = "Success bumps use this times cov as their covariance."},
+      RealRule::Positive, [](auto& c) -> auto& { return c.penalisation.successCovScale; }));
+  t.push_back(enumeration(
+      {.path = {"penalisation", "failure_shape"},
+       .label = "Failure shape",
+       .help = "Failure bumps wider (reference) or narrower (paper) along repeating dimensions.",
+       .advanced = true},
+      kFailureShapes, [](auto& c) -> auto& { return c.penalisation.failureShape; }));
+  t.push_back(enumeration(
+      {.path = {"penalisation", "counter_rule"},
+       .label = "Counter rule",
+       .help = "Per-dimension failure counters: decremented by a success (paper) or counted over "
+               "failed trials only (reference).",
+       .advanced = true},
+      kCounterRules, [](auto& c) -> auto& { return c.penalisation.counterRule; }));
+  t.push_back(enumeration(
+      {.path = {"uncertainty", "inputs"},
+       .label = "Uncertainty inputs",
+       .help = "Which trials train the uncertainty model: all trials or successes only."},
+      kUncertaintyInputs, [](auto& c) -> auto& { return c.uncertaintyInputs; }));
+  t.push_back(enumeration(
+      {.path = {"uncertainty", "measure"},
+       .label = "Uncertainty measure",
+       .help = "Posterior standard deviation (reference) or variance (paper) as the uncertainty."},
+      kUncertaintyMeasures, [](auto& c) -> auto& { return c.uncertaintyMeasure; }));
+  t.push_back(boolean(
+      {.path = {"constrain_baselines"},
+       .flag = "constrain-baselines",
+       .label = "Constrain baselines",
+       .help = "Keep a penalisation for baselines too (test-time constraint only)."},
+      [](auto& c) -> auto& { return c.constrainBaselines; }));
+  t.push_back(enumeration(
+      {.path = {"bo", "reading"},
+       .label = "BO acquisition",
+       .help = "Modified BO acquisition: the well-defined standard one or the reference's "
+               "degenerate one.",
+       .advanced = true},
+      kBoReadings, [](auto& c) -> auto& { return c.boReading; }));
+  t.push_back(real(
+      {.path = {"bo", "undecided_band"},
+       .label = "BO undecided band",
+       .help = "BO adds the success model's sigma where its mean is within this band of 0.5.",
+       .advanced = true},
+      RealRule::UnitInterval, [](auto& c) -> auto& { return c.boUndecidedBand; }));
+  t.push_back(real(
+      {.path = {"inverse", "delta"},
+       .label = "Inverse δ",
+       .help = "Weight of distance against angle in the inverse model's error.",
+       .advanced = true},
+      RealRule::UnitInterval, [](auto& c) -> auto& { return c.inverse.delta; }));
+  t.push_back(real(
+      {.path = {"inverse", "epsilon"},
+       .label = "Inverse ε",
+       .help = "Initial penalty threshold: candidates need a penalty below it.",
+       .advanced = true},
+      RealRule::Positive, [](auto& c) -> auto& { return c.inverse.epsilon; }));
+  t.push_back(real(
+      {.path = {"inverse", "epsilon_step"},
+       .label = "Inverse ε step",
+       .help = "Relaxation step of the threshold when no candidate qualifies.",
+       .advanced = true},
+      RealRule::Positive, [](auto& c) -> auto& { return c.inverse.epsilonStep; }));
+  t.push_back(real(
+      {.path = {"inverse", "epsilon_max"},
+       .label = "Inverse ε max",
+       .help = "Threshold beyond which a target is unreachable (1 = unconstrained); at least epsilon.",
+       .advanced = true},
+      RealRule::NonNegative, [](auto& c) -> auto& { return c.inverse.epsilonMax; }));
+  t.push_back(unsignedInteger(
+      {.path = {"stopping", "max_trials"},
+       .flag = "trials",
+       .label = "Trial budget",
+       .help = "Stop after this many counted trials (unknown outcomes do not count)."},
+      1, [](auto& c) -> auto& { return c.stopping.maxTrials; }));
+  t.push_back(optionalReal(
+      {.path = {"stopping", "mean_uncertainty_below"},
+       .flag = "stop-uncertainty",
+       .label = "Stop below uncertainty",
+       .help = "Also stop when the mean uncertainty falls below this (none: never)."},
+      RealRule::Positive, [](auto& c) -> auto& { return c.stopping.meanUncertaintyBelow; }));
+  t.push_back(unsignedInteger(
+      {.path = {"seed"}, .flag = "seed", .label = "Seed", .help = "Random seed of tie-breaks and sampling."}, 0,
+      [](auto& c) -> auto& { return c.seed; }));
   return t;
 }
 
 bool satisfies(double value, RealRule rule) {
   if (!std::isfinite(value)) return false;
   switch (rule) {
-    case RealRule::Positive: return value > 0.0;
-    case RealRule::NonNegative: return value >= 0.0;
-    case RealRule::UnitInterval: return value >= 0.0 && value <= 1.0;
+    case RealRule::Positive:
+      return value > 0.0;
+    case RealRule::NonNegative:
+      return value >= 0.0;
+    case RealRule::UnitInterval:
+      return value >= 0.0 && value <= 1.0;
   }
   return false;
 }
 
 const char* ruleText(RealRule rule) {
   switch (rule) {
-    case RealRule::Positive: return "> 0";
-    case RealRule::NonNegative: return ">= 0";
-    case RealRule::UnitInterval: return "in [0, 1]";
+    case RealRule::Positive:
+      return "> 0";
+    case RealRule::NonNegative:
+      return ">= 0";
+    case RealRule::UnitInterval:
+      return "in [0, 1]";
   }
   return "";
 }
@@ -242,7 +301,9 @@ std::string LearnerOption::key() const {
   return out;
 }
 
-std::string LearnerOption::jsonPath() const { return std::string(kLearnerJsonRoot) + "." + key(); }
+std::string LearnerOption::jsonPath() const {
+  return std::string(kLearnerJsonRoot) + "." + key();
+}
 
 bool LearnerOption::cliFlagIsSwitch() const {
   return !cliFlag.empty() && (kind == OptionKind::Boolean || !cliFlagSets.empty());
@@ -255,10 +316,14 @@ std::string LearnerOption::expected() const {
       for (std::size_t i = 0; i < names.size(); ++i) out += (i == 0 ? "'" : ", '") + names[i] + "'";
       return out;
     }
-    case OptionKind::Real: return std::string("a number ") + ruleText(rule);
-    case OptionKind::UnsignedInteger: return "an integer >= " + std::to_string(minimum);
-    case OptionKind::Boolean: return "true or false";
-    case OptionKind::OptionalReal: return std::string("a number ") + ruleText(rule) + " or 'none'";
+    case OptionKind::Real:
+      return std::string("a number ") + ruleText(rule);
+    case OptionKind::UnsignedInteger:
+      return "an integer >= " + std::to_string(minimum);
+    case OptionKind::Boolean:
+      return "true or false";
+    case OptionKind::OptionalReal:
+      return std::string("a number ") + ruleText(rule) + " or 'none'";
   }
   return {};
 }
@@ -270,10 +335,14 @@ std::string LearnerOption::typeText() const {
       for (const std::string& name : names) out += (out.empty() ? "" : " / ") + name;
       return out;
     }
-    case OptionKind::Real: return std::string("real ") + ruleText(rule);
-    case OptionKind::UnsignedInteger: return "integer >= " + std::to_string(minimum);
-    case OptionKind::Boolean: return "true / false";
-    case OptionKind::OptionalReal: return std::string("real ") + ruleText(rule) + " or none";
+    case OptionKind::Real:
+      return std::string("real ") + ruleText(rule);
+    case OptionKind::UnsignedInteger:
+      return "integer >= " + std::to_string(minimum);
+    case OptionKind::Boolean:
+      return "true / false";
+    case OptionKind::OptionalReal:
+      return std::string("real ") + ruleText(rule) + " or none";
   }
   return {};
 }
@@ -291,7 +360,9 @@ std::string LearnerOption::textOf(const OptionValue& value) const {
   return std::visit(Visitor{}, value);
 }
 
-std::string LearnerOption::valueText(const LearnerConfig& config) const { return textOf(get(config)); }
+std::string LearnerOption::valueText(const LearnerConfig& config) const {
+  return textOf(get(config));
+}
 
 std::optional<OptionValue> LearnerOption::parse(std::string_view raw) const {
   const std::string_view text = trimmed(raw);
@@ -342,7 +413,8 @@ bool LearnerOption::valid(const OptionValue& value) const {
       const auto* number = std::get_if<std::uint64_t>(&value);
       return number != nullptr && *number >= minimum;
     }
-    case OptionKind::Boolean: return std::holds_alternative<bool>(value);
+    case OptionKind::Boolean:
+      return std::holds_alternative<bool>(value);
     case OptionKind::OptionalReal: {
       const auto* number = std::get_if<std::optional<double>>(&value);
       return number != nullptr && (!number->has_value() || satisfies(**number, rule));
@@ -365,7 +437,9 @@ OptionValue LearnerOption::defaultValue(Profile profile) const {
   return get(LearnerConfig::forProfile(profile));
 }
 
-bool LearnerOption::profileDependent() const { return defaultValue(Profile::Reference) != defaultValue(Profile::Paper); }
+bool LearnerOption::profileDependent() const {
+  return defaultValue(Profile::Reference) != defaultValue(Profile::Paper);
+}
 
 const std::vector<LearnerOption>& learnerOptions() {
   static const std::vector<LearnerOption> table = buildTable();

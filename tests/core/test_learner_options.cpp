@@ -63,7 +63,9 @@ std::vector<LearnerConfig> sampleConfigs() {
           everyOptionChanged(), other};
 }
 
-QString q(const std::string& text) { return QString::fromStdString(text); }
+QString q(const std::string& text) {
+  return QString::fromStdString(text);
+}
 
 // Every option's value, as text (exact for reals: shortest round-trip form).
 std::vector<std::string> allValues(const LearnerConfig& config) {
@@ -127,9 +129,9 @@ private slots:
       if (option.cliFlagIsSwitch()) switches.insert(option.cliFlag);
       QCOMPARE(learnerOptionByFlag(option.cliFlag), &option);
     }
-    const std::set<std::string> expected{"strategy", "profile", "kernel", "lengthscale-sq", "cov",
-                                         "noise", "trials", "seed", "stop-uncertainty", "sample",
-                                         "constrain-baselines"};
+    const std::set<std::string> expected{
+        "strategy", "profile",          "kernel", "lengthscale-sq",     "cov", "noise", "trials",
+        "seed",     "stop-uncertainty", "sample", "constrain-baselines"};
     QVERIFY(flags == expected);
     QVERIFY((switches == std::set<std::string>{"sample", "constrain-baselines"}));
     QCOMPARE(learnerOptionByFlag("sample")->key(), std::string("selection"));
@@ -139,9 +141,9 @@ private slots:
   }
 
   void enumNamesComeFromToString() {
-    QVERIFY((learnerOption("kernel.type").names ==
-             std::vector<std::string>{toString(KernelType::SquaredExponential),
-                                      toString(KernelType::RationalQuadratic), toString(KernelType::Matern52)}));
+    QVERIFY((learnerOption("kernel.type").names == std::vector<std::string>{toString(KernelType::SquaredExponential),
+                                                                            toString(KernelType::RationalQuadratic),
+                                                                            toString(KernelType::Matern52)}));
     QVERIFY((learnerOption("strategy").names ==
              std::vector<std::string>{"informed", "random", "uncertainty", "entropy", "bo"}));
     QVERIFY((learnerOption("uncertainty.measure").names ==
@@ -261,8 +263,12 @@ private slots:
           bad.insert(bad.end(), {"-1", "2.5", "18446744073709551616", "+3", "1e3"});
           if (option.minimum > 0) bad.push_back(std::to_string(option.minimum - 1));
           break;
-        case OptionKind::Enumeration: bad.insert(bad.end(), {"bogus", option.names.front() + "x"}); break;
-        case OptionKind::Boolean: bad.insert(bad.end(), {"yes", "1", "True"}); break;
+        case OptionKind::Enumeration:
+          bad.insert(bad.end(), {"bogus", option.names.front() + "x"});
+          break;
+        case OptionKind::Boolean:
+          bad.insert(bad.end(), {"yes", "1", "True"});
+          break;
       }
       for (const std::string& text : bad) {
         LearnerConfig config = everyOptionChanged();
@@ -292,7 +298,8 @@ private slots:
       checkCrossOptionRules(config);
       QFAIL("accepted epsilon_max < epsilon");
     } catch (const std::invalid_argument& e) {
-      QCOMPARE(QString(e.what()), QString("learner.inverse.epsilon_max: expected a number >= epsilon (0.2), got '0.15'"));
+      QCOMPARE(QString(e.what()),
+               QString("learner.inverse.epsilon_max: expected a number >= epsilon (0.2), got '0.15'"));
     }
   }
 

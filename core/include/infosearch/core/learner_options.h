@@ -41,7 +41,7 @@ struct LearnerOption {
   std::string label;  // short, for a form row ("Lengthscale σ_l²")
   std::string help;   // one line
   OptionKind kind = OptionKind::Real;
-  std::vector<std::string> names;  // Enumeration: the accepted names, in declaration order
+  std::vector<std::string> names;      // Enumeration: the accepted names, in declaration order
   RealRule rule = RealRule::Positive;  // Real, OptionalReal
   std::uint64_t minimum = 0;           // UnsignedInteger
   bool advanced = false;               // rarely changed; a form may hide it

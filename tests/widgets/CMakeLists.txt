@@ -1,0 +1,5 @@
+file(GLOB widget_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(source ${widget_tests})
+  get_filename_component(name ${source} NAME_WE)
+  infosearch_add_qtest(widgets_${name} GUI SOURCES ${source} LIBS infosearch::widgets LABELS widgets)
+endforeach()

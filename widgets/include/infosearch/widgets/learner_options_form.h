@@ -1,0 +1,85 @@
+// A form with one row per learner option, built from the option table (core/learner_options.h), so the GUI
+// offers exactly the options config.json and the CLI know, with the same ranges and names. Enumerations are combo
+// boxes, numbers line edits holding the exact text form of the value (lengthscales such as 1e-4 need no decimal
+// setting, and a 64-bit seed fits), booleans check boxes, and an optional number a check box beside a line edit.
+// Changing the profile resets every field to that profile's defaults. config() validates through the table and
+// shows the first problem in a red label under the form; rarely used options stay hidden until "Show advanced
+// options" is ticked.
+//
+// Thread rule: GUI thread only, like every widget.
+#pragma once
+
+#include "infosearch/core/learner_config.h"
+
+#include <QString>
+#include <QWidget>
+
+#include <optional>
+#include <string_view>
+#include <vector>
+
+class QCheckBox;
+class QComboBox;
+class QFormLayout;
+class QLabel;
+class QLineEdit;
+
+namespace infosearch::core {
+struct LearnerOption;
+}
+
+namespace infosearch::widgets {
+
+class LearnerOptionsForm : public QWidget {
+  Q_OBJECT
+public:
+  explicit LearnerOptionsForm(QWidget* parent = nullptr);
+
+  // Shows `config` in every field (no signal, no reset by the profile field) and clears the error.
+  void setConfig(const core::LearnerConfig& config);
+  // The options as edited, or nullopt with `*error` (if given) naming the option's label and what was expected,
+  // e.g. "Lengthscale σ_l²: expected a number > 0, got '-1'". The same text is shown in the error label.
+  std::optional<core::LearnerConfig> config(QString* error = nullptr) const;
+
+  bool advancedShown() const;
+  void setAdvancedShown(bool shown);
+
+  // The form's layout: row i is learnerOptions()[i].
+  QFormLayout* formLayout() const { return m_form; }
+  // The editor of an option by key ("kernel.lengthscale_sq"): its QComboBox, QLineEdit or QCheckBox (for an
+  // optional number, the QLineEdit; its check box is optionalToggle). Each also has the key as objectName.
+  QWidget* editor(std::string_view key) const;
+  QCheckBox* optionalToggle(std::string_view key) const;
+  // The text of the error label ("" when the fields are valid).
+  QString errorText() const;
+
+signals:
+  // The user changed a field (not emitted by setConfig).
+  void edited();
+
+private:
+  struct Row {
+    const core::LearnerOption* option = nullptr;
+    QLabel* label = nullptr;
+    QComboBox* combo = nullptr;  // Enumeration
+    QLineEdit* line = nullptr;   // Real, UnsignedInteger, OptionalReal
+    QCheckBox* check = nullptr;  // Boolean, OptionalReal (whether set)
+  };
+
+  const Row* row(std::string_view key) const;
+  // The row's value as the table's text; nullopt-free: a ticked optional with blank text gives "" marked invalid.
+  std::string rowText(const Row& row, bool* blankButSet) const;
+  void showValue(Row& row, const core::LearnerConfig& config);
+  void showConfig(const core::LearnerConfig& config);
+  void onUserEdit();
+  void onProfileChosen();
+  void setError(const QString& text) const;
+
+  std::vector<Row> m_rows;
+  QFormLayout* m_form = nullptr;
+  QCheckBox* m_advanced = nullptr;
+  QLabel* m_error = nullptr;
+  bool m_updating = false;  // true while fields are filled programmatically
+};
+
+}  // namespace infosearch::widgets
