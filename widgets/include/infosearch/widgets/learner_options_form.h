@@ -67,7 +67,7 @@ private:
   };
 
   const Row* row(std::string_view key) const;
-  // The row's value as the table's text; nullopt-free: a ticked optional with blank text gives "" marked invalid.
+  // The row's value as the table's text. *blankButSet: an optional is ticked but has no number (invalid).
   std::string rowText(const Row& row, bool* blankButSet) const;
   void showValue(Row& row, const core::LearnerConfig& config);
   void showConfig(const core::LearnerConfig& config);
