@@ -19,7 +19,7 @@ target_link_libraries(infosearch_studio PUBLIC infosearch::core infosearch::sim 
 set_target_properties(infosearch_studio PROPERTIES AUTOMOC ON)
 infosearch_set_warnings(infosearch_studio)
 infosearch_set_sanitizers(infosearch_studio)
-target_compile_definitions(infosearch_studio PRIVATE INFOSEARCH_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(infosearch_studio PUBLIC INFOSEARCH_VERSION="${PROJECT_VERSION}")
 
 infosearch_executable(infosearch SOURCES gui/main.cpp LIBS infosearch::studio)
 install(TARGETS infosearch RUNTIME DESTINATION bin)

@@ -45,7 +45,7 @@ void HeatmapPanel::show(core::SnapshotPtr snapshot, const core::SliceSpec& spec,
   m_tests = std::move(tests);
   if (sameData && m_shown == m_snapshot && !busy()) {
     // Only the selection or the tests changed: markers are cheap, no re-slicing.
-    m_view->setMarkers(PanelContent::markers(*m_shown, m_shownSpec, m_selected, m_tests));
+    m_view->setMarkers(PanelContent::markersFor(*m_shown, m_shownSpec, m_selected, m_tests));
     emit updated();
     return;
   }

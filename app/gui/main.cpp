@@ -3,6 +3,7 @@
 #include "main_window.h"
 
 #include "infosearch/core/preset.h"
+#include "infosearch/widgets/arena_view.h"
 
 #include <QApplication>
 #include <QCommandLineParser>

@@ -353,6 +353,7 @@ void MainWindow::onSessionOpened(const SessionInfo& info) {
   addRecent(info.directory);
   for (const QString& warning : info.warnings) statusBar()->showMessage(warning, 15000);
   updateStatus();
+  emit sessionShown();
 }
 
 void MainWindow::onSnapshot(const core::SnapshotPtr& snapshot) {

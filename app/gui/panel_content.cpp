@@ -19,7 +19,7 @@ widgets::HeatmapMarker place(const core::ParameterSpace& space, const core::Slic
 
 }  // namespace
 
-std::vector<widgets::HeatmapMarker> PanelContent::markers(const core::Snapshot& snapshot, const core::SliceSpec& spec,
+std::vector<widgets::HeatmapMarker> PanelContent::markersFor(const core::Snapshot& snapshot, const core::SliceSpec& spec,
                                                           std::optional<std::size_t> selected,
                                                           const std::vector<std::size_t>& tests) {
   using Kind = widgets::HeatmapMarker::Kind;
@@ -50,7 +50,7 @@ PanelContent PanelContent::compute(const core::Snapshot& snapshot, core::GridFun
   out.title = QString::fromStdString(core::describe(function)) +
               QString(" · after trial %1%2").arg(snapshot.trials.size()).arg(space.dimensions() > 2 ? mode : "");
   out.valueName = QString::fromStdString(core::toString(function));
-  out.markers = markers(snapshot, spec, selected, tests);
+  out.markers = markersFor(snapshot, spec, selected, tests);
   const core::SharedField& field = snapshot.field(function);
   if (field.empty()) {
     out.empty = true;

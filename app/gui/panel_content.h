@@ -32,7 +32,7 @@ struct PanelContent {
   static PanelContent compute(const core::Snapshot& snapshot, core::GridFunction function, const core::SliceSpec& spec,
                               std::optional<std::size_t> selected, const std::vector<std::size_t>& tests);
   // The markers only (cheap): for a change of selection without re-slicing.
-  static std::vector<widgets::HeatmapMarker> markers(const core::Snapshot& snapshot, const core::SliceSpec& spec,
+  static std::vector<widgets::HeatmapMarker> markersFor(const core::Snapshot& snapshot, const core::SliceSpec& spec,
                                                      std::optional<std::size_t> selected,
                                                      const std::vector<std::size_t>& tests);
   // The grid point of a cell: the cut's fixed values for the other dimensions.
