@@ -54,7 +54,7 @@ void HeatmapPanel::show(core::SnapshotPtr snapshot, const core::SliceSpec& spec,
 
 void HeatmapPanel::refresh() {
   if (!m_snapshot) return;
-  if (m_watcher.isRunning()) {
+  if (m_inFlight) {
     m_pending = true;  // latest wins: launched again when the running one finishes
     return;
   }
@@ -63,6 +63,7 @@ void HeatmapPanel::refresh() {
 
 void HeatmapPanel::launch() {
   m_pending = false;
+  m_inFlight = true;
   m_running = m_snapshot;
   m_runningSpec = m_spec;
   m_watcher.setFuture(QtConcurrent::run(
@@ -72,6 +73,7 @@ void HeatmapPanel::launch() {
 }
 
 void HeatmapPanel::finished() {
+  m_inFlight = false;
   PanelContent content = m_watcher.result();
   m_shown = m_running;
   m_shownSpec = m_runningSpec;

@@ -28,11 +28,12 @@ public:
   // Recomputes with the last inputs (e.g. after a function change).
   void refresh();
   // True while a computation is pending.
-  bool busy() const { return m_watcher.isRunning() || m_pending; }
+  bool busy() const { return m_inFlight || m_pending; }
 
   widgets::HeatmapView* view() const { return m_view; }
   QComboBox* functionCombo() const { return m_combo; }
   const core::SnapshotPtr& shownSnapshot() const { return m_shown; }
+  const core::SliceSpec& shownSpec() const { return m_shownSpec; }
 
 signals:
   void functionChanged(infosearch::core::GridFunction function);
@@ -47,7 +48,8 @@ private:
   QComboBox* m_combo = nullptr;
   widgets::HeatmapView* m_view = nullptr;
   QFutureWatcher<PanelContent> m_watcher;
-  bool m_pending = false;  // a newer request arrived while one was running
+  bool m_inFlight = false;  // a computation is running
+  bool m_pending = false;   // a newer request arrived while one was running
   core::SnapshotPtr m_snapshot;
   core::SliceSpec m_spec;
   std::optional<std::size_t> m_selected;

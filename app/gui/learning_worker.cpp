@@ -53,6 +53,7 @@ LearningWorker::LearningWorker(QObject* parent) : QObject(parent), m_observer(st
   qRegisterMetaType<core::SessionConfig>();
   qRegisterMetaType<QVector<ArenaFrame>>();
   qRegisterMetaType<TestReport>();
+  qRegisterMetaType<LearningWorker::Speed>();
 }
 
 LearningWorker::~LearningWorker() = default;

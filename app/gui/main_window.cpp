@@ -117,7 +117,7 @@ void MainWindow::buildLayout() {
   auto* left = new QWidget(splitter);
   auto* leftLayout = new QVBoxLayout(left);
   m_arena = new widgets::ArenaView(left);
-  m_arena->setMinimumSize(420, 315);
+  m_arena->setMinimumSize(320, 240);
   m_arena->setToolTip("The scene, rendered offscreen. In test mode, click where the puck should go.");
   leftLayout->addWidget(m_arena, 1);
   auto* testBox = new QGroupBox("Test a target", left);
@@ -177,7 +177,7 @@ void MainWindow::buildLayout() {
                                           core::GridFunction::Selection};
   for (int i = 0; i < 3; ++i) {
     m_panels[i] = new HeatmapPanel(defaults[i], top);
-    m_panels[i]->setMinimumSize(360, 330);
+    m_panels[i]->setMinimumSize(250, 260);
     panels->addWidget(m_panels[i], 1);
     connect(m_panels[i], &HeatmapPanel::cellChosen, this, &MainWindow::selectIndex);
     connect(m_panels[i], &HeatmapPanel::updated, this, [this] {
@@ -410,8 +410,9 @@ void MainWindow::refreshPanels() {
 
 bool MainWindow::settled() const {
   if (!m_displayed || m_scrubPending >= 0) return false;
+  if (m_geometry && m_arena->image().isNull()) return false;
   for (const HeatmapPanel* panel : m_panels) {
-    if (panel->busy() || panel->shownSnapshot() != m_displayed) return false;
+    if (panel->busy() || panel->shownSnapshot() != m_displayed || !(panel->shownSpec() == m_spec)) return false;
   }
   return true;
 }

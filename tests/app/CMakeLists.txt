@@ -2,3 +2,12 @@
 infosearch_add_qtest(app_test_cli SOURCES test_cli.cpp LIBS Qt6::Gui nlohmann_json::nlohmann_json LABELS app TIMEOUT 900)
 target_compile_definitions(app_test_cli PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>")
 add_dependencies(app_test_cli infosearch-cli)
+
+# The desktop application, headless (offscreen platform): its main window and worker, in process.
+file(GLOB gui_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_gui_*.cpp)
+foreach(source ${gui_tests})
+  get_filename_component(name ${source} NAME_WE)
+  infosearch_add_qtest(app_${name} GUI SOURCES ${source} LIBS infosearch::studio LABELS app TIMEOUT 600)
+  target_compile_definitions(app_${name} PRIVATE INFOSEARCH_GUI="$<TARGET_FILE:infosearch>")
+  add_dependencies(app_${name} infosearch)
+endforeach()
