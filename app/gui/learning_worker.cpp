@@ -143,6 +143,7 @@ void LearningWorker::createSession(const QString& directory, const core::Session
 
 void LearningWorker::closeSession() {
   m_running = false;
+  m_publishedTrials = static_cast<std::size_t>(-1);
   if (m_environment) m_environment->setRolloutObserver({});
   m_abortTarget.store(nullptr);
   m_loop.reset();
@@ -271,11 +272,14 @@ void LearningWorker::afterTrial(const core::TrainingResult& result) {
 }
 
 void LearningWorker::publishPending() {
+  // A request stays open until there is something new to show (no snapshot ping-pong while idle).
+  if (!m_learner || m_learner->trials().size() == m_publishedTrials) return;
   if (m_snapshotWanted.exchange(false)) publishSnapshot(true);
 }
 
 void LearningWorker::publishSnapshot(bool force) {
   if (!m_learner || !force) return;
+  m_publishedTrials = m_learner->trials().size();
   emit snapshotReady(m_learner->snapshot());
 }
 

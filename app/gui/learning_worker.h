@@ -133,6 +133,7 @@ private:
   State m_state = State::NoSession;
 
   std::atomic<bool> m_snapshotWanted{false};
+  std::size_t m_publishedTrials = static_cast<std::size_t>(-1);  // trials in the last snapshot sent
   std::atomic<bool> m_frameWanted{false};
   std::mutex m_rolloutMutex;
   std::unique_ptr<sim::Rollout> m_lastRollout;  // the environment's last execute(), from its rollout observer

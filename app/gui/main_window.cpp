@@ -84,6 +84,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   m_thread.setObjectName("learning worker");
   m_thread.start();
 
+  m_listTimer.setSingleShot(true);
+  m_listTimer.setInterval(200);
+  connect(&m_listTimer, &QTimer::timeout, this, [this] {
+    if (!m_live) return;
+    m_trialModel->setTrials(m_live->trials);
+    m_outcomes->setTrials(m_live->trials);
+  });
   m_scrubTimer.setSingleShot(true);
   m_scrubTimer.setInterval(30);
   connect(&m_scrubTimer, &QTimer::timeout, this, [this] { scrubTo(m_scrubber->value()); });
@@ -214,7 +221,9 @@ void MainWindow::buildLayout() {
   m_trialTable->setSortingEnabled(true);
   m_trialTable->setSelectionBehavior(QAbstractItemView::SelectRows);
   m_trialTable->setSelectionMode(QAbstractItemView::SingleSelection);
-  m_trialTable->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  // Fixed widths: measuring every row's contents after each trial would stall the GUI on long runs.
+  m_trialTable->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
+  m_trialTable->horizontalHeader()->setDefaultSectionSize(92);
   m_trialTable->verticalHeader()->hide();
   m_tabs->addTab(m_curves, "Learning curves");
   m_tabs->addTab(m_outcomes, "Successes / failures");
@@ -369,8 +378,8 @@ void MainWindow::onSnapshot(const core::SnapshotPtr& snapshot) {
     if (!m_scrubbing || atEnd) m_scrubber->setValue(logged);
   }
   if (!m_scrubbing) display(snapshot);
-  m_trialModel->setTrials(snapshot->trials);
-  m_outcomes->setTrials(snapshot->trials);
+  // The table and the chart follow at a human rate (they are not needed after every trial of a fast run).
+  if (!m_listTimer.isActive()) m_listTimer.start();
   updateStatus();
 }
 

@@ -136,6 +136,7 @@ private:
   int m_curveRun = -1;
   std::optional<TestReport> m_lastTest;
   QTimer m_scrubTimer;  // debounces the scrubber
+  QTimer m_listTimer;   // coalesces trial-table and outcome-chart updates
 
   std::array<HeatmapPanel*, 3> m_panels{};
   widgets::SliceControls* m_sliceControls = nullptr;

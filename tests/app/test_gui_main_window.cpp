@@ -83,7 +83,7 @@ private slots:
       }
     }
     // The trial table and the session on disk hold the same 10 trials.
-    QCOMPARE(window.trialModel()->rowCount(), 10);
+    QTRY_COMPARE_WITH_TIMEOUT(window.trialModel()->rowCount(), 10, kTimeout);
     QCOMPARE(indices(core::Session::open(tmp.filePath("s").toStdString()).loggedTrials()), indices(snapshot.trials));
   }
 

@@ -1,0 +1,93 @@
+// The application under load, offscreen: while the worker trains reacher2 (paper preset, 150 × 150, 150 trials)
+// at full speed, the longest gap between ticks of a 1 ms timer on the GUI thread (the event loop's longest stall)
+// and how many snapshots were shown; then scrubbing the finished session to trials across the run, each timed from
+// the request until every panel shows it.
+#include "heatmap_panel.h"
+#include "main_window.h"
+
+#include "infosearch/core/preset.h"
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QTemporaryDir>
+#include <QTimer>
+
+#include <algorithm>
+#include <cstdio>
+#include <random>
+
+using infosearch::app::LearningWorker;
+using infosearch::app::MainWindow;
+
+namespace {
+
+void waitUntil(const std::function<bool()>& done, int timeoutMs = 300000) {
+  QElapsedTimer clock;
+  clock.start();
+  while (!done() && clock.elapsed() < timeoutMs) QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  qputenv("QT_QPA_PLATFORM", "offscreen");
+  qputenv("INFOSEARCH_RESOURCE_DIR", INFOSEARCH_RESOURCE_DIR);
+  QApplication app(argc, argv);
+  QTemporaryDir tmp;
+  const infosearch::core::Preset& preset = infosearch::core::presetByName("paper-2link");
+  infosearch::core::SessionConfig config;
+  config.environment = preset.environment;
+  config.environmentOptions["resolution"] = nlohmann::json::array({preset.resolution});
+  preset.applyTo(config.learner);
+
+  MainWindow window;
+  window.resize(1600, 1000);
+  window.show();
+  window.createSession(tmp.filePath("s"), config);
+  waitUntil([&] { return window.liveSnapshot() != nullptr && window.settled(); });
+
+  std::uint64_t shown = 0;
+  std::uint64_t lastSequence = 0;
+  QObject::connect(&window, &MainWindow::snapshotShown, [&](std::uint64_t sequence) {
+    if (sequence != lastSequence) ++shown;
+    lastSequence = sequence;
+  });
+  QElapsedTimer clock;
+  qint64 last = 0, longest = 0;
+  QTimer tick;
+  tick.setTimerType(Qt::PreciseTimer);
+  QObject::connect(&tick, &QTimer::timeout, [&] {
+    const qint64 now = clock.nsecsElapsed();
+    longest = std::max(longest, now - last);
+    last = now;
+  });
+  QMetaObject::invokeMethod(window.worker(), "start", Qt::QueuedConnection);
+  clock.start();
+  tick.start(1);
+  waitUntil([&] { return window.workerState() == LearningWorker::State::Finished; });
+  const double trainSeconds = clock.nsecsElapsed() / 1e9;
+  tick.stop();
+  waitUntil([&] { return window.settled(); });
+  std::printf("bench: gui_train150 longest_event_loop_stall = %.2f ms\n", longest / 1e6);
+  std::printf("bench: gui_train150 wall = %.2f s\n", trainSeconds);
+  std::printf("bench: gui_train150 snapshots_shown = %llu of 150 trials\n", static_cast<unsigned long long>(shown));
+  std::printf("bench: gui_train150 last_shown_is_final = %d\n",
+              window.displayedSnapshot() && window.displayedSnapshot()->trials.size() == 150 ? 1 : 0);
+
+  std::mt19937 rng(7);
+  double worst = 0.0, total = 0.0;
+  const int scrubs = 20;
+  for (int k = 0; k < scrubs; ++k) {
+    const int trial = std::uniform_int_distribution<int>(0, 149)(rng);
+    QElapsedTimer scrub;
+    scrub.start();
+    window.scrubTo(trial);
+    waitUntil([&] { return window.settled() && window.displayedSnapshot()->trials.size() == std::size_t(trial); });
+    const double ms = scrub.nsecsElapsed() / 1e6;
+    worst = std::max(worst, ms);
+    total += ms;
+  }
+  std::printf("bench: gui_scrub150 mean = %.1f ms\n", total / scrubs);
+  std::printf("bench: gui_scrub150 worst = %.1f ms\n", worst);
+  return 0;
+}
