@@ -19,6 +19,8 @@ PACKAGES=(
   libasio-dev
   # GUI checks and screenshots
   xvfb xauth imagemagick
+  # the Debian package: dpkg-shlibdeps for cpack -G DEB
+  dpkg-dev
 )
 
 # One dpkg-query for all packages keeps the already-installed case fast.
