@@ -30,6 +30,7 @@
 #include <QSettings>
 #include <QSlider>
 #include <QSortFilterProxyModel>
+#include <QSpinBox>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTableView>
@@ -307,6 +308,17 @@ void MainWindow::buildActions() {
   connect(m_speedCombo, &QComboBox::currentIndexChanged, this, [this](int i) {
     setSpeed(static_cast<LearningWorker::Speed>(m_speedCombo->itemData(i).toInt()));
   });
+  bar->addWidget(new QLabel(" Budget ", bar));
+  m_budget = new QSpinBox(bar);
+  m_budget->setRange(1, 10'000'000);
+  m_budget->setSuffix(" trials");
+  m_budget->setToolTip("Trial budget: raise it to go on with a finished session (resume)");
+  bar->addWidget(m_budget);
+  connect(m_budget, &QSpinBox::editingFinished, this, [this] {
+    if (m_live && static_cast<std::size_t>(m_budget->value()) != m_live->config->stopping.maxTrials) {
+      QMetaObject::invokeMethod(m_worker, "setTrialBudget", Qt::QueuedConnection, Q_ARG(int, m_budget->value()));
+    }
+  });
   bar->addSeparator();
   m_testModeAction = bar->addAction("Test mode");
   m_testModeAction->setCheckable(true);
@@ -378,6 +390,7 @@ void MainWindow::onSnapshot(const core::SnapshotPtr& snapshot) {
     if (!m_scrubbing || atEnd) m_scrubber->setValue(logged);
   }
   if (!m_scrubbing) display(snapshot);
+  if (!m_budget->hasFocus()) m_budget->setValue(static_cast<int>(snapshot->config->stopping.maxTrials));
   // The table and the chart follow at a human rate (they are not needed after every trial of a fast run).
   if (!m_listTimer.isActive()) m_listTimer.start();
   updateStatus();

@@ -29,6 +29,7 @@ class QLabel;
 class QMenu;
 class QPushButton;
 class QSlider;
+class QSpinBox;
 class QTableView;
 class QTabWidget;
 class QSortFilterProxyModel;
@@ -158,6 +159,7 @@ private:
   QDoubleSpinBox* m_distanceInput = nullptr;
   QLabel* m_statusLabel = nullptr;
   QComboBox* m_speedCombo = nullptr;
+  QSpinBox* m_budget = nullptr;
   QMenu* m_recentMenu = nullptr;
   QAction* m_startAction = nullptr;
   QAction* m_pauseAction = nullptr;

@@ -85,6 +85,13 @@ private slots:
     // The trial table and the session on disk hold the same 10 trials.
     QTRY_COMPARE_WITH_TIMEOUT(window.trialModel()->rowCount(), 10, kTimeout);
     QCOMPARE(indices(core::Session::open(tmp.filePath("s").toStdString()).loggedTrials()), indices(snapshot.trials));
+    // Raising the budget lets a finished session go on (a resume in the window).
+    QMetaObject::invokeMethod(window.worker(), "setTrialBudget", Qt::QueuedConnection, Q_ARG(int, 14));
+    QTRY_VERIFY_WITH_TIMEOUT(window.workerState() == LearningWorker::State::Idle, kTimeout);
+    start(window);
+    QTRY_VERIFY_WITH_TIMEOUT(window.workerState() == LearningWorker::State::Finished &&
+                                 window.liveSnapshot()->counted == 14,
+                             kTimeout);
   }
 
   void reacher5SliderShowsTheRightSlice() {
