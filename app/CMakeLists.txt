@@ -1,8 +1,9 @@
-# infosearch-cli links Qt Gui only for QImage (PNG export); rendering therefore runs on EGL surfaceless there.
+# infosearch-cli: `render` draws with MuJoCo on EGL surfaceless; `export` draws the GUI's panels (the studio library's
+# PanelContent in a widgets::HeatmapView / LearningCurveChart) on Qt's offscreen platform.
 file(GLOB INFOSEARCH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 infosearch_executable(infosearch-cli
   SOURCES ${INFOSEARCH_CLI_SOURCES}
-  LIBS infosearch::core infosearch::sim Qt6::Core Qt6::Gui)
+  LIBS infosearch::core infosearch::sim infosearch::studio Qt6::Core Qt6::Gui Qt6::Widgets)
 target_compile_definitions(infosearch-cli PRIVATE
   INFOSEARCH_VERSION="${PROJECT_VERSION}"
   INFOSEARCH_RESOURCE_DIR="${INFOSEARCH_RESOURCE_DIR}")

@@ -2,12 +2,15 @@
 #include "cli_error.h"
 #include "cli_verbs.h"
 
+#include <QApplication>
 #include <QCoreApplication>
 #include <QTextStream>
 
 #include <exception>
 #include <functional>
 #include <map>
+#include <memory>
+#include <string_view>
 
 namespace {
 
@@ -20,15 +23,26 @@ const char* kUsage =
     "  evaluate DIR                       test-set error of a session's model\n"
     "  test-target DIR                    hit one target with the learned model\n"
     "  transfer SRC                       replay successful trials in another environment\n"
-    "  export DIR                         grid functions or learning curves as CSV\n"
+    "  export DIR                         grid functions or learning curves as CSV, PNG or SVG\n"
     "  render DIR                         a trial's rollout as PNG / frames\n"
     "  run-trial                          execute trials from the command line or stdin (JSON out)\n";
+
+// `export` draws widgets (heat-map panels, charts) into PNG/SVG, which needs a QApplication; it runs on the
+// offscreen platform unless QT_QPA_PLATFORM says otherwise. Every other verb keeps the cheap QCoreApplication
+// (no platform plugin, no fonts), and `render` draws with MuJoCo on EGL, not through Qt.
+std::unique_ptr<QCoreApplication> makeApplication(int& argc, char** argv) {
+  if (argc > 1 && std::string_view(argv[1]) == "export") {
+    if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+    return std::make_unique<QApplication>(argc, argv);
+  }
+  return std::make_unique<QCoreApplication>(argc, argv);
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace infosearch::app;
-  QCoreApplication app(argc, argv);
+  const std::unique_ptr<QCoreApplication> app = makeApplication(argc, argv);
   QCoreApplication::setApplicationName("infosearch-cli");
   QCoreApplication::setApplicationVersion(INFOSEARCH_VERSION);
   const QStringList args = QCoreApplication::arguments();
