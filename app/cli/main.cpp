@@ -3,6 +3,9 @@
 #include "cli_verbs.h"
 
 #include <QApplication>
+
+#include <sys/stat.h>
+#include <unistd.h>
 #include <QCoreApplication>
 #include <QTextStream>
 
@@ -33,6 +36,13 @@ const char* kUsage =
 std::unique_ptr<QCoreApplication> makeApplication(int& argc, char** argv) {
   if (argc > 1 && std::string_view(argv[1]) == "export") {
     if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+    // Without a login session Qt Gui warns on stderr that XDG_RUNTIME_DIR is unset, which would break the
+    // one-line error contract: give it a private one.
+    if (qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) {
+      const std::string dir = "/tmp/infosearch-runtime-" + std::to_string(::getuid());
+      ::mkdir(dir.c_str(), 0700);
+      qputenv("XDG_RUNTIME_DIR", QByteArray::fromStdString(dir));
+    }
     return std::make_unique<QApplication>(argc, argv);
   }
   return std::make_unique<QCoreApplication>(argc, argv);
