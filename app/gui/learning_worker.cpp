@@ -37,6 +37,12 @@ QImage toImage(const sim::RgbImage& image) {
 class LearningWorker::Observer final : public core::TrainingObserver {
 public:
   explicit Observer(LearningWorker& worker) : m_worker(worker) {}
+  // Only the training trial's frames are wanted: the test trials of an evaluation that may follow record none.
+  void trialRecorded(const core::TrialRecord& record, const core::Learner& learner) override {
+    (void)record;
+    (void)learner;
+    m_worker.m_environment->setRolloutObserver({});
+  }
   void evaluationRecorded(const core::EvaluationSummary& summary) override { emit m_worker.evaluationReady(summary); }
   void message(const std::string& line) override {
     emit m_worker.stateChanged(m_worker.m_state, QString::fromStdString(line));
@@ -87,7 +93,6 @@ void LearningWorker::adopt(core::Session session, std::unique_ptr<core::Learner>
   m_learner = std::move(learner);
   m_environment = std::move(environment);
   m_abortTarget.store(m_environment.get());
-  installRolloutObserver();
   m_loop = std::make_unique<core::TrainingLoop>(*m_session, *m_learner, *m_environment);
   m_geometry.reset();
   if (m_environment->spec().topCamera() >= 0) {
@@ -102,7 +107,7 @@ void LearningWorker::adopt(core::Session session, std::unique_ptr<core::Learner>
   info.geometry = m_geometry;
   for (const auto& warning : m_session->warnings()) info.warnings << QString::fromStdString(warning);
   emit sessionOpened(info);
-  publishSnapshot(true);
+  publishSnapshot();
   // The arena shows the scene at rest until a trial runs.
   if (m_geometry) {
     sim::Rollout still;
@@ -177,14 +182,7 @@ void LearningWorker::pause() {
 void LearningWorker::step() {
   if (!requireSession() || m_running) return;
   m_environment->clearAbort();
-  core::TrainingOptions options;
-  options.maxSteps = 1;
-  options.threads = 2;
-  try {
-    afterTrial(m_loop->run(options, m_observer.get(), &m_stop));
-  } catch (const std::exception& error) {
-    emit failed(QString("trial failed: %1").arg(error.what()));
-  }
+  runOneTrial();
 }
 
 void LearningWorker::stop() {
@@ -213,22 +211,29 @@ void LearningWorker::setTrialBudget(int trials) {
   core::StoppingConfig stopping = m_learner->config().stopping;
   stopping.maxTrials = static_cast<std::size_t>(trials);
   m_learner->setStopping(stopping);
-  publishSnapshot(true);
+  publishSnapshot();
   setState(m_learner->stopReason() ? State::Finished : State::Idle,
            QString("trial budget %1").arg(trials));
 }
 
 void LearningWorker::runNext() {
   if (!m_running || !m_loop) return;
+  runOneTrial();
+}
+
+void LearningWorker::runOneTrial() {
   core::TrainingOptions options;
   options.maxSteps = 1;
   options.threads = 2;
   try {
+    installRolloutObserver();  // removed again once the trial is recorded (Observer::trialRecorded)
     afterTrial(m_loop->run(options, m_observer.get(), &m_stop));
   } catch (const std::exception& error) {
+    m_environment->setRolloutObserver({});
+    const bool wasRunning = m_running;
     m_running = false;
-    emit failed(QString("training stopped: %1").arg(error.what()));
-    setState(State::Idle, "stopped by an error");
+    emit failed(QString("trial failed: %1").arg(error.what()));
+    if (wasRunning) setState(State::Idle, "stopped by an error");
   }
 }
 
@@ -251,13 +256,13 @@ void LearningWorker::afterTrial(const core::TrainingResult& result) {
   switch (result.end) {
     case core::TrainingResult::End::StopRule:
       m_running = false;
-      publishSnapshot(true);
+      publishIfNew();
       setState(State::Finished, QString::fromStdString(result.describe()));
       return;
     case core::TrainingResult::End::Aborted:
       m_running = false;
       m_environment->clearAbort();
-      publishSnapshot(true);
+      publishIfNew();
       setState(State::Idle, "stopped: the trial in flight is logged as unknown and will be repeated");
       return;
     case core::TrainingResult::End::Paused:
@@ -267,18 +272,22 @@ void LearningWorker::afterTrial(const core::TrainingResult& result) {
   if (m_running) {
     QTimer::singleShot(animationMs, this, &LearningWorker::runNext);
   } else if (m_state != State::Running) {
-    publishSnapshot(true);
+    publishIfNew();
   }
 }
 
 void LearningWorker::publishPending() {
   // A request stays open until there is something new to show (no snapshot ping-pong while idle).
   if (!m_learner || m_learner->trials().size() == m_publishedTrials) return;
-  if (m_snapshotWanted.exchange(false)) publishSnapshot(true);
+  if (m_snapshotWanted.exchange(false)) publishSnapshot();
 }
 
-void LearningWorker::publishSnapshot(bool force) {
-  if (!m_learner || !force) return;
+void LearningWorker::publishIfNew() {
+  if (m_learner && m_learner->trials().size() != m_publishedTrials) publishSnapshot();
+}
+
+void LearningWorker::publishSnapshot() {
+  if (!m_learner) return;
   m_publishedTrials = m_learner->trials().size();
   emit snapshotReady(m_learner->snapshot());
 }
@@ -345,10 +354,8 @@ void LearningWorker::runTestSet() {
   if (!requireSession()) return;
   try {
     setState(m_state, "running the test set …");
-    m_environment->setRolloutObserver({});
     const core::EvaluationSummary summary =
         core::evaluate(*m_learner, *m_environment, core::TestSet::preset(m_session->config().testSet), 2);
-    installRolloutObserver();
     if (m_environment->abortRequested()) {
       m_environment->clearAbort();
       setState(m_state, "test set stopped");
@@ -370,6 +377,8 @@ void LearningWorker::runTestSet() {
 void LearningWorker::testTarget(double angleDeg, double distanceCm) {
   if (!requireSession()) return;
   try {
+    // A test inverts an immutable snapshot, never the live learner (its fields are shared, not copied, when the
+    // models did not change since the last one).
     const core::SnapshotPtr snapshot = m_learner->snapshot();
     TestReport report;
     report.target = core::Target{angleDeg, distanceCm};
@@ -399,18 +408,21 @@ void LearningWorker::runTrial(qulonglong index) {
   if (!requireSession()) return;
   try {
     if (index >= m_learner->space().size()) throw std::invalid_argument("grid index out of range");
-    if (m_learner->snapshot()->tried[index]) {
+    const auto& trials = m_learner->trials();
+    if (std::any_of(trials.begin(), trials.end(),
+                    [&](const core::TrialRecord& t) { return t.index == index && !t.outcome.isUnknown(); })) {
       emit failed(QString("grid point %1 was already tried").arg(index));
       return;
     }
+    installRolloutObserver();
     core::Outcome outcome = m_environment->execute(m_learner->space().values(index));
+    m_environment->setRolloutObserver({});
     outcome.extras[core::Session::kManualTrialExtra] = true;
     const core::TrialRecord record = m_learner->record(index, outcome);
     m_session->appendTrial(record);
     afterTrial(core::TrainingResult{m_learner->stopReason() ? core::TrainingResult::End::StopRule
                                                             : core::TrainingResult::End::StepLimit,
                                     m_learner->stopReason(), 1});
-    publishSnapshot(true);
   } catch (const std::exception& error) {
     emit failed(QString("run trial: %1").arg(error.what()));
   }

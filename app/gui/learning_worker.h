@@ -107,9 +107,11 @@ signals:
 private:
   class Observer;
   void runNext();
+  void runOneTrial();
   void afterTrial(const core::TrainingResult& result);
-  void publishSnapshot(bool force);
+  void publishSnapshot();
   void publishPending();
+  void publishIfNew();  // when the GUI has not yet been sent the latest trial
   void adopt(core::Session session, std::unique_ptr<core::Learner> learner,
              std::unique_ptr<sim::StrikerEnvironment> environment);
   sim::OffscreenRenderer& renderer();

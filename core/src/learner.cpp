@@ -105,6 +105,14 @@ struct Learner::State {
     meanUncertainty = uncertainty.mean();
   }
 
+  // The pick from the selection scores, or — when they have no mass on untried points (degenerate selection,
+  // docs/method.md "Degenerate selection") — the highest uncertainty among untried points. Draws from `random` only.
+  std::size_t choose(const SelectionContext& selection, std::span<const double> values, bool degenerate,
+                     Rng& random) const {
+    if (!degenerate) return strategy->pick(selection, values, random);
+    return argMaxUntried(uncertainty.values(), tried, random);
+  }
+
   SelectionContext context() const {
     return SelectionContext{space,          config.selection,      tried,
                             uncertainty.values(), uncertaintyVariance(), penalisation ? &*penalisation : nullptr};
@@ -154,14 +162,14 @@ std::size_t Learner::selectNext() {
   const SelectionContext context = s.context();
   s.strategy->fillScores(context, s.scores);
   s.lastDegenerate = !hasUntriedMass(s.scores, s.tried);
-  if (!s.lastDegenerate) return s.strategy->pick(context, s.scores, s.rng);
-  // SPEC 2.3: the selection function is zero on every untried point (e.g. the penalty clipped to 1 everywhere).
-  ++s.degenerateCount;
-  if (s.log) {
-    s.log("degenerate selection before trial " + std::to_string(s.trials.size() + 1) +
-          ": falling back to the highest uncertainty among untried points");
+  if (s.lastDegenerate) {
+    ++s.degenerateCount;
+    if (s.log) {
+      s.log("degenerate selection before trial " + std::to_string(s.trials.size() + 1) +
+            ": falling back to the highest uncertainty among untried points");
+    }
   }
-  return argMaxUntried(s.uncertainty.values(), s.tried, s.rng);
+  return s.choose(context, s.scores, s.lastDegenerate, s.rng);
 }
 
 const TrialRecord& Learner::record(std::size_t index, const Outcome& outcome) {
@@ -275,8 +283,7 @@ SnapshotPtr Learner::snapshot() const {
     selection = normaliseOverUntried(scores, s.tried);
     if (!s.stopReason) {
       Rng rng = s.rng;
-      nextPick = hasUntriedMass(scores, s.tried) ? s.strategy->pick(context, scores, rng)
-                                                 : argMaxUntried(s.uncertainty.values(), s.tried, rng);
+      nextPick = s.choose(context, scores, !hasUntriedMass(scores, s.tried), rng);
     }
   }
   auto snapshot = std::make_shared<Snapshot>();

@@ -30,55 +30,10 @@ const std::array<QColor, 10>& runPalette() {
 
 }  // namespace
 
-void LearningCurveChart::applyNiceRange(QValueAxis* axis, double lo, double hi) {
-  if (!std::isfinite(lo) || !std::isfinite(hi)) {
-    lo = 0.0;
-    hi = 1.0;
-  }
-  if (hi < lo) std::swap(lo, hi);
-  if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) hi = lo + std::max(1.0, std::abs(lo) * 0.1);
-  const double raw = (hi - lo) / 6.0;
-  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-  double step = 10.0 * magnitude;
-  for (double m : {1.0, 2.0, 5.0}) {
-    if (m * magnitude * 8.0 >= hi - lo - 1e-9 * (hi - lo)) {
-      step = m * magnitude;
-      break;
-    }
-  }
-  const double first = std::floor(lo / step + 1e-9) * step;
-  const double last = std::ceil(hi / step - 1e-9) * step;
-  const int intervals = std::max(1, static_cast<int>(std::lround((last - first) / step)));
-  axis->setRange(first, last);
-  axis->setTickCount(intervals + 1);
-  const int decimals = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
-  axis->setLabelFormat(QStringLiteral("%.%1f").arg(decimals));
-}
-
-LearningCurveChart::LearningCurveChart(QWidget* parent) : QChartView(parent) {
-  m_chart = new QChart();
-  m_chart->setTitle(tr("Learning curve"));
-  QFont titleFont = m_chart->titleFont();
-  titleFont.setPointSizeF(titleFont.pointSizeF() * 1.25);
-  titleFont.setBold(true);
-  m_chart->setTitleFont(titleFont);
-  m_chart->setAnimationOptions(QChart::NoAnimation);
-  m_chart->legend()->setAlignment(Qt::AlignBottom);
+LearningCurveChart::LearningCurveChart(QWidget* parent)
+    : TrialChartView(tr("Learning curve"), tr("mean test error [cm] (line, band ±1 std)"), tr("failed tests (dashed)"),
+                     parent) {
   m_chart->legend()->setShowToolTips(true);
-
-  m_axisTrial = new QValueAxis(m_chart);
-  m_axisTrial->setTitleText(tr("trial"));
-  m_axisError = new QValueAxis(m_chart);
-  m_axisError->setTitleText(tr("mean test error [cm] (line, band ±1 std)"));
-  m_axisFailed = new QValueAxis(m_chart);
-  m_axisFailed->setTitleText(tr("failed tests (dashed)"));
-  m_axisFailed->setGridLineVisible(false);  // the left axis draws the grid
-  m_chart->addAxis(m_axisTrial, Qt::AlignBottom);
-  m_chart->addAxis(m_axisError, Qt::AlignLeft);
-  m_chart->addAxis(m_axisFailed, Qt::AlignRight);
-
-  setChart(m_chart);
-  setRenderHint(QPainter::Antialiasing);
   setMinimumSize(360, 260);
   rescaleAxes();
 }
@@ -220,9 +175,9 @@ void LearningCurveChart::rebuild() {
     series->attachAxis(m_axisTrial);
   }
   for (auto& [id, run] : m_runs) {
-    for (auto* s : run.band) s->attachAxis(m_axisError);
-    for (auto* s : run.mean) s->attachAxis(m_axisError);
-    run.failed->attachAxis(m_axisFailed);
+    for (auto* s : run.band) s->attachAxis(m_axisLeft);
+    for (auto* s : run.mean) s->attachAxis(m_axisLeft);
+    run.failed->attachAxis(m_axisRight);
   }
 
   // One legend entry per run, in its colour (the failed-tests series always exists, even without finite means).
@@ -264,8 +219,8 @@ void LearningCurveChart::rescaleAxes() {
     minTrial = std::min(0.0, minTrial);
   }
   applyNiceRange(m_axisTrial, minTrial, maxTrial);
-  applyNiceRange(m_axisError, 0.0, std::max(maxError * 1.02, 1.0));
-  applyNiceRange(m_axisFailed, 0.0, std::max(maxFailed * 1.03, 4.0));
+  applyNiceRange(m_axisLeft, 0.0, std::max(maxError * 1.02, 1.0));
+  applyNiceRange(m_axisRight, 0.0, std::max(maxFailed * 1.03, 4.0));
 }
 
 }  // namespace infosearch::widgets

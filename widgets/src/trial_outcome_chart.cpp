@@ -1,7 +1,5 @@
 #include "infosearch/widgets/trial_outcome_chart.h"
 
-#include "infosearch/widgets/learning_curve_chart.h"
-
 #include <QtCharts/QChart>
 #include <QtCharts/QLegend>
 #include <QtCharts/QLineSeries>
@@ -16,27 +14,8 @@
 
 namespace infosearch::widgets {
 
-TrialOutcomeChart::TrialOutcomeChart(QWidget* parent) : QChartView(parent) {
-  m_chart = new QChart();
-  m_chart->setTitle(tr("Trial outcomes"));
-  QFont titleFont = m_chart->titleFont();
-  titleFont.setPointSizeF(titleFont.pointSizeF() * 1.25);
-  titleFont.setBold(true);
-  m_chart->setTitleFont(titleFont);
-  m_chart->setAnimationOptions(QChart::NoAnimation);
-  m_chart->legend()->setAlignment(Qt::AlignBottom);
-
-  m_axisTrial = new QValueAxis(m_chart);
-  m_axisTrial->setTitleText(tr("trial"));
-  m_axisCount = new QValueAxis(m_chart);
-  m_axisCount->setTitleText(tr("trials (cumulative)"));
-  m_axisUncertainty = new QValueAxis(m_chart);
-  m_axisUncertainty->setTitleText(tr("mean uncertainty"));
-  m_axisUncertainty->setGridLineVisible(false);  // the left axis draws the grid
-  m_chart->addAxis(m_axisTrial, Qt::AlignBottom);
-  m_chart->addAxis(m_axisCount, Qt::AlignLeft);
-  m_chart->addAxis(m_axisUncertainty, Qt::AlignRight);
-
+TrialOutcomeChart::TrialOutcomeChart(QWidget* parent)
+    : TrialChartView(tr("Trial outcomes"), tr("trials (cumulative)"), tr("mean uncertainty"), parent) {
   m_successes = new QLineSeries();
   m_successes->setName(tr("successes"));
   m_successes->setPen(QPen(QColor(0x2c, 0xa0, 0x2c), 2.0));
@@ -50,14 +29,12 @@ TrialOutcomeChart::TrialOutcomeChart(QWidget* parent) : QChartView(parent) {
     m_chart->addSeries(s);
     s->attachAxis(m_axisTrial);
   }
-  m_successes->attachAxis(m_axisCount);
-  m_failures->attachAxis(m_axisCount);
-  m_uncertainty->attachAxis(m_axisUncertainty);
+  m_successes->attachAxis(m_axisLeft);
+  m_failures->attachAxis(m_axisLeft);
+  m_uncertainty->attachAxis(m_axisRight);
   m_uncertainty->setVisible(false);
-  m_axisUncertainty->setVisible(false);
+  m_axisRight->setVisible(false);
 
-  setChart(m_chart);
-  setRenderHint(QPainter::Antialiasing);
   setMinimumSize(360, 260);
   rescaleAxes();
 }
@@ -105,9 +82,9 @@ void TrialOutcomeChart::setMeanUncertainty(std::vector<double> values) {
   m_uncertainty->replace(points);
   const bool shown = !points.isEmpty();
   m_uncertainty->setVisible(shown);
-  m_axisUncertainty->setVisible(shown);
+  m_axisRight->setVisible(shown);
   if (shown) {
-    LearningCurveChart::applyNiceRange(m_axisUncertainty, lo >= 0.0 ? 0.0 : lo, hi + 0.03 * (hi - std::min(lo, 0.0)));
+    applyNiceRange(m_axisRight, lo >= 0.0 ? 0.0 : lo, hi + 0.03 * (hi - std::min(lo, 0.0)));
   }
   rescaleAxes();
 }
@@ -117,8 +94,8 @@ void TrialOutcomeChart::rescaleAxes() {
   if (m_uncertainty->isVisible() && m_uncertainty->count() > 0) {
     lastTrial = std::max(lastTrial, m_uncertainty->at(m_uncertainty->count() - 1).x());
   }
-  LearningCurveChart::applyNiceRange(m_axisTrial, 0.0, std::max(lastTrial, 10.0));
-  LearningCurveChart::applyNiceRange(m_axisCount, 0.0, std::max(m_maxCount * 1.03, 4.0));
+  applyNiceRange(m_axisTrial, 0.0, std::max(lastTrial, 10.0));
+  applyNiceRange(m_axisLeft, 0.0, std::max(m_maxCount * 1.03, 4.0));
 }
 
 }  // namespace infosearch::widgets

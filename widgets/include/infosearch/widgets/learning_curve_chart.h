@@ -12,7 +12,7 @@
 
 #include <QColor>
 #include <QString>
-#include <QtCharts/QChartView>
+#include "infosearch/widgets/trial_chart_view.h"
 
 #include <map>
 #include <vector>
@@ -25,7 +25,7 @@ QT_END_NAMESPACE
 
 namespace infosearch::widgets {
 
-class LearningCurveChart : public QChartView {
+class LearningCurveChart : public TrialChartView {
   Q_OBJECT
 public:
   explicit LearningCurveChart(QWidget* parent = nullptr);
@@ -51,13 +51,9 @@ public:
   QLineSeries* failedSeries(int id) const;
 
   QValueAxis* trialAxis() const { return m_axisTrial; }
-  QValueAxis* errorAxis() const { return m_axisError; }
-  QValueAxis* failedAxis() const { return m_axisFailed; }
+  QValueAxis* errorAxis() const { return m_axisLeft; }
+  QValueAxis* failedAxis() const { return m_axisRight; }
 
-  // Sets axis to [lo, hi] rounded outwards to a step of 1, 2 or 5 × 10^k giving 4 to 9 intervals, with the tick
-  // count and label decimals to match (integer steps get integer labels). Shared by the project's charts;
-  // QValueAxis::applyNiceNumbers() often leaves only two intervals or doubles the range.
-  static void applyNiceRange(QValueAxis* axis, double lo, double hi);
 
 private:
   struct Run {
@@ -72,10 +68,6 @@ private:
   void rebuild();
   void rescaleAxes();
 
-  QChart* m_chart = nullptr;
-  QValueAxis* m_axisTrial = nullptr;
-  QValueAxis* m_axisError = nullptr;
-  QValueAxis* m_axisFailed = nullptr;
   std::map<int, Run> m_runs;
   int m_nextId = 0;
   int m_nextColor = 0;

@@ -7,7 +7,7 @@
 
 #include "infosearch/core/trial_record.h"
 
-#include <QtCharts/QChartView>
+#include "infosearch/widgets/trial_chart_view.h"
 
 #include <vector>
 
@@ -18,7 +18,7 @@ QT_END_NAMESPACE
 
 namespace infosearch::widgets {
 
-class TrialOutcomeChart : public QChartView {
+class TrialOutcomeChart : public TrialChartView {
   Q_OBJECT
 public:
   explicit TrialOutcomeChart(QWidget* parent = nullptr);
@@ -35,19 +35,15 @@ public:
   QLineSeries* failureSeries() const { return m_failures; }
   QLineSeries* uncertaintySeries() const { return m_uncertainty; }
   QValueAxis* trialAxis() const { return m_axisTrial; }
-  QValueAxis* countAxis() const { return m_axisCount; }
-  QValueAxis* uncertaintyAxis() const { return m_axisUncertainty; }
+  QValueAxis* countAxis() const { return m_axisLeft; }
+  QValueAxis* uncertaintyAxis() const { return m_axisRight; }
 
 private:
   void rescaleAxes();
 
-  QChart* m_chart = nullptr;
   QLineSeries* m_successes = nullptr;
   QLineSeries* m_failures = nullptr;
   QLineSeries* m_uncertainty = nullptr;
-  QValueAxis* m_axisTrial = nullptr;
-  QValueAxis* m_axisCount = nullptr;
-  QValueAxis* m_axisUncertainty = nullptr;
   double m_lastTrial = 0.0;
   double m_maxCount = 0.0;
 };
