@@ -1,4 +1,4 @@
-# Pure math and data: C++20, Eigen, nlohmann-json. No Qt, MuJoCo, OpenCV or sockets (DESIGN.md).
+# Pure math and data: C++20, Eigen, nlohmann-json. No Qt, MuJoCo, OpenCV or sockets (docs/ARCHITECTURE.md).
 file(GLOB INFOSEARCH_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 infosearch_library(core
   SOURCES ${INFOSEARCH_CORE_SOURCES}

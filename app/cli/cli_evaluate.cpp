@@ -13,8 +13,8 @@
 namespace infosearch::app {
 
 namespace {
-// Failed tests split by whether the environment can physically reach the target at all (SPEC 4.1), and by why
-// they failed (no grid point qualified for the model, or the executed trial failed).
+// Failed tests split by whether the environment can physically reach the target at all (docs/environments.md), and by
+// why they failed (no grid point qualified for the model, or the executed trial failed).
 QString failedTestBreakdown(const core::EvaluationSummary& summary, const core::Environment& environment) {
   std::size_t reachable = 0, failedReachable = 0, unknown = 0, failedUnknown = 0, physical = 0, failedPhysical = 0;
   std::size_t modelUnreachable = 0;

@@ -1,4 +1,4 @@
-// Private helpers for crash-safe whole-file writes (DESIGN.md "The session file is the trial log"): a file is
+// Private helpers for crash-safe whole-file writes (docs/sessions.md): a file is
 // written to a temporary name beside it, fsync'd, renamed into place and the directory fsync'd, so a reader
 // sees either the old file or the complete new one, never a half-written one.
 #pragma once

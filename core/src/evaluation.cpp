@@ -1,4 +1,4 @@
-// Test-set evaluation (evaluation.h, SPEC 5).
+// Test-set evaluation (evaluation.h, docs/method.md "Evaluation").
 #include "infosearch/core/evaluation.h"
 
 #include "infosearch/core/learner.h"
@@ -16,7 +16,7 @@ namespace infosearch::core {
 
 namespace {
 
-// SPEC 4.1 frame: zero angle along +y, positive angles to the −x side.
+// The outcome frame (docs/environments.md): zero angle along +y, positive angles to the −x side.
 void toCartesian(double angleDeg, double distance, double& x, double& y) {
   const double radians = angleDeg * std::numbers::pi / 180.0;
   x = -distance * std::sin(radians);

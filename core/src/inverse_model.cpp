@@ -1,4 +1,4 @@
-// Inverse model (SPEC 2.6). Threshold semantics (also stated in inverse_model.h):
+// Inverse model (docs/method.md "Inverting the model"). Threshold semantics (also stated in inverse_model.h):
 //   levels ε_k = epsilon + k·epsilonStep (k = 0, 1, …), the last one clamped to epsilonMax;
 //   at a level ε < 1 a point qualifies if penalty < ε; at a level ε ≥ 1 every point qualifies (the penalty
 //   never exceeds 1, and "1.0 = unconstrained" must admit points clipped to exactly 1);

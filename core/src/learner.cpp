@@ -1,4 +1,4 @@
-// The learning loop (learner.h, SPEC 2.5).
+// The learning loop (learner.h, docs/method.md "One learning step").
 #include "infosearch/core/learner.h"
 
 #include "infosearch/core/grid_gp.h"

@@ -78,7 +78,8 @@ LearnerConfig LearnerConfig::forProfile(Profile profile) {
     config.penalisation.counterRule = CounterRule::DecrementOnSuccess;  // Algorithm 1
     config.uncertaintyMeasure = UncertaintyMeasure::Variance;           // eq. (2)
     // uncertaintyInputs stays AllTrials: the paper's text says the UIDF is updated for failed trials too.
-    // boReading stays Standard: SPEC 3 makes the well-defined acquisition the default under both profiles.
+    // boReading stays Standard: docs/method.md "Baselines" makes the well-defined acquisition the default under both
+    // profiles.
   }
   return config;
 }

@@ -183,8 +183,9 @@ std::unique_ptr<Learner> Session::replay(std::optional<std::size_t> upToTrial) c
   }
   const std::vector<TrialRecord>& trials = m_state->trials;
   const std::size_t count = upToTrial ? std::min(*upToTrial, trials.size()) : trials.size();
-  // A transferred session starts with trials replayed from its source rather than selected (SPEC 2.7); they are
-  // recorded as logged. Only the leading run of them counts, so a later line cannot skip the check.
+  // A transferred session starts with trials replayed from its source rather than selected (docs/method.md
+  // "Transfer"); they are recorded as logged. Only the leading run of them counts, so a later line cannot skip the
+  // check.
   bool inTransferPrefix = config.transfer.has_value();
   for (std::size_t k = 0; k < count; ++k) {
     const TrialRecord& logged = trials[k];

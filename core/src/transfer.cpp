@@ -1,4 +1,4 @@
-// Task transfer (transfer.h, SPEC 2.7).
+// Task transfer (transfer.h, docs/method.md "Transfer").
 #include "infosearch/core/transfer.h"
 
 #include <memory>

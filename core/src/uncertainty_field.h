@@ -1,6 +1,6 @@
-// The uncertainty function (UIDF, SPEC 2.2) over the grid as the learner selects with it, and its grid mean,
-// kept current over the cells a GP add() changed instead of being recomputed over the whole grid every trial
-// (private to core/src).
+// The uncertainty function (UIDF, docs/method.md "Model uncertainty") over the grid as the learner selects with it,
+// and its grid mean, kept current over the cells a GP add() changed instead of being recomputed over the whole grid
+// every trial (private to core/src).
 //
 // The mean is the plain left-to-right sum of the values divided by M, bit-identical to std::accumulate over
 // the whole grid: modified BO regresses the difference of consecutive means, and reordering the sum changes

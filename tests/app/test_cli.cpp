@@ -104,7 +104,8 @@ private slots:
     const Run evaluate = cli({"evaluate", session});
     QVERIFY2(evaluate.status == 0, qPrintable(evaluate.err));
     QVERIFY(evaluate.out.contains("evaluation at trial 18 on sim-paper (140 targets): mean error"));
-    // SPEC 4.1: with the basic puck's ±0.3 m slide range, 15 of the paper's targets cannot be reached at all.
+    // docs/environments.md: with the basic puck's ±0.3 m slide range, 15 of the paper's targets cannot be reached at
+    // all.
     QVERIFY2(evaluate.out.contains("of 125 physically reachable targets") &&
                  evaluate.out.contains("of 15 physically unreachable"),
              qPrintable(evaluate.out));

@@ -1,7 +1,7 @@
-// Benchmark of the learning step (SPEC 7): per-trial cost of selection + every model update through the Learner,
-// the GP updates alone with their effective memory bandwidth, the dense from-scratch recompute the reference
-// does every trial, model inversion, and peak memory. Each case runs in a forked child so VmHWM is per case.
-// Prints lines "bench: <case> <metric> = <value> <unit>".
+// Benchmark of the learning step (docs/method.md "Beyond the reference implementation"): per-trial cost of selection +
+// every model update through the Learner, the GP updates alone with their effective memory bandwidth, the dense
+// from-scratch recompute the reference does every trial, model inversion, and peak memory. Each case runs in a forked
+// child so VmHWM is per case. Prints lines "bench: <case> <metric> = <value> <unit>".
 #include "infosearch/core/dense_gp.h"
 #include "infosearch/core/grid_gp.h"
 #include "infosearch/core/learner.h"

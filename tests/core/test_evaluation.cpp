@@ -1,5 +1,5 @@
-// Evaluation (SPEC 5): mean/std/failed counts on a hand-made case, unreachable targets, parallel == sequential,
-// test sets, JSON form.
+// Evaluation (docs/method.md "Evaluation"): mean/std/failed counts on a hand-made case, unreachable targets, parallel
+// == sequential, test sets, JSON form.
 #include "analytic_striker.h"
 
 #include "infosearch/core/evaluation.h"

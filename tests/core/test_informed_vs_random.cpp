@@ -1,4 +1,4 @@
-// The method's central claim on the analytic striker (SPEC 5 "Observations to reproduce"): over 5 seeds and
+// The method's central claim on the analytic striker (docs/method.md "Evaluation"): over 5 seeds and
 // 50 trials each, informed search finds more successful trials than random search, and its inverse model has a
 // lower mean test error on targets the striker can reach.
 //

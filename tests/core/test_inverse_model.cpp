@@ -1,5 +1,5 @@
-// Inverse model (SPEC 2.6): a hand-built case with a known answer, δ weighting, threshold relaxation,
-// epsilonMax semantics, unreachable targets.
+// Inverse model (docs/method.md "Inverting the model"): a hand-built case with a known answer, δ weighting, threshold
+// relaxation, epsilonMax semantics, unreachable targets.
 #include "infosearch/core/inverse_model.h"
 
 #include <QtTest>

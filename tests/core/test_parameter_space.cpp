@@ -1,5 +1,5 @@
-// ParameterSpace (SPEC 1): flat index <-> multi-index <-> values, the robot's space, nearestIndex, and invalid
-// specs rejected with a message naming the dimension.
+// ParameterSpace (docs/method.md "The problem"): flat index <-> multi-index <-> values, the robot's space,
+// nearestIndex, and invalid specs rejected with a message naming the dimension.
 #include "infosearch/core/parameter_space.h"
 
 #include <QtTest/QtTest>
@@ -13,7 +13,8 @@ using namespace infosearch::core;
 namespace {
 
 ParameterSpace robotSpace() {
-  // SPEC 4.2, the authors' robot code: l_x, l_y, r_x, r_y at 5 values, the wrist w at 6, the speed s at 5.
+  // docs/method.md "The robot", the authors' robot code: l_x, l_y, r_x, r_y at 5 values, the wrist w at 6, the speed s
+  // at 5.
   return ParameterSpace({{"l_x", "m", -0.30, 0.10, 5},
                          {"l_y", "m", -0.10, 0.10, 5},
                          {"r_x", "m", 0.00, 0.17, 5},

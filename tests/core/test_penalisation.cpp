@@ -1,5 +1,5 @@
-// Penalisation (SPEC 2.3): values on a 5×5 grid after a fixed fail/success sequence against hand-computed
-// values, for both failure shapes and both counter rules; counters; clipping; the locality cut-off.
+// Penalisation (docs/method.md "Penalisation"): values on a 5×5 grid after a fixed fail/success sequence against
+// hand-computed values, for both failure shapes and both counter rules; counters; clipping; the locality cut-off.
 #include "infosearch/core/penalisation.h"
 
 #include <QtTest>

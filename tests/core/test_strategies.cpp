@@ -1,5 +1,6 @@
-// Strategies (SPEC 2.4, 3) on the analytic striker: never repeat, deterministic under a seed, stop for the
-// right reason; entropy ≡ uncertainty under arg-max; the degenerate-selection fallback; constrain-baselines.
+// Strategies (docs/method.md "Selection", "Baselines") on the analytic striker: never repeat, deterministic under a
+// seed, stop for the right reason; entropy ≡ uncertainty under arg-max; the degenerate-selection fallback;
+// constrain-baselines.
 #include "analytic_striker.h"
 
 #include "infosearch/core/bo_strategy.h"
@@ -138,7 +139,8 @@ private slots:
     QTest::newRow("reference") << BoReading::Reference;
   }
   void boAcquisitionMatchesFormula() {
-    // The acquisition recomputed from a from-scratch dense GP posterior (dense_gp.h) and SPEC 3's formulas.
+    // The acquisition recomputed from a from-scratch dense GP posterior (dense_gp.h) and the formulas of
+    // docs/method.md "Baselines".
     QFETCH(BoReading, reading);
     const ParameterSpace space({Dimension{"x", "", 0.0, 1.0, 41}});
     KernelConfig kernel;

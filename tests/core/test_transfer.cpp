@@ -1,5 +1,5 @@
-// Task transfer (transfer.h, SPEC 2.7): only the source's successes are replayed, in order, against the changed
-// environment; now-failing trials feed the new penalisation; the new session resumes bit-identically.
+// Task transfer (transfer.h, docs/method.md "Transfer"): only the source's successes are replayed, in order, against
+// the changed environment; now-failing trials feed the new penalisation; the new session resumes bit-identically.
 #include "infosearch/core/transfer.h"
 
 #include "analytic_striker.h"

@@ -61,7 +61,7 @@ private slots:
     // The tip sweeps forward and slightly to +x: the puck goes almost straight ahead, ~20 cm.
     QVERIFY2(o.angle > -10.0 && o.angle < 0.0, qPrintable(QString::number(o.angle)));
     QVERIFY2(o.distance > 15.0 && o.distance < 25.0, qPrintable(QString::number(o.distance)));
-    // The outcome is the SPEC frame of the recorded puck position.
+    // The outcome is the outcome frame (docs/environments.md) of the recorded puck position.
     const double x = o.extras.at("x").get<double>();
     const double y = o.extras.at("y").get<double>();
     QCOMPARE(o.angle, std::atan2(-x, y) * 180.0 / M_PI);

@@ -1,5 +1,5 @@
 // MuJoCo renders offscreen with Mesa EGL surfaceless in a process that links Qt Gui (which loads libEGL, so
-// OSMesa is unusable here — DESIGN.md "Rendering").
+// OSMesa is unusable here — docs/ARCHITECTURE.md "Rendering").
 #include "render_check.h"
 
 #include <dlfcn.h>

@@ -1,10 +1,11 @@
-// Modified Bayesian optimisation baseline (SPEC 3, after Englert & Toussaint 2016 as the paper adapts it).
+// Modified Bayesian optimisation baseline (docs/method.md "Baselines", after Englert & Toussaint 2016 as the paper
+// adapts it).
 //
 // With no objective, the "objective" of trial t is the decrease in mean model uncertainty it caused,
 // Δu_t = ū_{t−1} − ū_t. One GP over all counted trials has two outputs: Δu (mean μ_Δ) and a failure indicator
 // (1 failed, 0 successful; mean μ_F). Both outputs share the training inputs and kernel, so σ_Δ = σ_F = σ.
 //   BoReading::Standard:  a(x) = Φ((μ_Δ − max_t Δu_t)/σ) · [μ_F < 0.5]  +  σ · [|μ_F − 0.5| < b]
-//   BoReading::Reference: the reference's degenerate form as SPEC 3 describes it:
+//   BoReading::Reference: the reference's degenerate form as docs/method.md "Baselines" describes it:
 //                         p = Φ((μ_Δ − max Δu)/√σ), kept only where p > 0.5 and μ_F < 0.5,
 //                         plus σ² only where μ_F == 0.5 exactly (which in practice never happens).
 // Before any trial max Δu is taken as 0; where σ = 0 the PI term is the step function [μ_Δ > max Δu].

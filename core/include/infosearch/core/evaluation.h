@@ -1,6 +1,6 @@
-// Test-set evaluation (SPEC 5): invert the current model for every target, execute the chosen trial, measure
-// the Euclidean error (cm) between target and achieved puck position. Failed tests (unreachable target, or the
-// executed trial failed) are excluded from the mean and counted apart.
+// Test-set evaluation (docs/method.md "Evaluation"): invert the current model for every target, execute the chosen
+// trial, measure the Euclidean error (cm) between target and achieved puck position. Failed tests (unreachable target,
+// or the executed trial failed) are excluded from the mean and counted apart.
 #pragma once
 
 #include "infosearch/core/environment.h"
@@ -35,7 +35,7 @@ struct EvaluationSummary {
   std::vector<TestRow> rows;
 };
 
-// Euclidean distance (cm) between two polar positions (θ degrees, L cm) in the SPEC's frame.
+// Euclidean distance (cm) between two polar positions (θ degrees, L cm) in the outcome frame of docs/environments.md.
 double polarDistance(double angleA, double distanceA, double angleB, double distanceB);
 
 // Executes in parallel on `threads` threads when environment.concurrentExecution(), else sequentially. Each

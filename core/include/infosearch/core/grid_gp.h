@@ -1,5 +1,5 @@
 // Exact, incremental Gaussian-process regression whose training inputs are grid points and whose posterior is
-// kept at every grid point (DESIGN.md "Key decisions").
+// kept at every grid point (docs/ARCHITECTURE.md "core: the method").
 //
 // State: the Cholesky factor L of K(train, train) + σ_ε² I and A = L⁻¹ K(train, grid) (one row of M values per
 // training point). add() extends L by one row, computes the new row of A in one pass over A (O(N·M)), then

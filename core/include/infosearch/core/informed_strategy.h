@@ -1,4 +1,4 @@
-// Informed search (SPEC 2.4): selection = goodness × uncertainty = (1 − P)·UIDF.
+// Informed search (docs/method.md "Selection"): selection = goodness × uncertainty = (1 − P)·UIDF.
 #pragma once
 
 #include "infosearch/core/strategy.h"

@@ -1,4 +1,4 @@
-// Inverting the task models for a target (SPEC 2.6): a full scan of the grid for
+// Inverting the task models for a target (docs/method.md "Inverting the model"): a full scan of the grid for
 //   argmin_x sqrt((1 − δ)(θ(x) − θ_d)² + δ(L(x) − L_d)²)  subject to penalty(x) < ε,
 // relaxing ε by epsilonStep up to epsilonMax; if nothing qualifies even then, the target is unreachable.
 //

@@ -1,6 +1,6 @@
-// Covariance functions over movement parameters (SPEC 2.1). d is the Euclidean distance in raw parameter units;
-// σ_f² the signal variance; σ_l² the "lengthscale" hyperparameter exactly as the paper and the reference use it
-// (a squared lengthscale for SE and RQ; for Matérn 5/2, r = d/σ_l with σ_l = sqrt(σ_l²)).
+// Covariance functions over movement parameters (docs/method.md "Task model"). d is the Euclidean distance in raw
+// parameter units; σ_f² the signal variance; σ_l² the "lengthscale" hyperparameter exactly as the paper and the
+// reference use it (a squared lengthscale for SE and RQ; for Matérn 5/2, r = d/σ_l with σ_l = sqrt(σ_l²)).
 //   SE:         k = σ_f² exp(−d² / (2σ_l²))
 //   RQ:         k = σ_f² (1 + d² / (2α σ_l²))^(−α),  α = D/2
 //   Matérn 5/2: k = σ_f² (1 + √5 r + 5r²/3) exp(−√5 r)

@@ -1,6 +1,6 @@
-// The learner (docs/method.md, "one learning step"). One Learner owns the parameter space, the uncertainty GP (all trials or
-// successes), the task-model GP over successful trials with two outputs (θ, L), the penalisation, a strategy and
-// one seeded RNG. step() = select → execute → record → update.
+// The learner (docs/method.md, "one learning step"). One Learner owns the parameter space, the uncertainty GP (all
+// trials or successes), the task-model GP over successful trials with two outputs (θ, L), the penalisation, a strategy
+// and one seeded RNG. step() = select → execute → record → update.
 //
 // Determinism: the same space, config (incl. seed) and the same sequence of outcomes give the same selections.
 // Replaying a log = for each logged trial, selectNext() (must return the logged index) then record().
@@ -54,15 +54,15 @@ public:
   // The current state. Grid fields that did not change since this learner's previous snapshot are shared with
   // it; the others are copied (O(M) each), so call this only when someone will look at the result.
   SnapshotPtr snapshot() const;
-  // Chooses parameters for a target from the current models (SPEC 2.6).
+  // Chooses parameters for a target from the current models (docs/method.md "Inverting the model").
   InverseResult invert(const Target& target) const;
 
   // Called after every record(), on the learner's thread.
   void setObserver(std::function<void(const TrialRecord&)> observer);
 
   // --- additions beyond the first agreed API ---
-  // Degenerate selections (SPEC 2.3: the selection function had no mass on untried points, so the pick fell
-  // back to the highest uncertainty): how many so far, and whether the latest selectNext() was one.
+  // Degenerate selections (docs/method.md "Penalisation": the selection function had no mass on untried points, so the
+  // pick fell back to the highest uncertainty): how many so far, and whether the latest selectNext() was one.
   std::size_t degenerateSelections() const;
   bool lastSelectionDegenerate() const;
   // Receives one human-readable line per notable event (currently: each degenerate selection), on the

@@ -1,5 +1,5 @@
-// Every choice of the method as a plain runtime option (SPEC "Profiles"), with its default beside it. A session
-// stores the whole struct, so results made with different readings can be compared side by side.
+// Every choice of the method as a plain runtime option (docs/method.md "Profiles"), with its default beside it. A
+// session stores the whole struct, so results made with different readings can be compared side by side.
 //
 // forProfile(Reference) is the default: what the reference implementation does (the presets were tuned with it).
 // forProfile(Paper) applies the paper's text wherever it differs. Individual fields may then be overridden.
@@ -24,21 +24,22 @@ enum class StrategyKind { Informed, Random, Uncertainty, Entropy, Bo };
 // arg-max with a seeded random tie-break (reference, default), or sampling from the selection function (paper).
 enum class SelectionRule { ArgMax, Sample };
 
-// Failure-bump covariance Σ = cov·diag(s) (SPEC 2.3). Reference: s_d = 1 + (f_d − min f)/max f (wider along
-// repeating dimensions). Paper: s_d = 1 / (1 + (f_d − min f)/max f) (narrower).
+// Failure-bump covariance Σ = cov·diag(s) (docs/method.md "Penalisation"). Reference: s_d = 1 + (f_d − min f)/max f
+// (wider along repeating dimensions). Paper: s_d = 1 / (1 + (f_d − min f)/max f) (narrower).
 enum class FailureShape { Reference, Paper };
 
 // Per-dimension failure counters: Algorithm 1 decrements a success's values (floored at 0; paper), or recount
 // over failed trials only (reference).
 enum class CounterRule { DecrementOnSuccess, FailuresOnly };
 
-// Which trials train the uncertainty GP (SPEC 2.2): all trials (default) or successes only.
+// Which trials train the uncertainty GP (docs/method.md "Model uncertainty"): all trials (default) or successes only.
 enum class UncertaintyInputs { AllTrials, SuccessesOnly };
 
 // The uncertainty value used: the posterior standard deviation (reference, default) or the variance (eq. 2).
 enum class UncertaintyMeasure { StandardDeviation, Variance };
 
-// Modified BO acquisition (SPEC 3): the SPEC's well-defined version (default) or the reference's degenerate one.
+// Modified BO acquisition (docs/method.md "Baselines"): the well-defined version (default) or the reference's
+// degenerate one.
 enum class BoReading { Standard, Reference };
 
 struct PenalisationConfig {

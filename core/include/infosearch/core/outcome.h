@@ -1,5 +1,5 @@
-// What one trial returned (SPEC 1): a success with the puck's resting position in polar coordinates
-// (angle θ in degrees, distance L in cm), a failure with a reason, or "unknown" — the result could not be
+// What one trial returned (docs/method.md "The problem"): a success with the puck's resting position in polar
+// coordinates (angle θ in degrees, distance L in cm), a failure with a reason, or "unknown" — the result could not be
 // observed (e.g. the robot link was lost mid-trial); an unknown trial is logged but neither counts toward the
 // budget nor marks its grid point as tried.
 #pragma once

@@ -1,5 +1,5 @@
-// The discretised movement-parameter space X (SPEC 1): D dimensions, each with its own range and number of
-// equally spaced values; |X| = M = ∏ n_d grid points. A grid point has a flat index (first dimension slowest,
+// The discretised movement-parameter space X (docs/method.md "The problem"): D dimensions, each with its own range and
+// number of equally spaced values; |X| = M = ∏ n_d grid points. A grid point has a flat index (first dimension slowest,
 // last fastest), a multi-index (one value index per dimension) and parameter values.
 //
 // Immutable after construction; safe to share between threads.

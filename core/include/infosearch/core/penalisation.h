@@ -1,4 +1,5 @@
-// The penalisation function (PIDF, SPEC 2.3), kept as the reference keeps it: a penalty P over the grid.
+// The penalisation function (PIDF, docs/method.md "Penalisation"), kept as the reference keeps it: a penalty P over
+// the grid.
 //
 //   P starts at 1/M everywhere (M = grid size). The goodness the selection function uses is 1 − P.
 //   A failed trial at c adds       b_F(x) = exp(−½ Σ_d (x_d − c_d)² / (cov·s_d))      (peak 1),

@@ -1,4 +1,4 @@
-// Named hyperparameter presets: the settings of the reference configs (SPEC section 6), so a user can say
+// Named hyperparameter presets: the settings of the reference configs (docs/method.md "Presets"), so a user can say
 // `--preset paper-2link` instead of five flags.
 #pragma once
 

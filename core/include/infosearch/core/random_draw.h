@@ -1,4 +1,4 @@
-// Portable random draws from the learner's one seeded engine (DESIGN.md "Determinism").
+// Portable random draws from the learner's one seeded engine (docs/ARCHITECTURE.md "Threads and determinism").
 //
 // std::mt19937_64's output sequence is fixed by the standard, but std::uniform_int_distribution and
 // std::uniform_real_distribution are implementation-defined, so a seed would give different trials with

@@ -1,5 +1,5 @@
-// Random baseline (SPEC 3): uniform over untried grid points, without replacement. The selection rule does not
-// matter: both readings of "uniform" are the same distribution, drawn with one uniformIndex per trial.
+// Random baseline (docs/method.md "Baselines"): uniform over untried grid points, without replacement. The selection
+// rule does not matter: both readings of "uniform" are the same distribution, drawn with one uniformIndex per trial.
 #pragma once
 
 #include "infosearch/core/strategy.h"

@@ -1,7 +1,8 @@
-// The uncertainty function (UIDF, SPEC 2.2) and the mechanics of choosing the next trial from a selection
-// function (SIDF, SPEC 2.4): normalising over untried points, arg-max with an exact seeded tie-break, sampling,
-// and the degenerate fallback (SPEC 2.3). Strategies decide *what* the scores are; this decides how a point is
-// picked from them, so every strategy consumes the RNG the same way for the same rule.
+// The uncertainty function (UIDF, docs/method.md "Model uncertainty") and the mechanics of choosing the next trial
+// from a selection function (SIDF, docs/method.md "Selection"): normalising over untried points, arg-max with an exact
+// seeded tie-break, sampling, and the degenerate fallback (docs/method.md "Penalisation"). Strategies decide *what*
+// the scores are; this decides how a point is picked from them, so every strategy consumes the RNG the same way for
+// the same rule.
 #pragma once
 
 #include "infosearch/core/learner_config.h"

@@ -1,4 +1,4 @@
-// What config.json of a session holds (DESIGN.md "The session file is the trial log").
+// What config.json of a session holds (docs/sessions.md).
 #pragma once
 
 #include "infosearch/core/learner_config.h"
@@ -12,8 +12,8 @@
 
 namespace infosearch::core {
 
-// Where a transferred session's first trials came from (SPEC 2.7). Those trials were not chosen by the learner's
-// selection but replayed from the source, so Session::replay() records the leading log lines marked as
+// Where a transferred session's first trials came from (docs/method.md "Transfer"). Those trials were not chosen by
+// the learner's selection but replayed from the source, so Session::replay() records the leading log lines marked as
 // transferred (extras "transfer_source_trial") without the selection check. config.json key "transfer".
 struct TransferOrigin {
   // The extras key of a transferred trial: its trial number in the source session.

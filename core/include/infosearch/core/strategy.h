@@ -1,4 +1,4 @@
-// A way of choosing the next trial (SPEC 2.4, 3): informed search or one of the baselines.
+// A way of choosing the next trial (docs/method.md "Selection", "Baselines"): informed search or one of the baselines.
 //
 // A strategy owns only what is particular to it (e.g. modified BO's own GP); the learner owns the shared
 // models and hands them over read-only in a SelectionContext. A strategy answers two questions:
@@ -7,7 +7,7 @@
 //             per-trial selection allocates nothing;
 //   pick():   one untried point from those scores, drawing from the learner's RNG.
 // The learner normalises the scores over untried points; if they have no mass there (degenerate selection,
-// SPEC 2.3) it does not call pick() but falls back to the highest uncertainty itself.
+// docs/method.md "Penalisation") it does not call pick() but falls back to the highest uncertainty itself.
 //
 // Thread rule: used by the learner's thread only.
 #pragma once

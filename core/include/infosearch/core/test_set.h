@@ -1,4 +1,4 @@
-// Test targets as θ × L grids (SPEC 4.1, 4.2, 5).
+// Test targets as θ × L grids (docs/environments.md, docs/method.md "The robot", "Evaluation").
 #pragma once
 
 #include "infosearch/core/outcome.h"

@@ -1,5 +1,5 @@
-// Task transfer (SPEC 2.7): replay only the successful trials of a source session, in their order, against
-// another environment with the same parameter space, into a new session; trials that now fail feed the new
+// Task transfer (docs/method.md "Transfer"): replay only the successful trials of a source session, in their order,
+// against another environment with the same parameter space, into a new session; trials that now fail feed the new
 // penalisation.
 #pragma once
 

@@ -1,4 +1,5 @@
-// UIDF-only baseline (SPEC 3): selection = the uncertainty function, no penalisation (the ablation).
+// UIDF-only baseline (docs/method.md "Baselines"): selection = the uncertainty function, no penalisation (the
+// ablation).
 #pragma once
 
 #include "infosearch/core/strategy.h"

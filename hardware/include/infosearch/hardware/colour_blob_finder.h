@@ -1,5 +1,5 @@
-// Finds the largest blob of one colour in an image (the puck, blue; the target, green — SPEC 4.2) and returns
-// its centroid in pixels. The tracker of the robot environment is built on this.
+// Finds the largest blob of one colour in an image (the puck, blue; the target, green — docs/method.md "The robot")
+// and returns its centroid in pixels. The tracker of the robot environment is built on this.
 #pragma once
 
 #include <opencv2/core.hpp>

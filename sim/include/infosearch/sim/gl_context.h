@@ -1,6 +1,6 @@
 // A software OpenGL context with no display, for MuJoCo's offscreen renderer.
 //
-// Two backends (DESIGN.md "Rendering"): OSMesa for processes without Qt Gui, and Mesa EGL surfaceless for
+// Two backends (docs/ARCHITECTURE.md "Rendering"): OSMesa for processes without Qt Gui, and Mesa EGL surfaceless for
 // processes that have libEGL loaded (every process that links Qt Gui). MuJoCo 2.2.2's GL loader picks
 // eglGetProcAddress as soon as libEGL is in the process, after which an OSMesa context cannot be used, so
 // `Backend::Automatic` chooses EGL exactly when libEGL is already loaded.

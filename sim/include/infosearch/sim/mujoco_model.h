@@ -1,5 +1,5 @@
 // Owns one mjModel loaded from an MJCF file. Read-only after loading, so any number of threads may share it,
-// each with its own mjData (DESIGN.md "Threads").
+// each with its own mjData (docs/ARCHITECTURE.md "Threads and determinism").
 #pragma once
 
 #include <filesystem>

@@ -1,4 +1,4 @@
-// Renders a MuJoCo scene to an RGB buffer in software, with no display (DESIGN.md "Rendering").
+// Renders a MuJoCo scene to an RGB buffer in software, with no display (docs/ARCHITECTURE.md "Rendering").
 //
 // Thread rule: the renderer owns a GL context bound to the thread that constructed it; render() must be called
 // from that thread. The mjModel must outlive the renderer; the mjData passed to render() is only read.

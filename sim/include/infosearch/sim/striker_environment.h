@@ -1,4 +1,4 @@
-// The MuJoCo "ReacherOneShot" striker (SPEC 4.1) as a core::Environment: a planar arm swings under position
+// The MuJoCo "ReacherOneShot" striker (docs/environments.md) as a core::Environment: a planar arm swings under position
 // servos from its start pose q0 to q0 + Δq (the movement parameters), ramping the servo target linearly over
 // the episode, and strikes a puck; the outcome is where the puck is at the end, as (θ deg, L cm).
 //
@@ -46,8 +46,8 @@ public:
   core::Outcome execute(std::span<const double> parameters,
                         std::optional<core::Target> target = std::nullopt) override;
   bool concurrentExecution() const override { return true; }
-  // False when the target lies outside the puck's slide range (SPEC 4.1: some paper targets cannot be reached
-  // in the basic variant); true otherwise.
+  // False when the target lies outside the puck's slide range (docs/environments.md: some paper targets cannot be
+  // reached in the basic variant); true otherwise.
   std::optional<bool> canReach(const core::Target& target) const override;
 
   // Runs the trial as execute() does and also records the state every `frameStride` control steps.
@@ -71,7 +71,7 @@ public:
 
   // Height at which a placed target marker is drawn (on the floor, under the puck).
   static constexpr double kTargetMarkerZ = 0.0015;
-  static constexpr double kNoContactDistance = 1e-4;  // metres (SPEC 4.1)
+  static constexpr double kNoContactDistance = 1e-4;  // metres (docs/environments.md)
 
 private:
   StrikerEnvironment(MujocoModel model, StrikerModelSpec spec, std::string name, const std::vector<int>& counts);

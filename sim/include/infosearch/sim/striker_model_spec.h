@@ -51,7 +51,8 @@ public:
   core::ParameterSpace space() const;
   core::ParameterSpace space(const std::vector<int>& counts) const;
 
-  // SPEC 4.1 frame: origin at the puck's start, zero axis +y, θ = atan2(−x, y) in degrees, L in cm.
+  // The outcome frame (docs/environments.md): origin at the puck's start, zero axis +y, θ = atan2(−x, y) in degrees, L
+  // in cm.
   core::Target targetFromWorld(double x, double y) const;
   std::array<double, 2> worldFromTarget(const core::Target& target) const;
 
