@@ -3,11 +3,11 @@
 #include "cli_verbs.h"
 
 #include <QApplication>
+#include <QCoreApplication>
+#include <QTextStream>
 
 #include <sys/stat.h>
 #include <unistd.h>
-#include <QCoreApplication>
-#include <QTextStream>
 
 #include <exception>
 #include <functional>

@@ -31,7 +31,7 @@ const std::array<QColor, 10>& runPalette() {
 }  // namespace
 
 LearningCurveChart::LearningCurveChart(QWidget* parent)
-    : TrialChartView(tr("Learning curve"), tr("mean test error [cm] (line, band ±1 std)"), tr("failed tests (dashed)"),
+    : TrialChartView(tr("Learning curve"), tr("mean error [cm]"), tr("failed tests (dashed)"),
                      parent) {
   m_chart->legend()->setShowToolTips(true);
   setMinimumSize(360, 260);

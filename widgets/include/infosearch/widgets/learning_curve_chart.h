@@ -1,5 +1,5 @@
-// Learning curves of one or more runs: the mean test error (cm) over trials with a ±1 std band on the left axis
-// and the number of failed tests (dashed) on the right axis, one colour per run. A live run is updated in place
+// Learning curves of one or more runs: the mean test error (cm) over trials with a shaded ±1 std band on the left
+// axis and the number of failed tests (dashed) on the right axis, one colour per run. A live run is updated in place
 // with setRun() as its evaluations arrive; the legend keeps its order and the run keeps its colour.
 //
 // Evaluations whose mean is NaN (every test failed) leave a gap in the error line and band, because the curve is
