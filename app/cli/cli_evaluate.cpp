@@ -2,6 +2,7 @@
 #include "cli_error.h"
 #include "cli_verbs.h"
 #include "environment_flags.h"
+#include "outcome_tables.h"
 #include "session_access.h"
 #include "verb_parser.h"
 
@@ -58,7 +59,7 @@ int runEvaluate(const QStringList& args) {
   } catch (const std::invalid_argument& error) {
     throw UsageError(error.what());
   }
-  auto environment = createEnvironment(session.config());
+  auto environment = createTrialEnvironment(session.config(), session.directory());
   const auto summary =
       core::evaluate(*learner, *environment, tests, static_cast<int>(verb.integerValue("threads", 1)));
   QTextStream out(stdout);
@@ -100,7 +101,7 @@ int runTestTarget(const QStringList& args) {
   out << "chosen parameters: " << formatParams(params) << " (grid index " << choice.index << ")\n";
   out << QString("predicted: angle %1 deg, distance %2 cm\n").arg(choice.predictedAngle, 0, 'f', 2)
              .arg(choice.predictedDistance, 0, 'f', 2);
-  auto environment = createEnvironment(session.config());
+  auto environment = createTrialEnvironment(session.config(), session.directory());
   const core::Outcome outcome = environment->execute(params, target);
   if (!outcome.isSuccess()) {
     out << "achieved: trial failed (" << QString::fromStdString(outcome.status()) << ")\n";

@@ -3,6 +3,7 @@
 #include "cli_verbs.h"
 #include "environment_flags.h"
 #include "interrupt_guard.h"
+#include "outcome_tables.h"
 #include "session_access.h"
 #include "training_run.h"
 #include "verb_parser.h"
@@ -79,7 +80,7 @@ void addTrainingOptions(VerbParser& verb) {
 int threadsOption(const VerbParser& verb) { return static_cast<int>(verb.integerValue("threads", 1)); }
 
 int trainOn(core::Session& session, core::Learner& learner, const VerbParser& verb, int threads) {
-  auto environment = createEnvironment(session.config());
+  auto environment = createTrialEnvironment(session.config(), session.directory());
   ProgressReporter progress(ProgressReporter::detectMode(verb.isSet("quiet")),
                             learner.config().stopping.maxTrials, learner.countedTrials());
   const InterruptGuard interrupts(*environment);
@@ -113,6 +114,8 @@ int runTrain(const QStringList& args) {
   verb.addValue("test-set", "Test set for evaluation: sim-paper (default) | robot-paper.", "NAME");
   verb.addValue("out", "Session directory to create.", "DIR");
   verb.addFlag("force", "Replace an existing session in --out.");
+  verb.addValue("outcome-table", "Answer trials from this outcome table (built there first if missing; same "
+                "outcomes as simulating, instantly; docs/sweeps.md).", "FILE");
   addTrainingOptions(verb);
   if (!verb.parse(args)) return kExitOk;
 
@@ -132,15 +135,7 @@ int runTrain(const QStringList& args) {
       environmentChoiceFromFlags(verb.value("env").toStdString(), verb.value("env-file").toStdString(),
                                  preset ? preset->environment : std::string());
   if (verb.isSet("resolution")) {
-    nlohmann::json counts = nlohmann::json::array();
-    for (double n : parseNumberList(verb.value("resolution"), "--resolution")) {
-      if (!(n >= 1 && n <= 1e7) || n != std::floor(n)) {
-        throw UsageError("--resolution: expected positive integers, got '" + verb.value("resolution").toStdString() +
-                         "'");
-      }
-      counts.push_back(static_cast<int>(n));
-    }
-    choice.options["resolution"] = counts;
+    choice = withResolutionFlag(verb, std::move(choice));
   } else if (preset) {
     choice.options["resolution"] = nlohmann::json::array({preset->resolution});
   }
@@ -148,6 +143,11 @@ int runTrain(const QStringList& args) {
   const int threads = threadsOption(verb);
 
   auto environment = createEnvironment(choice);
+  if (verb.isSet("outcome-table")) {
+    const std::filesystem::path table = verb.value("outcome-table").toStdString();
+    (void)ensureOutcomeTable(choice, table, threads, false, verb.isSet("quiet"));
+    choice.options[kOutcomeTableOption] = outcomeTableOptionValue(table, out.toStdString());
+  }
   config.environment = choice.name;
   config.environmentOptions = choice.options;
   config.space = environment->space();

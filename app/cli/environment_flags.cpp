@@ -4,6 +4,7 @@
 
 #include "infosearch/sim/environment_catalog.h"
 
+#include <cmath>
 #include <filesystem>
 
 namespace infosearch::app {
@@ -19,6 +20,20 @@ EnvironmentChoice environmentChoiceFromFlags(const std::string& name, const std:
   } else {
     throw UsageError("--env NAME or --env-file FILE.xml is required");
   }
+  return choice;
+}
+
+EnvironmentChoice withResolutionFlag(const VerbParser& verb, EnvironmentChoice choice) {
+  if (!verb.isSet("resolution")) return choice;
+  nlohmann::json counts = nlohmann::json::array();
+  for (double n : parseNumberList(verb.value("resolution"), "--resolution")) {
+    if (!(n >= 1 && n <= 1e7) || n != std::floor(n)) {
+      throw UsageError("--resolution: expected positive integers, got '" + verb.value("resolution").toStdString() +
+                       "'");
+    }
+    counts.push_back(static_cast<int>(n));
+  }
+  choice.options["resolution"] = counts;
   return choice;
 }
 

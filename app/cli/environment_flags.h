@@ -5,6 +5,8 @@
 #include "infosearch/core/session_config.h"
 #include "infosearch/sim/environment_factory.h"
 
+#include "verb_parser.h"
+
 #include <memory>
 #include <string>
 #include <utility>
@@ -19,6 +21,9 @@ using sim::EnvironmentChoice;
 // either, throws UsageError.
 EnvironmentChoice environmentChoiceFromFlags(const std::string& name, const std::string& file,
                                              const std::string& fallback = {});
+
+// `choice` with the --resolution N | N1,N2,... flag applied when it is set (a UsageError names a bad value).
+EnvironmentChoice withResolutionFlag(const VerbParser& verb, EnvironmentChoice choice);
 
 // (name, one-line description) of every environment that can be created by name.
 std::vector<std::pair<std::string, std::string>> environmentCatalog();

@@ -28,7 +28,8 @@ const char* kUsage =
     "  transfer SRC                       replay successful trials in another environment\n"
     "  export DIR                         grid functions or learning curves as CSV, PNG or SVG\n"
     "  render DIR                         a trial's rollout as PNG / frames\n"
-    "  run-trial                          execute trials from the command line or stdin (JSON out)\n";
+    "  run-trial                          execute trials from the command line or stdin (JSON out)\n"
+    "  tabulate                           every grid cell's outcome, once, for sweeps and floors\n";
 
 // `export` draws widgets (heat-map panels, charts) into PNG/SVG, which needs a QApplication; it runs on the
 // offscreen platform unless QT_QPA_PLATFORM says otherwise. Every other verb keeps the cheap QCoreApplication
@@ -61,7 +62,7 @@ int main(int argc, char** argv) {
       {"envs", runEnvs},         {"strategies", runStrategies}, {"presets", runPresets},
       {"train", runTrain},       {"resume", runResume},         {"evaluate", runEvaluate},
       {"test-target", runTestTarget}, {"transfer", runTransfer}, {"export", runExport},
-      {"render", runRender},     {"run-trial", runRunTrial},
+      {"render", runRender},     {"run-trial", runRunTrial}, {"tabulate", runTabulate},
   };
   QTextStream err(stderr);
   if (verb == "--help" || verb == "-h" || verb == "help") {

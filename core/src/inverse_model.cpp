@@ -3,8 +3,8 @@
 //   at a level ε < 1 a point qualifies if penalty < ε; at a level ε ≥ 1 every point qualifies (the penalty
 //   never exceeds 1, and "1.0 = unconstrained" must admit points clipped to exactly 1);
 //   the first level at which anything qualifies is used; if none does, the target is unreachable.
-// Two O(M) passes, no sorting: the smallest penalty fixes the level, then an arg-min of the model error among
-// the points below it (ties: the lowest index).
+// Two O(M) passes, no sorting: the smallest penalty among candidates fixes the level, then an arg-min of the model
+// error among the candidates below it (ties: the lowest index).
 #include "infosearch/core/inverse_model.h"
 
 #include <algorithm>
@@ -34,6 +34,10 @@ void validate(const InverseConfig& config) {
     throw std::invalid_argument("learner.inverse.epsilon_max: must be >= epsilon, got " +
                                 std::to_string(config.epsilonMax));
   }
+  if (!(config.maxVarianceRatio > 0.0 && config.maxVarianceRatio <= 1.0)) {
+    throw std::invalid_argument("learner.inverse.max_variance_ratio: must be in (0, 1], got " +
+                                std::to_string(config.maxVarianceRatio));
+  }
 }
 
 // The first threshold level at which a point with penalty `lowest` qualifies, if any.
@@ -51,19 +55,32 @@ std::optional<double> firstQualifyingLevel(double lowest, const InverseConfig& c
 
 }  // namespace
 
-InverseResult invertModel(std::span<const double> angle, std::span<const double> distance,
-                          std::span<const double> penalty, const Target& target, const InverseConfig& config) {
+InverseResult invertModel(const InverseInputs& in, const Target& target, const InverseConfig& config) {
   validate(config);
-  if (angle.size() != distance.size() || (!penalty.empty() && penalty.size() != angle.size())) {
-    throw std::invalid_argument("invertModel: angle, distance and penalty must have the same length");
+  const std::size_t m = in.angle.size();
+  const auto sized = [m](std::size_t n) { return n == 0 || n == m; };
+  if (in.distance.size() != m || !sized(in.penalty.size()) || !sized(in.variance.size()) || !sized(in.failed.size())) {
+    throw std::invalid_argument("invertModel: angle, distance, penalty, variance and failed must have the same length");
   }
   InverseResult result;
-  if (angle.empty()) return result;
+  if (m == 0) return result;
+
+  // A ratio of 1 admits every cell: the prior variance is the largest a posterior can have.
+  const bool checkVariance = !in.variance.empty() && config.maxVarianceRatio < 1.0;
+  const double varianceLimit = config.maxVarianceRatio * in.priorVariance;
+  const bool checkFailed = config.excludeFailed && !in.failed.empty();
+  const auto candidate = [&](std::size_t i) {
+    return (!checkVariance || in.variance[i] < varianceLimit) && (!checkFailed || in.failed[i] == 0);
+  };
 
   double level = config.epsilon;
-  bool constrained = !penalty.empty();
+  bool constrained = !in.penalty.empty();
   if (constrained) {
-    const double lowest = *std::min_element(penalty.begin(), penalty.end());
+    double lowest = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < m; ++i) {
+      if (candidate(i)) lowest = std::min(lowest, in.penalty[i]);
+    }
+    if (lowest == std::numeric_limits<double>::infinity()) return result;  // no candidate: unreachable
     const std::optional<double> found = firstQualifyingLevel(lowest, config);
     if (!found) return result;  // unreachable
     level = *found;
@@ -74,10 +91,11 @@ InverseResult invertModel(std::span<const double> angle, std::span<const double>
   const double wDistance = config.delta;
   double bestSquared = std::numeric_limits<double>::infinity();
   std::optional<std::size_t> best;
-  for (std::size_t i = 0; i < angle.size(); ++i) {
-    if (constrained && !(penalty[i] < level)) continue;
-    const double da = angle[i] - target.angle;
-    const double dl = distance[i] - target.distance;
+  for (std::size_t i = 0; i < m; ++i) {
+    if (constrained && !(in.penalty[i] < level)) continue;
+    if (!candidate(i)) continue;
+    const double da = in.angle[i] - target.angle;
+    const double dl = in.distance[i] - target.distance;
     const double squared = wAngle * da * da + wDistance * dl * dl;
     if (!best || squared < bestSquared) {
       bestSquared = squared;
@@ -87,11 +105,16 @@ InverseResult invertModel(std::span<const double> angle, std::span<const double>
   if (!best) return result;
   result.reachable = true;
   result.index = *best;
-  result.predictedAngle = angle[*best];
-  result.predictedDistance = distance[*best];
+  result.predictedAngle = in.angle[*best];
+  result.predictedDistance = in.distance[*best];
   result.modelError = std::sqrt(bestSquared);
   result.epsilonUsed = level;
   return result;
+}
+
+InverseResult invertModel(std::span<const double> angle, std::span<const double> distance,
+                          std::span<const double> penalty, const Target& target, const InverseConfig& config) {
+  return invertModel(InverseInputs{angle, distance, penalty, {}, 1.0, {}}, target, config);
 }
 
 }  // namespace infosearch::core

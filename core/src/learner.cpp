@@ -11,13 +11,40 @@
 
 #include "uncertainty_field.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace infosearch::core {
 
 namespace {
+
+// A uniformly random untried point: one draw over the `untried` points in index order.
+std::size_t uniformUntried(std::span<const unsigned char> tried, std::size_t untried, Rng& rng) {
+  std::size_t k = uniformIndex(rng, untried);
+  for (std::size_t i = 0; i < tried.size(); ++i) {
+    if (tried[i]) continue;
+    if (k == 0) return i;
+    --k;
+  }
+  throw std::logic_error("learner: untried count mismatch");
+}
+
+// Among the untried points with the smallest penalty, the highest uncertainty (seeded tie-break).
+std::size_t leastPenalisedUntried(std::span<const double> penalty, std::span<const double> uncertainty,
+                                  std::span<const unsigned char> tried, Rng& rng) {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < penalty.size(); ++i) {
+    if (!tried[i]) lowest = std::min(lowest, penalty[i]);
+  }
+  std::vector<double> masked(uncertainty.begin(), uncertainty.end());
+  for (std::size_t i = 0; i < masked.size(); ++i) {
+    if (penalty[i] != lowest) masked[i] = -std::numeric_limits<double>::infinity();
+  }
+  return argMaxUntried(masked, tried, rng);
+}
 
 LearnerConfig validated(LearnerConfig config) {
   if (config.stopping.meanUncertaintyBelow && !(*config.stopping.meanUncertaintyBelow > 0.0)) {
@@ -46,7 +73,8 @@ struct Learner::State {
         taskModel(space, kernel, 2),
         strategy(makeStrategy(space, config)),
         rng(config.seed),
-        tried(space.size(), 0) {
+        tried(space.size(), 0),
+        failed(space.size(), 0) {
     if (config.uncertaintyInputs == UncertaintyInputs::AllTrials) uncertaintyModel.emplace(space, kernel, 0);
     if (strategy->usesPenalisation() || config.constrainBaselines) {
       penalisation.emplace(space, config.penalisation);
@@ -70,6 +98,7 @@ struct Learner::State {
 
   std::vector<TrialRecord> trials;
   std::vector<unsigned char> tried;
+  std::vector<unsigned char> failed;  // tried and failed: never an inversion's answer (InverseConfig::excludeFailed)
   std::size_t counted = 0;
   std::size_t successes = 0;
   std::size_t failures = 0;
@@ -106,10 +135,19 @@ struct Learner::State {
   }
 
   // The pick from the selection scores, or — when they have no mass on untried points (degenerate selection,
-  // docs/method.md "Degenerate selection") — the highest uncertainty among untried points. Draws from `random` only.
+  // docs/method.md "Degenerate selection") — the configured fallback. Draws from `random` only.
   std::size_t choose(const SelectionContext& selection, std::span<const double> values, bool degenerate,
                      Rng& random) const {
     if (!degenerate) return strategy->pick(selection, values, random);
+    switch (config.degenerateFallback) {
+      case DegenerateFallback::Uncertainty:
+        break;
+      case DegenerateFallback::Random:
+        return uniformUntried(tried, space.size() - counted, random);
+      case DegenerateFallback::LeastPenalised:
+        if (penalisation) return leastPenalisedUntried(penalisation->penalty(), uncertainty.values(), tried, random);
+        break;
+    }
     return argMaxUntried(uncertainty.values(), tried, random);
   }
 
@@ -197,6 +235,7 @@ const TrialRecord& Learner::record(std::size_t index, const Outcome& outcome) {
       if (s.penalisation) s.penalisation->addSuccess(index);
     } else {
       ++s.failures;
+      s.failed[index] = 1;
       if (s.penalisation) s.penalisation->addFailure(index);
     }
     if (s.uncertaintyModel) s.uncertaintyModel->add(index, std::span<const double>{});
@@ -312,7 +351,9 @@ SnapshotPtr Learner::snapshot() const {
 InverseResult Learner::invert(const Target& target) const {
   const State& s = *m_state;
   const std::span<const double> penalty = s.penalisation ? s.penalisation->penalty() : std::span<const double>{};
-  return invertModel(s.taskModel.mean(0), s.taskModel.mean(1), penalty, target, s.config.inverse);
+  const InverseInputs inputs{s.taskModel.mean(0), s.taskModel.mean(1), penalty, s.taskModel.variance(),
+                             s.config.kernel.signalVariance, s.failed};
+  return invertModel(inputs, target, s.config.inverse);
 }
 
 }  // namespace infosearch::core

@@ -65,6 +65,17 @@ constexpr std::array<std::pair<BoReading, const char*>, 2> kBoReadings{{
     {BoReading::Reference, "reference"},
 }};
 
+constexpr std::array<std::pair<CovUnit, const char*>, 3> kCovUnits{{
+    {CovUnit::Raw, "raw"},
+    {CovUnit::Range, "range"},
+    {CovUnit::Cells, "cells"},
+}};
+constexpr std::array<std::pair<DegenerateFallback, const char*>, 3> kDegenerateFallbacks{{
+    {DegenerateFallback::Uncertainty, "uncertainty"},
+    {DegenerateFallback::Random, "random"},
+    {DegenerateFallback::LeastPenalised, "least_penalised"},
+}};
+
 }  // namespace
 
 LearnerConfig LearnerConfig::forProfile(Profile profile) {
@@ -84,6 +95,12 @@ LearnerConfig LearnerConfig::forProfile(Profile profile) {
   return config;
 }
 
+std::string toString(CovUnit value) {
+  return nameOf(kCovUnits, value);
+}
+std::string toString(DegenerateFallback value) {
+  return nameOf(kDegenerateFallbacks, value);
+}
 std::string toString(Profile value) {
   return nameOf(kProfiles, value);
 }

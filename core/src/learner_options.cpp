@@ -25,6 +25,9 @@ constexpr std::array kCounterRules{CounterRule::DecrementOnSuccess, CounterRule:
 constexpr std::array kUncertaintyInputs{UncertaintyInputs::AllTrials, UncertaintyInputs::SuccessesOnly};
 constexpr std::array kUncertaintyMeasures{UncertaintyMeasure::StandardDeviation, UncertaintyMeasure::Variance};
 constexpr std::array kBoReadings{BoReading::Standard, BoReading::Reference};
+constexpr std::array kCovUnits{CovUnit::Raw, CovUnit::Range, CovUnit::Cells};
+constexpr std::array kDegenerateFallbacks{DegenerateFallback::Uncertainty, DegenerateFallback::Random,
+                                          DegenerateFallback::LeastPenalised};
 
 // The descriptive part of an entry; the helpers below add the kind, range and accessors.
 struct Meta {
@@ -155,8 +158,16 @@ std::vector<LearnerOption> buildTable() {
       {.path = {"penalisation", "cov"},
        .flag = "cov",
        .label = "Penalisation cov",
-       .help = "Penalisation covariance coefficient (raw parameter units squared)."},
+       .help = "Penalisation covariance coefficient (in the unit of cov-unit; raw parameter units squared by "
+               "default)."},
       RealRule::Positive, [](auto& c) -> auto& { return c.penalisation.cov; }));
+  t.push_back(enumeration(
+      {.path = {"penalisation", "cov_unit"},
+       .flag = "cov-unit",
+       .label = "Cov unit",
+       .help = "Unit of cov per dimension: raw units squared, a fraction of the range squared, or of the grid "
+               "step squared."},
+      kCovUnits, [](auto& c) -> auto& { return c.penalisation.covUnit; }));
   t.push_back(real(
       {.path = {"penalisation", "success_cov_scale"},
        .label = "Success cov scale",
@@ -198,6 +209,14 @@ std::vector<LearnerOption> buildTable() {
                "degenerate one.",
        .advanced = true},
       kBoReadings, [](auto& c) -> auto& { return c.boReading; }));
+  t.push_back(enumeration(
+      {.path = {"degenerate_fallback"},
+       .flag = "degenerate-fallback",
+       .label = "Degenerate fallback",
+       .help = "Pick when the selection function is zero on every untried point: the highest uncertainty, a "
+               "uniformly random point, or the least-penalised point.",
+       .advanced = true},
+      kDegenerateFallbacks, [](auto& c) -> auto& { return c.degenerateFallback; }));
   t.push_back(real(
       {.path = {"bo", "undecided_band"},
        .label = "BO undecided band",
@@ -228,6 +247,18 @@ std::vector<LearnerOption> buildTable() {
        .help = "Threshold beyond which a target is unreachable (1 = unconstrained); at least epsilon.",
        .advanced = true},
       RealRule::NonNegative, [](auto& c) -> auto& { return c.inverse.epsilonMax; }));
+  t.push_back(real(
+      {.path = {"inverse", "max_variance_ratio"},
+       .label = "Inverse max variance",
+       .help = "Candidates need a task-model variance below this fraction of sigma_f^2 (1 = every cell).",
+       .advanced = true},
+      RealRule::UnitInterval, [](auto& c) -> auto& { return c.inverse.maxVarianceRatio; }));
+  t.push_back(boolean(
+      {.path = {"inverse", "exclude_failed"},
+       .label = "Inverse skips failures",
+       .help = "Never choose a cell already tried and failed.",
+       .advanced = true},
+      [](auto& c) -> auto& { return c.inverse.excludeFailed; }));
   t.push_back(unsignedInteger(
       {.path = {"stopping", "max_trials"},
        .flag = "trials",
@@ -466,6 +497,10 @@ std::optional<LearnerOptionProblem> crossOptionProblem(const LearnerConfig& conf
   if (config.inverse.epsilonMax < config.inverse.epsilon) {
     return LearnerOptionProblem{&learnerOption("inverse.epsilon_max"),
                                 "a number >= epsilon (" + shortestRealText(config.inverse.epsilon) + ")"};
+  }
+  // A ratio of 0 would admit no cell at all: every target unreachable.
+  if (!(config.inverse.maxVarianceRatio > 0.0)) {
+    return LearnerOptionProblem{&learnerOption("inverse.max_variance_ratio"), "a number in (0, 1]"};
   }
   return std::nullopt;
 }

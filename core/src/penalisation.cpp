@@ -50,12 +50,26 @@ std::vector<double> Penalisation::failureShape() const {
   return s;
 }
 
+double Penalisation::unitScale(std::size_t d) const {
+  const Dimension& dim = m_space.dimension(d);
+  if (dim.count == 1) return 1.0;  // one value: every width is the same
+  switch (m_config.covUnit) {
+    case CovUnit::Raw:
+      return 1.0;
+    case CovUnit::Range:
+      return (dim.hi - dim.lo) * (dim.hi - dim.lo);
+    case CovUnit::Cells:
+      return dim.step() * dim.step();
+  }
+  return 1.0;
+}
+
 void Penalisation::addFailure(std::size_t index) {
   if (index >= m_space.size()) throw std::invalid_argument("penalisation: grid index out of range");
   const std::vector<int> multi = m_space.multiIndex(index);
   for (std::size_t d = 0; d < multi.size(); ++d) ++m_counters[d][static_cast<std::size_t>(multi[d])];
   std::vector<double> variances = failureShape();
-  for (double& v : variances) v *= m_config.cov;
+  for (std::size_t d = 0; d < variances.size(); ++d) variances[d] *= m_config.cov * unitScale(d);
   applyBump(index, variances, +1.0);
 }
 
@@ -68,7 +82,8 @@ void Penalisation::addSuccess(std::size_t index) {
       c = std::max(0, c - 1);
     }
   }
-  const std::vector<double> variances(m_space.dimensions(), m_config.successCovScale * m_config.cov);
+  std::vector<double> variances(m_space.dimensions(), m_config.successCovScale * m_config.cov);
+  for (std::size_t d = 0; d < variances.size(); ++d) variances[d] *= unitScale(d);
   applyBump(index, variances, -1.0);
 }
 

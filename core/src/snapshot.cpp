@@ -80,7 +80,14 @@ const SharedField& Snapshot::field(GridFunction function) const {
 }
 
 InverseResult invertSnapshot(const Snapshot& snapshot, const Target& target) {
-  return invertModel(snapshot.angle, snapshot.distance, snapshot.penalisation, target, snapshot.config->inverse);
+  // The same inputs as Learner::invert(); the failed cells are read off the snapshot's trials.
+  std::vector<unsigned char> failed(snapshot.space->size(), 0);
+  for (const TrialRecord& record : snapshot.trials) {
+    if (record.outcome.isFailure()) failed[record.index] = 1;
+  }
+  const InverseInputs inputs{snapshot.angle, snapshot.distance, snapshot.penalisation, snapshot.modelVariance,
+                             snapshot.config->kernel.signalVariance, failed};
+  return invertModel(inputs, target, snapshot.config->inverse);
 }
 
 }  // namespace infosearch::core

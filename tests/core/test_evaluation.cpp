@@ -100,12 +100,14 @@ private slots:
     QCOMPARE(summary.rows[0].choice.index, std::size_t{0});
     QCOMPARE(summary.rows[1].choice.index, std::size_t{1});
     QCOMPARE(summary.rows[2].choice.index, std::size_t{2});
-    QCOMPARE(summary.rows[3].choice.index, std::size_t{4});  // the failed point 3 also predicts (0, 0) but P = 1
+    // (0, 0.5) is nearest the prior (0, 0) that untried point 4 and failed point 3 predict, but neither is a
+    // candidate (docs/method.md "Inverting the model"): the nearest known prediction, point 0's (0, 10), wins.
+    QCOMPARE(summary.rows[3].choice.index, std::size_t{0});
     QVERIFY(environment.sawTarget());
 
     const double e0 = 2.0 * 10.0 * std::sin(0.5 * std::numbers::pi / 180.0);  // (0°,10) vs (1°,10)
     const double e1 = 2.0;                                                    // (20°,10) vs (20°,12)
-    const double e3 = 0.5;                                                    // (0°,0.5) vs the origin
+    const double e3 = polarDistance(0.0, 0.5, 1.0, 10.0);                     // (0°,0.5) vs (1°,10)
     QVERIFY(std::abs(summary.rows[0].error - e0) < 1e-12);
     QVERIFY(std::abs(summary.rows[1].error - e1) < 1e-12);
     QVERIFY(std::abs(summary.rows[3].error - e3) < 1e-12);
@@ -133,6 +135,12 @@ private slots:
     QCOMPARE(json.at("rows")[2].at("status").get<std::string>(), std::string("collision"));
     QVERIFY(json.at("rows")[2].at("error").is_null());
     QVERIFY(!toJson(summary, false).contains("rows"));
+
+    // The old inversion (every cell a candidate) chose the untried point 4, whose prediction is only the prior.
+    LearnerConfig old = lookupConfig();
+    old.inverse.maxVarianceRatio = 1.0;
+    old.inverse.excludeFailed = false;
+    QCOMPARE(evaluate(*lookupLearner(old), environment, tests).rows[3].choice.index, std::size_t{4});
   }
 
   void unreachableTargetsAreFailedTests() {

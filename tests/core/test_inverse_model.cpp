@@ -1,5 +1,6 @@
 // Inverse model (docs/method.md "Inverting the model"): a hand-built case with a known answer, δ weighting, threshold
-// relaxation, epsilonMax semantics, unreachable targets.
+// relaxation, epsilonMax semantics, unreachable targets, and the candidate rules: never a cell whose prediction is
+// the prior (task-model variance), never a cell already tried and failed.
 #include "infosearch/core/inverse_model.h"
 
 #include <QtTest>
@@ -12,6 +13,69 @@ using namespace infosearch::core;
 class TestInverseModel : public QObject {
   Q_OBJECT
 private slots:
+  void priorCellIsNeverChosen() {
+    // Cell 0 predicts the prior (0°, 0 cm) with the prior variance — the models know nothing there. The target
+    // (0, 0) matches it exactly; the old rule chose it. Cell 1 is known (variance 0.1) and must win.
+    const std::vector<double> angle{0.0, 10.0, 40.0};
+    const std::vector<double> distance{0.0, 10.0, 30.0};
+    const std::vector<double> variance{1.0, 0.1, 0.3};
+    InverseInputs inputs{angle, distance, {}, variance, 1.0, {}};
+    const InverseResult r = invertModel(inputs, Target{0.0, 0.0}, InverseConfig{});
+    QVERIFY(r.reachable);
+    QCOMPARE(r.index, std::size_t{1});
+    // The limit is ratio·σ_f²: with σ_f² = 0.25 the limit is 0.125 and cell 2 (0.3) is out too, cell 1 stays.
+    inputs.priorVariance = 0.25;
+    QCOMPARE(invertModel(inputs, Target{40.0, 30.0}, InverseConfig{}).index, std::size_t{1});
+    // A ratio of 1 admits every cell again: the old answer.
+    InverseConfig all;
+    all.maxVarianceRatio = 1.0;
+    inputs.priorVariance = 1.0;
+    QCOMPARE(invertModel(inputs, Target{0.0, 0.0}, all).index, std::size_t{0});
+  }
+
+  void failedCellIsNeverChosen() {
+    const std::vector<double> angle{10.0, 12.0, 30.0};
+    const std::vector<double> distance{20.0, 20.0, 20.0};
+    const std::vector<unsigned char> failed{1, 0, 0};
+    InverseInputs inputs{angle, distance, {}, {}, 1.0, failed};
+    QCOMPARE(invertModel(inputs, Target{10.0, 20.0}, InverseConfig{}).index, std::size_t{1});
+    InverseConfig keep;
+    keep.excludeFailed = false;
+    QCOMPARE(invertModel(inputs, Target{10.0, 20.0}, keep).index, std::size_t{0});
+  }
+
+  void thresholdLevelIsTakenOverCandidatesOnly() {
+    // The only cell under ε = 0.1 is a failed one; the candidates' lowest penalty is 0.22, so the level relaxes to
+    // 0.25 (as if the failed cell did not exist) and cell 1 wins although cell 2 matches the target better.
+    const std::vector<double> angle{10.0, 50.0, 10.0};
+    const std::vector<double> distance{20.0, 20.0, 20.0};
+    const std::vector<double> penalty{0.05, 0.22, 0.3};
+    const std::vector<unsigned char> failed{1, 0, 0};
+    const InverseResult r = invertModel(InverseInputs{angle, distance, penalty, {}, 1.0, failed},
+                                        Target{10.0, 20.0}, InverseConfig{});
+    QVERIFY(r.reachable);
+    QCOMPARE(r.index, std::size_t{1});
+    QVERIFY(std::abs(r.epsilonUsed - 0.25) < 1e-12);
+  }
+
+  void noCandidateIsUnreachable() {
+    // Nothing known yet (every variance at the prior): no prediction to invert, whatever the penalty.
+    const std::vector<double> angle{0.0, 0.0};
+    const std::vector<double> distance{0.0, 0.0};
+    const std::vector<double> variance{1.0, 1.0};
+    InverseConfig unconstrained;
+    unconstrained.epsilon = 1.0;
+    unconstrained.epsilonMax = 1.0;
+    QVERIFY(!invertModel(InverseInputs{angle, distance, {}, variance, 1.0, {}}, Target{}, InverseConfig{}).reachable);
+    const std::vector<double> penalty{0.01, 0.01};
+    QVERIFY(!invertModel(InverseInputs{angle, distance, penalty, variance, 1.0, {}}, Target{}, unconstrained).reachable);
+    // A ratio outside (0, 1] is refused.
+    InverseConfig bad;
+    bad.maxVarianceRatio = 0.0;
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             invertModel(InverseInputs{angle, distance, {}, variance, 1.0, {}}, Target{}, bad));
+  }
+
   void knownAnswerUnconstrained() {
     // Point 2 predicts (10, 20) — exactly the target.
     const std::vector<double> angle{0.0, 5.0, 10.0, 30.0};

@@ -3,6 +3,7 @@
 #include "analytic_striker.h"
 
 #include "infosearch/core/learner.h"
+#include "infosearch/core/snapshot.h"
 #include "infosearch/core/selection_function.h"
 
 #include <QtTest>
@@ -186,9 +187,38 @@ private slots:
     QVERIFY(r.reachable);
     QVERIFY(snap->penalisation[r.index] < r.epsilonUsed);
     QCOMPARE(r.predictedAngle, snap->angle[r.index]);
-    const InverseResult direct =
-        invertModel(snap->angle, snap->distance, snap->penalisation, target, learner.config().inverse);
-    QCOMPARE(direct.index, r.index);
+    std::vector<unsigned char> failed(environment.space().size(), 0);
+    for (const TrialRecord& t : snap->trials) failed[t.index] = t.outcome.isFailure() ? 1 : 0;
+    const InverseInputs inputs{snap->angle, snap->distance, snap->penalisation, snap->modelVariance,
+                               learner.config().kernel.signalVariance, failed};
+    QCOMPARE(invertModel(inputs, target, learner.config().inverse).index, r.index);
+  }
+
+  void invertNeverChoosesPriorOrFailedCells() {
+    // The defect seen on reacher2 (docs/method.md "Inverting the model"): after failures, the only cells under
+    // the penalty threshold were ones the models knew nothing about, and every target inverted to one of them.
+    // Here every target of a dense set is inverted after a run with many failures; no answer may be a failed
+    // cell or a cell at the prior's variance, and the snapshot's inversion must agree with the learner's.
+    test::AnalyticStriker environment;
+    Learner learner(environment.space(), strikerConfig(5, 40));
+    while (!learner.stopReason()) learner.step(environment);
+    const SnapshotPtr snap = learner.snapshot();
+    QVERIFY(snap->failures > 5);
+    std::vector<unsigned char> failed(environment.space().size(), 0);
+    for (const TrialRecord& t : snap->trials) failed[t.index] = t.outcome.isFailure() ? 1 : 0;
+    const double limit = learner.config().inverse.maxVarianceRatio * learner.config().kernel.signalVariance;
+    std::size_t reachable = 0;
+    for (double angle = -80.0; angle <= 40.0; angle += 10.0) {
+      for (double distance = 0.0; distance <= 40.0; distance += 5.0) {
+        const InverseResult r = learner.invert(Target{angle, distance});
+        QCOMPARE(invertSnapshot(*snap, Target{angle, distance}).index, r.index);
+        if (!r.reachable) continue;
+        ++reachable;
+        QVERIFY2(failed[r.index] == 0, "a failed cell was chosen");
+        QVERIFY2(snap->modelVariance[r.index] < limit, "a cell at the prior was chosen");
+      }
+    }
+    QVERIFY(reachable > 0);
   }
 
   void rejectsBadConfigAndWrongEnvironment() {

@@ -34,7 +34,9 @@ LearnerConfig everyOptionChanged() {
   c.constrainBaselines = true;
   c.boReading = BoReading::Reference;
   c.boUndecidedBand = 0.23;
-  c.inverse = {0.31, 0.07, 0.011, 0.9};
+  c.inverse = {0.31, 0.07, 0.011, 0.9, 0.37, false};
+  c.penalisation.covUnit = CovUnit::Cells;
+  c.degenerateFallback = DegenerateFallback::LeastPenalised;
   c.stopping.maxTrials = 321;
   c.stopping.meanUncertaintyBelow = 0.0042;
   c.seed = 18'446'744'073'709'551'557ULL;
@@ -49,13 +51,14 @@ std::vector<LearnerConfig> sampleConfigs() {
   other.strategy = StrategyKind::Uncertainty;
   other.selection = SelectionRule::Sample;
   other.kernel = {KernelType::Matern52, 2.5, 0.0004, 0.0};
-  other.penalisation = {12.5, 0.33, FailureShape::Paper, CounterRule::DecrementOnSuccess};
+  other.penalisation = {12.5, 0.33, FailureShape::Paper, CounterRule::DecrementOnSuccess, CovUnit::Range};
+  other.degenerateFallback = DegenerateFallback::Random;
   other.uncertaintyInputs = UncertaintyInputs::AllTrials;
   other.uncertaintyMeasure = UncertaintyMeasure::Variance;
   other.constrainBaselines = false;
   other.boReading = BoReading::Standard;
   other.boUndecidedBand = 0.6;
-  other.inverse = {0.77, 0.3, 0.02, 0.3};
+  other.inverse = {0.77, 0.3, 0.02, 0.3, 0.61, true};
   other.stopping.maxTrials = 7;
   other.stopping.meanUncertaintyBelow.reset();
   other.seed = 0;
@@ -118,8 +121,8 @@ private slots:
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, learnerOption("kernel.lenghtscale_sq"));
   }
 
-  // The `train` flags that existed before the table, spelt the same; only --sample and --constrain-baselines
-  // take no value.
+  // The `train` flags that existed before the table, spelt the same, and the study's later ones (--cov-unit,
+  // --degenerate-fallback); only --sample and --constrain-baselines take no value.
   void cliFlagsAreTheExistingOnes() {
     std::set<std::string> flags;
     std::set<std::string> switches;
@@ -131,7 +134,7 @@ private slots:
     }
     const std::set<std::string> expected{
         "strategy", "profile",          "kernel", "lengthscale-sq",     "cov", "noise", "trials",
-        "seed",     "stop-uncertainty", "sample", "constrain-baselines"};
+        "seed",     "stop-uncertainty", "sample", "constrain-baselines", "cov-unit", "degenerate-fallback"};
     QVERIFY(flags == expected);
     QVERIFY((switches == std::set<std::string>{"sample", "constrain-baselines"}));
     QCOMPARE(learnerOptionByFlag("sample")->key(), std::string("selection"));

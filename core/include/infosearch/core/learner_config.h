@@ -42,11 +42,21 @@ enum class UncertaintyMeasure { StandardDeviation, Variance };
 // degenerate one.
 enum class BoReading { Standard, Reference };
 
+// The unit `cov` is given in (docs/method.md "Penalisation"): raw parameter units² (reference), or per dimension
+// a fraction of (range_d)² or of (grid step_d)², so one value means the same width on any grid.
+enum class CovUnit { Raw, Range, Cells };
+
+// What selection does when the selection function has no mass on untried points (docs/method.md "Degenerate
+// selection"): the highest uncertainty (today's default), a uniformly random untried point (what the reference
+// implementation does), or the least-penalised untried point (ties by the highest uncertainty).
+enum class DegenerateFallback { Uncertainty, Random, LeastPenalised };
+
 struct PenalisationConfig {
-  double cov = 10.0;                   // the PIDF covariance coefficient, raw parameter units squared
+  double cov = 10.0;                   // the PIDF covariance coefficient, in covUnit
   double successCovScale = 0.5;        // success bumps use successCovScale·cov·I (reference 0.5, paper 1.0)
   FailureShape failureShape = FailureShape::Reference;
   CounterRule counterRule = CounterRule::FailuresOnly;
+  CovUnit covUnit = CovUnit::Raw;
 };
 
 struct InverseConfig {
@@ -54,6 +64,10 @@ struct InverseConfig {
   double epsilon = 0.1;        // initial penalty threshold: candidates need penalty < ε
   double epsilonStep = 0.05;   // relaxation step when nothing qualifies
   double epsilonMax = 1.0;     // beyond this the target is unreachable (1.0 = unconstrained)
+  // Candidates need a task-model variance below maxVarianceRatio·σ_f²: a cell the models know nothing about
+  // predicts the prior (0°, 0 cm), which is no prediction at all. 1 admits every cell (the old behaviour).
+  double maxVarianceRatio = 0.5;
+  bool excludeFailed = true;   // never choose a cell already tried and failed
 };
 
 struct StoppingConfig {
@@ -71,6 +85,7 @@ struct LearnerConfig {
   UncertaintyMeasure uncertaintyMeasure = UncertaintyMeasure::StandardDeviation;
   bool constrainBaselines = false;   // keep a penalisation for baselines too (test-time constraint only)
   BoReading boReading = BoReading::Standard;
+  DegenerateFallback degenerateFallback = DegenerateFallback::Uncertainty;
   double boUndecidedBand = 0.1;      // b: add σ_F where |μ_F − 0.5| < b
   InverseConfig inverse;
   StoppingConfig stopping;
@@ -91,6 +106,8 @@ std::string toString(CounterRule value);
 std::string toString(UncertaintyInputs value);
 std::string toString(UncertaintyMeasure value);
 std::string toString(BoReading value);
+std::string toString(CovUnit value);
+std::string toString(DegenerateFallback value);
 Profile profileFromString(std::string_view name);
 StrategyKind strategyFromString(std::string_view name);
 

@@ -54,6 +54,8 @@ public:
   const std::vector<std::vector<int>>& counters() const { return m_counters; }
   // s_d from the current counters (the shape the next failure bump will use).
   std::vector<double> failureShape() const;
+  // What cov is multiplied by along dimension d to get raw units² (PenalisationConfig::covUnit).
+  double unitScale(std::size_t d) const;
   const PenalisationConfig& config() const { return m_config; }
 
 private:
