@@ -40,11 +40,20 @@ core::LearnerConfig learnerConfigFrom(const VerbParser& verb, std::optional<core
   // The profile first (every other default follows it), then the preset, then the other flags over both.
   const core::LearnerOption& profile = core::learnerOption("profile");
   core::LearnerConfig config;
+  if (preset && preset->profile) config.profile = *preset->profile;
   applyLearnerFlag(verb, profile, config);
   config = core::LearnerConfig::forProfile(config.profile);
   if (preset) preset->applyTo(config);
   for (const core::LearnerOption& option : core::learnerOptions()) {
     if (&option != &profile) applyLearnerFlag(verb, option, config);
+  }
+  // --set key=value (repeatable) reaches every option of the table, also those without a flag of their own.
+  for (const QString& assignment : verb.values("set")) {
+    const qsizetype equals = assignment.indexOf('=');
+    if (equals <= 0) throw std::invalid_argument("--set: expected key=value, got '" + assignment.toStdString() + "'");
+    const std::string key = assignment.left(equals).trimmed().toStdString();
+    const std::string value = assignment.mid(equals + 1).toStdString();
+    core::learnerOption(key).setFromText(config, value);  // both throw naming the key and the value
   }
   return config;
 }
@@ -53,10 +62,7 @@ core::LearnerConfig learnerConfigFrom(const VerbParser& verb, std::optional<core
 void addLearnerFlags(VerbParser& verb) {
   for (const core::LearnerOption& option : core::learnerOptions()) {
     if (option.cliFlag.empty()) continue;
-    std::string fallback = option.textOf(option.defaultValue(core::Profile::Reference));
-    if (option.profileDependent()) {
-      fallback += " (reference), " + option.textOf(option.defaultValue(core::Profile::Paper)) + " (paper)";
-    }
+    const std::string fallback = option.defaultText();
     const QString flag = QString::fromStdString(option.cliFlag);
     if (option.cliFlagIsSwitch()) {
       const std::string sets = option.cliFlagSets.empty() ? std::string("true") : option.cliFlagSets;
@@ -109,6 +115,8 @@ int runTrain(const QStringList& args) {
   verb.addValue("env-file", "A user's MuJoCo striker model instead of --env (docs/environments.md).", "FILE.xml");
   verb.addValue("preset", "Hyperparameter preset (see `presets`); later flags override it.", "NAME");
   addLearnerFlags(verb);
+  verb.addValue("set", "Any learner option by its key (docs/sessions.md), e.g. --set inverse.epsilon=0.2; "
+                "repeatable, applied after the other flags.", "KEY=VALUE");
   verb.addValue("resolution", "Values per dimension: N for all, or N1,N2,... (default: env's or preset's).", "N");
   verb.addValue("eval-every", "Evaluate on the test set every K trials (default 0: never).", "K");
   verb.addValue("test-set", "Test set for evaluation: sim-paper (default) | robot-paper.", "NAME");

@@ -91,6 +91,7 @@ void NewSessionDialog::applyPreset() {
   const core::Preset& preset = core::presetByName(name.toStdString());
   QString ignored;
   core::LearnerConfig config = m_form->config(&ignored).value_or(core::LearnerConfig{});
+  if (preset.profile) config = core::LearnerConfig::forProfile(*preset.profile);  // a preset made for a profile
   preset.applyTo(config);
   m_form->setConfig(config);
   m_environment->setCurrentIndex(m_environment->findData(QString::fromStdString(preset.environment)));

@@ -59,8 +59,10 @@ InverseResult invertModel(const InverseInputs& in, const Target& target, const I
   validate(config);
   const std::size_t m = in.angle.size();
   const auto sized = [m](std::size_t n) { return n == 0 || n == m; };
-  if (in.distance.size() != m || !sized(in.penalty.size()) || !sized(in.variance.size()) || !sized(in.failed.size())) {
-    throw std::invalid_argument("invertModel: angle, distance, penalty, variance and failed must have the same length");
+  if (in.distance.size() != m || !sized(in.penalty.size()) || !sized(in.variance.size()) || !sized(in.failed.size()) ||
+      !sized(in.succeeded.size())) {
+    throw std::invalid_argument("invertModel: angle, distance, penalty, variance, failed and succeeded must have the "
+                                "same length");
   }
   InverseResult result;
   if (m == 0) return result;
@@ -72,13 +74,15 @@ InverseResult invertModel(const InverseInputs& in, const Target& target, const I
   const auto candidate = [&](std::size_t i) {
     return (!checkVariance || in.variance[i] < varianceLimit) && (!checkFailed || in.failed[i] == 0);
   };
+  const bool trusted = config.trustSuccesses && !in.succeeded.empty();
+  const auto exempt = [&](std::size_t i) { return trusted && in.succeeded[i] != 0; };
 
   double level = config.epsilon;
   bool constrained = !in.penalty.empty();
   if (constrained) {
     double lowest = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < m; ++i) {
-      if (candidate(i)) lowest = std::min(lowest, in.penalty[i]);
+      if (candidate(i)) lowest = std::min(lowest, exempt(i) ? 0.0 : in.penalty[i]);
     }
     if (lowest == std::numeric_limits<double>::infinity()) return result;  // no candidate: unreachable
     const std::optional<double> found = firstQualifyingLevel(lowest, config);
@@ -92,7 +96,7 @@ InverseResult invertModel(const InverseInputs& in, const Target& target, const I
   double bestSquared = std::numeric_limits<double>::infinity();
   std::optional<std::size_t> best;
   for (std::size_t i = 0; i < m; ++i) {
-    if (constrained && !(in.penalty[i] < level)) continue;
+    if (constrained && !exempt(i) && !(in.penalty[i] < level)) continue;
     if (!candidate(i)) continue;
     const double da = in.angle[i] - target.angle;
     const double dl = in.distance[i] - target.distance;
@@ -114,7 +118,7 @@ InverseResult invertModel(const InverseInputs& in, const Target& target, const I
 
 InverseResult invertModel(std::span<const double> angle, std::span<const double> distance,
                           std::span<const double> penalty, const Target& target, const InverseConfig& config) {
-  return invertModel(InverseInputs{angle, distance, penalty, {}, 1.0, {}}, target, config);
+  return invertModel(InverseInputs{angle, distance, penalty, {}, 1.0, {}, {}}, target, config);
 }
 
 }  // namespace infosearch::core

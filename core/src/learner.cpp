@@ -74,7 +74,8 @@ struct Learner::State {
         strategy(makeStrategy(space, config)),
         rng(config.seed),
         tried(space.size(), 0),
-        failed(space.size(), 0) {
+        failed(space.size(), 0),
+        succeeded(space.size(), 0) {
     if (config.uncertaintyInputs == UncertaintyInputs::AllTrials) uncertaintyModel.emplace(space, kernel, 0);
     if (strategy->usesPenalisation() || config.constrainBaselines) {
       penalisation.emplace(space, config.penalisation);
@@ -98,7 +99,8 @@ struct Learner::State {
 
   std::vector<TrialRecord> trials;
   std::vector<unsigned char> tried;
-  std::vector<unsigned char> failed;  // tried and failed: never an inversion's answer (InverseConfig::excludeFailed)
+  std::vector<unsigned char> failed;     // tried and failed: never an inversion's answer (InverseConfig::excludeFailed)
+  std::vector<unsigned char> succeeded;  // tried and succeeded (InverseConfig::trustSuccesses)
   std::size_t counted = 0;
   std::size_t successes = 0;
   std::size_t failures = 0;
@@ -230,6 +232,7 @@ const TrialRecord& Learner::record(std::size_t index, const Outcome& outcome) {
     ++s.counted;
     if (outcome.isSuccess()) {
       ++s.successes;
+      s.succeeded[index] = 1;
       const std::array<double, 2> observed{outcome.angle, outcome.distance};
       s.taskModel.add(index, observed);
       if (s.penalisation) s.penalisation->addSuccess(index);
@@ -352,7 +355,7 @@ InverseResult Learner::invert(const Target& target) const {
   const State& s = *m_state;
   const std::span<const double> penalty = s.penalisation ? s.penalisation->penalty() : std::span<const double>{};
   const InverseInputs inputs{s.taskModel.mean(0), s.taskModel.mean(1), penalty, s.taskModel.variance(),
-                             s.config.kernel.signalVariance, s.failed};
+                             s.config.kernel.signalVariance, s.failed, s.succeeded};
   return invertModel(inputs, target, s.config.inverse);
 }
 

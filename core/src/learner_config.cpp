@@ -29,9 +29,10 @@ Enum valueOf(const std::array<std::pair<Enum, const char*>, N>& table, std::stri
                               accepted + ")");
 }
 
-constexpr std::array<std::pair<Profile, const char*>, 2> kProfiles{{
+constexpr std::array<std::pair<Profile, const char*>, 3> kProfiles{{
     {Profile::Reference, "reference"},
     {Profile::Paper, "paper"},
+    {Profile::Studio, "studio"},
 }};
 constexpr std::array<std::pair<StrategyKind, const char*>, 5> kStrategies{{
     {StrategyKind::Informed, "informed"},
@@ -91,6 +92,16 @@ LearnerConfig LearnerConfig::forProfile(Profile profile) {
     // uncertaintyInputs stays AllTrials: the paper's text says the UIDF is updated for failed trials too.
     // boReading stays Standard: docs/method.md "Baselines" makes the well-defined acquisition the default under both
     // profiles.
+  }
+  if (profile == Profile::Studio) {
+    // The reference's learning loop with the penalisation's width per dimension as a fraction of the range
+    // (σ_d = 5% of range_d), a broader kernel, and an inversion that trusts tried successes and admits only cells
+    // the models know well (docs/RESULTS.md has the study behind each choice).
+    config.penalisation.covUnit = CovUnit::Range;
+    config.penalisation.cov = 0.0025;
+    config.kernel.lengthscaleSq = 0.01;
+    config.inverse.trustSuccesses = true;
+    config.inverse.maxVarianceRatio = 0.05;
   }
   return config;
 }

@@ -15,7 +15,7 @@ namespace infosearch::core {
 namespace {
 
 // Every value of each enum, in declaration order (also the order of LearnerOption::names and of messages).
-constexpr std::array kProfiles{Profile::Reference, Profile::Paper};
+constexpr std::array kProfiles{Profile::Reference, Profile::Paper, Profile::Studio};
 constexpr std::array kStrategies{StrategyKind::Informed, StrategyKind::Random, StrategyKind::Uncertainty,
                                  StrategyKind::Entropy, StrategyKind::Bo};
 constexpr std::array kSelectionRules{SelectionRule::ArgMax, SelectionRule::Sample};
@@ -249,6 +249,7 @@ std::vector<LearnerOption> buildTable() {
       RealRule::NonNegative, [](auto& c) -> auto& { return c.inverse.epsilonMax; }));
   t.push_back(real(
       {.path = {"inverse", "max_variance_ratio"},
+       .flag = "max-variance-ratio",
        .label = "Inverse max variance",
        .help = "Candidates need a task-model variance below this fraction of sigma_f^2 (1 = every cell).",
        .advanced = true},
@@ -259,6 +260,12 @@ std::vector<LearnerOption> buildTable() {
        .help = "Never choose a cell already tried and failed.",
        .advanced = true},
       [](auto& c) -> auto& { return c.inverse.excludeFailed; }));
+  t.push_back(boolean(
+      {.path = {"inverse", "trust_successes"},
+       .label = "Inverse trusts successes",
+       .help = "A cell tried and succeeded qualifies whatever its penalty.",
+       .advanced = true},
+      [](auto& c) -> auto& { return c.inverse.trustSuccesses; }));
   t.push_back(unsignedInteger(
       {.path = {"stopping", "max_trials"},
        .flag = "trials",
@@ -469,7 +476,20 @@ OptionValue LearnerOption::defaultValue(Profile profile) const {
 }
 
 bool LearnerOption::profileDependent() const {
-  return defaultValue(Profile::Reference) != defaultValue(Profile::Paper);
+  for (Profile profile : kProfiles) {
+    if (defaultValue(profile) != defaultValue(Profile::Reference)) return true;
+  }
+  return false;
+}
+
+std::string LearnerOption::defaultText(bool code) const {
+  const auto quoted = [code](const std::string& text) { return code ? "`" + text + "`" : text; };
+  if (!profileDependent()) return quoted(textOf(defaultValue(Profile::Reference)));
+  std::string out;
+  for (Profile profile : kProfiles) {
+    out += (out.empty() ? "" : ", ") + quoted(textOf(defaultValue(profile))) + " (" + toString(profile) + ")";
+  }
+  return out;
 }
 
 const std::vector<LearnerOption>& learnerOptions() {
@@ -529,11 +549,7 @@ std::string learnerOptionsMarkdown() {
       flag = "`--" + option.cliFlag + "`";
       if (!option.cliFlagSets.empty()) flag += " (sets `" + option.cliFlagSets + "`)";
     }
-    std::string fallback = "`";
-    fallback.append(option.textOf(option.defaultValue(Profile::Reference))).append("`");
-    if (option.profileDependent()) {
-      fallback.append(" (reference), `").append(option.textOf(option.defaultValue(Profile::Paper))).append("` (paper)");
-    }
+    const std::string fallback = option.defaultText(true);
     out.append("| `").append(option.jsonPath()).append("` | ").append(flag).append(" | ");
     out.append(cell(option.typeText())).append(" | ").append(fallback).append(" | ").append(cell(option.help));
     out.append(option.advanced ? " (advanced)" : "").append(" |\n");

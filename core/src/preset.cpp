@@ -9,6 +9,7 @@ void Preset::applyTo(LearnerConfig& config) const {
   config.kernel.type = kernel;
   config.kernel.lengthscaleSq = lengthscaleSq;
   config.penalisation.cov = cov;
+  config.penalisation.covUnit = covUnit;
   config.stopping.maxTrials = trials;
 }
 
@@ -21,6 +22,10 @@ const std::vector<Preset>& presets() {
        RationalQuadratic, 0.01, 5.0, 300, 7},
       {"paper-5link-bo", "5-link reacher, modified BO (reference config)", "reacher5", StrategyKind::Bo,
        SquaredExponential, 0.01, 0.1, 300, 7},
+      {"studio-2link", "2-link reacher, informed search, studio profile (docs/RESULTS.md)", "reacher2",
+       StrategyKind::Informed, SquaredExponential, 0.01, 0.0025, 150, 150, CovUnit::Range, Profile::Studio},
+      {"studio-5link", "5-link reacher, informed search, studio profile (docs/RESULTS.md)", "reacher5",
+       StrategyKind::Informed, RationalQuadratic, 0.01, 0.028, 300, 7, CovUnit::Range, Profile::Studio},
       {"paper-robot", "robot, informed search (2020 reference config)", "robot", StrategyKind::Informed,
        SquaredExponential, 0.01, 0.1, 100, 5},
   };

@@ -82,11 +82,13 @@ const SharedField& Snapshot::field(GridFunction function) const {
 InverseResult invertSnapshot(const Snapshot& snapshot, const Target& target) {
   // The same inputs as Learner::invert(); the failed cells are read off the snapshot's trials.
   std::vector<unsigned char> failed(snapshot.space->size(), 0);
+  std::vector<unsigned char> succeeded(snapshot.space->size(), 0);
   for (const TrialRecord& record : snapshot.trials) {
     if (record.outcome.isFailure()) failed[record.index] = 1;
+    if (record.outcome.isSuccess()) succeeded[record.index] = 1;
   }
   const InverseInputs inputs{snapshot.angle, snapshot.distance, snapshot.penalisation, snapshot.modelVariance,
-                             snapshot.config->kernel.signalVariance, failed};
+                             snapshot.config->kernel.signalVariance, failed, succeeded};
   return invertModel(inputs, target, snapshot.config->inverse);
 }
 

@@ -58,6 +58,22 @@ private slots:
     QVERIFY(std::abs(r.epsilonUsed - 0.25) < 1e-12);
   }
 
+  void trustedSuccessIgnoresItsPenalty() {
+    // Cell 0 was tried and succeeded and matches the target, but failure bumps around it raised its penalty to 0.6;
+    // cell 1 is untried with a low penalty. The threshold hides cell 0 unless successes are trusted.
+    const std::vector<double> angle{10.0, 30.0};
+    const std::vector<double> distance{20.0, 20.0};
+    const std::vector<double> penalty{0.6, 0.05};
+    const std::vector<unsigned char> succeeded{1, 0};
+    const InverseInputs inputs{angle, distance, penalty, {}, 1.0, {}, succeeded};
+    InverseConfig config;
+    QCOMPARE(invertModel(inputs, Target{10.0, 20.0}, config).index, std::size_t{1});
+    config.trustSuccesses = true;
+    const InverseResult r = invertModel(inputs, Target{10.0, 20.0}, config);
+    QCOMPARE(r.index, std::size_t{0});
+    QCOMPARE(r.epsilonUsed, 0.1);  // the trusted cell counts as penalty 0: no relaxation
+  }
+
   void noCandidateIsUnreachable() {
     // Nothing known yet (every variance at the prior): no prediction to invert, whatever the penalty.
     const std::vector<double> angle{0.0, 0.0};

@@ -36,6 +36,7 @@ LearnerConfig everyOptionChanged() {
   c.boUndecidedBand = 0.23;
   c.inverse = {0.31, 0.07, 0.011, 0.9, 0.37, false};
   c.penalisation.covUnit = CovUnit::Cells;
+  c.inverse.trustSuccesses = true;
   c.degenerateFallback = DegenerateFallback::LeastPenalised;
   c.stopping.maxTrials = 321;
   c.stopping.meanUncertaintyBelow = 0.0042;
@@ -122,7 +123,7 @@ private slots:
   }
 
   // The `train` flags that existed before the table, spelt the same, and the study's later ones (--cov-unit,
-  // --degenerate-fallback); only --sample and --constrain-baselines take no value.
+  // --degenerate-fallback, --max-variance-ratio); only --sample and --constrain-baselines take no value.
   void cliFlagsAreTheExistingOnes() {
     std::set<std::string> flags;
     std::set<std::string> switches;
@@ -134,7 +135,8 @@ private slots:
     }
     const std::set<std::string> expected{
         "strategy", "profile",          "kernel", "lengthscale-sq",     "cov", "noise", "trials",
-        "seed",     "stop-uncertainty", "sample", "constrain-baselines", "cov-unit", "degenerate-fallback"};
+        "seed",     "stop-uncertainty", "sample", "constrain-baselines", "cov-unit", "degenerate-fallback",
+        "max-variance-ratio"};
     QVERIFY(flags == expected);
     QVERIFY((switches == std::set<std::string>{"sample", "constrain-baselines"}));
     QCOMPARE(learnerOptionByFlag("sample")->key(), std::string("selection"));
@@ -162,9 +164,20 @@ private slots:
     for (const LearnerOption& option : learnerOptions()) {
       if (option.profileDependent()) dependent.insert(option.key());
     }
-    const std::set<std::string> expected{"selection", "penalisation.success_cov_scale", "penalisation.failure_shape",
-                                         "penalisation.counter_rule", "uncertainty.measure"};
+    const std::set<std::string> expected{"selection",
+                                         "penalisation.success_cov_scale",
+                                         "penalisation.failure_shape",
+                                         "penalisation.counter_rule",
+                                         "uncertainty.measure",
+                                         // the studio profile's (docs/method.md "Profiles")
+                                         "kernel.lengthscale_sq",
+                                         "penalisation.cov",
+                                         "penalisation.cov_unit",
+                                         "inverse.trust_successes",
+                                         "inverse.max_variance_ratio"};
     QVERIFY(dependent == expected);
+    QCOMPARE(learnerOption("penalisation.cov").defaultText(),
+             std::string("10 (reference), 10 (paper), 0.0025 (studio)"));
     const LearnerOption& scale = learnerOption("penalisation.success_cov_scale");
     QCOMPARE(std::get<double>(scale.defaultValue(Profile::Reference)), 0.5);
     QCOMPARE(std::get<double>(scale.defaultValue(Profile::Paper)), 1.0);

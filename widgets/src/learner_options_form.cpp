@@ -22,10 +22,7 @@ QString qs(const std::string& text) {
 }
 
 QString toolTipOf(const core::LearnerOption& option) {
-  std::string defaults = option.textOf(option.defaultValue(core::Profile::Reference));
-  if (option.profileDependent()) {
-    defaults += " (reference), " + option.textOf(option.defaultValue(core::Profile::Paper)) + " (paper)";
-  }
+  const std::string defaults = option.defaultText();
   return qs(option.help + "\n" + option.typeText() + "; default " + defaults + "\nconfig.json: " + option.jsonPath());
 }
 

@@ -13,7 +13,8 @@
 // Candidates: before any threshold, a cell is a candidate only if the models know something there — its task-model
 // variance is below maxVarianceRatio·σ_f² (a cell far from every success predicts the prior 0°, 0 cm, which is no
 // prediction) — and, with excludeFailed, it was not already tried and failed. The threshold levels are taken over
-// candidates only. No candidate at all (e.g. no success yet): unreachable.
+// candidates only. No candidate at all (e.g. no success yet): unreachable. With trustSuccesses, a cell tried and
+// succeeded qualifies at every level, whatever its penalty.
 #pragma once
 
 #include "infosearch/core/learner_config.h"
@@ -40,6 +41,7 @@ struct InverseInputs {
   std::span<const double> variance;         // the task models' variance; empty: not checked
   double priorVariance = 1.0;               // σ_f², the variance of a cell the models know nothing about
   std::span<const unsigned char> failed;    // 1 = tried and failed; empty: none
+  std::span<const unsigned char> succeeded; // 1 = tried and succeeded; empty: none
 };
 
 InverseResult invertModel(const InverseInputs& inputs, const Target& target, const InverseConfig& config);

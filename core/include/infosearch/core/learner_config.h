@@ -2,7 +2,8 @@
 // session stores the whole struct, so results made with different readings can be compared side by side.
 //
 // forProfile(Reference) is the default: what the reference implementation does (the presets were tuned with it).
-// forProfile(Paper) applies the paper's text wherever it differs. Individual fields may then be overridden.
+// forProfile(Paper) applies the paper's text wherever it differs; forProfile(Studio) the readings this project's
+// study found best. Individual fields may then be overridden.
 #pragma once
 
 #include "infosearch/core/kernel.h"
@@ -17,7 +18,9 @@
 
 namespace infosearch::core {
 
-enum class Profile { Reference, Paper };
+// reference: the reference implementation; paper: the paper's text where it differs; studio: the reading this
+// project's study found best (docs/method.md "Profiles", docs/RESULTS.md).
+enum class Profile { Reference, Paper, Studio };
 
 enum class StrategyKind { Informed, Random, Uncertainty, Entropy, Bo };
 
@@ -68,6 +71,9 @@ struct InverseConfig {
   // predicts the prior (0°, 0 cm), which is no prediction at all. 1 admits every cell (the old behaviour).
   double maxVarianceRatio = 0.5;
   bool excludeFailed = true;   // never choose a cell already tried and failed
+  // A cell tried and succeeded qualifies whatever its penalty: the log says it works, and failure bumps around it
+  // must not hide it. Off: the penalty threshold applies to it as to any cell (the reference's reading).
+  bool trustSuccesses = false;
 };
 
 struct StoppingConfig {
@@ -91,7 +97,8 @@ struct LearnerConfig {
   StoppingConfig stopping;
   std::uint64_t seed = 1;
 
-  // All options set as the profile says (kernel, cov, stopping and seed keep their defaults).
+  // All options set as the profile says (stopping and seed keep their defaults; kernel and cov too, except under
+  // studio, whose cov is in another unit).
   static LearnerConfig forProfile(Profile profile);
 };
 

@@ -74,6 +74,9 @@ struct LearnerOption {
   // The value LearnerConfig::forProfile(profile) gives, and whether the two profiles disagree on it.
   OptionValue defaultValue(Profile profile) const;
   bool profileDependent() const;
+  // "0.001", or per profile when they differ: "10 (reference), 10 (paper), 0.0025 (studio)"; each value in
+  // backticks when `code` (Markdown).
+  std::string defaultText(bool code = false) const;
 };
 
 // Every option, in the order of config.json's learner object (profile first: the others default from it).

@@ -5,6 +5,7 @@
 #include "infosearch/core/learner_config.h"
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -21,8 +22,11 @@ struct Preset {
   double cov = 10.0;
   std::size_t trials = 150;
   int resolution = 150;     // values per dimension
+  CovUnit covUnit = CovUnit::Raw;
+  std::optional<Profile> profile;  // set: the preset starts from this profile (flags still override it)
 
-  // Writes the preset's strategy, kernel, cov and trial budget into `config` (everything else untouched).
+  // Writes the preset's strategy, kernel, cov (and its unit) and trial budget into `config` (everything else
+  // untouched). A preset with a profile is applied to forProfile(profile) by its callers.
   void applyTo(LearnerConfig& config) const;
 };
 
