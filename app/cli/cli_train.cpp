@@ -1,19 +1,23 @@
 // `train`: create a session and learn; `resume`: continue a session from its log.
 #include "cli_error.h"
 #include "cli_verbs.h"
+#include "count_list.h"
 #include "environment_flags.h"
 #include "interrupt_guard.h"
 #include "session_access.h"
 #include "training_run.h"
 #include "verb_parser.h"
 
+#include "infosearch/core/eval_schedule.h"
 #include "infosearch/core/learner_options.h"
 #include "infosearch/core/preset.h"
 #include "infosearch/core/session.h"
 #include "infosearch/core/test_set.h"
+#include "infosearch/core/training_loop.h"
 
 #include <QTextStream>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -70,6 +74,26 @@ void addLearnerFlags(VerbParser& verb) {
   }
 }
 
+core::EvalSchedule evalScheduleFrom(const VerbParser& verb) {
+  if (verb.isSet("eval-every") && verb.isSet("eval-schedule")) {
+    throw UsageError("--eval-every and --eval-schedule: give one of them");
+  }
+  if (!verb.isSet("eval-schedule")) {
+    return core::EvalSchedule::every(static_cast<std::size_t>(verb.optionalInteger("eval-every", 0).value_or(0)));
+  }
+  try {
+    return core::EvalSchedule::parse(verb.value("eval-schedule").toStdString());
+  } catch (const std::invalid_argument& error) {
+    throw UsageError(std::string("--eval-schedule: ") + error.what());
+  }
+}
+
+std::vector<std::size_t> rowsAtFrom(const QString& text, const QString& what) {
+  std::vector<std::size_t> rows = parseCountList(text, what, false, 1);
+  std::sort(rows.begin(), rows.end());
+  return rows;
+}
+
 void addTrainingOptions(VerbParser& verb) {
   verb.addFlag("quiet", "Print nothing but errors and the final line.");
   verb.addValue("threads", "Threads for test-set evaluation (default 2).", "N", "2");
@@ -110,6 +134,14 @@ int runTrain(const QStringList& args) {
   addLearnerFlags(verb);
   verb.addValue("resolution", "Values per dimension: N for all, or N1,N2,... (default: env's or preset's).", "N");
   verb.addValue("eval-every", "Evaluate on the test set every K trials (default 0: never).", "K");
+  verb.addValue("eval-schedule",
+                "Evaluate after these counted trials instead: STEP:UNTIL segments joined by commas, the last one "
+                "STEP alone, e.g. 1:20,10 = after each of the first 20, then every 10 (docs/sessions.md).",
+                "SCHEDULE");
+  verb.addValue("eval-rows-at",
+                "Keep per-target rows only for the evaluations after these counted trials (and the final one); "
+                "default: every evaluation keeps them.",
+                "K1,K2,...");
   verb.addValue("test-set", "Test set for evaluation: sim-paper (default) | robot-paper.", "NAME");
   verb.addValue("out", "Session directory to create.", "DIR");
   verb.addFlag("force", "Replace an existing session in --out.");
@@ -126,7 +158,8 @@ int runTrain(const QStringList& args) {
   } catch (const std::invalid_argument& error) {
     throw UsageError(error.what());
   }
-  config.evalEvery = static_cast<std::size_t>(verb.optionalInteger("eval-every", 0).value_or(0));
+  config.evalSchedule = evalScheduleFrom(verb);
+  if (verb.isSet("eval-rows-at")) config.evalRowsAt = rowsAtFrom(verb.value("eval-rows-at"), "--eval-rows-at");
 
   EnvironmentChoice choice =
       environmentChoiceFromFlags(verb.value("env").toStdString(), verb.value("env-file").toStdString(),
@@ -181,7 +214,8 @@ int runResume(const QStringList& args) {
     stopping.maxTrials = static_cast<std::size_t>(*trials);
     learner->setStopping(stopping);
   }
-  if (learner->stopReason()) {
+  // A finished run may still lack evaluations (killed during one): the loop makes them up and returns.
+  if (learner->stopReason() && core::missingEvaluations(session).empty()) {
     QTextStream(stdout) << "nothing to do: " << QString::fromStdString(core::toString(*learner->stopReason()))
                         << " (" << learner->countedTrials() << " trials); use --trials N to go on\n";
     return kExitOk;

@@ -17,5 +17,8 @@ int runTransfer(const QStringList& args);
 int runExport(const QStringList& args);
 int runRender(const QStringList& args);
 int runRunTrial(const QStringList& args);
+int runSweep(const QStringList& args);
+int runSweepRun(const QStringList& args);
+int runSweepSummary(const QStringList& args);
 
 }  // namespace infosearch::app

@@ -28,7 +28,10 @@ const char* kUsage =
     "  transfer SRC                       replay successful trials in another environment\n"
     "  export DIR                         grid functions or learning curves as CSV, PNG or SVG\n"
     "  render DIR                         a trial's rollout as PNG / frames\n"
-    "  run-trial                          execute trials from the command line or stdin (JSON out)\n";
+    "  run-trial                          execute trials from the command line or stdin (JSON out)\n"
+    "  sweep                              a grid of runs (strategies, kernels, ..., seeds), resumable\n"
+    "  sweep-run DIR                      run or resume one run of a sweep\n"
+    "  sweep-summary DIR                  (re)write a sweep's summary.csv\n";
 
 // `export` draws widgets (heat-map panels, charts) into PNG/SVG, which needs a QApplication; it runs on the
 // offscreen platform unless QT_QPA_PLATFORM says otherwise. Every other verb keeps the cheap QCoreApplication
@@ -61,7 +64,8 @@ int main(int argc, char** argv) {
       {"envs", runEnvs},         {"strategies", runStrategies}, {"presets", runPresets},
       {"train", runTrain},       {"resume", runResume},         {"evaluate", runEvaluate},
       {"test-target", runTestTarget}, {"transfer", runTransfer}, {"export", runExport},
-      {"render", runRender},     {"run-trial", runRunTrial},
+      {"render", runRender},     {"run-trial", runRunTrial},     {"sweep", runSweep},
+      {"sweep-run", runSweepRun}, {"sweep-summary", runSweepSummary},
   };
   QTextStream err(stderr);
   if (verb == "--help" || verb == "-h" || verb == "help") {

@@ -24,6 +24,7 @@ public:
 
   bool isSet(const QString& name) const { return m_parser.isSet(name); }
   QString value(const QString& name) const { return m_parser.value(name); }
+  QStringList values(const QString& name) const { return m_parser.values(name); }  // a repeated option
   QStringList positionals() const { return m_parser.positionalArguments(); }
 
   // Typed getters: throw UsageError naming the option and the bad value.

@@ -31,7 +31,7 @@ infosearch::core::SessionConfig defaultSession() {
   config.environment = preset.environment;
   config.environmentOptions["resolution"] = nlohmann::json::array({preset.resolution});
   preset.applyTo(config.learner);
-  config.evalEvery = 10;
+  config.evalSchedule = infosearch::core::EvalSchedule::every(10);
   return config;
 }
 

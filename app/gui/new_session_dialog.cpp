@@ -121,7 +121,7 @@ std::optional<core::SessionConfig> NewSessionDialog::validated(QString* error) c
     }
     config.environmentOptions["resolution"] = counts;
   }
-  config.evalEvery = static_cast<std::size_t>(m_evalEvery->value());
+  config.evalSchedule = core::EvalSchedule::every(static_cast<std::size_t>(m_evalEvery->value()));
   config.testSet = m_testSet->currentText().toStdString();
   if (directory().isEmpty()) {
     *error = "Session directory: choose where the session is written";

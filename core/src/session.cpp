@@ -246,8 +246,8 @@ void Session::appendTrial(const TrialRecord& record) {
   m_state->trials.push_back(detail::trialFromJson(line, m_state->config.space, expected));
 }
 
-void Session::appendEvaluation(const EvaluationSummary& summary) {
-  const nlohmann::json line = toJson(summary, true);
+void Session::appendEvaluation(const EvaluationSummary& summary, bool withRows) {
+  const nlohmann::json line = toJson(summary, withRows);
   m_state->evaluationsLog.append(line);
   m_state->evaluations.push_back(detail::evaluationFromJson(line));
 }

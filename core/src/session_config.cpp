@@ -1,12 +1,14 @@
 // config.json of a session (session_config.h):
 //   {"format_version": 1, "environment": "...", "environment_options": {...},
 //    "parameter_space": {"dimensions": [{"name", "unit", "lo", "hi", "count"}, ...]},
-//    "learner": {... learner_config_json.cpp ...}, "eval_every": k, "test_set": "sim-paper",
+//    "learner": {... learner_config_json.cpp ...}, "eval_every": k | "eval_schedule": "1:20,10",
+//    "eval_rows_at": [30, 50, ...] (optional), "test_set": "sim-paper",
 //    "transfer": {"source_directory", "source_environment", "source_successes"}   (transferred sessions only)}
 #include "infosearch/core/session_config.h"
 
 #include "json_object_reader.h"
 
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
 
@@ -46,7 +48,46 @@ ParameterSpace readSpace(const nlohmann::json& json, const std::string& path) {
   }
 }
 
+// "eval_every" (older sessions, still written for a uniform schedule so that they read back unchanged) and
+// "eval_schedule"; when both are present they must say the same.
+EvalSchedule readSchedule(JsonObjectReader& reader) {
+  std::optional<EvalSchedule> fromEvery;
+  if (reader.has("eval_every")) fromEvery = EvalSchedule::every(reader.unsignedInteger("eval_every", 0, 0));
+  if (!reader.has("eval_schedule")) return fromEvery.value_or(EvalSchedule::never());
+  const std::string text = reader.requiredString("eval_schedule", false);
+  EvalSchedule schedule;
+  try {
+    schedule = EvalSchedule::parse(text);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("field \"eval_schedule\": " + std::string(e.what()));
+  }
+  if (fromEvery && !(*fromEvery == schedule)) {
+    reader.fail("eval_schedule", "the same schedule as \"eval_every\" (" + fromEvery->toString() + ") or no "
+                "\"eval_every\"");
+  }
+  return schedule;
+}
+
+std::vector<std::size_t> readRowsAt(JsonObjectReader& reader) {
+  const nlohmann::json* list = reader.raw("eval_rows_at");
+  const char* expected = "an array of increasing counted-trial numbers >= 1";
+  if (!list->is_array()) reader.fail("eval_rows_at", expected);
+  std::vector<std::size_t> out;
+  for (const nlohmann::json& item : *list) {
+    if (!item.is_number_integer() || item.get<long long>() < 1 ||
+        (!out.empty() && static_cast<std::size_t>(item.get<long long>()) <= out.back())) {
+      reader.fail("eval_rows_at", expected);
+    }
+    out.push_back(static_cast<std::size_t>(item.get<long long>()));
+  }
+  return out;
+}
+
 }  // namespace
+
+bool SessionConfig::keepsEvaluationRows(std::size_t trial, bool finalTrial) const {
+  return finalTrial || !evalRowsAt || std::binary_search(evalRowsAt->begin(), evalRowsAt->end(), trial);
+}
 
 nlohmann::json toJson(const ParameterSpace& space) {
   nlohmann::json dims = nlohmann::json::array();
@@ -65,9 +106,14 @@ nlohmann::json toJson(const SessionConfig& config) {
       {"environment_options", config.environmentOptions},
       {"parameter_space", toJson(config.space)},
       {"learner", toJson(config.learner)},
-      {"eval_every", config.evalEvery},
       {"test_set", config.testSet},
   };
+  if (config.evalSchedule.isUniform()) {
+    out["eval_every"] = config.evalSchedule.uniformStep();
+  } else {
+    out["eval_schedule"] = config.evalSchedule.toString();
+  }
+  if (config.evalRowsAt) out["eval_rows_at"] = *config.evalRowsAt;
   if (config.transfer) {
     out["transfer"] = {{"source_directory", config.transfer->sourceDirectory},
                        {"source_environment", config.transfer->sourceEnvironment},
@@ -98,7 +144,8 @@ SessionConfig sessionConfigFromJson(const nlohmann::json& json) {
   out.space = readSpace(*space, kSpaceRoot);
   const nlohmann::json* learner = reader.raw("learner");
   out.learner = learnerConfigFromJson(learner != nullptr ? *learner : nlohmann::json::object());
-  out.evalEvery = static_cast<std::size_t>(reader.unsignedInteger("eval_every", 0, out.evalEvery));
+  out.evalSchedule = readSchedule(reader);
+  if (reader.has("eval_rows_at")) out.evalRowsAt = readRowsAt(reader);
   out.testSet = reader.string("test_set", out.testSet, false);
   if (reader.has("transfer")) {
     JsonObjectReader transfer = reader.object("transfer");

@@ -1,6 +1,32 @@
 #include "infosearch/core/training_loop.h"
 
+#include <algorithm>
+
 namespace infosearch::core {
+
+namespace {
+
+// The 1-based position in the log of the trial that made the count reach `counted` (unknown outcomes do not
+// count, so positions and counts differ); 0 if the log never reaches it.
+std::size_t loggedPositionOfCounted(const std::vector<TrialRecord>& trials, std::size_t counted) {
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < trials.size(); ++k) {
+    if (!trials[k].outcome.isUnknown() && ++count == counted) return k + 1;
+  }
+  return 0;
+}
+
+std::size_t countedIn(const std::vector<TrialRecord>& trials) {
+  return static_cast<std::size_t>(
+      std::count_if(trials.begin(), trials.end(), [](const TrialRecord& t) { return !t.outcome.isUnknown(); }));
+}
+
+bool isLogged(const Session& session, std::size_t trial) {
+  const auto& logged = session.loggedEvaluations();
+  return std::any_of(logged.begin(), logged.end(), [&](const EvaluationSummary& e) { return e.trial == trial; });
+}
+
+}  // namespace
 
 std::string TrainingResult::describe() const {
   switch (end) {
@@ -16,14 +42,53 @@ std::string TrainingResult::describe() const {
   return "stopped";
 }
 
+std::vector<std::size_t> missingEvaluations(const Session& session) {
+  std::vector<std::size_t> out;
+  for (std::size_t trial : session.config().evalSchedule.dueUpTo(countedIn(session.loggedTrials()))) {
+    if (!isLogged(session, trial)) out.push_back(trial);
+  }
+  return out;
+}
+
 TrainingLoop::TrainingLoop(Session& session, Learner& learner, Environment& environment)
     : m_session(session),
       m_learner(learner),
       m_environment(environment),
       m_tests(TestSet::preset(session.config().testSet)) {}
 
+bool TrainingLoop::evaluateAndLog(const Learner& learner, const TrainingOptions& options,
+                                  TrainingObserver* observer) {
+  const EvaluationSummary summary = evaluate(learner, m_environment, m_tests, options.threads);
+  if (m_environment.abortRequested()) return false;  // its test trials were cut short: not a result worth keeping
+  // The observer hears the whole summary; the log keeps the rows only where the config asks for them.
+  m_session.appendEvaluation(summary,
+                             m_session.config().keepsEvaluationRows(summary.trial, learner.stopReason().has_value()));
+  if (observer != nullptr) observer->evaluationRecorded(summary);
+  return true;
+}
+
+bool TrainingLoop::makeUpEvaluations(const TrainingOptions& options, TrainingObserver* observer,
+                                     const StopToken* stop) {
+  const std::vector<std::size_t> missing = missingEvaluations(m_session);
+  if (!missing.empty() && observer != nullptr) {
+    std::string list;
+    for (std::size_t trial : missing) list += (list.empty() ? "" : ", ") + std::to_string(trial);
+    observer->message("making up " + std::to_string(missing.size()) + " missed evaluation" +
+                      (missing.size() == 1 ? "" : "s") + " (after trial" + (missing.size() == 1 ? " " : "s ") +
+                      list + ")");
+  }
+  for (std::size_t trial : missing) {
+    if (stop != nullptr && stop->pauseRequested()) return true;  // the next run() goes on with the rest
+    // A learner exactly as it was right after that counted trial: the same model an uninterrupted run evaluated.
+    const std::unique_ptr<Learner> past = m_session.replay(loggedPositionOfCounted(m_session.loggedTrials(), trial));
+    if (!evaluateAndLog(*past, options, observer)) return false;
+  }
+  m_madeUp = true;
+  return true;
+}
+
 TrainingResult TrainingLoop::run(const TrainingOptions& options, TrainingObserver* observer, const StopToken* stop) {
-  const std::size_t evalEvery = m_session.config().evalEvery;
+  const EvalSchedule& schedule = m_session.config().evalSchedule;
   TrainingResult result;
   // A degenerate selection (no selection mass on untried points) is reported once per run, then only counted.
   bool degenerateReported = false;
@@ -34,7 +99,12 @@ TrainingResult TrainingLoop::run(const TrainingOptions& options, TrainingObserve
   });
   const std::size_t degenerateBefore = m_learner.degenerateSelections();
   result.end = TrainingResult::End::StopRule;
-  while (!m_learner.stopReason()) {
+  if (!m_madeUp && !makeUpEvaluations(options, observer, stop)) {
+    result.end = TrainingResult::End::Aborted;
+  } else if (!m_madeUp) {
+    result.end = TrainingResult::End::Paused;
+  }
+  while (result.end == TrainingResult::End::StopRule && !m_learner.stopReason()) {
     if (stop != nullptr && stop->pauseRequested()) {
       result.end = TrainingResult::End::Paused;
       break;
@@ -51,14 +121,11 @@ TrainingResult TrainingLoop::run(const TrainingOptions& options, TrainingObserve
       result.end = TrainingResult::End::Aborted;
       break;
     }
-    if (evalEvery > 0 && !record.outcome.isUnknown() && m_learner.countedTrials() % evalEvery == 0) {
-      const EvaluationSummary summary = evaluate(m_learner, m_environment, m_tests, options.threads);
-      if (m_environment.abortRequested()) {  // its test trials were cut short: not a result worth keeping
-        result.end = TrainingResult::End::Aborted;
-        break;
-      }
-      m_session.appendEvaluation(summary);
-      if (observer != nullptr) observer->evaluationRecorded(summary);
+    const std::size_t counted = m_learner.countedTrials();
+    if (!record.outcome.isUnknown() && schedule.isDue(counted) && !isLogged(m_session, counted) &&
+        !evaluateAndLog(m_learner, options, observer)) {
+      result.end = TrainingResult::End::Aborted;
+      break;
     }
   }
   m_learner.setLogSink({});

@@ -18,3 +18,9 @@ infosearch_add_qtest(app_test_cli_export_images SOURCES test_cli_export_images.c
   LIBS infosearch::studio Qt6::Gui Qt6::Widgets GUI LABELS app TIMEOUT 900)
 target_compile_definitions(app_test_cli_export_images PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>")
 add_dependencies(app_test_cli_export_images infosearch-cli)
+
+# infosearch-cli sweep / sweep-run / sweep-summary on a small reacher2 grid, including a sweep killed part-way.
+infosearch_add_qtest(app_test_cli_sweep SOURCES test_cli_sweep.cpp LIBS nlohmann_json::nlohmann_json LABELS app
+  TIMEOUT 900)
+target_compile_definitions(app_test_cli_sweep PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>")
+add_dependencies(app_test_cli_sweep infosearch-cli)

@@ -25,7 +25,7 @@ inline core::SessionConfig smallSession(const char* environment, int resolution,
   config.learner.penalisation.cov = 0.5;
   config.learner.stopping.maxTrials = trials;
   config.learner.seed = 3;
-  config.evalEvery = evalEvery;
+  config.evalSchedule = core::EvalSchedule::every(evalEvery);
   return config;
 }
 

@@ -74,7 +74,7 @@ SessionConfig sampleSession(Profile profile) {
   s.environmentOptions = {{"model_file", "models/reacher5.xml"}, {"friction", {0.5, 0.01}}, {"render", false}};
   s.space = ParameterSpace({{"q1", "rad", -1.5, 1.5, 7}, {"q2", "rad", -0.25, 0.1, 3}, {"s", "", 0.5, 0.5, 1}});
   s.learner = everyOptionChanged(profile);
-  s.evalEvery = 10;
+  s.evalSchedule = EvalSchedule::every(10);
   s.testSet = "robot-paper";
   return s;
 }
@@ -86,7 +86,8 @@ void compareSession(const SessionConfig& a, const SessionConfig& b) {
   QVERIFY(a.space == b.space);
   for (std::size_t d = 0; d < a.space.dimensions(); ++d) QCOMPARE(a.space.dimension(d).unit, b.space.dimension(d).unit);
   compareLearner(a.learner, b.learner);
-  QCOMPARE(a.evalEvery, b.evalEvery);
+  QVERIFY(a.evalSchedule == b.evalSchedule);
+  QCOMPARE(a.evalRowsAt, b.evalRowsAt);
   QCOMPARE(a.testSet, b.testSet);
   QCOMPARE(a.transfer.has_value(), b.transfer.has_value());
   if (a.transfer) QVERIFY(*a.transfer == *b.transfer);

@@ -8,7 +8,10 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <set>
 
 using namespace infosearch;
 using namespace infosearch::core;
@@ -24,7 +27,7 @@ SessionConfig makeConfig(const Environment& environment, std::size_t evalEvery =
   config.learner.penalisation.cov = 0.1;
   config.learner.stopping.maxTrials = 20;
   config.learner.seed = 7;
-  config.evalEvery = evalEvery;
+  config.evalSchedule = EvalSchedule::every(evalEvery);
   return config;
 }
 
@@ -70,6 +73,68 @@ private:
   int m_abortAt;
   int m_calls = 0;
 };
+
+// The analytic striker whose training trials (no target) number `unknownAt` (1-based, counting from `done` + 1)
+// come back unknown, as a lost link would: counted and logged trial numbers then differ.
+class FlakyStriker final : public Environment {
+public:
+  FlakyStriker(std::set<int> unknownAt, int done) : m_unknownAt(std::move(unknownAt)), m_trainingCalls(done) {}
+  std::string name() const override { return m_inner.name(); }
+  const ParameterSpace& space() const override { return m_inner.space(); }
+  Outcome execute(std::span<const double> parameters, std::optional<Target> target) override {
+    if (!target && m_unknownAt.contains(++m_trainingCalls)) return Outcome::unknown("link_lost");
+    return m_inner.execute(parameters, target);
+  }
+  bool concurrentExecution() const override { return true; }
+
+private:
+  test::AnalyticStriker m_inner;
+  std::set<int> m_unknownAt;
+  int m_trainingCalls;
+};
+
+SessionConfig scheduledConfig(const Environment& environment) {
+  SessionConfig config = makeConfig(environment, 0);
+  config.evalSchedule = EvalSchedule::parse("1:4,3:10,5");  // 1, 2, 3, 4, 7, 10, 15, 20
+  config.evalRowsAt = std::vector<std::size_t>{7};           // and 20, the final trial
+  return config;
+}
+
+std::vector<std::string> fileLines(const fs::path& path) {
+  std::ifstream in(path);
+  std::vector<std::string> out;
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+void writeLines(const fs::path& path, const std::vector<std::string>& lines) {
+  std::ofstream out(path, std::ios::trunc);
+  for (const auto& line : lines) out << line << '\n';
+}
+
+std::vector<std::string> sorted(std::vector<std::string> lines) {
+  std::sort(lines.begin(), lines.end());
+  return lines;
+}
+
+const std::set<int> kUnknownTrials{3, 9, 14};
+
+// Runs a scheduled session with unknown trials 3, 9 and 14 to its end; returns its evaluations.jsonl lines.
+std::vector<std::string> uninterruptedEvaluations(const fs::path& dir) {
+  FlakyStriker environment(kUnknownTrials, 0);
+  Session session = Session::create(dir, scheduledConfig(environment));
+  Learner learner(session.config().space, session.config().learner);
+  TrainingLoop(session, learner, environment).run();
+  return fileLines(dir / "evaluations.jsonl");
+}
+
+std::vector<std::string> resumedEvaluations(const fs::path& dir, Recorder* recorder = nullptr) {
+  Session session = Session::open(dir);
+  FlakyStriker environment(kUnknownTrials, static_cast<int>(session.loggedTrials().size()));
+  auto learner = session.replay();
+  TrainingLoop(session, *learner, environment).run({}, recorder);
+  return fileLines(dir / "evaluations.jsonl");
+}
 
 std::vector<std::size_t> uninterruptedIndices(const fs::path& dir) {
   test::AnalyticStriker environment;
@@ -196,6 +261,96 @@ private slots:
     QVERIFY(result.end == TrainingResult::End::Aborted);
     QCOMPARE(result.steps, std::size_t{5});
     QCOMPARE(Session::open(dir).loggedEvaluations().size(), std::size_t{0});
+  }
+
+  void scheduleAndRowsAreFollowed() {
+    QTemporaryDir tmp;
+    const fs::path dir = fs::path(tmp.path().toStdString()) / "s";
+    const std::vector<std::string> lines = uninterruptedEvaluations(dir);
+    const Session session = Session::open(dir);
+    QCOMPARE(session.loggedTrials().size(), std::size_t{23});  // 20 counted + 3 unknown
+    std::vector<std::size_t> trials;
+    std::vector<std::size_t> withRows;
+    for (const auto& e : session.loggedEvaluations()) {
+      trials.push_back(e.trial);
+      if (!e.rows.empty()) withRows.push_back(e.trial);
+    }
+    QCOMPARE(trials, (std::vector<std::size_t>{1, 2, 3, 4, 7, 10, 15, 20}));
+    QCOMPARE(withRows, (std::vector<std::size_t>{7, 20}));
+    QVERIFY(missingEvaluations(session).empty());
+  }
+
+  // Evaluations deleted from the log (a run killed during them), or never made (the log truncated), are made up on
+  // resume, in increasing order, on the learner as it was at that counted trial: the evaluations then equal an
+  // uninterrupted run's exactly, line for line as a set.
+  void resumeMakesUpMissedEvaluations_data() {
+    QTest::addColumn<std::vector<std::size_t>>("dropEvaluations");  // 0-based lines of evaluations.jsonl
+    QTest::addColumn<int>("keepTrials");                             // logged trials kept (-1: all)
+    QTest::addColumn<std::vector<std::size_t>>("madeUp");
+    QTest::newRow("finished run missing some") << std::vector<std::size_t>{0, 4, 7} << -1
+                                               << std::vector<std::size_t>{1, 7, 20};
+    // Logged trial 12 is counted trial 10 (unknowns at 3 and 9): killed during its evaluation.
+    QTest::newRow("killed during an evaluation") << std::vector<std::size_t>{5, 6, 7} << 12
+                                                 << std::vector<std::size_t>{10};
+    QTest::newRow("killed, earlier ones lost too") << std::vector<std::size_t>{1, 2, 5, 6, 7} << 12
+                                                   << std::vector<std::size_t>{2, 3, 10};
+    QTest::newRow("every evaluation lost") << std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 6, 7} << 18
+                                           << std::vector<std::size_t>{1, 2, 3, 4, 7, 10, 15};
+  }
+  void resumeMakesUpMissedEvaluations() {
+    QFETCH(std::vector<std::size_t>, dropEvaluations);
+    QFETCH(int, keepTrials);
+    QFETCH(std::vector<std::size_t>, madeUp);
+    QTemporaryDir tmp;
+    const fs::path base = fs::path(tmp.path().toStdString());
+    const std::vector<std::string> reference = uninterruptedEvaluations(base / "whole");
+    QCOMPARE(reference.size(), std::size_t{8});
+
+    (void)uninterruptedEvaluations(base / "crashed");
+    std::vector<std::string> kept;
+    for (std::size_t k = 0; k < reference.size(); ++k) {
+      if (std::find(dropEvaluations.begin(), dropEvaluations.end(), k) == dropEvaluations.end()) {
+        kept.push_back(fileLines(base / "crashed" / "evaluations.jsonl")[k]);
+      }
+    }
+    writeLines(base / "crashed" / "evaluations.jsonl", kept);
+    if (keepTrials >= 0) {
+      std::vector<std::string> trials = fileLines(base / "crashed" / "trials.jsonl");
+      trials.resize(static_cast<std::size_t>(keepTrials));
+      writeLines(base / "crashed" / "trials.jsonl", trials);
+    }
+    QCOMPARE(missingEvaluations(Session::open(base / "crashed")), madeUp);
+
+    Recorder recorder;
+    const std::vector<std::string> resumed = resumedEvaluations(base / "crashed", &recorder);
+    // The made-up ones come first, in increasing order, then those of the trials still to run.
+    QVERIFY(recorder.evaluations.size() >= madeUp.size());
+    QCOMPARE(std::vector<std::size_t>(recorder.evaluations.begin(),
+                                      recorder.evaluations.begin() + static_cast<std::ptrdiff_t>(madeUp.size())),
+             madeUp);
+    QCOMPARE(sorted(resumed), sorted(reference));
+    QCOMPARE(fileLines(base / "crashed" / "trials.jsonl"), fileLines(base / "whole" / "trials.jsonl"));
+    // Resuming again finds nothing to do.
+    QVERIFY(missingEvaluations(Session::open(base / "crashed")).empty());
+    QCOMPARE(resumedEvaluations(base / "crashed"), resumed);
+  }
+
+  // Old configs (eval_every only) load and replay as before: eval_every = K is the schedule "K".
+  void evalEveryIsTheUniformSchedule() {
+    QTemporaryDir tmp;
+    const fs::path base = fs::path(tmp.path().toStdString());
+    test::AnalyticStriker environment;
+    SessionConfig config = makeConfig(environment, 0);
+    config.evalSchedule = EvalSchedule::parse("5");
+    Session session = Session::create(base / "s", config);
+    Learner learner(session.config().space, session.config().learner);
+    Recorder recorder;
+    TrainingLoop(session, learner, environment).run({}, &recorder);
+    QCOMPARE(recorder.evaluations, (std::vector<std::size_t>{5, 10, 15, 20}));
+    std::ifstream in(base / "s" / "config.json");
+    const nlohmann::json json = nlohmann::json::parse(in);
+    QCOMPARE(json.at("eval_every").get<int>(), 5);
+    QVERIFY(!json.contains("eval_schedule"));
   }
 };
 

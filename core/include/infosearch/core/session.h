@@ -68,7 +68,8 @@ public:
 
   // Appends one line and fsyncs before returning.
   void appendTrial(const TrialRecord& record);
-  void appendEvaluation(const EvaluationSummary& summary);
+  // Without `withRows` the line has no per-target rows (config.json "eval_rows_at").
+  void appendEvaluation(const EvaluationSummary& summary, bool withRows = true);
 
 private:
   struct State;

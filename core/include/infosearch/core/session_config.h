@@ -1,6 +1,7 @@
 // What config.json of a session holds (docs/sessions.md).
 #pragma once
 
+#include "infosearch/core/eval_schedule.h"
 #include "infosearch/core/learner_config.h"
 #include "infosearch/core/parameter_space.h"
 
@@ -9,6 +10,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace infosearch::core {
 
@@ -34,9 +36,15 @@ struct SessionConfig {
   nlohmann::json environmentOptions = nlohmann::json::object();  // e.g. {"model_file": ...}
   ParameterSpace space{{Dimension{"x", "", 0.0, 1.0, 2}}};
   LearnerConfig learner;
-  std::size_t evalEvery = 0;                                // 0: no periodic evaluation
+  EvalSchedule evalSchedule;                                // when to evaluate (default: never)
+  // Counted trials whose evaluation keeps its per-target rows in evaluations.jsonl; nullopt: every evaluation
+  // does. The evaluation at the final trial (a stop rule fired) always keeps them.
+  std::optional<std::vector<std::size_t>> evalRowsAt;
   std::string testSet = "sim-paper";
   std::optional<TransferOrigin> transfer;                   // set only for sessions made by transferSession()
+
+  // Does the evaluation after counted trial `trial` keep its rows? `finalTrial`: a stop rule fired at it.
+  bool keepsEvaluationRows(std::size_t trial, bool finalTrial) const;
 };
 
 nlohmann::json toJson(const SessionConfig& config);

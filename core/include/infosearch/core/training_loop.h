@@ -1,6 +1,12 @@
 // The one training loop, shared by the CLI and the GUI worker: until a stopping rule fires, the learner steps
 // against the environment, every trial is appended to the session's trials.jsonl (fsync'd) before the next one
-// starts, and the test set is evaluated every `evalEvery` counted trials (config.json) into evaluations.jsonl.
+// starts, and the test set is evaluated after the counted trials the session's `eval_schedule` names
+// (config.json, eval_schedule.h) into evaluations.jsonl (with per-target rows where `eval_rows_at` says).
+//
+// Resuming makes up missed evaluations (docs/sessions.md "evaluations.jsonl"): the first run() of a loop first
+// evaluates, in increasing trial order, every scheduled counted trial <= the current count that evaluations.jsonl
+// lacks (a run killed during an evaluation, or stopped before it), on a learner replayed up to that trial, so
+// an interrupted run ends with the same evaluations as an uninterrupted one.
 //
 // It returns between trials when the StopToken asks for a pause, when `maxSteps` trials have run (a GUI's single
 // step), or when the environment was aborted (the aborted trial is logged as unknown, so resuming repeats it; an
@@ -19,7 +25,9 @@
 
 #include <cstddef>
 #include <optional>
+#include <set>
 #include <string>
+#include <vector>
 
 namespace infosearch::core {
 
@@ -42,6 +50,9 @@ struct TrainingResult {
   std::string describe() const;
 };
 
+// Scheduled counted trials (<= the log's counted trials) whose evaluation evaluations.jsonl lacks, increasing.
+std::vector<std::size_t> missingEvaluations(const Session& session);
+
 class TrainingLoop {
 public:
   // All three must outlive the loop. The test set is the session's (config.json "test_set").
@@ -51,10 +62,15 @@ public:
                      const StopToken* stop = nullptr);
 
 private:
+  // Returns false if the environment was aborted during one (that evaluation is not logged).
+  bool makeUpEvaluations(const TrainingOptions& options, TrainingObserver* observer, const StopToken* stop);
+  bool evaluateAndLog(const Learner& learner, const TrainingOptions& options, TrainingObserver* observer);
+
   Session& m_session;
   Learner& m_learner;
   Environment& m_environment;
   TestSet m_tests;
+  bool m_madeUp = false;  // the missed evaluations have been made up (once per loop)
 };
 
 }  // namespace infosearch::core

@@ -1,0 +1,132 @@
+// `sweep`: plan a grid of runs (strategies × kernels × lengthscales × covs × varied options × seeds), write
+// DIR/sweep.json, run every unfinished run (local worker processes, or Slurm) and write DIR/summary.csv;
+// `sweep --status DIR`: how far each run has got. `sweep-summary DIR`: (re)write summary.csv.
+// docs/sessions.md "Sweep directory".
+#include "cli_error.h"
+#include "cli_verbs.h"
+#include "environment_flags.h"
+#include "sweep_flags.h"
+#include "sweep_local.h"
+#include "sweep_plan.h"
+#include "sweep_slurm.h"
+#include "sweep_status.h"
+#include "sweep_summary.h"
+#include "verb_parser.h"
+
+#include <QTextStream>
+
+#include <filesystem>
+
+namespace infosearch::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+SweepPlan loadPlanOrUsage(const fs::path& dir) {
+  try {
+    return loadSweepPlan(dir);
+  } catch (const std::runtime_error& error) {
+    throw UsageError(error.what());
+  }
+}
+
+int printStatus(const fs::path& dir) {
+  const SweepPlan plan = loadPlanOrUsage(dir);
+  QTextStream out(stdout);
+  for (const std::string& line : sweepStatusLines(plan, dir)) out << QString::fromStdString(line) << '\n';
+  if (fs::is_directory(dir / "slurm")) {
+    if (const std::optional<std::string> line = slurmStatusLine(dir)) out << QString::fromStdString(*line) << '\n';
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+int runSweep(const QStringList& args) {
+  VerbParser verb("sweep",
+                  "Run a grid of learning runs (one session each) and summarise their evaluations; run it again with "
+                  "the same --out to continue an interrupted sweep.");
+  addSweepPlanFlags(verb);
+  verb.addValue("out", "Sweep directory (created, or continued when it holds this sweep).", "DIR");
+  verb.addValue("jobs", "Runs at a time, each in its own worker process (default 1).", "N", "1");
+  verb.addValue("threads-per-run", "Test-set evaluation threads of each run (default 1).", "T", "1");
+  verb.addValue("scheduler", "local (default): worker processes here; slurm: submit to Slurm.", "NAME", "local");
+  verb.addValue("status", "Print how far the sweep in DIR has got, and nothing else.", "DIR");
+  verb.addFlag("quiet", "Print nothing but errors and the final line.");
+  if (!verb.parse(args)) return kExitOk;
+  if (verb.isSet("status")) return printStatus(verb.value("status").toStdString());
+
+  const QString scheduler = verb.value("scheduler");
+  if (scheduler != "local" && scheduler != "slurm") {
+    throw UsageError("--scheduler: expected local or slurm, got '" + scheduler.toStdString() + "'");
+  }
+  const int jobs = static_cast<int>(verb.integerValue("jobs", 1));
+  const int threadsPerRun = static_cast<int>(verb.integerValue("threads-per-run", 1));
+  const fs::path dir = fs::absolute(verb.requiredValue("out").toStdString());
+  const bool existing = fs::exists(sweepPlanPath(dir));
+
+  SweepPlan plan;
+  if (existing && !anySweepPlanFlag(verb)) {
+    plan = loadPlanOrUsage(dir);  // `sweep --out DIR` alone continues the sweep as planned
+  } else {
+    plan = sweepPlanFromFlags(verb);
+    // The environment must exist and accept the options before anything is written.
+    (void)createEnvironment(EnvironmentChoice{plan.environment, plan.environmentOptions});
+    if (existing) {
+      const SweepPlan onDisk = loadPlanOrUsage(dir);
+      checkSameSweepPlan(onDisk, plan, dir);
+      plan = onDisk;
+    } else {
+      if (fs::exists(dir) && !fs::is_empty(dir)) {
+        throw UsageError("--out " + dir.string() + ": not empty and holds no sweep.json; give a new or empty "
+                         "directory");
+      }
+      std::error_code error;
+      fs::create_directories(dir / "runs", error);
+      if (error) throw UsageError("--out " + dir.string() + ": cannot create: " + error.message());
+      saveSweepPlan(dir, plan);
+    }
+  }
+
+  if (scheduler == "slurm") {
+    SlurmSubmitOptions options;
+    options.threadsPerRun = threadsPerRun;
+    options.quiet = verb.isSet("quiet");
+    return submitSweepToSlurm(plan, dir, options);
+  }
+  LocalSweepOptions options;
+  options.jobs = jobs;
+  options.threadsPerRun = threadsPerRun;
+  options.mode = ProgressReporter::detectMode(verb.isSet("quiet"));
+  const LocalSweepResult result = runSweepLocally(plan, dir, options);
+  const std::size_t rows = writeSweepSummary(plan, dir);
+  QTextStream out(stdout);
+  out << QString("sweep %1: %2/%3 runs finished (%4 in this call), %5 failed; %6 (%7 rows)\n")
+             .arg(QString::fromStdString(dir.string()))
+             .arg(result.finished)
+             .arg(plan.runs.size())
+             .arg(result.ranNow)
+             .arg(result.failed)
+             .arg(QString::fromStdString((dir / "summary.csv").string()))
+             .arg(rows);
+  out.flush();
+  if (result.interrupted) {
+    QTextStream(stderr) << "infosearch-cli sweep: interrupted; every finished trial is logged — run the same "
+                           "command again to continue\n";
+    return kExitRuntime;
+  }
+  return result.failed > 0 ? kExitRuntime : kExitOk;
+}
+
+int runSweepSummary(const QStringList& args) {
+  VerbParser verb("sweep-summary", "(Re)write DIR/summary.csv from the logs of the sweep's runs.", "DIR");
+  if (!verb.parse(args)) return kExitOk;
+  const fs::path dir = verb.singlePositional("sweep directory").toStdString();
+  const SweepPlan plan = loadPlanOrUsage(dir);
+  const std::size_t rows = writeSweepSummary(plan, dir);
+  QTextStream(stdout) << QString::fromStdString((dir / "summary.csv").string()) << ": " << rows << " rows\n";
+  return kExitOk;
+}
+
+}  // namespace infosearch::app
