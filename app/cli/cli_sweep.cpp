@@ -82,10 +82,12 @@ int runSweep(const QStringList& args) {
         throw UsageError("--out " + dir.string() + ": not empty and holds no sweep.json; give a new or empty "
                          "directory");
       }
+      // The plan first: a sweep killed right after it is continued by the same command.
       std::error_code error;
-      fs::create_directories(dir / "runs", error);
+      fs::create_directories(dir, error);
       if (error) throw UsageError("--out " + dir.string() + ": cannot create: " + error.message());
       saveSweepPlan(dir, plan);
+      fs::create_directories(dir / "runs");
     }
   }
 

@@ -134,7 +134,7 @@ private slots:
     }
     for (std::size_t k = 0; k < runs.size(); ++k) {
       const nlohmann::json& r = runs[k];
-      char id[16];
+      char id[32];
       std::snprintf(id, sizeof id, "r%04zu", k);
       QCOMPARE(r.at("id").get<std::string>(), std::string(id));
       QCOMPARE(r.at("kernel").get<std::string>(), std::string("se"));
@@ -172,8 +172,8 @@ private slots:
                                        "failures,mean_error,std_error,failed"));
     QCOMPARE(lines.size(), qsizetype{1 + 4 * 3 + 1});  // header, 4 runs x 3 evaluations, final newline
     QCOMPARE(lines.back(), QByteArray());
-    const char* settings[] = {"r0000,reacher2,informed,se,0.001,5,1,", "r0001,reacher2,informed,se,0.001,5,2,",
-                              "r0002,reacher2,random,se,0.001,10,1,", "r0003,reacher2,random,se,0.001,10,2,"};
+    const char* settings[] = {"r0000,reacher2,informed,se,0.001,5,1,,", "r0001,reacher2,informed,se,0.001,5,2,,",
+                              "r0002,reacher2,random,se,0.001,10,1,,", "r0003,reacher2,random,se,0.001,10,2,,"};
     for (int r = 0; r < 4; ++r) {
       const QString id = QString("r%1").arg(r, 4, 10, QChar('0'));
       const auto trials = jsonLines(out + "/runs/" + id + "/trials.jsonl");
