@@ -369,6 +369,48 @@ private slots:
                 .err.startsWith("infosearch-cli sweep-run: " + m_dir.filePath("nowhere") + "/sweep.json: cannot open"));
   }
 
+  // train --eval-schedule / --eval-rows-at, and resume making up evaluations a killed run lacks.
+  void trainScheduleAndResumeMakesUpEvaluations() {
+    const QString session = m_dir.filePath("scheduled");
+    const Run train = cli({"train", "--env", "reacher2", "--resolution", "20", "--trials", "6", "--eval-schedule",
+                           "1:2,2", "--eval-rows-at", "2", "--quiet", "--out", session});
+    QCOMPARE(train.err, QString());
+    QCOMPARE(train.status, 0);
+    const nlohmann::json config = jsonFile(session + "/config.json");
+    QCOMPARE(config.at("eval_schedule").get<std::string>(), std::string("1:2,2"));
+    QCOMPARE(config.at("eval_rows_at"), nlohmann::json::array({2}));
+    const QByteArray whole = readAll(session + "/evaluations.jsonl");
+    const auto lines = whole.split('\n');
+    QCOMPARE(lines.size(), qsizetype{5});  // trials 1, 2, 4, 6 and the final newline
+    QCOMPARE(jsonLines(session + "/evaluations.jsonl")[0].contains("rows"), false);
+    QCOMPARE(jsonLines(session + "/evaluations.jsonl")[1].contains("rows"), true);   // --eval-rows-at 2
+    QCOMPARE(jsonLines(session + "/evaluations.jsonl")[3].contains("rows"), true);   // the final trial
+    // Lose the evaluations after trials 2 and 6 (as a run killed during them would): resume makes them up.
+    QFile file(session + "/evaluations.jsonl");
+    QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    file.write(lines[0] + '\n' + lines[2] + '\n');
+    file.close();
+    const Run resume = cli({"resume", session});
+    QCOMPARE(resume.status, 0);
+    QVERIFY2(resume.out.contains("making up 2 missed evaluations (after trials 2, 6)"), qPrintable(resume.out));
+    QCOMPARE(readAll(session + "/evaluations.jsonl"), lines[0] + '\n' + lines[2] + '\n' + lines[1] + '\n' + lines[3] +
+                                                          '\n');
+    QVERIFY(cli({"resume", session}).out.startsWith("nothing to do: trial budget reached (6 trials)"));
+
+    const QStringList base{"train", "--env", "reacher2", "--resolution", "20", "--out", m_dir.filePath("never")};
+    Run bad = cli(base + QStringList{"--eval-every", "5", "--eval-schedule", "1:2,5"});
+    QCOMPARE(bad.status, 2);
+    QCOMPARE(bad.err, QString("infosearch-cli train: --eval-every and --eval-schedule: give one of them\n"));
+    bad = cli(base + QStringList{"--eval-schedule", "2:1,5"});
+    QCOMPARE(bad.err, QString("infosearch-cli train: --eval-schedule: '2:1,5': segment 1 '2:1' has no evaluation: STEP "
+                              "is larger than the trials it covers; expected segments STEP:UNTIL joined by commas, "
+                              "the last one STEP alone (e.g. \"1:20,10\"; \"0\": never)\n"));
+    bad = cli(base + QStringList{"--eval-rows-at", "5,x"});
+    QCOMPARE(bad.err, QString("infosearch-cli train: --eval-rows-at: expected comma-separated whole numbers >= 1, got "
+                              "'5,x' ('x' is not a whole number)\n"));
+    QVERIFY(!QFileInfo::exists(m_dir.filePath("never")));
+  }
+
 private:
   QTemporaryDir m_dir;
   QByteArray m_reference;
