@@ -102,16 +102,23 @@ int runSweep(const QStringList& args) {
   options.threadsPerRun = threadsPerRun;
   options.mode = ProgressReporter::detectMode(verb.isSet("quiet"));
   const LocalSweepResult result = runSweepLocally(plan, dir, options);
-  const std::size_t rows = writeSweepSummary(plan, dir);
+  // A run whose log cannot be read has already been reported by its worker: the final line says why no summary.
+  QString summary;
+  try {
+    summary = QString("%1 (%2 rows)")
+                  .arg(QString::fromStdString((dir / "summary.csv").string()))
+                  .arg(writeSweepSummary(plan, dir));
+  } catch (const std::exception& error) {
+    summary = QString("no summary: %1").arg(error.what());
+  }
   QTextStream out(stdout);
-  out << QString("sweep %1: %2/%3 runs finished (%4 in this call), %5 failed; %6 (%7 rows)\n")
+  out << QString("sweep %1: %2/%3 runs finished (%4 in this call), %5 failed; %6\n")
              .arg(QString::fromStdString(dir.string()))
              .arg(result.finished)
              .arg(plan.runs.size())
              .arg(result.ranNow)
              .arg(result.failed)
-             .arg(QString::fromStdString((dir / "summary.csv").string()))
-             .arg(rows);
+             .arg(summary);
   out.flush();
   if (result.interrupted) {
     QTextStream(stderr) << "infosearch-cli sweep: interrupted; every finished trial is logged — run the same "

@@ -369,6 +369,29 @@ private slots:
                 .err.startsWith("infosearch-cli sweep-run: " + m_dir.filePath("nowhere") + "/sweep.json: cannot open"));
   }
 
+  // A run whose log is broken fails with its worker's error line; the others are unaffected, the exit status is 1.
+  void brokenRunIsReported() {
+    const QString out = m_dir.filePath("broken");
+    QStringList args = smallSweep(out);
+    args[args.indexOf("--trials") + 1] = "2";
+    args[args.indexOf("--eval-schedule") + 1] = "0";
+    args.removeAt(args.indexOf("--rows-at") + 1);
+    args.removeAt(args.indexOf("--rows-at"));
+    QCOMPARE(cli(args).status, 0);
+    QFile file(out + "/runs/r0002/trials.jsonl");
+    QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    file.write("{\"trial\": 1}\n");
+    file.close();
+    args[args.indexOf("--trials") + 1] = "2";
+    const Run run = cli(args);
+    QCOMPARE(run.status, 1);
+    QVERIFY2(run.err.startsWith("infosearch-cli sweep: run r0002 failed (exit 2): infosearch-cli sweep-run: " +
+                                QDir(out).absolutePath() + "/runs/r0002/trials.jsonl line 1: "),
+             qPrintable(run.err));
+    QCOMPARE(run.err.count('\n'), 1);
+    QVERIFY(run.out.contains("3/4 runs finished (0 in this call), 1 failed"));
+  }
+
   // train --eval-schedule / --eval-rows-at, and resume making up evaluations a killed run lacks.
   void trainScheduleAndResumeMakesUpEvaluations() {
     const QString session = m_dir.filePath("scheduled");
