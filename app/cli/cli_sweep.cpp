@@ -5,6 +5,7 @@
 #include "cli_error.h"
 #include "cli_verbs.h"
 #include "environment_flags.h"
+#include "outcome_tables.h"
 #include "sweep_flags.h"
 #include "sweep_local.h"
 #include "sweep_plan.h"
@@ -15,6 +16,7 @@
 
 #include <QTextStream>
 
+#include <algorithm>
 #include <filesystem>
 
 namespace infosearch::app {
@@ -73,6 +75,7 @@ int runSweep(const QStringList& args) {
     plan = sweepPlanFromFlags(verb);
     // The environment must exist and accept the options before anything is written.
     (void)createEnvironment(EnvironmentChoice{plan.environment, plan.environmentOptions});
+    if (!verb.isSet("live")) plan.outcomeTable = sweepTablePath(dir, plan.environment).string();
     if (existing) {
       const SweepPlan onDisk = loadPlanOrUsage(dir);
       checkSameSweepPlan(onDisk, plan, dir);
@@ -91,6 +94,12 @@ int runSweep(const QStringList& args) {
     }
   }
 
+  // Every run answers from the table (built once here, kept when it is already there), so the runs' trials and
+  // evaluations are lookups with the simulation's exact outcomes.
+  if (plan.outcomeTable) {
+    (void)ensureOutcomeTable(EnvironmentChoice{plan.environment, plan.environmentOptions}, *plan.outcomeTable,
+                             std::max(2, jobs * threadsPerRun), false, verb.isSet("quiet"));
+  }
   if (scheduler == "slurm") {
     SlurmSubmitOptions options;
     options.threadsPerRun = threadsPerRun;

@@ -5,6 +5,7 @@
 #include "cli_verbs.h"
 #include "environment_flags.h"
 #include "interrupt_guard.h"
+#include "outcome_tables.h"
 #include "progress_reporter.h"
 #include "session_access.h"
 #include "sweep_plan.h"
@@ -104,16 +105,18 @@ int runSweepRun(const QStringList& args) {
     run = &plan.runs[static_cast<std::size_t>(index)];
   }
 
-  EnvironmentChoice choice{plan.environment, plan.environmentOptions};
-  auto environment = createEnvironment(choice);
+  const fs::path runDir = sweepRunDirectory(dir, *run);
   core::SessionConfig expected;
   try {
-    expected = plan.sessionConfig(*run, environment->space());
+    expected = plan.sessionConfig(*run, createEnvironment(EnvironmentChoice{plan.environment, plan.environmentOptions})
+                                            ->space(),
+                                  runDir);
   } catch (const std::invalid_argument& error) {
     throw UsageError(sweepPlanPath(dir).string() + ": run " + run->id + ": " + error.what());
   }
-  const fs::path runDir = sweepRunDirectory(dir, *run);
   core::Session session = runSession(runDir, expected, run->id);
+  // The plan's outcome table when it has one (same outcomes as the simulation, instantly).
+  auto environment = createTrialEnvironment(session.config(), session.directory());
   auto learner = replaySession(session);
   if (learner->stopReason() && core::missingEvaluations(session).empty()) {
     QTextStream(stdout) << "run " << QString::fromStdString(run->id) << ": finished ("

@@ -29,6 +29,7 @@ const char* kUsage =
     "  export DIR                         grid functions or learning curves as CSV, PNG or SVG\n"
     "  render DIR                         a trial's rollout as PNG / frames\n"
     "  run-trial                          execute trials from the command line or stdin (JSON out)\n"
+    "  tabulate                           every grid cell's outcome, once, for sweeps and floors\n"
     "  sweep                              a grid of runs (strategies, kernels, ..., seeds), resumable\n"
     "  sweep-run DIR                      run or resume one run of a sweep\n"
     "  sweep-summary DIR                  (re)write a sweep's summary.csv\n";
@@ -64,8 +65,8 @@ int main(int argc, char** argv) {
       {"envs", runEnvs},         {"strategies", runStrategies}, {"presets", runPresets},
       {"train", runTrain},       {"resume", runResume},         {"evaluate", runEvaluate},
       {"test-target", runTestTarget}, {"transfer", runTransfer}, {"export", runExport},
-      {"render", runRender},     {"run-trial", runRunTrial},     {"sweep", runSweep},
-      {"sweep-run", runSweepRun}, {"sweep-summary", runSweepSummary},
+      {"render", runRender},     {"run-trial", runRunTrial}, {"tabulate", runTabulate},
+      {"sweep", runSweep},       {"sweep-run", runSweepRun},    {"sweep-summary", runSweepSummary},
   };
   QTextStream err(stderr);
   if (verb == "--help" || verb == "-h" || verb == "help") {

@@ -306,7 +306,7 @@ SweepPlan sweepPlanFromFlags(const VerbParser& verb) {
   const core::ParameterSpace tiny({core::Dimension{"x", "", 0.0, 1.0, 2}});
   for (const SweepRun& run : plan.runs) {
     try {
-      (void)plan.sessionConfig(run, tiny);
+      (void)plan.sessionConfig(run, tiny, "runs");
     } catch (const std::invalid_argument& error) {
       throw UsageError("run " + run.id + ": " + error.what());
     }

@@ -1,5 +1,7 @@
 #include "sweep_plan.h"
 
+#include "outcome_tables.h"
+
 #include "infosearch/core/learner_options.h"
 #include "infosearch/core/preset.h"
 
@@ -64,11 +66,14 @@ const SweepRun& SweepPlan::run(const std::string& id) const {
                            (runs.size() > 1 ? " to " + runs.back().id : "") + ")");
 }
 
-core::SessionConfig SweepPlan::sessionConfig(const SweepRun& run, const core::ParameterSpace& space) const {
+core::SessionConfig SweepPlan::sessionConfig(const SweepRun& run, const core::ParameterSpace& space,
+                                             const std::filesystem::path& runDirectory) const {
   core::SessionConfig config;
   config.environment = environment;
   config.environmentOptions = environmentOptions;
-  if (outcomeTable) config.environmentOptions["outcome_table"] = *outcomeTable;
+  if (outcomeTable) {
+    config.environmentOptions[kOutcomeTableOption] = outcomeTableOptionValue(*outcomeTable, runDirectory);
+  }
   config.space = space;
   config.testSet = testSet;
   config.evalSchedule = core::EvalSchedule::parse(evalSchedule);
@@ -172,6 +177,10 @@ SweepPlan sweepPlanFromJson(const nlohmann::json& json, const std::string& where
 }
 
 std::filesystem::path sweepPlanPath(const std::filesystem::path& dir) { return dir / "sweep.json"; }
+
+std::filesystem::path sweepTablePath(const std::filesystem::path& dir, const std::string& environment) {
+  return dir / "tables" / (environment + ".jsonl");
+}
 
 std::filesystem::path sweepRunDirectory(const std::filesystem::path& dir, const SweepRun& run) {
   return dir / "runs" / run.id;

@@ -44,16 +44,18 @@ struct SweepPlan {
   std::size_t trials = 0;
   std::string evalSchedule = "0";
   std::optional<std::vector<std::size_t>> rowsAt;  // nullopt: every evaluation keeps its rows
-  std::optional<std::string> outcomeTable;          // absolute path; nullopt: live environment
+  std::optional<std::string> outcomeTable;          // absolute path (DIR/tables/<env>.jsonl); nullopt: live
   // The plan-defining flags as given (normalised), so a mismatch can name the flag that differs.
   nlohmann::json flags = nlohmann::json::object();
   std::vector<SweepRun> runs;
 
   // Throws std::runtime_error naming the run if there is none with that id.
   const SweepRun& run(const std::string& id) const;
-  // The session config of one run over the environment's parameter space. Throws std::invalid_argument naming
-  // the option when a value is refused.
-  core::SessionConfig sessionConfig(const SweepRun& run, const core::ParameterSpace& space) const;
+  // The session config of one run over the environment's parameter space, for a session in `runDirectory`
+  // (the outcome table is recorded relative to it). Throws std::invalid_argument naming the option when a value
+  // is refused.
+  core::SessionConfig sessionConfig(const SweepRun& run, const core::ParameterSpace& space,
+                                    const std::filesystem::path& runDirectory) const;
 };
 
 nlohmann::json toJson(const SweepPlan& plan);
@@ -61,6 +63,7 @@ nlohmann::json toJson(const SweepPlan& plan);
 SweepPlan sweepPlanFromJson(const nlohmann::json& json, const std::string& where);
 
 std::filesystem::path sweepPlanPath(const std::filesystem::path& dir);
+std::filesystem::path sweepTablePath(const std::filesystem::path& dir, const std::string& environment);
 std::filesystem::path sweepRunDirectory(const std::filesystem::path& dir, const SweepRun& run);
 // Throws std::runtime_error naming the file when it is missing or malformed.
 SweepPlan loadSweepPlan(const std::filesystem::path& dir);
