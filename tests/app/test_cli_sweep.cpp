@@ -217,6 +217,16 @@ private slots:
     QVERIFY(rerun.out.contains("4/4 runs finished (0 in this call)"));
     QCOMPARE(readAll(out + "/summary.csv"), summary);
     m_reference = summary;
+    // The runs answered from the sweep's outcome table; simulating live gives the same bytes.
+    QCOMPARE(jsonFile(out + "/runs/r0000/config.json").at("environment_options").at("outcome_table"),
+             nlohmann::json("../../tables/reacher2.jsonl"));
+    QVERIFY(QFileInfo::exists(out + "/tables/reacher2.jsonl"));
+    const QString live = m_dir.filePath("live");
+    const Run simulated = cli(smallSweep(live) << "--live");
+    QCOMPARE(simulated.status, 0);
+    QVERIFY(!jsonFile(live + "/runs/r0000/config.json").at("environment_options").contains("outcome_table"));
+    QVERIFY(!QFileInfo::exists(live + "/tables"));
+    QCOMPARE(readAll(live + "/summary.csv"), summary);
   }
 
   // SIGKILL the parent and its workers at seeded random instants, restart each time: finished runs are never
