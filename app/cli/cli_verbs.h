@@ -18,5 +18,8 @@ int runExport(const QStringList& args);
 int runRender(const QStringList& args);
 int runRunTrial(const QStringList& args);
 int runTabulate(const QStringList& args);
+int runSweep(const QStringList& args);
+int runSweepRun(const QStringList& args);
+int runSweepSummary(const QStringList& args);
 
 }  // namespace infosearch::app

@@ -29,7 +29,10 @@ const char* kUsage =
     "  export DIR                         grid functions or learning curves as CSV, PNG or SVG\n"
     "  render DIR                         a trial's rollout as PNG / frames\n"
     "  run-trial                          execute trials from the command line or stdin (JSON out)\n"
-    "  tabulate                           every grid cell's outcome, once, for sweeps and floors\n";
+    "  tabulate                           every grid cell's outcome, once, for sweeps and floors\n"
+    "  sweep                              a grid of runs (strategies, kernels, ..., seeds), resumable\n"
+    "  sweep-run DIR                      run or resume one run of a sweep\n"
+    "  sweep-summary DIR                  (re)write a sweep's summary.csv\n";
 
 // `export` draws widgets (heat-map panels, charts) into PNG/SVG, which needs a QApplication; it runs on the
 // offscreen platform unless QT_QPA_PLATFORM says otherwise. Every other verb keeps the cheap QCoreApplication
@@ -63,6 +66,7 @@ int main(int argc, char** argv) {
       {"train", runTrain},       {"resume", runResume},         {"evaluate", runEvaluate},
       {"test-target", runTestTarget}, {"transfer", runTransfer}, {"export", runExport},
       {"render", runRender},     {"run-trial", runRunTrial}, {"tabulate", runTabulate},
+      {"sweep", runSweep},       {"sweep-run", runSweepRun},    {"sweep-summary", runSweepSummary},
   };
   QTextStream err(stderr);
   if (verb == "--help" || verb == "-h" || verb == "help") {
