@@ -43,6 +43,7 @@ int runEvaluate(const QStringList& args) {
   VerbParser verb("evaluate", "Evaluate a session's model on its test set.", "DIR");
   verb.addValue("at-trial", "Use the model as it was after the first K logged trials.", "K");
   verb.addValue("test-set", "Test set (default: the session's): sim-paper | robot-paper.", "NAME");
+  verb.addValue("targets", "A custom test set: a CSV file of 'angle,distance' lines (degrees, cm).", "FILE.csv");
   verb.addValue("threads", "Threads for executing the tests (default 2).", "N", "2");
   verb.addFlag("rows", "Print one line per target.");
   verb.addFlag("save", "Append the result to the session's evaluations.jsonl.");
@@ -50,14 +51,16 @@ int runEvaluate(const QStringList& args) {
   core::Session session = openSession(verb.singlePositional("session directory"));
   std::optional<std::size_t> upTo;
   if (auto k = verb.optionalInteger("at-trial", 0)) upTo = static_cast<std::size_t>(*k);
-  auto learner = replaySession(session, upTo);
+  if (verb.isSet("targets") && verb.isSet("test-set")) throw UsageError("give --test-set or --targets, not both");
   core::TestSet tests;
   try {
-    tests = core::TestSet::preset(verb.isSet("test-set") ? verb.value("test-set").toStdString()
-                                                          : session.config().testSet);
+    tests = verb.isSet("targets") ? core::TestSet::fromCsv(verb.value("targets").toStdString())
+                                  : core::TestSet::preset(verb.isSet("test-set") ? verb.value("test-set").toStdString()
+                                                                                 : session.config().testSet);
   } catch (const std::invalid_argument& error) {
     throw UsageError(error.what());
   }
+  auto learner = replaySession(session, upTo);
   auto environment = createEnvironment(session.config());
   const auto summary =
       core::evaluate(*learner, *environment, tests, static_cast<int>(verb.integerValue("threads", 1)));

@@ -17,5 +17,6 @@ int runTransfer(const QStringList& args);
 int runExport(const QStringList& args);
 int runRender(const QStringList& args);
 int runRunTrial(const QStringList& args);
+int runReport(const QStringList& args);
 
 }  // namespace infosearch::app

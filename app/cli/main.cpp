@@ -28,13 +28,14 @@ const char* kUsage =
     "  transfer SRC                       replay successful trials in another environment\n"
     "  export DIR                         grid functions or learning curves as CSV, PNG or SVG\n"
     "  render DIR                         a trial's rollout as PNG / frames\n"
-    "  run-trial                          execute trials from the command line or stdin (JSON out)\n";
+    "  run-trial                          execute trials from the command line or stdin (JSON out)\n"
+    "  report DIR                         a sweep's figures, results table and chosen settings\n";
 
-// `export` draws widgets (heat-map panels, charts) into PNG/SVG, which needs a QApplication; it runs on the
-// offscreen platform unless QT_QPA_PLATFORM says otherwise. Every other verb keeps the cheap QCoreApplication
+// `export` and `report` draw widgets (heat-map panels, charts) into PNG/SVG, which needs a QApplication; they run on
+// the offscreen platform unless QT_QPA_PLATFORM says otherwise. Every other verb keeps the cheap QCoreApplication
 // (no platform plugin, no fonts), and `render` draws with MuJoCo on EGL, not through Qt.
 std::unique_ptr<QCoreApplication> makeApplication(int& argc, char** argv) {
-  if (argc > 1 && std::string_view(argv[1]) == "export") {
+  if (argc > 1 && (std::string_view(argv[1]) == "export" || std::string_view(argv[1]) == "report")) {
     if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
     // Without a login session Qt Gui warns on stderr that XDG_RUNTIME_DIR is unset, which would break the
     // one-line error contract: give it a private one.
@@ -61,7 +62,7 @@ int main(int argc, char** argv) {
       {"envs", runEnvs},         {"strategies", runStrategies}, {"presets", runPresets},
       {"train", runTrain},       {"resume", runResume},         {"evaluate", runEvaluate},
       {"test-target", runTestTarget}, {"transfer", runTransfer}, {"export", runExport},
-      {"render", runRender},     {"run-trial", runRunTrial},
+      {"render", runRender},     {"run-trial", runRunTrial},    {"report", runReport},
   };
   QTextStream err(stderr);
   if (verb == "--help" || verb == "-h" || verb == "help") {

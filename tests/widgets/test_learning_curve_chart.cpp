@@ -168,6 +168,34 @@ private slots:
     QVERIFY(visibleLegendLabels(chart).isEmpty());
   }
 
+  // A curve of means over runs: fractional failed tests stay as given, and the reference line is a dashed
+  // horizontal line over the whole trial axis with its own legend entry.
+  void curvePointsAndReferenceLine() {
+    LearningCurveChart chart;
+    using infosearch::widgets::CurvePoint;
+    const int id = chart.addCurve("informed (mean of 10)", {CurvePoint{1, 9.5, 1.5, 2.5}, CurvePoint{10, 4.0, 0.5, 0.75}});
+    chart.setReferenceLine("floor (mean 0.8 cm)", 0.8);
+    const QList<QPointF> failed = chart.failedSeries(id)->points();
+    QCOMPARE(failed.size(), qsizetype(2));
+    QCOMPARE(failed[0].y(), 2.5);
+    QCOMPARE(failed[1].y(), 0.75);
+    QCOMPARE(chart.meanSegments(id)[0]->points()[1], QPointF(10, 4.0));
+    QLineSeries* reference = chart.referenceSeries();
+    QVERIFY(reference != nullptr);
+    QCOMPARE(reference->pen().style(), Qt::DashLine);
+    QVERIFY(reference->attachedAxes().contains(chart.errorAxis()));
+    const QList<QPointF> line = reference->points();
+    QCOMPARE(line.size(), qsizetype(2));
+    QCOMPARE(line[0], QPointF(chart.trialAxis()->min(), 0.8));
+    QCOMPARE(line[1], QPointF(chart.trialAxis()->max(), 0.8));
+    QCOMPARE(visibleLegendLabels(chart), (QStringList{"informed (mean of 10)", "floor (mean 0.8 cm)"}));
+    // Adding a run keeps the line; NaN removes it.
+    chart.addRun("other", sampleRun());
+    QVERIFY(chart.referenceSeries() != nullptr);
+    chart.setReferenceLine({}, kNaN);
+    QVERIFY(chart.referenceSeries() == nullptr);
+  }
+
   void axesRescaleToData() {
     LearningCurveChart chart;
     chart.addRun("r", {summary(100, 20.0, 5.0, 3), summary(200, 10.0, 2.0, 12), summary(300, 2.0, 1.0, 0)});

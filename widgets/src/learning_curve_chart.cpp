@@ -28,6 +28,15 @@ const std::array<QColor, 10>& runPalette() {
   return palette;
 }
 
+std::vector<CurvePoint> pointsOf(const std::vector<core::EvaluationSummary>& evaluations) {
+  std::vector<CurvePoint> points;
+  points.reserve(evaluations.size());
+  for (const core::EvaluationSummary& e : evaluations) {
+    points.push_back(CurvePoint{static_cast<double>(e.trial), e.meanError, e.stdError, static_cast<double>(e.failed)});
+  }
+  return points;
+}
+
 }  // namespace
 
 LearningCurveChart::LearningCurveChart(QWidget* parent)
@@ -41,11 +50,15 @@ LearningCurveChart::LearningCurveChart(QWidget* parent)
 LearningCurveChart::~LearningCurveChart() = default;
 
 int LearningCurveChart::addRun(QString label, std::vector<core::EvaluationSummary> evaluations) {
+  return addCurve(std::move(label), pointsOf(evaluations));
+}
+
+int LearningCurveChart::addCurve(QString label, std::vector<CurvePoint> points) {
   const int id = m_nextId++;
   Run run;
   run.label = std::move(label);
   run.color = runPalette()[static_cast<std::size_t>(m_nextColor++) % runPalette().size()];
-  run.evaluations = std::move(evaluations);
+  run.points = std::move(points);
   m_runs.emplace(id, std::move(run));
   rebuild();
   return id;
@@ -54,7 +67,14 @@ int LearningCurveChart::addRun(QString label, std::vector<core::EvaluationSummar
 void LearningCurveChart::setRun(int id, std::vector<core::EvaluationSummary> evaluations) {
   const auto it = m_runs.find(id);
   if (it == m_runs.end()) return;
-  it->second.evaluations = std::move(evaluations);
+  it->second.points = pointsOf(evaluations);
+  rebuild();
+}
+
+void LearningCurveChart::setReferenceLine(QString label, double value) {
+  m_referenceLabel = std::move(label);
+  m_referenceValue = value;
+  m_hasReference = std::isfinite(value);
   rebuild();
 }
 
@@ -144,23 +164,20 @@ void LearningCurveChart::rebuild() {
       upper.clear();
       lower.clear();
     };
-    for (const core::EvaluationSummary& e : run.evaluations) {
-      const double x = static_cast<double>(e.trial);
-      if (!std::isfinite(e.meanError)) {
+    for (const CurvePoint& e : run.points) {
+      if (!std::isfinite(e.mean)) {
         closeStretch();
         continue;
       }
-      const double s = std::isfinite(e.stdError) ? e.stdError : 0.0;
-      mean.append(QPointF(x, e.meanError));
-      upper.append(QPointF(x, e.meanError + s));
-      lower.append(QPointF(x, e.meanError - s));
+      const double s = std::isfinite(e.std) ? e.std : 0.0;
+      mean.append(QPointF(e.trial, e.mean));
+      upper.append(QPointF(e.trial, e.mean + s));
+      lower.append(QPointF(e.trial, e.mean - s));
     }
     closeStretch();
 
     run.failed = new QLineSeries();
-    for (const core::EvaluationSummary& e : run.evaluations) {
-      run.failed->append(static_cast<double>(e.trial), static_cast<double>(e.failed));
-    }
+    for (const CurvePoint& e : run.points) run.failed->append(e.trial, e.failed);
     QPen dashed(run.color, 1.6, Qt::DashLine);
     run.failed->setPen(dashed);
     run.failed->setName(run.label);
@@ -169,6 +186,13 @@ void LearningCurveChart::rebuild() {
   for (auto& [id, run] : m_runs) ordered.insert(ordered.end(), run.band.begin(), run.band.end());
   for (auto& [id, run] : m_runs) ordered.insert(ordered.end(), run.mean.begin(), run.mean.end());
   for (auto& [id, run] : m_runs) ordered.push_back(run.failed);
+  m_reference = nullptr;
+  if (m_hasReference) {
+    m_reference = new QLineSeries();
+    m_reference->setName(m_referenceLabel);
+    m_reference->setPen(QPen(QColor(0x55, 0x55, 0x55), 1.6, Qt::DashLine));
+    ordered.push_back(m_reference);
+  }
 
   for (QAbstractSeries* series : ordered) {
     m_chart->addSeries(series);
@@ -179,6 +203,7 @@ void LearningCurveChart::rebuild() {
     for (auto* s : run.mean) s->attachAxis(m_axisLeft);
     run.failed->attachAxis(m_axisRight);
   }
+  if (m_reference != nullptr) m_reference->attachAxis(m_axisLeft);
 
   // One legend entry per run, in its colour (the failed-tests series always exists, even without finite means).
   for (QLegendMarker* marker : m_chart->legend()->markers()) marker->setVisible(false);
@@ -188,6 +213,9 @@ void LearningCurveChart::rebuild() {
       marker->setBrush(run.color);
       marker->setPen(QPen(run.color.darker(130), 1.0));
     }
+  }
+  if (m_reference != nullptr) {
+    for (QLegendMarker* marker : m_chart->legend()->markers(m_reference)) marker->setVisible(true);
   }
   rescaleAxes();
 }
@@ -199,18 +227,19 @@ void LearningCurveChart::rescaleAxes() {
   double maxFailed = 0.0;
   bool any = false;
   for (const auto& [id, run] : m_runs) {
-    for (const core::EvaluationSummary& e : run.evaluations) {
-      const double x = static_cast<double>(e.trial);
+    for (const CurvePoint& e : run.points) {
+      const double x = e.trial;
       minTrial = any ? std::min(minTrial, x) : x;
       maxTrial = any ? std::max(maxTrial, x) : x;
       any = true;
-      if (std::isfinite(e.meanError)) {
-        const double s = std::isfinite(e.stdError) ? e.stdError : 0.0;
-        maxError = std::max(maxError, e.meanError + s);
+      if (std::isfinite(e.mean)) {
+        const double s = std::isfinite(e.std) ? e.std : 0.0;
+        maxError = std::max(maxError, e.mean + s);
       }
-      maxFailed = std::max(maxFailed, static_cast<double>(e.failed));
+      maxFailed = std::max(maxFailed, e.failed);
     }
   }
+  if (m_hasReference) maxError = std::max(maxError, m_referenceValue);
   if (!any || maxTrial <= minTrial) {
     // One evaluation (or none): centre it in a small range so it is not drawn on the frame.
     minTrial = any ? std::max(0.0, minTrial - 1.0) : 0.0;
@@ -221,6 +250,12 @@ void LearningCurveChart::rescaleAxes() {
   applyNiceRange(m_axisTrial, minTrial, maxTrial);
   applyNiceRange(m_axisLeft, 0.0, std::max(maxError * 1.02, 1.0));
   applyNiceRange(m_axisRight, 0.0, std::max(maxFailed * 1.03, 4.0));
+  // The reference line spans the trial axis as it is now drawn.
+  if (m_reference != nullptr) {
+    m_reference->clear();
+    m_reference->append(m_axisTrial->min(), m_referenceValue);
+    m_reference->append(m_axisTrial->max(), m_referenceValue);
+  }
 }
 
 }  // namespace infosearch::widgets

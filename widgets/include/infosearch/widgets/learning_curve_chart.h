@@ -25,6 +25,15 @@ QT_END_NAMESPACE
 
 namespace infosearch::widgets {
 
+// One point of a curve: what addRun() takes from an EvaluationSummary, with the failed tests as a real number so a
+// curve averaged over runs (infosearch-cli report) can show a mean count.
+struct CurvePoint {
+  double trial = 0.0;
+  double mean = 0.0;    // NaN leaves a gap
+  double std = 0.0;     // band half-width; NaN draws no band
+  double failed = 0.0;
+};
+
 class LearningCurveChart : public TrialChartView {
   Q_OBJECT
 public:
@@ -33,6 +42,8 @@ public:
 
   // Adds a run (label e.g. "informed · SE 0.001 · cov 10 · seed 1") and returns its id (never reused).
   int addRun(QString label, std::vector<core::EvaluationSummary> evaluations);
+  // The same for points that are not one run's evaluations (e.g. means over runs).
+  int addCurve(QString label, std::vector<CurvePoint> points);
   // Replaces a run's evaluations; unknown ids are ignored.
   void setRun(int id, std::vector<core::EvaluationSummary> evaluations);
   void removeRun(int id);
@@ -50,6 +61,11 @@ public:
   // Failed tests over trials (right axis); it also carries the run's legend entry.
   QLineSeries* failedSeries(int id) const;
 
+  // A dashed grey horizontal line at `value` on the error axis with its own legend entry (e.g. the best error any
+  // grid point achieves); NaN removes it.
+  void setReferenceLine(QString label, double value);
+  QLineSeries* referenceSeries() const { return m_reference; }
+
   QValueAxis* trialAxis() const { return m_axisTrial; }
   QValueAxis* errorAxis() const { return m_axisLeft; }
   QValueAxis* failedAxis() const { return m_axisRight; }
@@ -59,7 +75,7 @@ private:
   struct Run {
     QString label;
     QColor color;
-    std::vector<core::EvaluationSummary> evaluations;
+    std::vector<CurvePoint> points;
     std::vector<QLineSeries*> mean;
     std::vector<QAreaSeries*> band;
     QLineSeries* failed = nullptr;
@@ -71,6 +87,10 @@ private:
   std::map<int, Run> m_runs;
   int m_nextId = 0;
   int m_nextColor = 0;
+  QString m_referenceLabel;
+  double m_referenceValue = 0.0;
+  bool m_hasReference = false;
+  QLineSeries* m_reference = nullptr;
 };
 
 }  // namespace infosearch::widgets

@@ -1,0 +1,352 @@
+// `report`: the paper's figures and table from a sweep directory (docs/sessions.md "Sweeps"): settings chosen per
+// strategy on the selection seeds, everything shown measured on the report seeds (report_selection.h), figures
+// drawn with the project's widgets (report_figures.h), results.md and README.md (report_markdown.h).
+#include "cli_error.h"
+#include "cli_verbs.h"
+#include "report_aggregate.h"
+#include "report_error_map.h"
+#include "report_figures.h"
+#include "report_floor.h"
+#include "report_markdown.h"
+#include "report_reevaluation.h"
+#include "report_selection.h"
+#include "report_summary.h"
+#include "session_access.h"
+#include "verb_parser.h"
+
+#include "infosearch/core/session.h"
+#include "infosearch/core/snapshot.h"
+#include "infosearch/core/test_set.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QFile>
+#include <QRegularExpression>
+#include <QSaveFile>
+#include <QTextStream>
+
+#include <nlohmann/json.hpp>
+
+#include <charconv>
+#include <cmath>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+namespace infosearch::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::size_t kParameterTrial = 50;
+
+std::vector<std::size_t> trialList(const QString& text, const char* option) {
+  std::set<std::size_t> trials;
+  for (const QString& part : text.split(',')) {
+    const std::string item = part.trimmed().toStdString();
+    std::size_t value = 0;
+    const auto [end, error] = std::from_chars(item.data(), item.data() + item.size(), value);
+    if (item.empty() || error != std::errc() || end != item.data() + item.size() || value == 0) {
+      throw UsageError(std::string("--") + option + " expects trial numbers like '10,30,50' (integers >= 1), got '" +
+                       text.toStdString() + "'");
+    }
+    trials.insert(value);
+  }
+  return {trials.begin(), trials.end()};
+}
+
+struct SweepPlan {
+  std::string env;
+  std::string outcomeTable;  // empty: live
+};
+
+SweepPlan readPlan(const fs::path& dir) {
+  const fs::path file = dir / "sweep.json";
+  std::ifstream in(file);
+  if (!in) throw UsageError(dir.string() + " is not a sweep directory (no sweep.json)");
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& error) {
+    throw UsageError(file.string() + ": not valid JSON (" + error.what() + ")");
+  }
+  SweepPlan plan;
+  if (!json.is_object() || !json.contains("env") || !json["env"].is_string()) {
+    throw UsageError(file.string() + ": env: expected a string");
+  }
+  plan.env = json["env"].get<std::string>();
+  const nlohmann::json table = json.value("outcome_table", nlohmann::json());
+  if (table.is_string()) {
+    plan.outcomeTable = table.get<std::string>();
+  } else if (!table.is_null()) {
+    throw UsageError(file.string() + ": outcome_table: expected a path or null");
+  }
+  return plan;
+}
+
+std::string quoted(const QString& arg) {
+  if (!arg.isEmpty() && !arg.contains(QRegularExpression("[^A-Za-z0-9_./=:,+-]"))) return arg.toStdString();
+  QString escaped = arg;
+  escaped.replace('\'', "'\\''");
+  return ("'" + escaped + "'").toStdString();
+}
+
+void writeText(const QString& path, const std::string& text, QTextStream& log) {
+  QSaveFile file(path);
+  if (!file.open(QIODevice::WriteOnly) || file.write(text.data(), static_cast<qint64>(text.size())) < 0 ||
+      !file.commit()) {
+    throw std::runtime_error("cannot write " + path.toStdString() + ": " + file.errorString().toStdString());
+  }
+  log << "report: " << path << '\n';
+}
+
+// The sessions of the runs, opened once each.
+class RunSessions {
+public:
+  explicit RunSessions(fs::path dir) : m_dir(std::move(dir)) {}
+  const core::Session& operator()(const std::string& id) {
+    auto it = m_sessions.find(id);
+    if (it == m_sessions.end()) {
+      const fs::path path = m_dir / "runs" / id;
+      it = m_sessions.emplace(id, openSession(QString::fromStdString(path.string()))).first;
+    }
+    return it->second;
+  }
+
+private:
+  fs::path m_dir;
+  std::map<std::string, core::Session> m_sessions;
+};
+
+// The logged trials that make `counted` counted trials (or all of them, with the count they reach).
+std::pair<std::size_t, std::size_t> loggedPrefix(const core::Session& session, std::size_t counted) {
+  std::size_t seen = 0;
+  std::size_t logged = 0;
+  for (const core::TrialRecord& record : session.loggedTrials()) {
+    if (seen == counted) break;
+    ++logged;
+    seen += record.outcome.isUnknown() ? 0 : 1;
+  }
+  return {logged, seen};
+}
+
+}  // namespace
+
+int runReport(const QStringList& args) {
+  VerbParser verb("report",
+                  "The paper's figures and table from a sweep directory: per strategy the best settings on the "
+                  "selection seeds, learning curves, test-error maps and parameter panels on the report seeds, "
+                  "results.md and README.md.",
+                  "DIR");
+  verb.addValue("out", "Output directory (created if needed).", "REPORT_DIR");
+  verb.addValue("top-k", "Settings reported per strategy (default 5).", "K", "5");
+  verb.addValue("select-seeds", "Seeds the settings are chosen on (default 1-5).", "SEEDS", "1-5");
+  verb.addValue("report-seeds", "Seeds everything shown is measured on (default 6-10).", "SEEDS", "6-10");
+  verb.addValue("trials-table", "Trials of the results table (default 10,30,50,100,300).", "T,..", "10,30,50,100,300");
+  verb.addValue("heatmap-trials", "Trials of the test-error maps (default 30,50,100).", "T,..", "30,50,100");
+  verb.addValue("targets",
+                "A custom test set (CSV of 'angle,distance' lines): the reported runs are re-evaluated on it at their "
+                "evaluation trials (settings are still chosen from summary.csv).",
+                "FILE.csv");
+  verb.addValue("threads", "Threads for --targets evaluations (default 2).", "N", "2");
+  verb.addFlag("png-only", "Write the figures as PNG only.");
+  verb.addFlag("svg-only", "Write the figures as SVG only.");
+  if (!verb.parse(args)) return kExitOk;
+
+  const QString dirArg = verb.singlePositional("sweep directory");
+  const QString outDir = verb.requiredValue("out");
+  if (verb.isSet("png-only") && verb.isSet("svg-only")) throw UsageError("give --png-only or --svg-only, not both");
+  SelectionRule rule;
+  try {
+    rule.selectSeeds = parseSeedList(verb.value("select-seeds").toStdString(), "select-seeds");
+    rule.reportSeeds = parseSeedList(verb.value("report-seeds").toStdString(), "report-seeds");
+  } catch (const std::invalid_argument& error) {
+    throw UsageError(error.what());
+  }
+  rule.topK = static_cast<std::size_t>(verb.integerValue("top-k", 1));
+  const int threads = static_cast<int>(verb.integerValue("threads", 1));
+  const std::vector<std::size_t> tableTrials = trialList(verb.value("trials-table"), "trials-table");
+  const std::vector<std::size_t> mapTrials = trialList(verb.value("heatmap-trials"), "heatmap-trials");
+
+  const fs::path dir = dirArg.toStdString();
+  if (!fs::is_directory(dir)) throw UsageError("sweep directory " + dir.string() + " does not exist");
+  const SweepPlan plan = readPlan(dir);
+  const fs::path summaryFile = dir / "summary.csv";
+  if (!fs::exists(summaryFile)) {
+    throw UsageError(summaryFile.string() + " does not exist (write it with infosearch-cli sweep-summary " +
+                     dir.string() + ")");
+  }
+  SummaryTable summary;
+  std::vector<StrategySelection> selections;
+  try {
+    summary = SummaryTable::load(summaryFile);
+    selections = selectSettings(summary, rule, summaryFile.string());
+  } catch (const std::invalid_argument& error) {
+    throw UsageError(error.what());
+  }
+  std::optional<core::TestSet> customTargets;
+  if (verb.isSet("targets")) {
+    try {
+      customTargets = core::TestSet::fromCsv(verb.value("targets").toStdString());
+    } catch (const std::invalid_argument& error) {
+      throw UsageError(error.what());
+    }
+  }
+  if (!QDir().mkpath(outDir)) throw UsageError("cannot create the output directory " + outDir.toStdString());
+  if (qobject_cast<QApplication*>(QCoreApplication::instance()) == nullptr) {
+    throw std::runtime_error("drawing the figures needs a QApplication");
+  }
+
+  QTextStream log(stdout);
+  RunSessions sessions(dir);
+  ReportContent content;
+  content.sweep = dirArg.toStdString();
+  content.env = plan.env;
+  content.rule = rule;
+  content.penalty = allFailedPenalty(summary);
+  content.tableTrials = tableTrials;
+  content.outcomeTable = plan.outcomeTable;
+  const SummaryRun& firstRun = *selections.front().reportRuns().front();
+  const core::TestSet tests = customTargets ? *customTargets : core::TestSet::preset(sessions(firstRun.id).config().testSet);
+  content.testSet = tests.name;
+  content.testTargets = tests.targets.size();
+
+  // --targets: each reported run re-evaluated on the custom set at its own evaluation trials; these rows then
+  // stand in for summary.csv's and the logged per-target rows.
+  std::deque<SummaryRun> reevaluated;
+  std::map<std::string, std::vector<core::EvaluationSummary>> customEvaluations;
+  if (customTargets) {
+    content.customTargets = true;
+    for (StrategySelection& selection : selections) {
+      for (std::size_t r = 0; r < selection.chosen; ++r) {
+        for (const SummaryRun*& run : selection.ranking[r].reportRuns) {
+          std::vector<std::size_t> trials;
+          for (const SummaryRow& row : run->rows) trials.push_back(row.trial);
+          auto evaluations = evaluateAtTrials(sessions(run->id), tests, trials, threads);
+          SummaryRun copy = *run;
+          copy.rows.clear();
+          for (const core::EvaluationSummary& e : evaluations) {
+            const auto* original = run->at(e.trial);
+            copy.rows.push_back(SummaryRow{e.trial, original->successes, original->failures, e.meanError, e.stdError,
+                                           e.failed});
+          }
+          log << "report: " << QString::fromStdString(run->id) << " re-evaluated on " << QString::fromStdString(tests.name)
+              << " at " << evaluations.size() << " trials\n";
+          customEvaluations[run->id] = std::move(evaluations);
+          reevaluated.push_back(std::move(copy));
+          run = &reevaluated.back();
+        }
+      }
+    }
+  }
+
+  try {
+    content.floor = sweepFloor(plan.outcomeTable, tests);
+  } catch (const std::invalid_argument& error) {
+    throw UsageError(error.what());
+  }
+
+  ReportFigures figures({outDir, !verb.isSet("svg-only"), !verb.isSet("png-only")}, log);
+  const auto figureNames = [&](const std::string& base) {
+    if (!verb.isSet("svg-only")) content.figures.push_back(base + ".png");
+    if (!verb.isSet("png-only")) content.figures.push_back(base + ".svg");
+  };
+
+  // The table and the curves.
+  std::vector<StrategyCurve> curves;
+  for (const StrategySelection& selection : selections) {
+    const std::vector<const SummaryRun*> runs = selection.reportRuns();
+    std::vector<std::optional<AggregatePoint>> row;
+    for (std::size_t trial : tableTrials) row.push_back(aggregateAt(runs, trial));
+    content.table.push_back(std::move(row));
+    curves.push_back({QString("%1 (%2 × %3 seeds)")
+                          .arg(QString::fromStdString(selection.strategy))
+                          .arg(selection.chosen == 1 ? QString("1 setting") : QString("%1 settings").arg(selection.chosen))
+                          .arg(rule.reportSeeds.size()),
+                      aggregateCurve(runs)});
+  }
+  figures.learningCurves(curves, content.floor ? std::optional<double>(content.floor->mean) : std::nullopt,
+                         QString("learning curves · %1 · %2 · report seeds %3")
+                             .arg(QString::fromStdString(plan.env), QString::fromStdString(tests.name),
+                                  QString::fromStdString(seedListText(rule.reportSeeds))));
+  figureNames("learning-curves");
+
+  // The error maps, in one colour range.
+  struct PendingMap {
+    std::string name;
+    ErrorMap map;
+    QString title;
+  };
+  std::vector<PendingMap> maps;
+  double hi = 0.0;
+  for (const StrategySelection& selection : selections) {
+    for (std::size_t trial : mapTrials) {
+      std::vector<const core::EvaluationSummary*> evaluations;
+      for (const SummaryRun* run : selection.reportRuns()) {
+        const auto custom = customEvaluations.find(run->id);
+        const std::vector<core::EvaluationSummary>& logged =
+            custom != customEvaluations.end() ? custom->second : sessions(run->id).loggedEvaluations();
+        for (const core::EvaluationSummary& e : logged) {
+          if (e.trial == trial && !e.rows.empty()) {
+            evaluations.push_back(&e);
+            break;
+          }
+        }
+      }
+      const std::string name = "error-map-" + selection.strategy + "-t" + std::to_string(trial);
+      if (evaluations.empty()) {
+        content.notes.push_back(name + ": no reported run kept per-target rows at trial " + std::to_string(trial));
+        continue;
+      }
+      ErrorMap map = ErrorMap::average(evaluations);
+      for (double v : map.values) {
+        if (std::isfinite(v)) hi = std::max(hi, v);
+      }
+      const QString title = QString("%1 · test error at trial %2 · mean of %3 runs · grey: failed in all, ×: in some")
+                                .arg(QString::fromStdString(selection.strategy))
+                                .arg(trial)
+                                .arg(evaluations.size());
+      maps.push_back({name, std::move(map), title});
+    }
+  }
+  for (const PendingMap& pending : maps) {
+    figures.errorMap(QString::fromStdString(pending.name), pending.map, 0.0, hi > 0.0 ? hi : 1.0, pending.title);
+    figureNames(pending.name);
+  }
+
+  // The parameter panels of the best informed and random settings.
+  for (const StrategySelection& selection : selections) {
+    if (selection.strategy != "informed" && selection.strategy != "random") continue;
+    const SummaryRun& run = *selection.ranking.front().reportRuns.front();
+    const core::Session& session = sessions(run.id);
+    const auto [logged, counted] = loggedPrefix(session, kParameterTrial);
+    const core::SnapshotPtr snapshot = replaySession(session, logged)->snapshot();
+    for (const auto& [function, suffix] : {std::pair{core::GridFunction::Angle, "angle"},
+                                           std::pair{core::GridFunction::Distance, "distance"},
+                                           std::pair{core::GridFunction::Selection, "selection"}}) {
+      const std::string name = "params-" + selection.strategy + "-t" + std::to_string(counted) + "-" + suffix;
+      const QString title = QString("%1 · %2 · seed %3 · trial %4")
+                                .arg(QString::fromStdString(selection.strategy),
+                                     QString::fromStdString(run.id))
+                                .arg(run.seed)
+                                .arg(counted);
+      if (figures.parameterPanel(QString::fromStdString(name), *snapshot, function, title)) {
+        figureNames(name);
+      } else {
+        content.notes.push_back(name + ": the " + selection.strategy + " learner has no " + suffix + " function");
+      }
+    }
+  }
+
+  content.command = "infosearch-cli report";
+  for (const QString& arg : args) content.command += " " + quoted(arg);
+  writeText(QDir(outDir).filePath("results.md"), resultsMarkdown(content), log);
+  writeText(QDir(outDir).filePath("README.md"), readmeMarkdown(content), log);
+  return kExitOk;
+}
+
+}  // namespace infosearch::app

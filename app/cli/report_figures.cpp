@@ -1,0 +1,78 @@
+#include "report_figures.h"
+
+#include "panel_content.h"
+
+#include "infosearch/core/grid_slice.h"
+#include "infosearch/widgets/heatmap_view.h"
+#include "infosearch/widgets/learning_curve_chart.h"
+#include "infosearch/widgets/widget_export.h"
+
+#include <QDir>
+#include <QtCharts/QChart>
+
+#include <cmath>
+
+namespace infosearch::app {
+
+void ReportFigures::save(QWidget& widget, const QString& name, QSize size, const QString& title) {
+  widget.resize(size);
+  widget.ensurePolished();
+  const QString base = QDir(m_output.directory).filePath(name);
+  if (m_output.png) {
+    widgets::savePng(widget, base + ".png", 1);
+    m_log << "report: " << base << ".png\n";
+  }
+  if (m_output.svg) {
+    widgets::saveSvg(widget, base + ".svg", title);
+    m_log << "report: " << base << ".svg\n";
+  }
+}
+
+void ReportFigures::learningCurves(const std::vector<StrategyCurve>& curves, std::optional<double> floorMean,
+                                   const QString& title) {
+  widgets::LearningCurveChart chart;
+  for (const StrategyCurve& curve : curves) {
+    std::vector<widgets::CurvePoint> points;
+    for (const AggregatePoint& p : curve.points) {
+      points.push_back(widgets::CurvePoint{static_cast<double>(p.trial), p.meanError, p.stdError, p.failed});
+    }
+    chart.addCurve(curve.label, std::move(points));
+  }
+  if (floorMean) chart.setReferenceLine(QString("floor (mean %1 cm)").arg(*floorMean, 0, 'f', 2), *floorMean);
+  chart.chart()->setTitle(title);
+  save(chart, "learning-curves", curveSize(), title);
+}
+
+void ReportFigures::errorMap(const QString& name, const ErrorMap& map, double lo, double hi, const QString& title) {
+  widgets::HeatmapView view;
+  const widgets::HeatmapAxis x{"θ", "deg", map.angles.front(), map.angles.back(), map.columns()};
+  const widgets::HeatmapAxis y{"L", "cm", map.distances.front(), map.distances.back(), map.rowCount()};
+  view.setFixedRange(lo, hi);
+  view.setData(map.columns(), map.rowCount(), map.values, x, y, title, "error [cm]");
+  std::vector<widgets::HeatmapMarker> markers;
+  for (int row = 0; row < map.rowCount(); ++row) {
+    for (int column = 0; column < map.columns(); ++column) {
+      const std::size_t cell = static_cast<std::size_t>(row * map.columns() + column);
+      if (map.failedRuns[cell] > 0 && std::isfinite(map.values[cell])) {
+        markers.push_back({column, row, widgets::HeatmapMarker::Kind::Failure, false});
+      }
+    }
+  }
+  view.setMarkers(std::move(markers));
+  save(view, name, mapSize(), title);
+}
+
+bool ReportFigures::parameterPanel(const QString& name, const core::Snapshot& snapshot, core::GridFunction function,
+                                   const QString& title) {
+  const core::SliceSpec spec = core::defaultSliceSpec(*snapshot.space);
+  const PanelContent content = PanelContent::compute(snapshot, function, spec, std::nullopt, {});
+  if (content.empty) return false;
+  widgets::HeatmapView view;
+  view.setImage(content.image, content.lo, content.hi, content.x, content.y, title + " · " + content.title,
+                content.valueName, content.values);
+  view.setMarkers(content.markers);
+  save(view, name, mapSize(), title + " · " + content.title);
+  return true;
+}
+
+}  // namespace infosearch::app

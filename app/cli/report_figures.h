@@ -1,0 +1,56 @@
+// The figures of `infosearch-cli report`, drawn with the project's widgets on Qt's offscreen platform (main() makes
+// the QApplication for this verb) and written as PNG and/or SVG: the learning curves, the θ×L test-error maps and
+// the parameter-space panels (the same PanelContent `export` and the GUI draw).
+#pragma once
+
+#include "report_aggregate.h"
+#include "report_error_map.h"
+
+#include "infosearch/core/snapshot.h"
+
+#include <QSize>
+#include <QString>
+#include <QTextStream>
+
+#include <optional>
+#include <vector>
+
+namespace infosearch::app {
+
+struct FigureOutput {
+  QString directory;
+  bool png = true;
+  bool svg = true;
+};
+
+struct StrategyCurve {
+  QString label;  // e.g. "informed (5 settings × 5 seeds)"
+  std::vector<AggregatePoint> points;
+};
+
+class ReportFigures {
+public:
+  ReportFigures(FigureOutput output, QTextStream& log) : m_output(std::move(output)), m_log(log) {}
+
+  static QSize curveSize() { return {960, 600}; }
+  static QSize mapSize() { return {640, 520}; }
+
+  // learning-curves.{png,svg}: one curve per strategy (mean ± std band, failed tests dashed on the right axis) and,
+  // when given, the floor's mean as a dashed grey line.
+  void learningCurves(const std::vector<StrategyCurve>& curves, std::optional<double> floorMean, const QString& title);
+  // error-map-<strategy>-t<T>: the map in the colour range [lo, hi] (shared by every map of the report); cells whose
+  // target failed in every run are grey, cells whose target failed in some runs carry a failure cross.
+  void errorMap(const QString& name, const ErrorMap& map, double lo, double hi, const QString& title);
+  // params-...: a grid function of a replayed run's snapshot as export's default 2-D panel, trials marked.
+  // Returns false (nothing written) when the snapshot has no such function.
+  bool parameterPanel(const QString& name, const core::Snapshot& snapshot, core::GridFunction function,
+                      const QString& title);
+
+private:
+  void save(QWidget& widget, const QString& name, QSize size, const QString& title);
+
+  FigureOutput m_output;
+  QTextStream& m_log;
+};
+
+}  // namespace infosearch::app

@@ -1,0 +1,48 @@
+// The text of `infosearch-cli report`: results.md (the table of errors and failed tests at chosen trials with the
+// floor, the chosen settings, seeds and the command) and README.md (exactly how the settings were chosen and what
+// each figure shows). Pure functions of their input, so the same sweep gives byte-identical files.
+#pragma once
+
+#include "report_aggregate.h"
+#include "report_selection.h"
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace infosearch::app {
+
+struct FloorStats {
+  double mean = 0.0;
+  double median = 0.0;
+  std::size_t reached = 0;  // targets some successful grid cell reaches
+  std::size_t targets = 0;
+};
+
+struct ReportContent {
+  std::string sweep;          // DIR as given
+  std::string env;
+  std::string testSet;        // name
+  std::size_t testTargets = 0;
+  bool customTargets = false; // --targets: the report runs were re-evaluated on that set
+  std::string outcomeTable;   // path, or empty when the sweep ran live
+  std::optional<FloorStats> floor;
+  SelectionRule rule;
+  double penalty = 0.0;       // allFailedPenalty
+  std::vector<StrategySelection> selections;
+  std::vector<std::size_t> tableTrials;
+  // Per strategy (same order as selections), per table trial: the aggregate, or nullopt if no run reached it.
+  std::vector<std::vector<std::optional<AggregatePoint>>> table;
+  std::vector<std::string> figures;  // file names, in the order written
+  std::vector<std::string> notes;    // e.g. a figure skipped and why
+  std::string command;
+};
+
+// "%.2f" with a dot, never "-0.00".
+std::string fixed(double value, int decimals);
+
+std::string resultsMarkdown(const ReportContent& content);
+std::string readmeMarkdown(const ReportContent& content);
+
+}  // namespace infosearch::app
