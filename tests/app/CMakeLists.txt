@@ -18,3 +18,9 @@ infosearch_add_qtest(app_test_cli_export_images SOURCES test_cli_export_images.c
   LIBS infosearch::studio Qt6::Gui Qt6::Widgets GUI LABELS app TIMEOUT 900)
 target_compile_definitions(app_test_cli_export_images PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>")
 add_dependencies(app_test_cli_export_images infosearch-cli)
+
+# infosearch-cli report on a small sweep directory the test makes; links the widgets to check the figures' pixels.
+infosearch_add_qtest(app_test_cli_report SOURCES test_cli_report.cpp
+  LIBS infosearch::widgets Qt6::Gui Qt6::Widgets GUI LABELS app TIMEOUT 900)
+target_compile_definitions(app_test_cli_report PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>")
+add_dependencies(app_test_cli_report infosearch-cli)

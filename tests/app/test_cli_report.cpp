@@ -1,0 +1,388 @@
+// `infosearch-cli report` end to end through the real executable, on a small sweep directory the test makes: four
+// real reacher2 sessions (--resolution 20, 10 trials, evaluated at 5 and 10) as the runs the report shows, and a
+// hand-written sweep.json and summary.csv whose numbers give a known ranking (with a tie broken by failed tests and
+// an all-failed evaluation scored at the penalty) and known means and standard deviations.
+#include "infosearch/core/session.h"
+#include "infosearch/widgets/colour_map.h"
+#include "infosearch/widgets/heatmap_view.h"
+
+#include <QDir>
+#include <QFile>
+#include <QImage>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+
+namespace {
+
+namespace core = infosearch::core;
+namespace widgets = infosearch::widgets;
+
+struct Run {
+  int status = -1;
+  QString out;
+  QString err;
+};
+
+Run cli(const QStringList& args) {
+  QProcess process;
+  process.setProgram(INFOSEARCH_CLI);
+  process.setArguments(args);
+  process.start();
+  process.closeWriteChannel();
+  process.waitForFinished(600000);
+  return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1,
+          QString::fromUtf8(process.readAllStandardOutput()), QString::fromUtf8(process.readAllStandardError())};
+}
+
+QByteArray readAll(const QString& path) {
+  QFile file(path);
+  return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+}
+
+void writeFile(const QString& path, const QByteArray& text) {
+  QFile file(path);
+  QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Truncate));
+  file.write(text);
+}
+
+bool containsColour(const QImage& image, QRgb colour) {
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
+      if ((image.pixel(x, y) & 0xffffff) == (colour & 0xffffff)) return true;
+    }
+  }
+  return false;
+}
+
+// Settings (plan order: strategy, kernel, lengthscale, cov, seed), seeds 1-4 each:
+//   informed se 0.001 cov 5  = B: r0000..r0003     informed se 0.001 cov 10 = A: r0004..r0007
+//   random   se 0.001 cov 10 = C: r0008..r0011     random   se 0.01  cov 10 = D: r0012..r0015
+// Scores over trials >= 10 on seeds 1-2 (the penalty for an all-failed evaluation is the file's largest mean, 12):
+//   B: seed 1 (6+4)/2 = 5, seed 2 (8+6)/2 = 7 → 6; failed (1+1)/2, (1+1)/2 → 1
+//   A: seed 1 (5+3)/2 = 4, seed 2 (4+12)/2 = 8 → 6 (a tie); failed (2+1)/2, (3+140)/2 → 36.5: B ranks first
+//   C: (10+9)/2, (9+8)/2 → 9;  D: (7+5)/2, (8+6)/2 → 6.5: D ranks first.
+// The trial-5 rows would reverse A and B if they counted.
+const char* kSummary =
+    "run,env,strategy,kernel,lengthscale_sq,cov,seed,options,trial,successes,failures,mean_error,std_error,failed\n"
+    "r0000,reacher2,informed,se,0.001,5,1,,5,3,2,1,0.5,0\n"
+    "r0000,reacher2,informed,se,0.001,5,1,,10,6,4,6,1,1\n"
+    "r0000,reacher2,informed,se,0.001,5,1,,20,12,8,4,1,1\n"
+    "r0001,reacher2,informed,se,0.001,5,2,,10,6,4,8,1,1\n"
+    "r0001,reacher2,informed,se,0.001,5,2,,20,12,8,6,1,1\n"
+    "r0002,reacher2,informed,se,0.001,5,3,,5,3,2,1.5,0.5,1\n"
+    "r0002,reacher2,informed,se,0.001,5,3,,10,6,4,3,1,2\n"
+    "r0002,reacher2,informed,se,0.001,5,3,,20,12,8,2.5,1,1\n"
+    "r0003,reacher2,informed,se,0.001,5,4,,5,3,2,2.5,0.5,3\n"
+    "r0003,reacher2,informed,se,0.001,5,4,,10,6,4,5,1,4\n"
+    "r0003,reacher2,informed,se,0.001,5,4,,20,12,8,,,140\n"
+    "r0004,reacher2,informed,se,0.001,10,1,,5,3,2,0.1,0.5,0\n"
+    "r0004,reacher2,informed,se,0.001,10,1,,10,6,4,5,1,2\n"
+    "r0004,reacher2,informed,se,0.001,10,1,,20,12,8,3,1,1\n"
+    "r0005,reacher2,informed,se,0.001,10,2,,10,6,4,4,1,3\n"
+    "r0005,reacher2,informed,se,0.001,10,2,,20,12,8,,,140\n"
+    "r0006,reacher2,informed,se,0.001,10,3,,10,6,4,4,1,3\n"
+    "r0007,reacher2,informed,se,0.001,10,4,,10,6,4,4,1,3\n"
+    "r0008,reacher2,random,se,0.001,10,1,,10,6,4,10,1,5\n"
+    "r0008,reacher2,random,se,0.001,10,1,,20,12,8,9,1,5\n"
+    "r0009,reacher2,random,se,0.001,10,2,,10,6,4,9,1,5\n"
+    "r0009,reacher2,random,se,0.001,10,2,,20,12,8,8,1,5\n"
+    "r0010,reacher2,random,se,0.001,10,3,,10,6,4,9,1,5\n"
+    "r0011,reacher2,random,se,0.001,10,4,,10,6,4,9,1,5\n"
+    "r0012,reacher2,random,se,0.01,10,1,,10,6,4,7,1,5\n"
+    "r0012,reacher2,random,se,0.01,10,1,,20,12,8,5,1,5\n"
+    "r0013,reacher2,random,se,0.01,10,2,,10,6,4,8,1,5\n"
+    "r0013,reacher2,random,se,0.01,10,2,,20,12,8,6,1,5\n"
+    "r0014,reacher2,random,se,0.01,10,3,,5,3,2,11,1,9\n"
+    "r0014,reacher2,random,se,0.01,10,3,,10,6,4,6,1,10\n"
+    "r0015,reacher2,random,se,0.01,10,4,,5,3,2,12,1,9\n"
+    "r0015,reacher2,random,se,0.01,10,4,,10,6,4,9,1,11\n";
+
+// The four runs the report shows (top 1 on report seeds 3-4) are real sessions.
+const std::map<QString, std::pair<QString, QString>> kSessions = {
+    {"r0002", {"informed", "3"}}, {"r0003", {"informed", "4"}}, {"r0014", {"random", "3"}}, {"r0015", {"random", "4"}}};
+
+QStringList lines(const QByteArray& text) { return QString::fromUtf8(text).split('\n'); }
+
+}  // namespace
+
+class TestCliReport : public QObject {
+  Q_OBJECT
+private slots:
+  void initTestCase() {
+    QVERIFY(m_dir.isValid());
+    m_sweep = m_dir.filePath("sweep");
+    QVERIFY(QDir().mkpath(m_sweep + "/runs"));
+    for (const auto& [id, what] : kSessions) {
+      const Run train = cli({"train", "--env", "reacher2", "--resolution", "20", "--strategy", what.first, "--seed",
+                             what.second, "--trials", "10", "--eval-every", "5", "--quiet", "--out",
+                             m_sweep + "/runs/" + id});
+      QVERIFY2(train.status == 0, qPrintable(train.err));
+    }
+    writeFile(m_sweep + "/sweep.json",
+              R"({"format": 1, "env": "reacher2", "trials": 10, "eval_schedule": "5", "rows_at": [5, 10],
+                  "outcome_table": null, "runs": []})");
+    writeFile(m_sweep + "/summary.csv", kSummary);
+    m_out = m_dir.filePath("report");
+    m_args = {"report", m_sweep, "--out", m_out, "--top-k", "1", "--select-seeds", "1-2", "--report-seeds", "3,4",
+              "--trials-table", "5,10,20,30", "--heatmap-trials", "10"};
+    const Run report = cli(m_args);
+    QVERIFY2(report.status == 0, qPrintable(report.err));
+    QVERIFY2(report.err.isEmpty(), qPrintable(report.err));
+  }
+
+  // Top-1 per strategy: B for informed (tie with A broken by failed tests), D for random.
+  void rankingAndTopK() {
+    const QStringList text = lines(readAll(m_out + "/results.md"));
+    const auto has = [&](const QString& line) {
+      if (!text.contains(line)) qWarning("missing line: %s", qPrintable(line));
+      return text.contains(line);
+    };
+    QVERIFY(has("| 1 | kernel se · lengthscale_sq 0.001 · cov 5 | 6.000 | 1.00 | r0002, r0003 |"));
+    QVERIFY(has("| 2 | kernel se · lengthscale_sq 0.001 · cov 10 | 6.000 | 36.50 | not chosen |"));
+    QVERIFY(has("| 1 | kernel se · lengthscale_sq 0.01 · cov 10 | 6.500 | 5.00 | r0014, r0015 |"));
+    QVERIFY(has("| 2 | kernel se · lengthscale_sq 0.001 · cov 10 | 9.000 | 5.00 | not chosen |"));
+    QVERIFY(text.filter("an evaluation whose every test failed scores 12.00 cm").size() == 1);
+  }
+
+  // Means and population standard deviations over the report runs, by hand:
+  //   informed t5: 1.5, 2.5 → 2.00 ± 0.50, failed (1+3)/2 = 2.0; t10: 3, 5 → 4.00 ± 1.00, failed 3.0;
+  //   t20: 2.5 and an all-failed run → 2.50 ± 0.00 from 1 of 2 runs, failed (1+140)/2 = 70.5; t30: not evaluated.
+  //   random t5: 11, 12 → 11.50 ± 0.50, failed 9.0; t10: 6, 9 → 7.50 ± 1.50, failed 10.5; t20 by neither run.
+  void tableMeansAndStd() {
+    const QStringList text = lines(readAll(m_out + "/results.md"));
+    const auto has = [&](const QString& line) {
+      if (!text.contains(line)) qWarning("missing line: %s", qPrintable(line));
+      return text.contains(line);
+    };
+    QVERIFY(has("| strategy | trial 5 | trial 10 | trial 20 | trial 30 |"));
+    QVERIFY(has("| informed | 2.00 ± 0.50 (floor n/a) | 4.00 ± 1.00 (floor n/a) | 2.50 ± 0.00 (floor n/a), 1 of 2 runs "
+                "with a mean | — |"));
+    QVERIFY(has("| random | 11.50 ± 0.50 (floor n/a) | 7.50 ± 1.50 (floor n/a) | — | — |"));
+    QVERIFY(has("| informed | 2.0 | 3.0 | 70.5 | — |"));
+    QVERIFY(has("| random | 9.0 | 10.5 | — | — |"));
+    QVERIFY(has("- settings chosen on seeds 1-2, reported on seeds 3-4, top 1 per strategy (README.md says how)"));
+    QVERIFY(has("- test set: sim-paper (140 targets)"));
+    QVERIFY(has("- floor: not available (it needs the sweep's outcome table)"));
+    QString command = "infosearch-cli";
+    for (const QString& arg : m_args) command += ' ' + arg;
+    QVERIFY(has(command));
+    const QByteArray readme = readAll(m_out + "/README.md");
+    QVERIFY(readme.contains("every evaluation at trial >= 10"));
+    QVERIFY(readme.contains("the report seeds (3-4) only"));
+  }
+
+  void sameSweepSameResults() {
+    const QByteArray first = readAll(m_out + "/results.md");
+    const QByteArray readme = readAll(m_out + "/README.md");
+    const Run again = cli(m_args);
+    QCOMPARE(again.status, 0);
+    QCOMPARE(readAll(m_out + "/results.md"), first);
+    QCOMPARE(readAll(m_out + "/README.md"), readme);
+  }
+
+  void figuresExistAndShowTheCurves() {
+    for (const char* name : {"learning-curves", "error-map-informed-t10", "error-map-random-t10",
+                             "params-informed-t10-angle", "params-informed-t10-distance",
+                             "params-informed-t10-selection", "params-random-t10-angle", "params-random-t10-distance"}) {
+      QVERIFY2(QFile::exists(m_out + "/" + name + ".png"), name);
+      QVERIFY2(readAll(m_out + "/" + name + ".svg").contains("<svg"), name);
+    }
+    const QImage curves(m_out + "/learning-curves.png");
+    QCOMPARE(curves.size(), QSize(960, 600));
+    // The first two colours of the chart's palette: informed, random.
+    QVERIFY(containsColour(curves, qRgb(0x1f, 0x77, 0xb4)));
+    QVERIFY(containsColour(curves, qRgb(0xd6, 0x27, 0x28)));
+  }
+
+  // The informed map at trial 10: per target the mean over r0002 and r0003 of its error, in the colour range
+  // [0, the largest cell of both maps]; failed everywhere → grey.
+  void errorMapCellsMatchTheRuns() {
+    std::map<std::pair<double, double>, std::vector<double>> errors[2];
+    std::map<std::pair<double, double>, int> failed[2];
+    std::set<double> angles;
+    std::set<double> distances;
+    const QStringList ids[2] = {{"r0002", "r0003"}, {"r0014", "r0015"}};
+    for (int s = 0; s < 2; ++s) {
+      for (const QString& id : ids[s]) {
+        const core::Session session = core::Session::open((m_sweep + "/runs/" + id).toStdString());
+        const core::EvaluationSummary* at10 = nullptr;
+        for (const auto& e : session.loggedEvaluations()) {
+          if (e.trial == 10) at10 = &e;
+        }
+        QVERIFY(at10 != nullptr);
+        QCOMPARE(at10->rows.size(), std::size_t(140));
+        for (const core::TestRow& row : at10->rows) {
+          const std::pair key{row.target.angle, row.target.distance};
+          angles.insert(key.first);
+          distances.insert(key.second);
+          if (row.failed) {
+            ++failed[s][key];
+          } else {
+            errors[s][key].push_back(row.error);
+          }
+        }
+      }
+    }
+    double hi = 0.0;
+    for (const auto& map : errors) {
+      for (const auto& [key, values] : map) {
+        double mean = 0.0;
+        for (double v : values) mean += v;
+        hi = std::max(hi, mean / static_cast<double>(values.size()));
+      }
+    }
+    const std::vector<double> a(angles.begin(), angles.end());
+    const std::vector<double> d(distances.begin(), distances.end());
+    QCOMPARE(a.size(), std::size_t(20));
+    QCOMPARE(d.size(), std::size_t(7));
+    std::vector<double> values(a.size() * d.size(), std::numeric_limits<double>::quiet_NaN());
+    std::vector<widgets::HeatmapMarker> markers;
+    for (std::size_t row = 0; row < d.size(); ++row) {
+      for (std::size_t column = 0; column < a.size(); ++column) {
+        const std::pair key{a[column], d[row]};
+        const auto it = errors[0].find(key);
+        if (it == errors[0].end()) continue;
+        double mean = 0.0;
+        for (double v : it->second) mean += v;
+        values[row * a.size() + column] = mean / static_cast<double>(it->second.size());
+        if (failed[0].count(key) > 0) {
+          markers.push_back({int(column), int(row), widgets::HeatmapMarker::Kind::Failure, false});
+        }
+      }
+    }
+    widgets::HeatmapView reference;
+    reference.setFixedRange(0.0, hi);
+    reference.setData(int(a.size()), int(d.size()), values, {"θ", "deg", a.front(), a.back(), int(a.size())},
+                      {"L", "cm", d.front(), d.back(), int(d.size())},
+                      "informed · test error at trial 10 · mean of 2 runs · grey: failed in all, ×: in some",
+                      "error [cm]");
+    reference.setMarkers(markers);
+    reference.resize(640, 520);
+    const QImage png(m_out + "/error-map-informed-t10.png");
+    QCOMPARE(png.size(), QSize(640, 520));
+    int checked = 0;
+    int grey = 0;
+    for (std::size_t row = 0; row < d.size(); ++row) {
+      for (std::size_t column = 0; column < a.size(); ++column) {
+        bool marked = false;
+        for (const auto& m : markers) marked = marked || (m.column == int(column) && m.row == int(row));
+        if (marked) continue;
+        const double v = values[row * a.size() + column];
+        const QPointF centre = reference.cellCentre(int(column), int(row));
+        const QRgb got = png.pixel(int(centre.x()), int(centre.y())) & 0xffffff;
+        const QRgb want =
+            (std::isnan(v) ? widgets::ColourMap::nanColour() : widgets::ColourMap::colour(v, 0.0, hi)) & 0xffffff;
+        if (got != want) qWarning("cell (%zu, %zu) value %g: #%06x, expected #%06x", column, row, v, got, want);
+        QCOMPARE(got, want);
+        ++checked;
+        grey += std::isnan(v) ? 1 : 0;
+      }
+    }
+    QVERIFY(checked > 50);
+    qInfo("%d cells checked, %d grey (failed in both runs), %zu with a failure cross", checked, grey, markers.size());
+  }
+
+  void errors_data() {
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("error");
+    const QString summary = m_sweep + "/summary.csv";
+    QTest::newRow("missing dir") << QStringList{"report", m_dir.filePath("nope"), "--out", m_out}
+                                 << "infosearch-cli report: sweep directory " + m_dir.filePath("nope") +
+                                        " does not exist\n";
+    QTest::newRow("not a sweep") << QStringList{"report", m_sweep + "/runs", "--out", m_out}
+                                 << "infosearch-cli report: " + m_sweep + "/runs is not a sweep directory (no sweep.json)\n";
+    QTest::newRow("report seed absent")
+        << QStringList{"report", m_sweep, "--out", m_out, "--select-seeds", "1-2", "--report-seeds", "3-5"}
+        << "infosearch-cli report: --report-seeds 3-5: seed 5 has no run in " + summary + " (seeds there: 1-4)\n";
+    QTest::newRow("selection seed absent")
+        << QStringList{"report", m_sweep, "--out", m_out, "--select-seeds", "0-2", "--report-seeds", "3-4"}
+        << "infosearch-cli report: --select-seeds 0-2: seed 0 has no run in " + summary + " (seeds there: 1-4)\n";
+    QTest::newRow("bad seeds") << QStringList{"report", m_sweep, "--out", m_out, "--select-seeds", "5-1"}
+                               << "infosearch-cli report: --select-seeds expects seeds like '1-5' or '1-3,8' "
+                                  "(integers >= 0), got '5-1'\n";
+    QTest::newRow("bad trials") << QStringList{"report", m_sweep, "--out", m_out, "--trials-table", "10,x"}
+                                << "infosearch-cli report: --trials-table expects trial numbers like '10,30,50' "
+                                   "(integers >= 1), got '10,x'\n";
+    QTest::newRow("png and svg only") << QStringList{"report", m_sweep, "--out", m_out, "--png-only", "--svg-only"}
+                                      << "infosearch-cli report: give --png-only or --svg-only, not both\n";
+  }
+
+  void errors() {
+    QFETCH(QStringList, args);
+    QFETCH(QString, error);
+    const Run run = cli(args);
+    QCOMPARE(run.err, error);
+    QCOMPARE(run.status, 2);
+  }
+
+  // A setting that lacks one of the selection seeds, and a malformed summary line, each give one line.
+  void brokenSummaries() {
+    const QString broken = m_dir.filePath("broken");
+    QVERIFY(QDir().mkpath(broken));
+    QFile::copy(m_sweep + "/sweep.json", broken + "/sweep.json");
+    QByteArray lacking;
+    for (const QByteArray& line : QByteArray(kSummary).split('\n')) {
+      if (!line.startsWith("r0001,") && !line.isEmpty()) lacking += line + '\n';
+    }
+    writeFile(broken + "/summary.csv", lacking);
+    Run run = cli({"report", broken, "--out", m_out, "--select-seeds", "1-2", "--report-seeds", "3-4"});
+    QCOMPARE(run.err, "infosearch-cli report: " + broken +
+                          "/summary.csv: informed · kernel se · lengthscale_sq 0.001 · cov 5 has no run with "
+                          "selection seed 2\n");
+    QCOMPARE(run.status, 2);
+    writeFile(broken + "/summary.csv", QByteArray(kSummary) + "r0016,reacher2,random,se,0.01,10,1,,10,6,4,abc,1,5\n");
+    run = cli({"report", broken, "--out", m_out});
+    QCOMPARE(run.err, "infosearch-cli report: " + broken +
+                          "/summary.csv line 34: mean_error: expected a number >= 0 or empty, got 'abc'\n");
+    QCOMPARE(run.status, 2);
+    writeFile(broken + "/summary.csv", "run,env\n");
+    run = cli({"report", broken, "--out", m_out});
+    QCOMPARE(run.err, "infosearch-cli report: " + broken + "/summary.csv line 1: expected the header 'run,env,strategy,"
+                                                          "kernel,lengthscale_sq,cov,seed,options,trial,successes,"
+                                                          "failures,mean_error,std_error,failed'\n");
+  }
+
+  // evaluate --targets: the custom set's name in the summary line; a bad file is one line naming file and line.
+  void evaluateCustomTargets() {
+    const QString targets = m_dir.filePath("targets.csv");
+    writeFile(targets, "# two targets\nangle,distance\n-20,15\n0,20\n");
+    Run run = cli({"evaluate", m_sweep + "/runs/r0002", "--targets", targets});
+    QVERIFY2(run.status == 0, qPrintable(run.err));
+    QVERIFY2(run.out.startsWith("evaluation at trial 10 on targets.csv (2 targets): mean error "), qPrintable(run.out));
+    const QString bad = m_dir.filePath("bad.csv");
+    writeFile(bad, "angle,distance\n0,10\n\nabc,3\n");
+    run = cli({"evaluate", m_sweep + "/runs/r0002", "--targets", bad});
+    QCOMPARE(run.err, "infosearch-cli evaluate: " + bad + " line 4: expected 'angle,distance' (two numbers), got "
+                                                          "'abc,3'\n");
+    QCOMPARE(run.status, 2);
+  }
+
+  // report --targets: the shown runs re-evaluated on the custom set; the table says so.
+  void reportOnCustomTargets() {
+    const QString targets = m_dir.filePath("targets.csv");
+    writeFile(targets, "angle,distance\n-20,15\n0,20\n");
+    const QString out = m_dir.filePath("custom");
+    const Run run = cli({"report", m_sweep, "--out", out, "--top-k", "1", "--select-seeds", "1-2", "--report-seeds",
+                         "3-4", "--trials-table", "10", "--heatmap-trials", "10", "--targets", targets, "--png-only"});
+    QVERIFY2(run.status == 0, qPrintable(run.err));
+    const QStringList text = lines(readAll(out + "/results.md"));
+    QVERIFY(text.contains("- test set: targets.csv (2 targets, --targets: the reported runs re-evaluated on it)"));
+    QVERIFY(QFile::exists(out + "/error-map-informed-t10.png"));
+    QVERIFY(!QFile::exists(out + "/error-map-informed-t10.svg"));
+  }
+
+private:
+  QTemporaryDir m_dir;
+  QString m_sweep;
+  QString m_out;
+  QStringList m_args;
+};
+
+QTEST_MAIN(TestCliReport)
+#include "test_cli_report.moc"
