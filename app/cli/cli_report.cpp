@@ -329,11 +329,9 @@ int runReport(const QStringList& args) {
                                            std::pair{core::GridFunction::Distance, "distance"},
                                            std::pair{core::GridFunction::Selection, "selection"}}) {
       const std::string name = "params-" + selection.strategy + "-t" + std::to_string(counted) + "-" + suffix;
-      const QString title = QString("%1 · %2 · seed %3 · trial %4")
-                                .arg(QString::fromStdString(selection.strategy),
-                                     QString::fromStdString(run.id))
-                                .arg(run.seed)
-                                .arg(counted);
+      const QString title = QString("%1 · %2 · seed %3")
+                                .arg(QString::fromStdString(selection.strategy), QString::fromStdString(run.id))
+                                .arg(run.seed);
       if (figures.parameterPanel(QString::fromStdString(name), *snapshot, function, title)) {
         figureNames(name);
       } else {
@@ -342,6 +340,7 @@ int runReport(const QStringList& args) {
     }
   }
 
+  content.selections = selections;
   content.command = "infosearch-cli report";
   for (const QString& arg : args) content.command += " " + quoted(arg);
   writeText(QDir(outDir).filePath("results.md"), resultsMarkdown(content), log);

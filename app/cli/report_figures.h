@@ -15,6 +15,8 @@
 #include <optional>
 #include <vector>
 
+class QWidget;
+
 namespace infosearch::app {
 
 struct FigureOutput {

@@ -58,11 +58,11 @@ public:
   }
 
   [[noreturn]] void fail(const char* name, const char* expected) const {
-    throw std::invalid_argument(m_where + name + ": expected " + expected + ", got '" + m_fieldsText(name) + "'");
+    throw std::invalid_argument(m_where + name + ": expected " + expected + ", got '" + fieldText(name) + "'");
   }
 
 private:
-  std::string m_fieldsText(const char* name) const {
+  std::string fieldText(const char* name) const {
     const std::vector<std::string> names = splitFields(kHeader);
     for (std::size_t i = 0; i < names.size(); ++i) {
       if (names[i] == name) return m_fields[i];

@@ -116,6 +116,11 @@ class TestCliReport : public QObject {
 private slots:
   void initTestCase() {
     QVERIFY(m_dir.isValid());
+    // For looking at the report by hand.
+    if (qEnvironmentVariableIsSet("INFOSEARCH_KEEP_TEST_DIR")) {
+      m_dir.setAutoRemove(false);
+      qInfo("keeping %s", qPrintable(m_dir.path()));
+    }
     m_sweep = m_dir.filePath("sweep");
     QVERIFY(QDir().mkpath(m_sweep + "/runs"));
     for (const auto& [id, what] : kSessions) {
@@ -304,13 +309,13 @@ private slots:
         << QStringList{"report", m_sweep, "--out", m_out, "--select-seeds", "0-2", "--report-seeds", "3-4"}
         << "infosearch-cli report: --select-seeds 0-2: seed 0 has no run in " + summary + " (seeds there: 1-4)\n";
     QTest::newRow("bad seeds") << QStringList{"report", m_sweep, "--out", m_out, "--select-seeds", "5-1"}
-                               << "infosearch-cli report: --select-seeds expects seeds like '1-5' or '1-3,8' "
-                                  "(integers >= 0), got '5-1'\n";
+                               << QString("infosearch-cli report: --select-seeds expects seeds like '1-5' or '1-3,8' "
+                                          "(integers >= 0), got '5-1'\n");
     QTest::newRow("bad trials") << QStringList{"report", m_sweep, "--out", m_out, "--trials-table", "10,x"}
-                                << "infosearch-cli report: --trials-table expects trial numbers like '10,30,50' "
-                                   "(integers >= 1), got '10,x'\n";
+                                << QString("infosearch-cli report: --trials-table expects trial numbers like "
+                                           "'10,30,50' (integers >= 1), got '10,x'\n");
     QTest::newRow("png and svg only") << QStringList{"report", m_sweep, "--out", m_out, "--png-only", "--svg-only"}
-                                      << "infosearch-cli report: give --png-only or --svg-only, not both\n";
+                                      << QString("infosearch-cli report: give --png-only or --svg-only, not both\n");
   }
 
   void errors() {
@@ -375,6 +380,24 @@ private slots:
     QVERIFY(text.contains("- test set: targets.csv (2 targets, --targets: the reported runs re-evaluated on it)"));
     QVERIFY(QFile::exists(out + "/error-map-informed-t10.png"));
     QVERIFY(!QFile::exists(out + "/error-map-informed-t10.svg"));
+    // The same numbers as `evaluate --targets --save` on copies of the two informed runs (which replays with the
+    // selection check): mean and population std over the two runs' mean errors.
+    std::vector<double> means;
+    for (const QString& id : QStringList{"r0002", "r0003"}) {
+      const QString copy = m_dir.filePath("copy-" + id);
+      QVERIFY(QDir().mkpath(copy));
+      for (const char* file : {"config.json", "trials.jsonl", "evaluations.jsonl"}) {
+        QVERIFY(QFile::copy(m_sweep + "/runs/" + id + "/" + file, copy + "/" + file));
+      }
+      const Run evaluate = cli({"evaluate", copy, "--targets", targets, "--save"});
+      QVERIFY2(evaluate.status == 0, qPrintable(evaluate.err));
+      const core::Session session = core::Session::open(copy.toStdString());
+      means.push_back(session.loggedEvaluations().back().meanError);
+    }
+    const double mean = (means[0] + means[1]) / 2.0;
+    const double stdev = std::abs(means[0] - means[1]) / 2.0;
+    const QString cell = QString("| informed | %1 ± %2 (floor n/a) |").arg(mean, 0, 'f', 2).arg(stdev, 0, 'f', 2);
+    QVERIFY2(text.contains(cell), qPrintable(cell));
   }
 
 private:
