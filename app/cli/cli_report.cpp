@@ -27,6 +27,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <deque>
@@ -210,6 +211,13 @@ int runReport(const QStringList& args) {
   content.penalty = allFailedPenalty(summary);
   content.tableTrials = tableTrials;
   content.outcomeTable = plan.outcomeTable;
+  for (long long seed : rule.reportSeeds) {
+    if (std::binary_search(rule.selectSeeds.begin(), rule.selectSeeds.end(), seed)) {
+      content.notes.push_back("seed " + std::to_string(seed) +
+                              " is both a selection and a report seed: the settings were chosen partly on the runs "
+                              "shown");
+    }
+  }
   const SummaryRun& firstRun = *selections.front().reportRuns().front();
   const core::TestSet tests = customTargets ? *customTargets : core::TestSet::preset(sessions(firstRun.id).config().testSet);
   content.testSet = tests.name;
