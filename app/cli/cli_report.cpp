@@ -1,6 +1,6 @@
-// `report`: the paper's figures and table from a sweep directory (docs/sessions.md "Sweeps"): settings chosen per
-// strategy on the selection seeds, everything shown measured on the report seeds (report_selection.h), figures
-// drawn with the project's widgets (report_figures.h), results.md and README.md (report_markdown.h).
+// `report`: the paper's figures and table from a sweep directory (docs/sessions.md "Sweep directory"): settings
+// chosen per strategy on the selection seeds, everything shown measured on the report seeds (report_selection.h),
+// figures drawn with the project's widgets (report_figures.h), results.md and README.md (report_markdown.h).
 #include "cli_error.h"
 #include "cli_verbs.h"
 #include "report_aggregate.h"

@@ -29,6 +29,9 @@ const char* kUsage =
     "  export DIR                         grid functions or learning curves as CSV, PNG or SVG\n"
     "  render DIR                         a trial's rollout as PNG / frames\n"
     "  run-trial                          execute trials from the command line or stdin (JSON out)\n"
+    "  sweep                              a grid of runs (strategies, kernels, ..., seeds), resumable\n"
+    "  sweep-run DIR                      run or resume one run of a sweep\n"
+    "  sweep-summary DIR                  (re)write a sweep's summary.csv\n"
     "  report DIR                         a sweep's figures, results table and chosen settings\n";
 
 // `export` and `report` draw widgets (heat-map panels, charts) into PNG/SVG, which needs a QApplication; they run on
@@ -62,7 +65,9 @@ int main(int argc, char** argv) {
       {"envs", runEnvs},         {"strategies", runStrategies}, {"presets", runPresets},
       {"train", runTrain},       {"resume", runResume},         {"evaluate", runEvaluate},
       {"test-target", runTestTarget}, {"transfer", runTransfer}, {"export", runExport},
-      {"render", runRender},     {"run-trial", runRunTrial},    {"report", runReport},
+      {"render", runRender},     {"run-trial", runRunTrial},     {"sweep", runSweep},
+      {"sweep-run", runSweepRun}, {"sweep-summary", runSweepSummary},
+      {"report", runReport},
   };
   QTextStream err(stderr);
   if (verb == "--help" || verb == "-h" || verb == "help") {

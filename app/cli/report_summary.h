@@ -1,6 +1,6 @@
-// summary.csv of a sweep directory, read for `infosearch-cli report` (the format is in docs/sessions.md "Sweeps"):
-// one row per run per evaluation, grouped here into runs, and runs into settings (every column but run, seed and
-// the per-evaluation ones).
+// summary.csv of a sweep directory, read for `infosearch-cli report` (the format is in docs/sessions.md "Sweep
+// directory"): one row per run per evaluation, grouped here into runs, and runs into settings (every column but run,
+// seed and the per-evaluation ones).
 #pragma once
 
 #include <cstddef>
