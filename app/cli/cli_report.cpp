@@ -219,7 +219,8 @@ int runReport(const QStringList& args) {
     }
   }
   const SummaryRun& firstRun = *selections.front().reportRuns().front();
-  const core::TestSet tests = customTargets ? *customTargets : core::TestSet::preset(sessions(firstRun.id).config().testSet);
+  const core::TestSet tests =
+      customTargets ? *customTargets : core::TestSet::preset(sessions(firstRun.id).config().testSet);
   content.testSet = tests.name;
   content.testTargets = tests.targets.size();
 
@@ -239,11 +240,11 @@ int runReport(const QStringList& args) {
           copy.rows.clear();
           for (const core::EvaluationSummary& e : evaluations) {
             const auto* original = run->at(e.trial);
-            copy.rows.push_back(SummaryRow{e.trial, original->successes, original->failures, e.meanError, e.stdError,
-                                           e.failed});
+            copy.rows.push_back(
+                SummaryRow{e.trial, original->successes, original->failures, e.meanError, e.stdError, e.failed});
           }
-          log << "report: " << QString::fromStdString(run->id) << " re-evaluated on " << QString::fromStdString(tests.name)
-              << " at " << evaluations.size() << " trials\n";
+          log << "report: " << QString::fromStdString(run->id) << " re-evaluated on "
+              << QString::fromStdString(tests.name) << " at " << evaluations.size() << " trials\n";
           customEvaluations[run->id] = std::move(evaluations);
           reevaluated.push_back(std::move(copy));
           run = &reevaluated.back();
@@ -271,11 +272,12 @@ int runReport(const QStringList& args) {
     std::vector<std::optional<AggregatePoint>> row;
     for (std::size_t trial : tableTrials) row.push_back(aggregateAt(runs, trial));
     content.table.push_back(std::move(row));
-    curves.push_back({QString("%1 (%2 × %3 seeds)")
-                          .arg(QString::fromStdString(selection.strategy))
-                          .arg(selection.chosen == 1 ? QString("1 setting") : QString("%1 settings").arg(selection.chosen))
-                          .arg(rule.reportSeeds.size()),
-                      aggregateCurve(runs)});
+    curves.push_back(
+        {QString("%1 (%2 × %3 seeds)")
+             .arg(QString::fromStdString(selection.strategy))
+             .arg(selection.chosen == 1 ? QString("1 setting") : QString("%1 settings").arg(selection.chosen))
+             .arg(rule.reportSeeds.size()),
+         aggregateCurve(runs)});
   }
   figures.learningCurves(curves, content.floor ? std::optional<double>(content.floor->mean) : std::nullopt,
                          QString("learning curves · %1 · %2 · report seeds %3")
@@ -333,9 +335,9 @@ int runReport(const QStringList& args) {
     const core::Session& session = sessions(run.id);
     const auto [logged, counted] = loggedPrefix(session, kParameterTrial);
     const core::SnapshotPtr snapshot = replaySession(session, logged)->snapshot();
-    for (const auto& [function, suffix] : {std::pair{core::GridFunction::Angle, "angle"},
-                                           std::pair{core::GridFunction::Distance, "distance"},
-                                           std::pair{core::GridFunction::Selection, "selection"}}) {
+    for (const auto& [function, suffix] :
+         {std::pair{core::GridFunction::Angle, "angle"}, std::pair{core::GridFunction::Distance, "distance"},
+          std::pair{core::GridFunction::Selection, "selection"}}) {
       const std::string name = "params-" + selection.strategy + "-t" + std::to_string(counted) + "-" + suffix;
       const QString title = QString("%1 · %2 · seed %3")
                                 .arg(QString::fromStdString(selection.strategy), QString::fromStdString(run.id))

@@ -13,11 +13,11 @@ namespace infosearch::app {
 
 struct AggregatePoint {
   std::size_t trial = 0;
-  double meanError = 0.0;   // NaN when no run has a mean
-  double stdError = 0.0;    // over runs (divide by n); NaN likewise
-  double failed = 0.0;      // mean over the runs evaluated at this trial
-  std::size_t runs = 0;     // runs evaluated at this trial
-  std::size_t withMean = 0; // of them, runs with a mean error
+  double meanError = 0.0;    // NaN when no run has a mean
+  double stdError = 0.0;     // over runs (divide by n); NaN likewise
+  double failed = 0.0;       // mean over the runs evaluated at this trial
+  std::size_t runs = 0;      // runs evaluated at this trial
+  std::size_t withMean = 0;  // of them, runs with a mean error
 };
 
 // nullopt when no run was evaluated at `trial`.

@@ -22,17 +22,20 @@ std::string floorCell(const ReportContent& c) {
 
 std::string errorCell(const ReportContent& c, const std::optional<AggregatePoint>& point, std::size_t expectedRuns) {
   if (!point) return "—";
-  std::string cell = point->withMean == 0 ? std::string("all failed")
-                                          : fixed(point->meanError, 2) + " ± " + fixed(point->stdError, 2);
+  std::string cell =
+      point->withMean == 0 ? std::string("all failed") : fixed(point->meanError, 2) + " ± " + fixed(point->stdError, 2);
   cell += floorCell(c);
   if (point->withMean != point->runs && point->withMean > 0) {
     cell += ", " + std::to_string(point->withMean) + " of " + std::to_string(point->runs) + " runs with a mean";
   }
-  if (point->runs != expectedRuns) cell += ", " + std::to_string(point->runs) + " of " + std::to_string(expectedRuns) + " runs";
+  if (point->runs != expectedRuns)
+    cell += ", " + std::to_string(point->runs) + " of " + std::to_string(expectedRuns) + " runs";
   return cell;
 }
 
-std::string failedCell(const std::optional<AggregatePoint>& point) { return point ? fixed(point->failed, 1) : "—"; }
+std::string failedCell(const std::optional<AggregatePoint>& point) {
+  return point ? fixed(point->failed, 1) : "—";
+}
 
 void tableHeader(std::ostringstream& out, const ReportContent& c) {
   out << "| strategy |";
@@ -128,8 +131,10 @@ std::string readmeMarkdown(const ReportContent& c) {
          "have a run.\n";
   out << "3. Settings are ranked by score (lower is better); ties by the same mean of failed tests, then by the "
          "setting's text.\n";
-  out << "4. The best " << c.rule.topK << " settings are chosen, and everything shown is measured on their runs on "
-         "the report seeds (" << seedListText(c.rule.reportSeeds) << ") only.\n\n";
+  out << "4. The best " << c.rule.topK
+      << " settings are chosen, and everything shown is measured on their runs on "
+         "the report seeds ("
+      << seedListText(c.rule.reportSeeds) << ") only.\n\n";
   out << "## What the figures show\n\n";
   out << "- `learning-curves`: per strategy, at each evaluated trial, the mean over the reported runs of each run's "
          "mean test error (runs whose every test failed are left out of that mean), with a band of ± the standard "

@@ -21,15 +21,15 @@ struct FloorStats {
 };
 
 struct ReportContent {
-  std::string sweep;          // DIR as given
+  std::string sweep;  // DIR as given
   std::string env;
-  std::string testSet;        // name
+  std::string testSet;  // name
   std::size_t testTargets = 0;
-  bool customTargets = false; // --targets: the report runs were re-evaluated on that set
-  std::string outcomeTable;   // path, or empty when the sweep ran live
+  bool customTargets = false;  // --targets: the report runs were re-evaluated on that set
+  std::string outcomeTable;    // path, or empty when the sweep ran live
   std::optional<FloorStats> floor;
   SelectionRule rule;
-  double penalty = 0.0;       // allFailedPenalty
+  double penalty = 0.0;  // allFailedPenalty
   std::vector<StrategySelection> selections;
   std::vector<std::size_t> tableTrials;
   // Per strategy (same order as selections), per table trial: the aggregate, or nullopt if no run reached it.

@@ -35,8 +35,8 @@ RunScore scoreOf(const SummaryRun& run, std::size_t minTrial, double penalty, co
     ++count;
   }
   if (count == 0) {
-    throw std::invalid_argument(file + ": run " + run.id + " has no evaluation at trial >= " + std::to_string(minTrial) +
-                                " to rank its setting by");
+    throw std::invalid_argument(file + ": run " + run.id + " has no evaluation at trial >= " +
+                                std::to_string(minTrial) + " to rank its setting by");
   }
   score.error /= static_cast<double>(count);
   score.failed /= static_cast<double>(count);
@@ -48,8 +48,8 @@ void requireSeeds(const std::vector<long long>& wanted, const std::vector<long l
   for (long long seed : wanted) {
     if (!std::binary_search(present.begin(), present.end(), seed)) {
       throw std::invalid_argument("--" + std::string(option) + " " + seedListText(wanted) + ": seed " +
-                                  std::to_string(seed) + " has no run in " + file + " (seeds there: " +
-                                  seedListText(present) + ")");
+                                  std::to_string(seed) + " has no run in " + file +
+                                  " (seeds there: " + seedListText(present) + ")");
     }
   }
 }
@@ -97,7 +97,9 @@ std::vector<const SummaryRun*> StrategySelection::reportRuns() const {
   return runs;
 }
 
-double allFailedPenalty(const SummaryTable& table) { return table.worstMeanError(); }
+double allFailedPenalty(const SummaryTable& table) {
+  return table.worstMeanError();
+}
 
 std::vector<StrategySelection> selectSettings(const SummaryTable& table, const SelectionRule& rule,
                                               const std::string& file) {
@@ -161,8 +163,8 @@ std::vector<StrategySelection> selectSettings(const SummaryTable& table, const S
       for (long long seed : rule.reportSeeds) {
         const auto it = seeds.find(seed);
         if (it == seeds.end()) {
-          throw std::invalid_argument(file + ": " + strategy + " · " + setting.label +
-                                      " has no run with report seed " + std::to_string(seed));
+          throw std::invalid_argument(file + ": " + strategy + " · " + setting.label + " has no run with report seed " +
+                                      std::to_string(seed));
         }
         setting.reportRuns.push_back(it->second);
       }

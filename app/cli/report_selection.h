@@ -18,10 +18,11 @@ std::vector<long long> parseSeedList(const std::string& text, const std::string&
 std::string seedListText(const std::vector<long long>& seeds);
 
 struct RankedSetting {
-  std::string key;                 // SummaryRun::settingKey()
-  std::string label;               // SummaryRun::settingLabel()
-  double score = 0.0;              // mean over the selection seeds of the run's mean error over evaluations at trial >= kMinTrial
-  double failedScore = 0.0;        // the same for failed tests (the first tie-break)
+  std::string key;           // SummaryRun::settingKey()
+  std::string label;         // SummaryRun::settingLabel()
+  double score = 0.0;        // mean over the selection seeds of the run's mean error over evaluations at trial >=
+                             // SelectionRule::minTrial
+  double failedScore = 0.0;  // the same for failed tests (the first tie-break)
   std::vector<const SummaryRun*> reportRuns;  // by report seed (only for the chosen settings)
 };
 

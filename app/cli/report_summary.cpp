@@ -92,7 +92,9 @@ const SummaryRow* SummaryRun::at(std::size_t trial) const {
   return it != rows.end() && it->trial == trial ? &*it : nullptr;
 }
 
-const char* SummaryTable::header() { return kHeader; }
+const char* SummaryTable::header() {
+  return kHeader;
+}
 
 SummaryTable SummaryTable::load(const std::filesystem::path& file) {
   std::ifstream in(file);
@@ -135,7 +137,8 @@ SummaryTable SummaryTable::load(const std::filesystem::path& file) {
     if (table.m_runs.empty() || table.m_runs.back().id != identity.id) {
       for (const SummaryRun& earlier : table.m_runs) {
         if (earlier.id == identity.id) {
-          throw std::invalid_argument(where + "run " + identity.id + " again after other runs (rows must be grouped "
+          throw std::invalid_argument(where + "run " + identity.id +
+                                      " again after other runs (rows must be grouped "
                                       "by run)");
         }
       }
@@ -149,8 +152,8 @@ SummaryTable SummaryTable::load(const std::filesystem::path& file) {
     }
     SummaryRun& run = table.m_runs.back();
     if (!run.rows.empty() && run.rows.back().trial >= row.trial) {
-      throw std::invalid_argument(where + "trial " + std::to_string(row.trial) + " of run " + run.id +
-                                  " after trial " + std::to_string(run.rows.back().trial) + " (expected ascending)");
+      throw std::invalid_argument(where + "trial " + std::to_string(row.trial) + " of run " + run.id + " after trial " +
+                                  std::to_string(run.rows.back().trial) + " (expected ascending)");
     }
     run.rows.push_back(row);
   }

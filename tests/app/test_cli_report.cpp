@@ -10,6 +10,7 @@
 #include <QFile>
 #include <QImage>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -107,7 +108,9 @@ const char* kSummary =
 const std::map<QString, std::pair<QString, QString>> kSessions = {
     {"r0002", {"informed", "3"}}, {"r0003", {"informed", "4"}}, {"r0014", {"random", "3"}}, {"r0015", {"random", "4"}}};
 
-QStringList lines(const QByteArray& text) { return QString::fromUtf8(text).split('\n'); }
+QStringList lines(const QByteArray& text) {
+  return QString::fromUtf8(text).split('\n');
+}
 
 }  // namespace
 
@@ -124,9 +127,9 @@ private slots:
     m_sweep = m_dir.filePath("sweep");
     QVERIFY(QDir().mkpath(m_sweep + "/runs"));
     for (const auto& [id, what] : kSessions) {
-      const Run train = cli({"train", "--env", "reacher2", "--resolution", "20", "--strategy", what.first, "--seed",
-                             what.second, "--trials", "10", "--eval-every", "5", "--quiet", "--out",
-                             m_sweep + "/runs/" + id});
+      const Run train =
+          cli({"train", "--env", "reacher2", "--resolution", "20", "--strategy", what.first, "--seed", what.second,
+               "--trials", "10", "--eval-every", "5", "--quiet", "--out", m_sweep + "/runs/" + id});
       QVERIFY2(train.status == 0, qPrintable(train.err));
     }
     writeFile(m_sweep + "/sweep.json",
@@ -134,8 +137,9 @@ private slots:
                   "outcome_table": null, "runs": []})");
     writeFile(m_sweep + "/summary.csv", kSummary);
     m_out = m_dir.filePath("report");
-    m_args = {"report", m_sweep, "--out", m_out, "--top-k", "1", "--select-seeds", "1-2", "--report-seeds", "3,4",
-              "--trials-table", "5,10,20,30", "--heatmap-trials", "10"};
+    m_args = {"report",           m_sweep, "--out",          m_out, "--top-k",        "1",
+              "--select-seeds",   "1-2",   "--report-seeds", "3,4", "--trials-table", "5,10,20,30",
+              "--heatmap-trials", "10"};
     const Run report = cli(m_args);
     QVERIFY2(report.status == 0, qPrintable(report.err));
     QVERIFY2(report.err.isEmpty(), qPrintable(report.err));
@@ -166,8 +170,9 @@ private slots:
       return text.contains(line);
     };
     QVERIFY(has("| strategy | trial 5 | trial 10 | trial 20 | trial 30 |"));
-    QVERIFY(has("| informed | 2.00 ± 0.50 (floor n/a) | 4.00 ± 1.00 (floor n/a) | 2.50 ± 0.00 (floor n/a), 1 of 2 runs "
-                "with a mean | — |"));
+    QVERIFY(
+        has("| informed | 2.00 ± 0.50 (floor n/a) | 4.00 ± 1.00 (floor n/a) | 2.50 ± 0.00 (floor n/a), 1 of 2 runs "
+            "with a mean | — |"));
     QVERIFY(has("| random | 11.50 ± 0.50 (floor n/a) | 7.50 ± 1.50 (floor n/a) | — | — |"));
     QVERIFY(has("| informed | 2.0 | 3.0 | 70.5 | — |"));
     QVERIFY(has("| random | 9.0 | 10.5 | — | — |"));
@@ -192,9 +197,10 @@ private slots:
   }
 
   void figuresExistAndShowTheCurves() {
-    for (const char* name : {"learning-curves", "error-map-informed-t10", "error-map-random-t10",
-                             "params-informed-t10-angle", "params-informed-t10-distance",
-                             "params-informed-t10-selection", "params-random-t10-angle", "params-random-t10-distance"}) {
+    for (const char* name :
+         {"learning-curves", "error-map-informed-t10", "error-map-random-t10", "params-informed-t10-angle",
+          "params-informed-t10-distance", "params-informed-t10-selection", "params-random-t10-angle",
+          "params-random-t10-distance"}) {
       QVERIFY2(QFile::exists(m_out + "/" + name + ".png"), name);
       QVERIFY2(readAll(m_out + "/" + name + ".svg").contains("<svg"), name);
     }
@@ -301,19 +307,23 @@ private slots:
                                  << "infosearch-cli report: sweep directory " + m_dir.filePath("nope") +
                                         " does not exist\n";
     QTest::newRow("not a sweep") << QStringList{"report", m_sweep + "/runs", "--out", m_out}
-                                 << "infosearch-cli report: " + m_sweep + "/runs is not a sweep directory (no sweep.json)\n";
-    QTest::newRow("report seed absent")
-        << QStringList{"report", m_sweep, "--out", m_out, "--select-seeds", "1-2", "--report-seeds", "3-5"}
-        << "infosearch-cli report: --report-seeds 3-5: seed 5 has no run in " + summary + " (seeds there: 1-4)\n";
+                                 << "infosearch-cli report: " + m_sweep +
+                                        "/runs is not a sweep directory (no sweep.json)\n";
+    QTest::newRow("report seed absent") << QStringList{"report",         m_sweep, "--out",          m_out,
+                                                       "--select-seeds", "1-2",   "--report-seeds", "3-5"}
+                                        << "infosearch-cli report: --report-seeds 3-5: seed 5 has no run in " +
+                                               summary + " (seeds there: 1-4)\n";
     QTest::newRow("selection seed absent")
         << QStringList{"report", m_sweep, "--out", m_out, "--select-seeds", "0-2", "--report-seeds", "3-4"}
         << "infosearch-cli report: --select-seeds 0-2: seed 0 has no run in " + summary + " (seeds there: 1-4)\n";
     QTest::newRow("bad seeds") << QStringList{"report", m_sweep, "--out", m_out, "--select-seeds", "5-1"}
-                               << QString("infosearch-cli report: --select-seeds expects seeds like '1-5' or '1-3,8' "
-                                          "(integers >= 0), got '5-1'\n");
+                               << QString(
+                                      "infosearch-cli report: --select-seeds expects seeds like '1-5' or '1-3,8' "
+                                      "(integers >= 0), got '5-1'\n");
     QTest::newRow("bad trials") << QStringList{"report", m_sweep, "--out", m_out, "--trials-table", "10,x"}
-                                << QString("infosearch-cli report: --trials-table expects trial numbers like "
-                                           "'10,30,50' (integers >= 1), got '10,x'\n");
+                                << QString(
+                                       "infosearch-cli report: --trials-table expects trial numbers like "
+                                       "'10,30,50' (integers >= 1), got '10,x'\n");
     QTest::newRow("png and svg only") << QStringList{"report", m_sweep, "--out", m_out, "--png-only", "--svg-only"}
                                       << QString("infosearch-cli report: give --png-only or --svg-only, not both\n");
   }
@@ -348,9 +358,10 @@ private slots:
     QCOMPARE(run.status, 2);
     writeFile(broken + "/summary.csv", "run,env\n");
     run = cli({"report", broken, "--out", m_out});
-    QCOMPARE(run.err, "infosearch-cli report: " + broken + "/summary.csv line 1: expected the header 'run,env,strategy,"
-                                                          "kernel,lengthscale_sq,cov,seed,options,trial,successes,"
-                                                          "failures,mean_error,std_error,failed'\n");
+    QCOMPARE(run.err, "infosearch-cli report: " + broken +
+                          "/summary.csv line 1: expected the header 'run,env,strategy,"
+                          "kernel,lengthscale_sq,cov,seed,options,trial,successes,"
+                          "failures,mean_error,std_error,failed'\n");
   }
 
   // evaluate --targets: the custom set's name in the summary line; a bad file is one line naming file and line.
@@ -363,8 +374,9 @@ private slots:
     const QString bad = m_dir.filePath("bad.csv");
     writeFile(bad, "angle,distance\n0,10\n\nabc,3\n");
     run = cli({"evaluate", m_sweep + "/runs/r0002", "--targets", bad});
-    QCOMPARE(run.err, "infosearch-cli evaluate: " + bad + " line 4: expected 'angle,distance' (two numbers), got "
-                                                          "'abc,3'\n");
+    QCOMPARE(run.err, "infosearch-cli evaluate: " + bad +
+                          " line 4: expected 'angle,distance' (two numbers), got "
+                          "'abc,3'\n");
     QCOMPARE(run.status, 2);
   }
 
@@ -398,6 +410,75 @@ private slots:
     const double stdev = std::abs(means[0] - means[1]) / 2.0;
     const QString cell = QString("| informed | %1 ± %2 (floor n/a) |").arg(mean, 0, 'f', 2).arg(stdev, 0, 'f', 2);
     QVERIFY2(text.contains(cell), qPrintable(cell));
+  }
+
+  // A real tiny sweep (infosearch-cli sweep): the report's ranking and its table row follow from summary.csv,
+  // recomputed here from the file.
+  void realTinySweep() {
+    const QString sweep = m_dir.filePath("real");
+    const Run made =
+        cli({"sweep",  "--env",     "reacher2", "--resolution", "20",       "--strategies", "informed,random",
+             "--covs", "5,10",      "--seeds",  "1-4",          "--trials", "10",           "--eval-schedule",
+             "5",      "--rows-at", "10",       "--jobs",       "2",        "--quiet",      "--out",
+             sweep});
+    QVERIFY2(made.status == 0, qPrintable(made.err));
+    const QString out = m_dir.filePath("real-report");
+    const Run report = cli({"report", sweep, "--out", out, "--top-k", "1", "--select-seeds", "1-2", "--report-seeds",
+                            "3-4", "--trials-table", "5,10", "--heatmap-trials", "10", "--png-only"});
+    QVERIFY2(report.status == 0, qPrintable(report.err));
+
+    // run → (cov, seed, mean at 10, failed at 10); the penalty is the file's largest mean.
+    struct Row {
+      QString cov;
+      int seed;
+      double mean;
+      double failed;
+    };
+    std::map<QString, Row> informed;
+    double penalty = 0.0;
+    const QStringList csv = lines(readAll(sweep + "/summary.csv"));
+    for (qsizetype i = 1; i < csv.size(); ++i) {
+      const QStringList f = csv[i].split(',');
+      if (f.size() != 14) continue;
+      if (!f[11].isEmpty()) penalty = std::max(penalty, f[11].toDouble());
+      if (f[2] == "informed" && f[8] == "10") {
+        informed[f[0]] = {f[5], f[6].toInt(), f[11].isEmpty() ? std::nan("") : f[11].toDouble(), f[13].toDouble()};
+      }
+    }
+    QCOMPARE(informed.size(), std::size_t(8));
+    std::map<QString, double> score;
+    std::map<QString, double> failed;
+    std::map<QString, std::vector<QString>> reportRuns;
+    for (const auto& [id, row] : informed) {
+      if (row.seed <= 2) {
+        score[row.cov] += (std::isnan(row.mean) ? penalty : row.mean) / 2.0;
+        failed[row.cov] += row.failed / 2.0;
+      } else {
+        reportRuns[row.cov].push_back(id);
+      }
+    }
+    const bool fiveWins = score["5"] < score["10"] || (score["5"] == score["10"] && failed["5"] <= failed["10"]);
+    const QString best = fiveWins ? "5" : "10";
+    const QStringList text = lines(readAll(out + "/results.md"));
+    const QString rankRow = QString("| 1 | kernel se · lengthscale_sq 0.001 · cov %1 | %2 | %3 | %4, %5 |")
+                                .arg(best)
+                                .arg(score[best], 0, 'f', 3)
+                                .arg(failed[best], 0, 'f', 2)
+                                .arg(reportRuns[best][0], reportRuns[best][1]);
+    QVERIFY2(text.contains(rankRow), qPrintable(rankRow));
+    const Row& a = informed[reportRuns[best][0]];
+    const Row& b = informed[reportRuns[best][1]];
+    if (!std::isnan(a.mean) && !std::isnan(b.mean)) {
+      const QString cell = QString("%1 ± %2 (floor")
+                               .arg((a.mean + b.mean) / 2.0, 0, 'f', 2)
+                               .arg(std::abs(a.mean - b.mean) / 2.0, 0, 'f', 2);
+      const QRegularExpression row("^\\| informed \\| .* \\| " + QRegularExpression::escape(cell));
+      QVERIFY2(text.filter(row).size() == 1, qPrintable(cell));
+    }
+    for (const char* name : {"learning-curves", "error-map-informed-t10", "error-map-random-t10",
+                             "params-informed-t10-angle", "params-random-t10-distance"}) {
+      QVERIFY2(QFile::exists(out + "/" + name + ".png"), name);
+    }
   }
 
 private:

@@ -69,7 +69,8 @@ private slots:
     QCOMPARE(errorOf(locale), locale + " line 1: expected 'angle,distance' (two numbers), got '1;5'");
     // A header after the first target is not a header.
     const std::string lateHeader = write("late.csv", "1,5\nangle,distance\n");
-    QCOMPARE(errorOf(lateHeader), lateHeader + " line 2: expected 'angle,distance' (two numbers), got 'angle,distance'");
+    QCOMPARE(errorOf(lateHeader),
+             lateHeader + " line 2: expected 'angle,distance' (two numbers), got 'angle,distance'");
   }
 
   void nonFiniteAndNegativeDistanceAreErrors() {

@@ -173,7 +173,8 @@ private slots:
   void curvePointsAndReferenceLine() {
     LearningCurveChart chart;
     using infosearch::widgets::CurvePoint;
-    const int id = chart.addCurve("informed (mean of 10)", {CurvePoint{1, 9.5, 1.5, 2.5}, CurvePoint{10, 4.0, 0.5, 0.75}});
+    const int id =
+        chart.addCurve("informed (mean of 10)", {CurvePoint{1, 9.5, 1.5, 2.5}, CurvePoint{10, 4.0, 0.5, 0.75}});
     chart.setReferenceLine("floor (mean 0.8 cm)", 0.8);
     const QList<QPointF> failed = chart.failedSeries(id)->points();
     QCOMPARE(failed.size(), qsizetype(2));
