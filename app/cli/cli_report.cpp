@@ -86,6 +86,11 @@ SweepPlan readPlan(const fs::path& dir) {
   } else if (!table.is_null()) {
     throw UsageError(file.string() + ": outcome_table: expected a path or null");
   }
+  // A sweep directory that was moved or copied still holds its table under tables/.
+  const fs::path local = dir / "tables" / (plan.env + ".jsonl");
+  if (!plan.outcomeTable.empty() && !fs::exists(plan.outcomeTable) && fs::exists(local)) {
+    plan.outcomeTable = local.string();
+  }
   return plan;
 }
 

@@ -1,5 +1,7 @@
 #include "report_floor.h"
 
+#include "infosearch/core/outcome_table.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -24,10 +26,13 @@ std::optional<FloorStats> floorStats(const std::vector<double>& perTarget) {
 }
 
 std::optional<FloorStats> sweepFloor(const std::string& outcomeTable, const core::TestSet& tests) {
-  (void)tests;
   if (outcomeTable.empty()) return std::nullopt;
-  // Outcome tables (core/outcome_table.h) are not in this build yet.
-  return std::nullopt;
+  try {
+    const core::OutcomeTable table = core::OutcomeTable::load(outcomeTable);
+    return floorStats(core::floorErrors(table, tests));
+  } catch (const core::OutcomeTableError& error) {
+    throw std::invalid_argument(error.what());
+  }
 }
 
 }  // namespace infosearch::app

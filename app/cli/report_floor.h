@@ -16,7 +16,7 @@ namespace infosearch::app {
 // Mean and median of the finite values (nullopt when none is finite).
 std::optional<FloorStats> floorStats(const std::vector<double>& perTarget);
 
-// nullopt when `outcomeTable` is empty (a live sweep). Throws std::invalid_argument for an unreadable table.
+// nullopt when `outcomeTable` is empty (a live sweep) or no cell reaches any target. Throws std::invalid_argument for an unreadable table.
 std::optional<FloorStats> sweepFloor(const std::string& outcomeTable, const core::TestSet& tests);
 
 }  // namespace infosearch::app

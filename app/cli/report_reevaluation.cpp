@@ -1,6 +1,6 @@
 #include "report_reevaluation.h"
 
-#include "environment_flags.h"
+#include "outcome_tables.h"
 
 #include "infosearch/core/learner.h"
 
@@ -13,7 +13,8 @@ std::vector<core::EvaluationSummary> evaluateAtTrials(const core::Session& sessi
                                                       const std::vector<std::size_t>& trials, int threads) {
   const core::SessionConfig& config = session.config();
   core::Learner learner(config.space, config.learner);
-  auto environment = createEnvironment(config);
+  // The session's outcome table when its config names one, so a sweep's re-evaluation is lookups.
+  auto environment = createTrialEnvironment(config, session.directory());
   std::vector<core::EvaluationSummary> out;
   auto next = trials.begin();
   const auto evaluateIfDue = [&] {
