@@ -2,7 +2,9 @@
 // real reacher2 sessions (--resolution 20, 10 trials, evaluated at 5 and 10) as the runs the report shows, and a
 // hand-written sweep.json and summary.csv whose numbers give a known ranking (with a tie broken by failed tests and
 // an all-failed evaluation scored at the penalty) and known means and standard deviations.
+#include "infosearch/core/outcome_table.h"
 #include "infosearch/core/session.h"
+#include "infosearch/core/test_set.h"
 #include "infosearch/widgets/colour_map.h"
 #include "infosearch/widgets/heatmap_view.h"
 
@@ -14,6 +16,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -132,9 +135,41 @@ private slots:
                "--trials", "10", "--eval-every", "5", "--quiet", "--out", m_sweep + "/runs/" + id});
       QVERIFY2(train.status == 0, qPrintable(train.err));
     }
+    // The floor comes from the sweep's outcome table (the runs themselves ran live: the same outcomes).
+    QVERIFY(QDir().mkpath(m_sweep + "/tables"));
+    const QString table = m_sweep + "/tables/reacher2.jsonl";
+    const Run tabulate = cli({"tabulate", "--env", "reacher2", "--resolution", "20", "--quiet", "--out", table});
+    QVERIFY2(tabulate.status == 0, qPrintable(tabulate.err));
     writeFile(m_sweep + "/sweep.json",
-              R"({"format": 1, "env": "reacher2", "trials": 10, "eval_schedule": "5", "rows_at": [5, 10],
-                  "outcome_table": null, "runs": []})");
+              "{\"format\": 1, \"env\": \"reacher2\", \"trials\": 10, \"eval_schedule\": \"5\", "
+              "\"rows_at\": [5, 10], \"outcome_table\": \"" + table.toUtf8() + "\", \"runs\": []}");
+    // The floor by hand: per target the smallest error of any successful cell, then mean and median.
+    const core::OutcomeTable outcomes = core::OutcomeTable::load(table.toStdString());
+    std::vector<double> best;
+    for (const core::Target& target : core::TestSet::simulationPaper().targets) {
+      double smallest = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < outcomes.size(); ++i) {
+        const core::Outcome& o = outcomes.outcome(i);
+        if (o.isSuccess()) {
+          smallest = std::min(smallest, core::polarDistance(target.angle, target.distance, o.angle, o.distance));
+        }
+      }
+      if (std::isfinite(smallest)) best.push_back(smallest);
+    }
+    QVERIFY(!best.empty());
+    std::sort(best.begin(), best.end());
+    double sum = 0.0;
+    for (double v : best) sum += v;
+    m_floorMean = sum / static_cast<double>(best.size());
+    const double median =
+        best.size() % 2 == 1 ? best[best.size() / 2] : (best[best.size() / 2 - 1] + best[best.size() / 2]) / 2.0;
+    m_floorLine = QString(
+                      "- floor (per target the smallest error any successful grid cell achieves): mean %1 cm, "
+                      "median %2 cm over the %3 of 140 targets some cell reaches")
+                      .arg(m_floorMean, 0, 'f', 2)
+                      .arg(median, 0, 'f', 2)
+                      .arg(best.size());
+    m_floor = QString("(floor %1)").arg(m_floorMean, 0, 'f', 2);
     writeFile(m_sweep + "/summary.csv", kSummary);
     m_out = m_dir.filePath("report");
     m_args = {"report",           m_sweep, "--out",          m_out, "--top-k",        "1",
@@ -170,15 +205,14 @@ private slots:
       return text.contains(line);
     };
     QVERIFY(has("| strategy | trial 5 | trial 10 | trial 20 | trial 30 |"));
-    QVERIFY(
-        has("| informed | 2.00 ± 0.50 (floor n/a) | 4.00 ± 1.00 (floor n/a) | 2.50 ± 0.00 (floor n/a), 1 of 2 runs "
-            "with a mean | — |"));
-    QVERIFY(has("| random | 11.50 ± 0.50 (floor n/a) | 7.50 ± 1.50 (floor n/a) | — | — |"));
+    QVERIFY(has(QString("| informed | 2.00 ± 0.50 %1 | 4.00 ± 1.00 %1 | 2.50 ± 0.00 %1, 1 of 2 runs with a mean | — |")
+                    .arg(m_floor)));
+    QVERIFY(has(QString("| random | 11.50 ± 0.50 %1 | 7.50 ± 1.50 %1 | — | — |").arg(m_floor)));
     QVERIFY(has("| informed | 2.0 | 3.0 | 70.5 | — |"));
     QVERIFY(has("| random | 9.0 | 10.5 | — | — |"));
     QVERIFY(has("- settings chosen on seeds 1-2, reported on seeds 3-4, top 1 per strategy (README.md says how)"));
     QVERIFY(has("- test set: sim-paper (140 targets)"));
-    QVERIFY(has("- floor: not available (it needs the sweep's outcome table)"));
+    QVERIFY(has(m_floorLine));
     QString command = "infosearch-cli";
     for (const QString& arg : m_args) command += ' ' + arg;
     QVERIFY(has(command));
@@ -209,6 +243,8 @@ private slots:
     // The first two colours of the chart's palette: informed, random.
     QVERIFY(containsColour(curves, qRgb(0x1f, 0x77, 0xb4)));
     QVERIFY(containsColour(curves, qRgb(0xd6, 0x27, 0x28)));
+    // The floor's dashed grey line.
+    QVERIFY(containsColour(curves, qRgb(0x55, 0x55, 0x55)));
   }
 
   // The informed map at trial 10: per target the mean over r0002 and r0003 of its error, in the colour range
@@ -408,8 +444,10 @@ private slots:
     }
     const double mean = (means[0] + means[1]) / 2.0;
     const double stdev = std::abs(means[0] - means[1]) / 2.0;
-    const QString cell = QString("| informed | %1 ± %2 (floor n/a) |").arg(mean, 0, 'f', 2).arg(stdev, 0, 'f', 2);
-    QVERIFY2(text.contains(cell), qPrintable(cell));
+    // The floor beside it is the custom set's (its two targets), not the sweep's.
+    const QString cell = QString("| informed | %1 ± %2 (floor ").arg(mean, 0, 'f', 2).arg(stdev, 0, 'f', 2);
+    QVERIFY2(text.filter(cell).size() == 1, qPrintable(cell));
+    QVERIFY(text.filter("over the 2 of 2 targets some cell reaches").size() == 1);
   }
 
   // A real tiny sweep (infosearch-cli sweep): the report's ranking and its table row follow from summary.csv,
@@ -483,6 +521,9 @@ private slots:
 
 private:
   QTemporaryDir m_dir;
+  QString m_floorLine;
+  QString m_floor;
+  double m_floorMean = 0.0;
   QString m_sweep;
   QString m_out;
   QStringList m_args;
