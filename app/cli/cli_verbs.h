@@ -21,5 +21,6 @@ int runTabulate(const QStringList& args);
 int runSweep(const QStringList& args);
 int runSweepRun(const QStringList& args);
 int runSweepSummary(const QStringList& args);
+int runReport(const QStringList& args);
 
 }  // namespace infosearch::app

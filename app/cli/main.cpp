@@ -32,13 +32,14 @@ const char* kUsage =
     "  tabulate                           every grid cell's outcome, once, for sweeps and floors\n"
     "  sweep                              a grid of runs (strategies, kernels, ..., seeds), resumable\n"
     "  sweep-run DIR                      run or resume one run of a sweep\n"
-    "  sweep-summary DIR                  (re)write a sweep's summary.csv\n";
+    "  sweep-summary DIR                  (re)write a sweep's summary.csv\n"
+    "  report DIR                         a sweep's figures, results table and chosen settings\n";
 
-// `export` draws widgets (heat-map panels, charts) into PNG/SVG, which needs a QApplication; it runs on the
-// offscreen platform unless QT_QPA_PLATFORM says otherwise. Every other verb keeps the cheap QCoreApplication
+// `export` and `report` draw widgets (heat-map panels, charts) into PNG/SVG, which needs a QApplication; they run on
+// the offscreen platform unless QT_QPA_PLATFORM says otherwise. Every other verb keeps the cheap QCoreApplication
 // (no platform plugin, no fonts), and `render` draws with MuJoCo on EGL, not through Qt.
 std::unique_ptr<QCoreApplication> makeApplication(int& argc, char** argv) {
-  if (argc > 1 && std::string_view(argv[1]) == "export") {
+  if (argc > 1 && (std::string_view(argv[1]) == "export" || std::string_view(argv[1]) == "report")) {
     if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
     // Without a login session Qt Gui warns on stderr that XDG_RUNTIME_DIR is unset, which would break the
     // one-line error contract: give it a private one.
@@ -65,8 +66,9 @@ int main(int argc, char** argv) {
       {"envs", runEnvs},         {"strategies", runStrategies}, {"presets", runPresets},
       {"train", runTrain},       {"resume", runResume},         {"evaluate", runEvaluate},
       {"test-target", runTestTarget}, {"transfer", runTransfer}, {"export", runExport},
-      {"render", runRender},     {"run-trial", runRunTrial}, {"tabulate", runTabulate},
-      {"sweep", runSweep},       {"sweep-run", runSweepRun},    {"sweep-summary", runSweepSummary},
+      {"render", runRender},     {"run-trial", runRunTrial},     {"tabulate", runTabulate},
+      {"sweep", runSweep},       {"sweep-run", runSweepRun},     {"sweep-summary", runSweepSummary},
+      {"report", runReport},
   };
   QTextStream err(stderr);
   if (verb == "--help" || verb == "-h" || verb == "help") {

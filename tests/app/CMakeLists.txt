@@ -24,3 +24,9 @@ infosearch_add_qtest(app_test_cli_sweep SOURCES test_cli_sweep.cpp LIBS nlohmann
   TIMEOUT 900)
 target_compile_definitions(app_test_cli_sweep PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>")
 add_dependencies(app_test_cli_sweep infosearch-cli)
+
+# infosearch-cli report on a small sweep directory the test makes; links the widgets to check the figures' pixels.
+infosearch_add_qtest(app_test_cli_report SOURCES test_cli_report.cpp
+  LIBS infosearch::widgets Qt6::Gui Qt6::Widgets GUI LABELS app TIMEOUT 900)
+target_compile_definitions(app_test_cli_report PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>")
+add_dependencies(app_test_cli_report infosearch-cli)
