@@ -21,6 +21,8 @@ PACKAGES=(
   xvfb xauth imagemagick
   # the Debian package: dpkg-shlibdeps for cpack -G DEB
   dpkg-dev
+  # sweeps on Slurm: the test cluster of scripts/slurm-cluster (sbatch, squeue, slurmctld, slurmd, munged)
+  slurm-wlm munge
 )
 
 # One dpkg-query for all packages keeps the already-installed case fast.
@@ -40,6 +42,13 @@ if [ -n "$todo" ]; then
   SUDO=""
   [ "$(id -u)" -ne 0 ] && SUDO="sudo"
   export DEBIAN_FRONTEND=noninteractive
+  # Without a service manager (containers, CI) the munge and slurm packages would start their daemons from
+  # their init scripts during the install; scripts/slurm-cluster starts its own, so forbid that for this install.
+  if [ ! -d /run/systemd/system ] && [ ! -e /usr/sbin/policy-rc.d ]; then
+    printf '#!/bin/sh\nexit 101\n' | $SUDO tee /usr/sbin/policy-rc.d >/dev/null
+    $SUDO chmod 0755 /usr/sbin/policy-rc.d
+    trap '$SUDO rm -f /usr/sbin/policy-rc.d' EXIT
+  fi
   # Package lists may be absent on a fresh image; refresh them once if the first install attempt cannot resolve.
   # shellcheck disable=SC2086
   if ! $SUDO apt-get install -y --no-install-recommends $todo; then
