@@ -1,6 +1,6 @@
 set(CMAKE_AUTOMOC ON)
 add_subdirectory(smoke)
-foreach(area core sim app widgets hardware)
+foreach(area core sim app widgets hardware slurm)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
