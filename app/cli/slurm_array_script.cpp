@@ -2,10 +2,28 @@
 
 #include <algorithm>
 #include <charconv>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
 namespace infosearch::app {
+
+std::vector<SlurmArrayJob> slurmArrayChunks(const SlurmArrayJob& job, std::size_t maxArraySize) {
+  if (maxArraySize == 0) throw std::invalid_argument("slurm array job: MaxArraySize must be at least 1");
+  std::map<std::size_t, SlurmArrayJob> chunks;
+  for (const std::size_t index : job.indices) {
+    const std::size_t base = index / maxArraySize * maxArraySize;
+    auto [it, added] = chunks.try_emplace(base, job);
+    if (added) {
+      it->second.indices.clear();
+      it->second.indexBase = base;
+    }
+    it->second.indices.push_back(index);
+  }
+  std::vector<SlurmArrayJob> out;
+  for (auto& [base, chunk] : chunks) out.push_back(std::move(chunk));
+  return out;
+}
 
 std::string slurmArraySpec(std::vector<std::size_t> indices) {
   std::sort(indices.begin(), indices.end());
@@ -98,13 +116,24 @@ std::string slurmArrayScript(const SlurmArrayJob& job) {
   }
   for (const std::string& option : job.extraArgs) checkOption(option, "--sbatch-arg");
 
+  std::vector<std::size_t> taskIds;
+  for (const std::size_t index : job.indices) {
+    if (index < job.indexBase) throw std::invalid_argument("slurm array job: run index below the array's base");
+    taskIds.push_back(index - job.indexBase);
+  }
   const std::filesystem::path slurmDir = job.sweepDir / "slurm";
   std::ostringstream s;
   s << "#!/bin/bash\n";
   s << "#SBATCH --job-name=" << job.jobName << '\n';
-  s << "#SBATCH --array=" << slurmArraySpec(job.indices) << '\n';
-  // One log per run index; appended so a cancelled task's log survives its resubmission.
-  s << "#SBATCH --output=" << (slurmDir / "task-%a.log").string() << '\n';
+  s << "#SBATCH --array=" << slurmArraySpec(taskIds) << '\n';
+  // One log per run index; appended so a cancelled task's log survives its resubmission. With a base, Slurm's %a
+  // is not the run index: Slurm's own lines go to a per-job file and the task redirects itself below.
+  if (job.indexBase == 0) {
+    s << "#SBATCH --output=" << (slurmDir / "task-%a.log").string() << '\n';
+  } else {
+    s << "#SBATCH --output=" << (slurmDir / ("slurm-%A_%a+" + std::to_string(job.indexBase) + ".log")).string()
+      << '\n';
+  }
   s << "#SBATCH --open-mode=append\n";
   s << "#SBATCH --chdir=" << job.sweepDir.string() << '\n';
   s << "#SBATCH --ntasks=1\n";
@@ -114,8 +143,14 @@ std::string slurmArrayScript(const SlurmArrayJob& job) {
   for (const std::string& option : job.extraArgs) s << "#SBATCH " << option << '\n';
   s << "# Written by infosearch-cli sweep --scheduler slurm: one array task per unfinished run of the sweep.\n";
   s << "# sweep-run is idempotent: a finished run does nothing, a half-finished one resumes.\n";
+  std::string index = "\"$SLURM_ARRAY_TASK_ID\"";
+  if (job.indexBase > 0) {
+    s << "index=$((" << job.indexBase << " + SLURM_ARRAY_TASK_ID))\n";
+    s << "exec >>" << shellQuote((slurmDir / "task-").string()) << "\"$index\".log 2>&1\n";
+    index = "\"$index\"";
+  }
   s << "exec " << shellQuote(job.executable.string()) << " sweep-run " << shellQuote(job.sweepDir.string())
-    << " --index \"$SLURM_ARRAY_TASK_ID\"";
+    << " --index " << index;
   for (const std::string& arg : job.runArgs) s << ' ' << shellQuote(arg);
   s << '\n';
   return s.str();

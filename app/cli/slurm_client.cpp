@@ -107,6 +107,26 @@ std::string SlurmClient::submit(const std::filesystem::path& script) {
   return parseJobId(result.out);
 }
 
+std::optional<std::size_t> SlurmClient::parseMaxArraySize(std::string_view configText) {
+  for (const std::string_view line : splitLines(configText)) {
+    const std::size_t equals = line.find('=');
+    if (equals == std::string_view::npos || trimmed(line.substr(0, equals)) != "MaxArraySize") continue;
+    std::size_t value = 0;
+    if (parseIndex(trimmed(line.substr(equals + 1)), value) && value > 0) return value;
+  }
+  return std::nullopt;
+}
+
+std::size_t SlurmClient::maxArraySize() {
+  constexpr std::size_t kSlurmDefault = 1001;
+  try {
+    const CommandResult result = runCommand("scontrol", {"show", "config"}, 60000);
+    if (result.exitCode == 0) return parseMaxArraySize(result.out).value_or(kSlurmDefault);
+  } catch (const std::runtime_error&) {
+  }
+  return kSlurmDefault;
+}
+
 std::vector<SlurmTaskState> SlurmClient::parseSqueue(std::string_view text, const std::set<std::string>& jobIds) {
   std::vector<SlurmTaskState> tasks;
   for (const std::string_view line : splitLines(text)) {

@@ -35,6 +35,13 @@ public:
   // cluster keeps no accounting (as the test cluster of scripts/slurm-cluster).
   static std::optional<std::vector<SlurmTaskState>> accountedTasks(const std::set<std::string>& jobIds);
 
+  // The cluster's MaxArraySize (task ids must stay below it) from `scontrol show config`; Slurm's default 1001
+  // when scontrol cannot say.
+  static std::size_t maxArraySize();
+
+  // The value of "MaxArraySize = N" in `scontrol show config` output; nullopt when absent.
+  static std::optional<std::size_t> parseMaxArraySize(std::string_view configText);
+
   // "12" or "12;cluster" (sbatch --parsable) → "12"; throws std::runtime_error when it is not a job id.
   static std::string parseJobId(std::string_view parsableOutput);
 

@@ -74,7 +74,11 @@ std::vector<SlurmJobRecord> SlurmJobsFile::load(const std::filesystem::path& swe
     const nlohmann::json& job = root["jobs"][i];
     const std::string at = where + "jobs[" + std::to_string(i) + "]";
     if (!job.is_object()) throw std::runtime_error(at + ": expected an object");
-    jobs.push_back({fieldString(job, "job_id", at), fieldString(job, "array", at),
+    const auto base = job.find("index_base");
+    if (base == job.end() || !base->is_number_unsigned()) {
+      throw std::runtime_error(at + ".index_base: expected an integer >= 0");
+    }
+    jobs.push_back({fieldString(job, "job_id", at), fieldString(job, "array", at), base->get<std::size_t>(),
                     fieldString(job, "submitted_at", at), fieldString(job, "script", at)});
   }
   return jobs;
@@ -85,6 +89,7 @@ void SlurmJobsFile::save(const std::filesystem::path& sweepDir, const std::vecto
   for (const SlurmJobRecord& job : jobs) {
     list.push_back({{"job_id", job.jobId},
                     {"array", job.array},
+                    {"index_base", job.indexBase},
                     {"submitted_at", job.submittedAt},
                     {"script", job.script}});
   }

@@ -12,7 +12,8 @@ namespace infosearch::app {
 
 struct SlurmJobRecord {
   std::string jobId;                 // as `sbatch --parsable` printed it, without a ";cluster" suffix
-  std::string array;                 // the --array list, e.g. "0-3,5"
+  std::string array;                 // the --array list of task ids, e.g. "0-3,5"
+  std::size_t indexBase = 0;         // run index = index_base + task id (slurm_array_script.h)
   std::string submittedAt;           // UTC, ISO 8601
   std::string script;                // file name in DIR/slurm/
 };

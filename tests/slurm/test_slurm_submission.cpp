@@ -65,6 +65,35 @@ private slots:
     QCOMPARE(slurmArrayScript(job), expected);
   }
 
+  void bigSweepsSplitBelowMaxArraySize() {
+    SlurmArrayJob job;
+    job.executable = "/bin/cli";
+    job.sweepDir = "/s";
+    job.indices = {2500, 3, 999, 1000, 1001};
+    const std::vector<SlurmArrayJob> chunks = slurmArrayChunks(job, 1000);
+    QCOMPARE(chunks.size(), std::size_t(3));
+    QCOMPARE(chunks[0].indexBase, std::size_t(0));
+    QCOMPARE(chunks[0].indices, (std::vector<std::size_t>{3, 999}));
+    QCOMPARE(chunks[1].indexBase, std::size_t(1000));
+    QCOMPARE(chunks[1].indices, (std::vector<std::size_t>{1000, 1001}));
+    QCOMPARE(chunks[2].indexBase, std::size_t(2000));
+    const std::string expected =
+        "#!/bin/bash\n"
+        "#SBATCH --job-name=infosearch-sweep\n"
+        "#SBATCH --array=0-1\n"
+        "#SBATCH --output=/s/slurm/slurm-%A_%a+1000.log\n"
+        "#SBATCH --open-mode=append\n"
+        "#SBATCH --chdir=/s\n"
+        "#SBATCH --ntasks=1\n"
+        "#SBATCH --cpus-per-task=1\n"
+        "# Written by infosearch-cli sweep --scheduler slurm: one array task per unfinished run of the sweep.\n"
+        "# sweep-run is idempotent: a finished run does nothing, a half-finished one resumes.\n"
+        "index=$((1000 + SLURM_ARRAY_TASK_ID))\n"
+        "exec >>'/s/slurm/task-'\"$index\".log 2>&1\n"
+        "exec '/bin/cli' sweep-run '/s' --index \"$index\"\n";
+    QCOMPARE(slurmArrayScript(chunks[1]), expected);
+  }
+
   void scriptRejectsWhatSbatchWouldMisread() {
     SlurmArrayJob job;
     job.executable = "/bin/cli";
@@ -97,6 +126,13 @@ private slots:
     QCOMPARE(SlurmClient::parseJobId("77;cluster2\n"), std::string("77"));
     QVERIFY_THROWS_EXCEPTION(std::runtime_error, SlurmClient::parseJobId("Submitted batch job 5"));
     QVERIFY_THROWS_EXCEPTION(std::runtime_error, SlurmClient::parseJobId(""));
+  }
+
+  void maxArraySizeFromScontrol() {
+    const std::string text = "Configuration data as of 2026-12-13T21:40:00\nMailProg                = /bin/mail\n"
+                             "MaxArraySize            = 40001\nMaxJobCount             = 10000\n";
+    QCOMPARE(SlurmClient::parseMaxArraySize(text), std::optional<std::size_t>(40001));
+    QCOMPARE(SlurmClient::parseMaxArraySize("MaxJobCount = 5\n"), std::optional<std::size_t>());
   }
 
   void squeueLinesOfOurJobsOnly() {
@@ -136,13 +172,15 @@ private slots:
     const std::filesystem::path sweep = dir.path().toStdString();
     QVERIFY(SlurmJobsFile::load(sweep).empty());
     std::filesystem::create_directories(sweep / "slurm");
-    const std::vector<SlurmJobRecord> jobs = {{"12", "0-3", "2026-12-13T21:00:00Z", "sweep.sbatch"},
-                                              {"15", "2", "2026-12-13T21:05:00Z", "sweep.sbatch"}};
+    const std::vector<SlurmJobRecord> jobs = {{"12", "0-3", 0, "2026-12-13T21:00:00Z", "sweep.sbatch"},
+                                              {"15", "2", 1000, "2026-12-13T21:05:00Z", "sweep-1000.sbatch"}};
     SlurmJobsFile::save(sweep, jobs);
     const auto back = SlurmJobsFile::load(sweep);
     QCOMPARE(back.size(), std::size_t(2));
     QCOMPARE(back[1].jobId, std::string("15"));
     QCOMPARE(back[1].array, std::string("2"));
+    QCOMPARE(back[1].indexBase, std::size_t(1000));
+    QCOMPARE(back[1].script, std::string("sweep-1000.sbatch"));
     QCOMPARE(back[0].submittedAt, std::string("2026-12-13T21:00:00Z"));
     QVERIFY(!std::filesystem::exists(sweep / "slurm" / "jobs.json.tmp"));
   }
@@ -152,7 +190,7 @@ private slots:
     const std::filesystem::path sweep = dir.path().toStdString();
     std::filesystem::create_directories(sweep / "slurm");
     const std::filesystem::path file = SlurmJobsFile::pathIn(sweep);
-    std::ofstream(file) << R"({"format": 1, "jobs": [{"job_id": 12, "array": "0", "submitted_at": "", "script": ""}]})";
+    std::ofstream(file) << R"({"format": 1, "jobs": [{"job_id": 12, "array": "0", "index_base": 0, "submitted_at": "", "script": ""}]})";
     try {
       SlurmJobsFile::load(sweep);
       QFAIL("no exception");
