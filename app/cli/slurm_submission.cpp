@@ -57,7 +57,7 @@ std::set<std::size_t> SlurmSubmission::activeRuns(const std::filesystem::path& s
 
 std::vector<SlurmJobRecord> SlurmSubmission::submit(const std::filesystem::path& sweepDir,
                                                     const std::vector<std::size_t>& unfinished,
-                                                    const SlurmSubmitOptions& options, std::ostream& out) {
+                                                    const SlurmArrayOptions& options, std::ostream& out) {
   const std::filesystem::path slurmDir = sweepDir / "slurm";
   std::filesystem::create_directories(slurmDir);
   std::vector<SlurmJobRecord> jobs = SlurmJobsFile::load(sweepDir);

@@ -16,7 +16,7 @@
 
 namespace infosearch::app {
 
-struct SlurmSubmitOptions {
+struct SlurmArrayOptions {
   std::filesystem::path executable;    // absolute path of the running infosearch-cli
   int cpusPerTask = 1;                 // --threads-per-run
   std::string partition;               // --partition
@@ -34,7 +34,7 @@ public:
   // (sbatch missing or refusing, with its stderr) and std::invalid_argument (bad --sbatch-arg etc.).
   static std::vector<SlurmJobRecord> submit(const std::filesystem::path& sweepDir,
                                             const std::vector<std::size_t>& unfinished,
-                                            const SlurmSubmitOptions& options, std::ostream& out);
+                                            const SlurmArrayOptions& options, std::ostream& out);
 
   // The run indices that this sweep's jobs still have pending or running.
   static std::set<std::size_t> activeRuns(const std::filesystem::path& sweepDir);

@@ -25,6 +25,10 @@ step() { echo "--- $* ($(( $(date +%s) - start_time )) s)"; }
 
 step "starting the cluster in $state"
 "$cluster" start "$state" || fail "the test cluster did not start (reason above)"
+ctld=$(cat "$state/run/slurmctld.pid")
+"$cluster" start "$state" >/dev/null || fail "a second start of a running cluster failed"
+[ "$(cat "$state/run/slurmctld.pid")" = "$ctld" ] || fail "a second start restarted slurmctld"
+"$cluster" status "$state" | grep -q ': up' || fail "status does not say up"
 export SLURM_CONF=$state/slurm.conf
 
 # 2 strategies x 2 seeds on a 20x20 grid, evaluated at trials 1..4, then every 4 up to 12.
