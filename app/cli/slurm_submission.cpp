@@ -36,6 +36,24 @@ std::size_t runIndexOf(const SlurmTaskState& task, const std::vector<SlurmJobRec
   return task.index;
 }
 
+std::string plural(std::size_t count, const std::string& word) {
+  return std::to_string(count) + " " + word + (count == 1 ? "" : "s");
+}
+
+// "runs 0-3", or "runs 1004-1005 (tasks 4-5)" for an array past MaxArraySize.
+std::string runsText(const SlurmJobRecord& job) {
+  std::vector<std::size_t> runs;
+  try {
+    runs = parseSlurmArraySpec(job.array);
+  } catch (const std::invalid_argument&) {
+    return "tasks " + job.array;
+  }
+  for (std::size_t& index : runs) index += job.indexBase;
+  std::string text = (runs.size() == 1 ? "run " : "runs ") + slurmArraySpec(runs);
+  if (job.indexBase > 0) text += " (tasks " + job.array + ")";
+  return text;
+}
+
 void writeScript(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::trunc);
   out << text;
@@ -75,7 +93,7 @@ std::vector<SlurmJobRecord> SlurmSubmission::submit(const std::filesystem::path&
     if (!active.count(index)) job.indices.push_back(index);
   }
   if (job.indices.empty()) {
-    out << "slurm: nothing to submit (" << active.size() << " runs still queued or running)\n";
+    out << "slurm: nothing to submit (" << plural(active.size(), "run") << " still queued or running)\n";
     return {};
   }
   slurmArrayScript(job);  // checks the options before anything is written
@@ -91,9 +109,8 @@ std::vector<SlurmJobRecord> SlurmSubmission::submit(const std::filesystem::path&
     jobs.push_back(record);
     SlurmJobsFile::save(sweepDir, jobs);
     submitted.push_back(record);
-    out << "slurm: submitted job " << record.jobId << " (" << chunk.indices.size() << " runs, array "
-        << record.array << (chunk.indexBase ? " + " + std::to_string(chunk.indexBase) : std::string()) << ")";
-    if (!active.empty()) out << "; " << active.size() << " runs still queued from earlier jobs";
+    out << "slurm: submitted job " << record.jobId << " (" << runsText(record) << ")";
+    if (!active.empty()) out << "; " << plural(active.size(), "run") << " still queued from earlier jobs";
     out << "\n";
   }
   return submitted;
@@ -157,9 +174,7 @@ std::vector<std::string> SlurmSubmission::statusLines(const std::filesystem::pat
       count = parseSlurmArraySpec(job.array).size();
     } catch (const std::invalid_argument&) {
     }
-    std::string line = "slurm job " + job.jobId + " (submitted " + job.submittedAt + ", " + std::to_string(count) +
-                       " tasks, array " + job.array +
-                       (job.indexBase ? " + " + std::to_string(job.indexBase) : std::string()) +
+    std::string line = "slurm job " + job.jobId + " (submitted " + job.submittedAt + ", " + runsText(job) +
                        "): " + (mine.empty() ? std::string() : slurmStateCounts(mine));
     if (mine.size() < count) {
       line += std::string(mine.empty() ? "" : ", ") + std::to_string(count - mine.size()) + " left the queue";
