@@ -52,6 +52,7 @@ int runSweep(const QStringList& args) {
   verb.addValue("jobs", "Runs at a time, each in its own worker process (default 1).", "N", "1");
   verb.addValue("threads-per-run", "Test-set evaluation threads of each run (default 1).", "T", "1");
   verb.addValue("scheduler", "local (default): worker processes here; slurm: submit to Slurm.", "NAME", "local");
+  addSlurmFlags(verb);  // --partition, --time, --sbatch-arg, --wait (sweep_slurm.h)
   verb.addValue("status", "Print how far the sweep in DIR has got, and nothing else.", "DIR");
   verb.addFlag("quiet", "Print nothing but errors and the final line.");
   if (!verb.parse(args)) return kExitOk;
@@ -61,6 +62,7 @@ int runSweep(const QStringList& args) {
   if (scheduler != "local" && scheduler != "slurm") {
     throw UsageError("--scheduler: expected local or slurm, got '" + scheduler.toStdString() + "'");
   }
+  const SlurmSubmitOptions slurmOptions = slurmSubmitOptionsFrom(verb, scheduler == "slurm");
   const int jobs = static_cast<int>(verb.integerValue("jobs", 1));
   const int threadsPerRun = static_cast<int>(verb.integerValue("threads-per-run", 1));
   const fs::path dir = fs::absolute(verb.requiredValue("out").toStdString());
@@ -90,7 +92,7 @@ int runSweep(const QStringList& args) {
   }
 
   if (scheduler == "slurm") {
-    SlurmSubmitOptions options;
+    SlurmSubmitOptions options = slurmOptions;
     options.threadsPerRun = threadsPerRun;
     options.quiet = verb.isSet("quiet");
     return submitSweepToSlurm(plan, dir, options);

@@ -1,5 +1,5 @@
-// The Slurm side of `infosearch-cli sweep` (helper "slurm" implements it; docs/sessions.md "Sweep directory"):
-// submitting a sweep's runs as a Slurm array, and a status line about DIR/slurm/ for `sweep --status`.
+// The Slurm side of `infosearch-cli sweep` (docs/sessions.md "Running a sweep on Slurm"): submitting a sweep's
+// unfinished runs as a Slurm array job (optionally waiting for it), and the Slurm lines of `sweep --status`.
 #pragma once
 
 #include "sweep_plan.h"
@@ -7,20 +7,35 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace infosearch::app {
 
+class VerbParser;
+
 // What `sweep --scheduler slurm` passes on besides the plan.
 struct SlurmSubmitOptions {
-  int threadsPerRun = 1;
+  int threadsPerRun = 1;                // also the array tasks' --cpus-per-task
   bool quiet = false;
+  bool wait = false;                    // --wait: block until the array finishes, then write summary.csv
+  std::string partition;                // --partition
+  std::string timeLimit;                // --time
+  std::vector<std::string> sbatchArgs;  // --sbatch-arg (repeatable)
 };
 
-// One line about the sweep's Slurm jobs (DIR/slurm/), or nullopt when there is nothing to say.
+// Declares --partition, --time, --sbatch-arg and --wait on `sweep`.
+void addSlurmFlags(VerbParser& verb);
+
+// Reads them; throws UsageError when one is given without --scheduler slurm.
+SlurmSubmitOptions slurmSubmitOptionsFrom(VerbParser& verb, bool slurmScheduler);
+
+// The Slurm lines of `sweep --status` (one per submitted job, plus unfinished runs no job still holds), or
+// nullopt when the sweep was never submitted.
 std::optional<std::string> slurmStatusLine(const std::filesystem::path& dir);
 
-// Submits every unfinished run of the plan in `dir` (sweep.json already written) as `sweep-run DIR --index K`
-// tasks; returns the CLI exit status (0 submitted).
+// Submits every unfinished run of the plan in `dir` (sweep.json already written) that no earlier job of the sweep
+// still holds, as `sweep-run DIR --index K` array tasks; with `wait`, blocks until they end and writes
+// summary.csv. Returns the CLI exit status (0 submitted, or with `wait` every run finished).
 int submitSweepToSlurm(const SweepPlan& plan, const std::filesystem::path& dir, const SlurmSubmitOptions& options);
 
 }  // namespace infosearch::app

@@ -10,6 +10,7 @@ cluster=$2
 start_time=$(date +%s)
 # A short path: munge's socket lives under it (Unix socket paths are limited to 108 bytes).
 work=$(mktemp -d /tmp/infosearch-slurm-XXXXXX)
+chmod 0755 "$work"  # munged (user munge) must reach its socket inside
 state=$work/cluster
 
 cleanup() {
@@ -65,12 +66,17 @@ job=$(job_ids "$work/cancel")
 [ "$(task_state "$job" 3)" = PENDING ] || fail "task 3 of held job $job is not pending"
 scancel "${job}_3"
 scontrol release "$job"
+# Cancel run r0000 as soon as its log has a trial (within 30 s); a run that ends first is fine as well.
+log0=$work/cancel/runs/r0000/trials.jsonl
 for _ in $(seq 1 300); do
-  st=$(task_state "$job" 0)
-  [ "$st" != PENDING ] && break
+  [ -s "$log0" ] && break
   sleep 0.1
 done
 scancel "${job}_0"
+echo "cancelled task 0 with $( (cat "$log0" 2>/dev/null || true) | wc -l) trials logged"
+for _ in $(seq 1 100); do
+  case "$(task_state "$job" 0)" in PENDING|RUNNING|COMPLETING) sleep 0.1 ;; *) break ;; esac
+done
 status=$("$cli" sweep --status "$work/cancel") || fail "sweep --status failed"
 echo "$status"
 grep -q "slurm job $job" <<<"$status" || fail "sweep --status does not mention job $job"
