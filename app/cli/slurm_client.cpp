@@ -53,13 +53,6 @@ std::string trimmed(std::string_view text) {
   return std::string(text);
 }
 
-// The command's stderr on one line, for an error message.
-std::string oneLine(const std::string& text) {
-  std::string out = trimmed(text);
-  std::replace(out.begin(), out.end(), '\n', ' ');
-  return out.empty() ? std::string("(no message)") : out;
-}
-
 std::vector<std::string_view> splitLines(std::string_view text) {
   std::vector<std::string_view> lines;
   while (!text.empty()) {
@@ -70,6 +63,16 @@ std::vector<std::string_view> splitLines(std::string_view text) {
     text.remove_prefix(end + 1);
   }
   return lines;
+}
+
+// The command's stderr on one line ("; " between its lines), for an error message.
+std::string oneLine(const std::string& text) {
+  std::string out;
+  for (const std::string_view line : splitLines(text)) {
+    const std::string piece = trimmed(line);
+    if (!piece.empty()) out += (out.empty() ? "" : "; ") + piece;
+  }
+  return out.empty() ? std::string("(no message)") : out;
 }
 
 bool parseIndex(std::string_view text, std::size_t& value) {
