@@ -108,6 +108,17 @@ std::string slurmArrayScript(const SlurmArrayJob& job) {
   if (!job.sweepDir.is_absolute()) {
     throw std::invalid_argument("slurm array job: sweep folder must be absolute, got '" + job.sweepDir.string() + "'");
   }
+  // #SBATCH lines take a double-quoted value (so folders may hold spaces), but nothing can escape a quote there.
+  for (const std::filesystem::path& path : {job.sweepDir, job.executable}) {
+    if (path.string().find_first_of("\"\n\r") != std::string::npos) {
+      throw std::invalid_argument("slurm array job: '" + path.string() + "' holds a quote or line break, which an "
+                                  "sbatch script cannot carry; use another folder");
+    }
+  }
+  if (job.sweepDir.string().find('%') != std::string::npos) {
+    throw std::invalid_argument("slurm array job: '" + job.sweepDir.string() + "' holds a '%', which sbatch reads "
+                                "as a file name pattern; use another folder");
+  }
   if (job.cpusPerTask < 1) throw std::invalid_argument("slurm array job: cpus per task must be at least 1");
   for (const std::string& text : {job.jobName, job.partition, job.timeLimit}) {
     if (text.find_first_of(" \t\n\r") != std::string::npos) {
@@ -129,13 +140,13 @@ std::string slurmArrayScript(const SlurmArrayJob& job) {
   // One log per run index; appended so a cancelled task's log survives its resubmission. With a base, Slurm's %a
   // is not the run index: Slurm's own lines go to a per-job file and the task redirects itself below.
   if (job.indexBase == 0) {
-    s << "#SBATCH --output=" << (slurmDir / "task-%a.log").string() << '\n';
+    s << "#SBATCH --output=\"" << (slurmDir / "task-%a.log").string() << "\"\n";
   } else {
-    s << "#SBATCH --output=" << (slurmDir / ("slurm-%A_%a+" + std::to_string(job.indexBase) + ".log")).string()
-      << '\n';
+    s << "#SBATCH --output=\"" << (slurmDir / ("slurm-%A_%a+" + std::to_string(job.indexBase) + ".log")).string()
+      << "\"\n";
   }
   s << "#SBATCH --open-mode=append\n";
-  s << "#SBATCH --chdir=" << job.sweepDir.string() << '\n';
+  s << "#SBATCH --chdir=\"" << job.sweepDir.string() << "\"\n";
   s << "#SBATCH --ntasks=1\n";
   s << "#SBATCH --cpus-per-task=" << job.cpusPerTask << '\n';
   if (!job.partition.empty()) s << "#SBATCH --partition=" << job.partition << '\n';

@@ -49,9 +49,9 @@ private slots:
         "#!/bin/bash\n"
         "#SBATCH --job-name=infosearch-sweep\n"
         "#SBATCH --array=0-2,4\n"
-        "#SBATCH --output=/data/my sweep/slurm/task-%a.log\n"
+        "#SBATCH --output=\"/data/my sweep/slurm/task-%a.log\"\n"
         "#SBATCH --open-mode=append\n"
-        "#SBATCH --chdir=/data/my sweep\n"
+        "#SBATCH --chdir=\"/data/my sweep\"\n"
         "#SBATCH --ntasks=1\n"
         "#SBATCH --cpus-per-task=3\n"
         "#SBATCH --partition=short\n"
@@ -81,9 +81,9 @@ private slots:
         "#!/bin/bash\n"
         "#SBATCH --job-name=infosearch-sweep\n"
         "#SBATCH --array=0-1\n"
-        "#SBATCH --output=/s/slurm/slurm-%A_%a+1000.log\n"
+        "#SBATCH --output=\"/s/slurm/slurm-%A_%a+1000.log\"\n"
         "#SBATCH --open-mode=append\n"
-        "#SBATCH --chdir=/s\n"
+        "#SBATCH --chdir=\"/s\"\n"
         "#SBATCH --ntasks=1\n"
         "#SBATCH --cpus-per-task=1\n"
         "# Written by infosearch-cli sweep --scheduler slurm: one array task per unfinished run of the sweep.\n"
@@ -106,6 +106,8 @@ private slots:
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, slurmArrayScript(job));
     job.extraArgs = {};
     job.sweepDir = "relative";
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, slurmArrayScript(job));
+    job.sweepDir = "/s/a\"b";
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, slurmArrayScript(job));
     job.sweepDir = "/s";
     job.partition = "a b";

@@ -47,16 +47,16 @@ step "local sweep"
 [ -s "$work/local/summary.csv" ] || fail "local sweep wrote no summary.csv"
 
 step "slurm sweep with --wait"
-"$cli" sweep "${plan[@]}" --scheduler slurm --wait --out "$work/slurm" || fail "slurm sweep --wait failed"
-[ -s "$work/slurm/slurm/sweep.sbatch" ] || fail "no slurm/sweep.sbatch"
-grep -q -- '--array=0-3$' "$work/slurm/slurm/sweep.sbatch" || fail "sweep.sbatch lacks --array=0-3"
-[ "$(job_ids "$work/slurm" | wc -l)" -eq 1 ] || fail "jobs.json should hold one job"
-for k in 0 1 2 3; do [ -s "$work/slurm/slurm/task-$k.log" ] || fail "no task log task-$k.log"; done
-cmp "$work/local/summary.csv" "$work/slurm/summary.csv" || fail "summary.csv differs between local and slurm"
+"$cli" sweep "${plan[@]}" --scheduler slurm --wait --out "$work/on slurm" || fail "slurm sweep --wait failed"
+[ -s "$work/on slurm/slurm/sweep.sbatch" ] || fail "no slurm/sweep.sbatch"
+grep -q -- '--array=0-3$' "$work/on slurm/slurm/sweep.sbatch" || fail "sweep.sbatch lacks --array=0-3"
+[ "$(job_ids "$work/on slurm" | wc -l)" -eq 1 ] || fail "jobs.json should hold one job"
+for k in 0 1 2 3; do [ -s "$work/on slurm/slurm/task-$k.log" ] || fail "no task log task-$k.log"; done
+cmp "$work/local/summary.csv" "$work/on slurm/summary.csv" || fail "summary.csv differs between local and slurm"
 
 step "resubmitting a finished sweep submits nothing"
-out=$("$cli" sweep --scheduler slurm --out "$work/slurm" 2>&1) || fail "resubmitting a finished sweep failed: $out"
-[ "$(job_ids "$work/slurm" | wc -l)" -eq 1 ] || fail "a finished sweep was submitted again: $out"
+out=$("$cli" sweep --scheduler slurm --out "$work/on slurm" 2>&1) || fail "resubmitting a finished sweep failed: $out"
+[ "$(job_ids "$work/on slurm" | wc -l)" -eq 1 ] || fail "a finished sweep was submitted again: $out"
 
 step "slurm sweep, held: cancel task 3 while pending and task 0 once running"
 "$cli" sweep "${plan[@]}" --scheduler slurm --sbatch-arg=--hold --out "$work/cancel" \
