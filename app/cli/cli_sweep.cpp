@@ -5,6 +5,7 @@
 #include "cli_error.h"
 #include "cli_verbs.h"
 #include "environment_flags.h"
+#include "outcome_tables.h"
 #include "sweep_flags.h"
 #include "sweep_local.h"
 #include "sweep_plan.h"
@@ -15,6 +16,7 @@
 
 #include <QTextStream>
 
+#include <algorithm>
 #include <filesystem>
 
 namespace infosearch::app {
@@ -75,6 +77,7 @@ int runSweep(const QStringList& args) {
     plan = sweepPlanFromFlags(verb);
     // The environment must exist and accept the options before anything is written.
     (void)createEnvironment(EnvironmentChoice{plan.environment, plan.environmentOptions});
+    if (!verb.isSet("live")) plan.outcomeTable = sweepTablePath(dir, plan.environment).string();
     if (existing) {
       const SweepPlan onDisk = loadPlanOrUsage(dir);
       checkSameSweepPlan(onDisk, plan, dir);
@@ -93,6 +96,12 @@ int runSweep(const QStringList& args) {
     }
   }
 
+  // Every run answers from the table (built once here, kept when it is already there), so the runs' trials and
+  // evaluations are lookups with the simulation's exact outcomes.
+  if (plan.outcomeTable) {
+    (void)ensureOutcomeTable(EnvironmentChoice{plan.environment, plan.environmentOptions}, *plan.outcomeTable,
+                             std::max(2, jobs * threadsPerRun), false, verb.isSet("quiet"));
+  }
   if (scheduler == "slurm") {
     SlurmSubmitOptions options = slurmOptions;
     options.threadsPerRun = threadsPerRun;
@@ -104,16 +113,23 @@ int runSweep(const QStringList& args) {
   options.threadsPerRun = threadsPerRun;
   options.mode = ProgressReporter::detectMode(verb.isSet("quiet"));
   const LocalSweepResult result = runSweepLocally(plan, dir, options);
-  const std::size_t rows = writeSweepSummary(plan, dir);
+  // A run whose log cannot be read has already been reported by its worker: the final line says why no summary.
+  QString summary;
+  try {
+    summary = QString("%1 (%2 rows)")
+                  .arg(QString::fromStdString((dir / "summary.csv").string()))
+                  .arg(writeSweepSummary(plan, dir));
+  } catch (const std::exception& error) {
+    summary = QString("no summary: %1").arg(error.what());
+  }
   QTextStream out(stdout);
-  out << QString("sweep %1: %2/%3 runs finished (%4 in this call), %5 failed; %6 (%7 rows)\n")
+  out << QString("sweep %1: %2/%3 runs finished (%4 in this call), %5 failed; %6\n")
              .arg(QString::fromStdString(dir.string()))
              .arg(result.finished)
              .arg(plan.runs.size())
              .arg(result.ranNow)
              .arg(result.failed)
-             .arg(QString::fromStdString((dir / "summary.csv").string()))
-             .arg(rows);
+             .arg(summary);
   out.flush();
   if (result.interrupted) {
     QTextStream(stderr) << "infosearch-cli sweep: interrupted; every finished trial is logged — run the same "
