@@ -58,15 +58,16 @@ step "resubmitting a finished sweep submits nothing"
 out=$("$cli" sweep --scheduler slurm --out "$work/on slurm" 2>&1) || fail "resubmitting a finished sweep failed: $out"
 [ "$(job_ids "$work/on slurm" | wc -l)" -eq 1 ] || fail "a finished sweep was submitted again: $out"
 
-step "slurm sweep, held: cancel task 3 while pending and task 0 once running"
-"$cli" sweep "${plan[@]}" --scheduler slurm --sbatch-arg=--hold --out "$work/cancel" \
+step "slurm sweep (live), held: cancel task 3 while pending and task 0 once running"
+# --live: simulated runs take seconds, long enough to cancel one mid-run; their outcomes equal the table's.
+"$cli" sweep "${plan[@]}" --live --scheduler slurm --sbatch-arg=--hold --out "$work/cancel" \
   || fail "held slurm sweep failed"
 job=$(job_ids "$work/cancel")
 [ -n "$job" ] || fail "no job id in $work/cancel/slurm/jobs.json"
 [ "$(task_state "$job" 3)" = PENDING ] || fail "task 3 of held job $job is not pending"
 scancel "${job}_3"
 scontrol release "$job"
-# Cancel run r0000 as soon as its log has a trial (within 30 s); a run that ends first is fine as well.
+# Cancel run r0000 as soon as its log has a trial (within 30 s).
 log0=$work/cancel/runs/r0000/trials.jsonl
 for _ in $(seq 1 300); do
   [ -s "$log0" ] && break
@@ -80,6 +81,7 @@ done
 status=$("$cli" sweep --status "$work/cancel") || fail "sweep --status failed"
 echo "$status"
 grep -q "slurm job $job" <<<"$status" || fail "sweep --status does not mention job $job"
+grep -q "^  r0000: " <<<"$status" || fail "run r0000 is not partial after its task was cancelled mid-run"
 [ -e "$work/cancel/runs/r0003/trials.jsonl" ] && [ -s "$work/cancel/runs/r0003/trials.jsonl" ] \
   && fail "run r0003 started although its task was cancelled while pending"
 
