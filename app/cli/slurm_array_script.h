@@ -1,5 +1,5 @@
 // The sbatch script of a sweep's Slurm array job: one array task per run still to do, each running
-// `infosearch-cli sweep-run DIR --index $SLURM_ARRAY_TASK_ID` (docs/sessions.md "Running a sweep on Slurm").
+// `infosearch-cli sweep-run DIR --index $SLURM_ARRAY_TASK_ID` (docs/sweeps.md "Running a sweep on Slurm").
 #pragma once
 
 #include <cstddef>

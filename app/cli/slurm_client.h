@@ -1,5 +1,5 @@
 // The Slurm client commands a sweep uses (sbatch, squeue, sacct), run as child processes, and the parsing of
-// their output. Errors carry the command's own stderr (docs/sessions.md "Running a sweep on Slurm").
+// their output. Errors carry the command's own stderr (docs/sweeps.md "Running a sweep on Slurm").
 #pragma once
 
 #include <cstddef>

@@ -1,6 +1,6 @@
 // DIR/slurm/jobs.json: every Slurm array job a sweep submitted, oldest first, so `sweep --status` and
 // `--wait` know which jobs are the sweep's and a resubmission leaves out runs still queued
-// (docs/sessions.md "Running a sweep on Slurm").
+// (docs/sweeps.md "Running a sweep on Slurm").
 #pragma once
 
 #include <cstddef>

@@ -1,6 +1,6 @@
 // Submitting a sweep's unfinished runs as Slurm array jobs, waiting for them, and describing them for
 // `sweep --status`; independent of how the sweep decides which runs are finished (sweep_slurm.cpp does that).
-// See docs/sessions.md "Running a sweep on Slurm".
+// See docs/sweeps.md "Running a sweep on Slurm".
 #pragma once
 
 #include "slurm_client.h"

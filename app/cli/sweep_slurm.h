@@ -1,4 +1,4 @@
-// The Slurm side of `infosearch-cli sweep` (docs/sessions.md "Running a sweep on Slurm"): submitting a sweep's
+// The Slurm side of `infosearch-cli sweep` (docs/sweeps.md "Running a sweep on Slurm"): submitting a sweep's
 // unfinished runs as a Slurm array job (optionally waiting for it), and the Slurm lines of `sweep --status`.
 #pragma once
 

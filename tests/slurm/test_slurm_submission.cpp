@@ -1,5 +1,5 @@
 // The pieces of `sweep --scheduler slurm` that need no cluster: the --array list, the sbatch script,
-// squeue/sacct parsing and DIR/slurm/jobs.json (docs/sessions.md "Running a sweep on Slurm").
+// squeue/sacct parsing and DIR/slurm/jobs.json (docs/sweeps.md "Running a sweep on Slurm").
 #include "slurm_array_script.h"
 #include "slurm_client.h"
 #include "slurm_jobs_file.h"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A sweep run locally and through a real one-node Slurm cluster (scripts/slurm-cluster) gives byte-identical
 # summary.csv files, also when array tasks are cancelled (pending and running) and the sweep is resubmitted.
-# Fails, never skips, when the cluster cannot start. docs/sessions.md "Running a sweep on Slurm".
+# Fails, never skips, when the cluster cannot start. docs/sweeps.md "Running a sweep on Slurm".
 # usage: test_sweep_on_cluster.sh INFOSEARCH_CLI SLURM_CLUSTER_SCRIPT
 set -euo pipefail
 
