@@ -45,7 +45,6 @@ int runRunTrial(const QStringList& args) {
   verb.addValue("env-file", "A user's MuJoCo striker model instead of --env.", "FILE.xml");
   verb.addValue("params", "Comma-separated parameter values, or - for stdin.", "V1,V2,...");
   verb.addValue("target", "Target to show in the scene: angle,distance.", "A,L");
-  verb.addFlag("json", "Print JSON (the default and only format; accepted for clarity).");
   if (!verb.parse(args)) return kExitOk;
   EnvironmentChoice choice = environmentChoiceFromFlags(verb.value("env").toStdString(), verb.value("env-file").toStdString());
   std::optional<core::Target> target;

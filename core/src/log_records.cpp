@@ -53,7 +53,7 @@ nlohmann::json trialToJson(const TrialRecord& record, const ParameterSpace& spac
       line["distance"] = outcome.distance;
       break;
     case Outcome::Kind::Failure:
-      if (outcome.reason.empty() || outcome.reason == kSuccess || outcome.reason == failure::kUnknown) {
+      if (outcome.reason.empty() || outcome.reason == kSuccess || outcome.reason == unknown::kUnknown) {
         throw std::invalid_argument("failure reason \"" + outcome.reason +
                                     "\" would not read back as a failure (use a non-empty word other than "
                                     "\"success\" and \"unknown\")");
@@ -61,9 +61,9 @@ nlohmann::json trialToJson(const TrialRecord& record, const ParameterSpace& spac
       line["status"] = outcome.reason;
       break;
     case Outcome::Kind::Unknown:
-      line["status"] = failure::kUnknown;
+      line["status"] = unknown::kUnknown;
       // status alone would lose why the result is unknown (link lost, aborted, repeat).
-      line["reason"] = outcome.reason.empty() ? std::string(failure::kUnknown) : outcome.reason;
+      line["reason"] = outcome.reason.empty() ? std::string(unknown::kUnknown) : outcome.reason;
       break;
   }
   line["extras"] = outcome.extras.is_null() ? nlohmann::json::object() : outcome.extras;
@@ -99,8 +99,8 @@ TrialRecord trialFromJson(const nlohmann::json& json, const ParameterSpace& spac
     const double angle = reader.requiredNumber("angle", NumberRule::Finite);
     const double distance = reader.requiredNumber("distance", NumberRule::Finite);
     record.outcome = Outcome::success(angle, distance);
-  } else if (status == failure::kUnknown) {
-    record.outcome = Outcome::unknown(reader.string("reason", std::string(failure::kUnknown), false));
+  } else if (status == unknown::kUnknown) {
+    record.outcome = Outcome::unknown(reader.string("reason", std::string(unknown::kUnknown), false));
   } else {
     record.outcome = Outcome::failure(status);
   }

@@ -13,14 +13,6 @@ bool positiveFinite(double v) {
 }
 }  // namespace
 
-std::vector<double> uncertaintyFromVariance(std::span<const double> variance, UncertaintyMeasure measure) {
-  std::vector<double> out(variance.begin(), variance.end());
-  if (measure == UncertaintyMeasure::StandardDeviation) {
-    for (double& v : out) v = std::sqrt(std::max(v, 0.0));
-  }
-  return out;
-}
-
 double untriedMass(std::span<const double> scores, std::span<const unsigned char> tried) {
   double sum = 0.0;
   for (std::size_t i = 0; i < scores.size(); ++i) {

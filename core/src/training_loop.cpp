@@ -47,7 +47,7 @@ TrainingResult TrainingLoop::run(const TrainingOptions& options, TrainingObserve
     m_session.appendTrial(record);
     ++result.steps;
     if (observer != nullptr) observer->trialRecorded(record, m_learner);
-    if (record.outcome.isUnknown() && record.outcome.reason == failure::kAborted) {
+    if (record.outcome.isUnknown() && record.outcome.reason == unknown::kAborted) {
       result.end = TrainingResult::End::Aborted;
       break;
     }

@@ -161,7 +161,7 @@ core::Outcome StrikerEnvironment::run(std::span<const double> parameters, const 
     throw std::invalid_argument(m_name + ": " + std::to_string(parameters.size()) + " parameters given, expected " +
                                 std::to_string(joints));
   }
-  if (abortRequested()) return core::Outcome::unknown(core::failure::kAborted, {{"step", 0}});
+  if (abortRequested()) return core::Outcome::unknown(core::unknown::kAborted, {{"step", 0}});
 
   // The borrowed mjData goes back to the pool on every path out, including MuJoCo errors (exceptions).
   std::unique_ptr<mjData, std::function<void(mjData*)>> lease(acquireData(),
@@ -178,7 +178,7 @@ core::Outcome StrikerEnvironment::run(std::span<const double> parameters, const 
   const int skip = m_spec.frameSkip();
   const auto& gear = m_spec.actuatorGear();
   for (int step = 0; step < steps; ++step) {
-    if (abortRequested()) return core::Outcome::unknown(core::failure::kAborted, {{"step", step}});
+    if (abortRequested()) return core::Outcome::unknown(core::unknown::kAborted, {{"step", step}});
     // The servo target ramps linearly from q0 (τ = 0) to q0 + Δq (τ = 1, reached at the last control step).
     const double tau = static_cast<double>(step + 1) / steps;
     for (int k = 0; k < joints; ++k) {

@@ -146,7 +146,7 @@ private slots:
   }
 
   void runTrialAnswersJsonPerLine() {
-    const Run one = cli({"run-trial", "--env", "reacher2", "--params", "0,0", "--json"});
+    const Run one = cli({"run-trial", "--env", "reacher2", "--params", "0,0"});
     QCOMPARE(one.status, 0);
     const auto outcome = nlohmann::json::parse(one.out.toStdString());
     QCOMPARE(outcome["status"].get<std::string>(), std::string("no_contact"));

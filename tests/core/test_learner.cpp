@@ -32,7 +32,7 @@ public:
   std::string name() const override { return "flaky"; }
   const ParameterSpace& space() const override { return m_inner.space(); }
   Outcome execute(std::span<const double> parameters, std::optional<Target> target) override {
-    if (++m_calls % 5 == 0) return Outcome::unknown(failure::kLinkLost);
+    if (++m_calls % 5 == 0) return Outcome::unknown(unknown::kLinkLost);
     return m_inner.execute(parameters, target);
   }
 
@@ -80,7 +80,7 @@ private slots:
     test::AnalyticStriker environment;
     Learner learner(environment.space(), strikerConfig());
     const double before = learner.meanUncertainty();
-    learner.record(5, Outcome::unknown(failure::kLinkLost));
+    learner.record(5, Outcome::unknown(unknown::kLinkLost));
     QCOMPARE(learner.countedTrials(), std::size_t{0});
     QCOMPARE(learner.trials().size(), std::size_t{1});
     QCOMPARE(learner.meanUncertainty(), before);

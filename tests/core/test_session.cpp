@@ -26,7 +26,7 @@ public:
   std::string name() const override { return "flaky-striker"; }
   const ParameterSpace& space() const override { return m_inner.space(); }
   Outcome execute(std::span<const double> parameters, std::optional<Target> target = std::nullopt) override {
-    if (++m_calls % 4 == 0) return Outcome::unknown(failure::kLinkLost, json{{"attempt", m_calls}});
+    if (++m_calls % 4 == 0) return Outcome::unknown(unknown::kLinkLost, json{{"attempt", m_calls}});
     return m_inner.execute(parameters, target);
   }
 

@@ -60,7 +60,7 @@ public:
   const ParameterSpace& space() const override { return m_inner.space(); }
   Outcome execute(std::span<const double> parameters, std::optional<Target> target) override {
     if (++m_calls == m_abortAt) abort();
-    if (abortRequested()) return Outcome::unknown(failure::kAborted);
+    if (abortRequested()) return Outcome::unknown(unknown::kAborted);
     return m_inner.execute(parameters, target);
   }
   bool concurrentExecution() const override { return true; }
@@ -164,7 +164,7 @@ private slots:
       const auto logged = Session::open(base / "aborted").loggedTrials();
       QCOMPARE(logged.size(), std::size_t{4});
       QVERIFY(logged.back().outcome.isUnknown());
-      QCOMPARE(logged.back().outcome.reason, std::string(failure::kAborted));
+      QCOMPARE(logged.back().outcome.reason, std::string(unknown::kAborted));
     }
     // Resuming repeats the aborted trial and gives the log of a run that went on in the same process (the
     // unknown trial drew its selection from the RNG, so both differ from a run that was never aborted).

@@ -25,7 +25,7 @@ public:
   const ParameterSpace& space() const override { return m_inner.space(); }
   Outcome execute(std::span<const double> parameters, std::optional<Target> = std::nullopt) override {
     ++m_executions;
-    if (abortRequested()) return Outcome::unknown(failure::kAborted);
+    if (abortRequested()) return Outcome::unknown(unknown::kAborted);
     return outcomeAt(parameters[0], parameters[1]);
   }
   static Outcome outcomeAt(double q0, double q1) {
@@ -175,7 +175,7 @@ private slots:
       const ParameterSpace& space() const override { return m_inner.space(); }
       Outcome execute(std::span<const double> p, std::optional<Target> t = std::nullopt) override {
         ++m_calls;
-        if (m_calls == 2 || m_calls == 3) return Outcome::unknown(failure::kLinkLost);
+        if (m_calls == 2 || m_calls == 3) return Outcome::unknown(unknown::kLinkLost);
         return m_inner.execute(p, t);
       }
 

@@ -31,7 +31,7 @@ public:
   core::Outcome execute(std::span<const double> parameters, std::optional<core::Target> target = std::nullopt) override {
     (void)target;  // shown only, never changes the outcome
     if (parameters.size() != 2) throw std::invalid_argument("analytic striker: needs 2 parameters");
-    if (abortRequested()) return core::Outcome::unknown(core::failure::kAborted);
+    if (abortRequested()) return core::Outcome::unknown(core::unknown::kAborted);
     ++m_executions;
     return outcomeAt(parameters[0], parameters[1]);
   }

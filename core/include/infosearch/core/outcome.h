@@ -18,11 +18,15 @@ inline constexpr std::string_view kNoContact = "no_contact";    // the puck did 
 inline constexpr std::string_view kNoIk = "no_ik";              // no inverse-kinematics solution
 inline constexpr std::string_view kConstraint = "constraint";   // e.g. the stick constraint
 inline constexpr std::string_view kFuse = "fuse";               // mechanical fuse broke off
-inline constexpr std::string_view kLinkLost = "link_lost";      // robot link lost (an unknown outcome)
-inline constexpr std::string_view kRepeat = "repeat";           // operator asked to repeat (unknown outcome)
-inline constexpr std::string_view kAborted = "aborted";         // abort() during the trial (unknown outcome)
-inline constexpr std::string_view kUnknown = "unknown";
 }  // namespace failure
+
+// Reasons for unknown outcomes (the result could not be observed), and the status word itself.
+namespace unknown {
+inline constexpr std::string_view kLinkLost = "link_lost";  // robot link lost
+inline constexpr std::string_view kRepeat = "repeat";       // operator asked to repeat
+inline constexpr std::string_view kAborted = "aborted";     // abort() during the trial
+inline constexpr std::string_view kUnknown = "unknown";     // the `status` of an unknown trial; default reason
+}  // namespace unknown
 
 struct Target {
   double angle = 0.0;     // degrees
@@ -54,7 +58,7 @@ struct Outcome {
   // "success", a failure reason, or "unknown" (the `status` field of trials.jsonl).
   std::string status() const {
     if (kind == Kind::Success) return "success";
-    if (kind == Kind::Unknown) return std::string(failure::kUnknown);
+    if (kind == Kind::Unknown) return std::string(unknown::kUnknown);
     return reason;
   }
 };

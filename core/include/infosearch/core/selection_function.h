@@ -14,9 +14,6 @@
 
 namespace infosearch::core {
 
-// The uncertainty as used for selection: sqrt(variance) or the variance itself, per point.
-std::vector<double> uncertaintyFromVariance(std::span<const double> variance, UncertaintyMeasure measure);
-
 // Sum of `scores` over untried points (tried[i] == 0), counting only finite positive values.
 double untriedMass(std::span<const double> scores, std::span<const unsigned char> tried);
 
