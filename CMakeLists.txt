@@ -12,7 +12,9 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(INFOSEARCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(INFOSEARCH_SANITIZE "" CACHE STRING "Sanitizers for every target: address (ASan+UBSan), thread (TSan), or empty")
+option(INFOSEARCH_WERROR "Treat compiler warnings as errors (CI)" OFF)
+option(INFOSEARCH_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang++)" OFF)
 option(INFOSEARCH_BUILD_BENCHMARKS "Build the benchmarks in tests/bench" ON)
 include(CTest) # provides BUILD_TESTING
 

@@ -2,12 +2,37 @@
 
 function(infosearch_set_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(INFOSEARCH_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
 endfunction()
 
+# INFOSEARCH_SANITIZE: "address" = ASan + UBSan, undefined behaviour fatal (-fno-sanitize-recover=all) so a test
+# that hits it fails; "thread" = TSan. -O1 -g keeps stacks readable and the suite fast enough for CI. ON is taken as
+# "address" (the option used to be a boolean).
+if(INFOSEARCH_SANITIZE STREQUAL "address" OR INFOSEARCH_SANITIZE STREQUAL "ON")
+  set(INFOSEARCH_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all)
+elseif(INFOSEARCH_SANITIZE STREQUAL "thread")
+  set(INFOSEARCH_SANITIZE_FLAGS -fsanitize=thread)
+elseif(INFOSEARCH_SANITIZE AND NOT INFOSEARCH_SANITIZE STREQUAL "OFF")
+  message(FATAL_ERROR "INFOSEARCH_SANITIZE: expected address, thread or empty, got '${INFOSEARCH_SANITIZE}'")
+endif()
+
+# Every test (and every process it starts: QProcess inherits the environment) reads the suppression files of
+# tests/sanitizers/, which list only other projects' leaks and races, each with a reason.
+set(INFOSEARCH_SANITIZER_DIR ${CMAKE_CURRENT_LIST_DIR}/../tests/sanitizers)
+if(INFOSEARCH_SANITIZE_FLAGS)
+  set(INFOSEARCH_SANITIZER_TEST_ENV
+    "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0"
+    "LSAN_OPTIONS=suppressions=${INFOSEARCH_SANITIZER_DIR}/lsan.supp:print_suppressions=0"
+    "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:suppressions=${INFOSEARCH_SANITIZER_DIR}/ubsan.supp"
+    "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=${INFOSEARCH_SANITIZER_DIR}/tsan.supp")
+endif()
+
 function(infosearch_set_sanitizers target)
-  if(INFOSEARCH_SANITIZE)
-    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
-    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  if(INFOSEARCH_SANITIZE_FLAGS)
+    target_compile_options(${target} PRIVATE ${INFOSEARCH_SANITIZE_FLAGS} -O1 -g -fno-omit-frame-pointer)
+    target_link_options(${target} PRIVATE ${INFOSEARCH_SANITIZE_FLAGS})
   endif()
 endfunction()
 
@@ -48,7 +73,7 @@ function(infosearch_add_qtest name)
   infosearch_set_warnings(${name})
   infosearch_set_sanitizers(${name})
   add_test(NAME ${name} COMMAND ${name})
-  set(env "INFOSEARCH_RESOURCE_DIR=${INFOSEARCH_RESOURCE_DIR}")
+  set(env "INFOSEARCH_RESOURCE_DIR=${INFOSEARCH_RESOURCE_DIR}" ${INFOSEARCH_SANITIZER_TEST_ENV})
   if(ARG_GUI)
     list(APPEND env "QT_QPA_PLATFORM=offscreen")
   endif()
