@@ -88,12 +88,17 @@ QString VerbParser::singlePositional(const QString& what) const {
 }
 
 std::vector<double> parseNumberList(const QString& text, const QString& what) {
+  // A long input (a stray 10 MB line) is echoed only in part, so the error stays one readable line.
+  constexpr qsizetype kEchoed = 80;
+  const QString echoed = text.size() <= kEchoed
+                             ? text
+                             : text.left(kEchoed) + QString("... (%1 characters)").arg(text.size());
   std::vector<double> out;
   for (const QString& part : text.split(',')) {
     bool ok = false;
     const double value = part.trimmed().toDouble(&ok);
     if (!ok || !std::isfinite(value)) {
-      throw UsageError(what.toStdString() + ": expected comma-separated numbers, got '" + text.toStdString() + "'");
+      throw UsageError(what.toStdString() + ": expected comma-separated numbers, got '" + echoed.toStdString() + "'");
     }
     out.push_back(value);
   }

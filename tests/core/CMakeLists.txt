@@ -9,3 +9,5 @@ foreach(source ${core_tests})
   get_filename_component(name ${source} NAME_WE)
   infosearch_add_qtest(core_${name} SOURCES ${source} LIBS infosearch_core_test_support LABELS core TIMEOUT 600)
 endforeach()
+# The GP oracle checks KernelFormula's batch path, which is private to core/src.
+target_include_directories(core_test_gp_oracle PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
