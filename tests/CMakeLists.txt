@@ -1,4 +1,9 @@
 set(CMAKE_AUTOMOC ON)
+# The tests that run threads of ours (test-set evaluation, the training loop, the GUI worker, the robot link): they get
+# the label "threaded" (infosearch_add_qtest), and the CI's TSan stage builds infosearch_threaded_tests and runs
+# `ctest -L threaded`.
+set(INFOSEARCH_THREADED_TESTS core_test_evaluation core_test_training_loop app_test_gui_main_window)
+add_custom_target(infosearch_threaded_tests)
 add_subdirectory(smoke)
 foreach(area core sim app widgets hardware fuzz crash)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
@@ -9,13 +14,8 @@ if(INFOSEARCH_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMak
   add_subdirectory(bench)
 endif()
 
-# The tests that run threads of ours (test-set evaluation, the training loop, the GUI worker, the robot link): the CI's
-# TSan stage builds the target infosearch_threaded_tests and runs `ctest -L threaded`.
-set(INFOSEARCH_THREADED_TESTS core_test_evaluation core_test_training_loop app_test_gui_main_window)
-add_custom_target(infosearch_threaded_tests)
 foreach(test ${INFOSEARCH_THREADED_TESTS})
   if(TARGET ${test})
-    set_property(TEST ${test} APPEND PROPERTY LABELS threaded)
     add_dependencies(infosearch_threaded_tests ${test})
   endif()
 endforeach()

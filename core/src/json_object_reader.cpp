@@ -39,7 +39,7 @@ std::string describeJsonValue(const nlohmann::json& value) {
   return text;
 }
 
-std::string parseErrorMessage(const nlohmann::json::parse_error& error) {
+std::string parseErrorMessage(const nlohmann::json::exception& error) {
   std::string text = error.what();
   const auto end = text.find("] ");
   return text.starts_with('[') && end != std::string::npos ? text.substr(end + 2) : text;

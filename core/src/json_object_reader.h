@@ -66,7 +66,8 @@ private:
 
 // The shortest useful rendering of a JSON value for an error message (long values are cut).
 std::string describeJsonValue(const nlohmann::json& value);
-// A parse error's message without nlohmann's "[json.exception.parse_error.101] " id, which means nothing to a user.
-std::string parseErrorMessage(const nlohmann::json::parse_error& error);
+// A parse error's message (a syntax error, or a number too large for a double: nlohmann reports out_of_range.406)
+// without nlohmann's "[json.exception.parse_error.101] " id, which means nothing to a user.
+std::string parseErrorMessage(const nlohmann::json::exception& error);
 
 }  // namespace infosearch::core::detail

@@ -52,7 +52,7 @@ JsonlLog JsonlLog::read(const std::filesystem::path& path) {
     std::string error;
     try {
       value = nlohmann::json::parse(line);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for a number like 1e400
       error = parseErrorMessage(e);
     }
 

@@ -31,7 +31,7 @@ SessionConfig readConfig(const std::filesystem::path& path) {
   nlohmann::json json;
   try {
     json = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for a number like 1e400
     throw SessionError(path.string() + ": not valid JSON: " + detail::parseErrorMessage(e));
   }
   try {

@@ -49,7 +49,7 @@ private slots:
       nlohmann::json json;
       try {
         json = nlohmann::json::parse(text);
-      } catch (const nlohmann::json::parse_error&) {
+      } catch (const nlohmann::json::exception&) {  // a syntax error or a number like 1e400
         ++notJson;  // Session::open reports these; see the next test
         continue;
       }

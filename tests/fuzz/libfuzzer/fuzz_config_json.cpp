@@ -1,0 +1,28 @@
+// libFuzzer target: config.json text through nlohmann's parser and sessionConfigFromJson (docs/sessions.md). Anything
+// but a parse error or std::invalid_argument (the documented refusals) is a finding; so is a crash or a leak.
+#include "infosearch/core/session_config.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error&) {
+    return 0;
+  }
+  try {
+    const auto config = infosearch::core::sessionConfigFromJson(json);
+    // Accepted: it must write and read back unchanged.
+    const nlohmann::json written = infosearch::core::toJson(config);
+    if (infosearch::core::toJson(infosearch::core::sessionConfigFromJson(written)) != written) std::abort();
+  } catch (const std::invalid_argument& e) {
+    if (std::string(e.what()).empty()) std::abort();
+  }
+  return 0;
+}
