@@ -42,7 +42,33 @@ std::string describeJsonValue(const nlohmann::json& value) {
 std::string parseErrorMessage(const nlohmann::json::exception& error) {
   std::string text = error.what();
   const auto end = text.find("] ");
-  return text.starts_with('[') && end != std::string::npos ? text.substr(end + 2) : text;
+  if (text.starts_with('[') && end != std::string::npos) text = text.substr(end + 2);
+  // nlohmann quotes everything it read of the bad token ("last read: '...'"), which may be a 10 MB line: keep its end,
+  // where the error is.
+  constexpr std::string_view kLastRead = "last read: '";
+  constexpr std::size_t kKept = 60;
+  if (const auto at = text.find(kLastRead); at != std::string::npos) {
+    const std::size_t from = at + kLastRead.size();
+    const std::size_t close = text.rfind('\'') > from ? text.rfind('\'') : text.size();
+    if (close - from > kKept) text = text.substr(0, from) + "..." + text.substr(close - kKept);
+  }
+  return text;
+}
+
+nlohmann::json parseJsonDocument(const std::string& text) {
+  const nlohmann::json::parser_callback_t limitDepth = [](int depth, nlohmann::json::parse_event_t event,
+                                                          nlohmann::json&) {
+    if (depth >= kMaxJsonDepth && (event == nlohmann::json::parse_event_t::object_start ||
+                                   event == nlohmann::json::parse_event_t::array_start)) {
+      throw std::invalid_argument("nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    }
+    return true;
+  };
+  try {
+    return nlohmann::json::parse(text, limitDepth);
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for a number like 1e400
+    throw std::invalid_argument(parseErrorMessage(e));
+  }
 }
 
 const nlohmann::json& JsonObjectReader::emptyObject() {
@@ -61,7 +87,10 @@ JsonObjectReader::JsonObjectReader(const nlohmann::json& json, std::string path)
 bool JsonObjectReader::has(std::string_view key) const { return m_json.contains(key); }
 
 std::string JsonObjectReader::fieldPath(std::string_view key) const {
-  return m_path.empty() ? std::string(key) : m_path + "." + std::string(key);
+  // An absurd key (a 10 MB one, say) is named by its start, so the error stays one readable line.
+  constexpr std::size_t kMaxKey = 60;
+  const std::string shown = key.size() > kMaxKey ? std::string(key.substr(0, kMaxKey)) + "..." : std::string(key);
+  return m_path.empty() ? shown : m_path + "." + shown;
 }
 
 void JsonObjectReader::fail(std::string_view key, std::string_view expected) const {

@@ -70,4 +70,10 @@ std::string describeJsonValue(const nlohmann::json& value);
 // without nlohmann's "[json.exception.parse_error.101] " id, which means nothing to a user.
 std::string parseErrorMessage(const nlohmann::json::exception& error);
 
+// Parses one JSON document read from outside (config.json, a log line). Nesting deeper than kMaxJsonDepth is refused
+// like a syntax error: nlohmann copies and prints values recursively, so a 100 000-deep array would overflow the stack
+// later (found by tests/fuzz). Throws std::invalid_argument with the reason, without nlohmann's id.
+inline constexpr int kMaxJsonDepth = 64;
+nlohmann::json parseJsonDocument(const std::string& text);
+
 }  // namespace infosearch::core::detail

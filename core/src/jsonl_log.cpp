@@ -51,9 +51,9 @@ JsonlLog JsonlLog::read(const std::filesystem::path& path) {
     nlohmann::json value;
     std::string error;
     try {
-      value = nlohmann::json::parse(line);
-    } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for a number like 1e400
-      error = parseErrorMessage(e);
+      value = parseJsonDocument(line);
+    } catch (const std::invalid_argument& e) {
+      error = e.what();
     }
 
     if (malformed) {

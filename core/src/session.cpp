@@ -30,9 +30,9 @@ SessionConfig readConfig(const std::filesystem::path& path) {
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   nlohmann::json json;
   try {
-    json = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for a number like 1e400
-    throw SessionError(path.string() + ": not valid JSON: " + detail::parseErrorMessage(e));
+    json = detail::parseJsonDocument(text);
+  } catch (const std::invalid_argument& e) {
+    throw SessionError(path.string() + ": not valid JSON: " + e.what());
   }
   try {
     return sessionConfigFromJson(json);

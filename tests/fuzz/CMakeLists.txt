@@ -4,7 +4,7 @@ set(fuzz_support_dir ${CMAKE_CURRENT_SOURCE_DIR})
 
 foreach(name test_fuzz_config test_fuzz_logs)
   infosearch_add_qtest(fuzz_${name} SOURCES ${name}.cpp LIBS infosearch_core_test_support LABELS fuzz TIMEOUT 600)
-  target_include_directories(fuzz_${name} PRIVATE ${fuzz_support_dir})
+  target_include_directories(fuzz_${name} PRIVATE ${fuzz_support_dir} ${PROJECT_SOURCE_DIR}/core/src)
 endforeach()
 
 # The CLI's parameter-line parser is compiled in (it is app/cli's own source, not a library), and the executable is

@@ -3,13 +3,17 @@
 // same cases on every machine: only the raw output of std::mt19937_64 is used (its sequence is fixed by the standard).
 #pragma once
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <iterator>
 #include <random>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace infosearch::test {
 
@@ -35,6 +39,43 @@ public:
       if (kinds) *kinds += std::string(kinds->empty() ? "" : "+") + name(kind);
     }
     return input;
+  }
+
+  // One to three mutations of the values of a JSON document (`json` must parse): a random value anywhere in the tree
+  // becomes a wrong type, a huge or non-finite number (as a string where JSON has none), a deep nest, or is removed;
+  // or an unknown key is added. The result is valid JSON, so it reaches the reader behind the parser.
+  std::string mutateTree(const std::string& json, std::string* kinds = nullptr) {
+    nlohmann::json doc = nlohmann::json::parse(json);
+    const std::size_t count = 1 + below(3);
+    for (std::size_t i = 0; i < count; ++i) {
+      std::vector<nlohmann::json*> nodes;
+      collect(doc, nodes);
+      nlohmann::json& node = *nodes[below(nodes.size())];
+      static const std::array<nlohmann::json, 14> kValues = {
+          nlohmann::json("text"), nlohmann::json(true), nlohmann::json(nullptr), nlohmann::json::object(),
+          nlohmann::json::array(), nlohmann::json(-1), nlohmann::json(0), nlohmann::json(1e308),
+          nlohmann::json(-1e308), nlohmann::json(18446744073709551615ull), nlohmann::json(-9223372036854775807ll),
+          nlohmann::json(0.5), nlohmann::json("NaN"), nlohmann::json({1, "a", nullptr})};
+      const std::size_t what = below(kValues.size() + 3);
+      if (what < kValues.size()) {
+        node = kValues[what];
+        if (kinds) *kinds += std::string(kinds->empty() ? "" : "+") + "tree-value";
+      } else if (what == kValues.size() && node.is_object() && !node.empty()) {
+        auto it = node.begin();
+        std::advance(it, static_cast<std::ptrdiff_t>(below(node.size())));
+        node.erase(it.key());
+        if (kinds) *kinds += std::string(kinds->empty() ? "" : "+") + "tree-remove";
+      } else if (what == kValues.size() + 1 && node.is_object()) {
+        node["unknown_" + std::to_string(below(100))] = 1;
+        if (kinds) *kinds += std::string(kinds->empty() ? "" : "+") + "tree-unknown-key";
+      } else {
+        nlohmann::json nested = 1;
+        for (int d = 0; d < 40; ++d) nested = nlohmann::json::array({nested});
+        node = nested;
+        if (kinds) *kinds += std::string(kinds->empty() ? "" : "+") + "tree-nest";
+      }
+    }
+    return doc.dump();
   }
 
   std::string apply(Kind kind, std::string s) {
@@ -150,6 +191,13 @@ private:
       return s.replace(colon + 1, end - colon - 1, with);
     }
     return s.insert(below(s.size() + 1), with);
+  }
+
+  static void collect(nlohmann::json& node, std::vector<nlohmann::json*>& out) {
+    out.push_back(&node);
+    if (node.is_structured()) {
+      for (auto& child : node) collect(child, out);
+    }
   }
 
   std::mt19937_64 m_rng;

@@ -6,6 +6,7 @@
 #include "infosearch/core/session_config.h"
 
 #include "fuzz_support.h"
+#include "json_object_reader.h"  // core/src: the JSON reader of session files
 #include "mutator.h"
 
 #include <QtTest/QtTest>
@@ -42,14 +43,17 @@ private slots:
     const auto bases = validConfigs();
     Mutator mutator(20261213);
     std::size_t accepted = 0, notJson = 0, refused = 0;
-    for (std::size_t i = 0; i < kCases; ++i) {
+    // Byte mutations mostly break the syntax; every other case therefore mutates the document's values instead
+    // (Mutator::mutateTree), and the loop runs until 10 000 cases have reached sessionConfigFromJson.
+    for (std::size_t i = 0; accepted + refused < kCases && i < 8 * kCases; ++i) {
       std::string kinds;
-      const std::string text = mutator.mutate(bases[i % bases.size()], &kinds);
+      const std::string base = bases[i % bases.size()];
+      const std::string text = i % 2 ? mutator.mutateTree(base, &kinds) : mutator.mutate(base, &kinds);
       const std::string where = "case " + std::to_string(i) + " (" + kinds + ")";
       nlohmann::json json;
       try {
-        json = nlohmann::json::parse(text);
-      } catch (const nlohmann::json::exception&) {  // a syntax error or a number like 1e400
+        json = detail::parseJsonDocument(text);  // the reader Session::open uses
+      } catch (const std::invalid_argument&) {  // a syntax error, a number like 1e400, too deep
         ++notJson;  // Session::open reports these; see the next test
         continue;
       }
@@ -69,7 +73,8 @@ private slots:
       }
     }
     qInfo("config cases: %zu accepted, %zu refused, %zu not JSON", accepted, refused, notJson);
-    QVERIFY(refused > kCases / 10);  // the mutations do reach the config reader
+    QCOMPARE(accepted + refused, kCases);
+    QVERIFY(refused > kCases / 2);  // the mutations do reach the config reader
     QVERIFY(accepted > 0);
   }
 
