@@ -93,7 +93,10 @@ private slots:
       }
     }
     QVERIFY(errors > 0 && errors < expected);
-    QCOMPARE(cli.readAllStandardError(), QByteArray());
+    // stderr holds nothing but MuJoCo's warnings about huge controls (parameters like 1e308 are numbers, and run).
+    for (const QByteArray& line : cli.readAllStandardError().trimmed().split('\n')) {
+      QVERIFY2(line.isEmpty() || line.startsWith("MuJoCo warning: "), line.constData());
+    }
   }
 };
 
