@@ -21,7 +21,7 @@ TabulatedEnvironment::TabulatedEnvironment(std::shared_ptr<const OutcomeTable> t
 
 Outcome TabulatedEnvironment::execute(std::span<const double> parameters, std::optional<Target> target) {
   (void)target;  // only shown by live environments
-  if (abortRequested()) return Outcome::unknown(failure::kAborted, {{"step", 0}});
+  if (abortRequested()) return Outcome::unknown(unknown::kAborted, {{"step", 0}});
   const std::optional<std::size_t> index = m_table->space().nearestIndex(parameters);
   // Only grid points are in the table: anything else would need the simulator.
   const auto exact = [&](std::size_t i) {

@@ -16,9 +16,12 @@ using namespace infosearch::test;
 
 namespace {
 
+// Trials are answered from an outcome table built by the reference run (docs/sweeps.md).
+QString table;
+
 QStringList trainArgs(const QString& dir) {
   return {"train", "--env", "reacher2", "--resolution", "60", "--trials", "30", "--eval-every", "10", "--seed", "8",
-          "--quiet", "--out", dir};
+          "--quiet", "--outcome-table", table, "--out", dir};
 }
 
 // `command` run by bash with a file-size limit of `kilobytes`; with `ignoreSignal` SIGXFSZ is ignored (inherited
@@ -44,6 +47,7 @@ private slots:
   void initTestCase() {
     QVERIFY(m_dir.isValid());
     m_reference = m_dir.filePath("reference");
+    table = m_dir.filePath("reacher2-60.jsonl");
     const CliRun run = runCli(trainArgs(m_reference));
     QVERIFY2(run.status == 0, qPrintable(run.err));
     m_refTrials = logRecords(m_reference + "/trials.jsonl");
@@ -92,14 +96,15 @@ private slots:
 
   void readOnlySessionGivesOneErrorAndStaysAsItWas() {
     const QString dir = m_dir.filePath("readonly");
-    QCOMPARE(runCli({"train", "--env", "reacher2", "--resolution", "60", "--trials", "10", "--eval-every", "10",
-                     "--seed", "8", "--quiet", "--out", dir}).status, 0);
+    QStringList args = trainArgs(dir);
+    args[args.indexOf("--trials") + 1] = "10";
+    QCOMPARE(runCli(args).status, 0);
     const std::string trials = readFile(dir + "/trials.jsonl"), evaluations = readFile(dir + "/evaluations.jsonl");
     const std::string config = readFile(dir + "/config.json");
     setMode(m_dir.path(), 0755);
     for (const char* name : {"config.json", "trials.jsonl", "evaluations.jsonl"}) setMode(dir + "/" + name, 0444);
     setMode(dir, 0555);
-    QStringList args = {"resume", dir, "--trials", "20", "--quiet"};
+    args = QStringList{"resume", dir, "--trials", "20", "--quiet"};
     QString program = INFOSEARCH_CLI;
     if (::geteuid() == 0) {
       // root writes through file modes: run the CLI as nobody instead.

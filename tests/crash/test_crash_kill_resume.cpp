@@ -19,9 +19,13 @@ namespace {
 
 constexpr int kKills = 30;
 
+// Trials are answered from an outcome table (the same outcomes as simulating, instantly; docs/sweeps.md), built by
+// the first run; `table` is set in initTestCase.
+QString table;
+
 QStringList trainArgs(const QString& dir, const QString& seed, const QString& trials, const QString& evalEvery) {
   return {"train", "--env", "reacher2", "--resolution", "60", "--trials", trials, "--eval-every", evalEvery,
-          "--seed", seed, "--quiet", "--out", dir};
+          "--seed", seed, "--quiet", "--outcome-table", table, "--out", dir};
 }
 
 std::size_t lineCount(const QString& path) {
@@ -71,6 +75,7 @@ private slots:
   void initTestCase() {
     QVERIFY(m_dir.isValid());
     m_reference = m_dir.filePath("reference");
+    table = m_dir.filePath("reacher2-60.jsonl");
     QElapsedTimer timer;
     timer.start();
     const CliRun run = runCli(trainArgs(m_reference, "4", "150", "10"));
