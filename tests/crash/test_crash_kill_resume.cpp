@@ -76,11 +76,14 @@ private slots:
     QVERIFY(m_dir.isValid());
     m_reference = m_dir.filePath("reference");
     table = m_dir.filePath("reacher2-60.jsonl");
+    const CliRun run = runCli(trainArgs(m_reference, "4", "150", "10"));  // builds the outcome table too
+    QVERIFY2(run.status == 0, qPrintable(run.err));
+    // A second run times the kills (the table exists now) and shows the run is deterministic.
     QElapsedTimer timer;
     timer.start();
-    const CliRun run = runCli(trainArgs(m_reference, "4", "150", "10"));
+    QCOMPARE(runCli(trainArgs(m_dir.filePath("again"), "4", "150", "10")).status, 0);
     m_referenceMs = timer.elapsed();
-    QVERIFY2(run.status == 0, qPrintable(run.err));
+    QVERIFY(readFile(m_dir.filePath("again") + "/trials.jsonl") == readFile(m_reference + "/trials.jsonl"));
     m_refTrials = logRecords(m_reference + "/trials.jsonl");
     m_refEvaluations = evaluationsByTrial(m_reference + "/evaluations.jsonl");
     QCOMPARE(m_refTrials.size(), std::size_t(150));
@@ -162,7 +165,7 @@ private slots:
   }
 
   void killedDuringForcedReplacementResumesToTheOldOrTheNewRun() {
-    // A small old run and a small new one (another seed); the replacement is killed early at 12 instants.
+    // A small old run and a small new one (another seed); the replacement is killed in its first 1.5 s at 12 instants.
     const QString oldRun = m_dir.filePath("old"), newRun = m_dir.filePath("new");
     QCOMPARE(runCli(trainArgs(oldRun, "5", "30", "10")).status, 0);
     QCOMPARE(runCli(trainArgs(newRun, "6", "30", "10")).status, 0);
@@ -181,7 +184,7 @@ private slots:
       QProcess process;
       process.start(INFOSEARCH_CLI, trainArgs(dir, "6", "30", "10") << "--force");
       QVERIFY(process.waitForStarted());
-      process.waitForFinished(static_cast<int>(rng() % 400));
+      process.waitForFinished(static_cast<int>(rng() % 1500));
       process.kill();
       process.waitForFinished(30000);
       const CliRun resume = runCli({"resume", dir, "--quiet"});
