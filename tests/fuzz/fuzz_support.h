@@ -47,7 +47,7 @@ inline core::SessionConfig fuzzConfig(const core::Environment& environment) {
   config.learner.penalisation.cov = 0.1;
   config.learner.stopping.maxTrials = 40;
   config.learner.seed = 7;
-  config.evalEvery = 5;
+  config.evalSchedule = core::EvalSchedule::every(5);
   return config;
 }
 
