@@ -95,7 +95,8 @@ private slots:
     const QString dir = m_dir.filePath("killed");
     std::mt19937_64 rng(20261213);
     auto uniform = [&](qint64 lo, qint64 hi) { return lo + static_cast<qint64>(rng() % static_cast<std::uint64_t>(hi - lo + 1)); };
-    const qint64 slice = std::max<qint64>(m_referenceMs / kKills, 50);
+    // Kills must not outpace the run (30 of them before it ends) on a fast or a loaded machine alike.
+    const qint64 slice = std::max<qint64>(m_referenceMs / (2 * kKills), 10);
     int kills = 0, evaluationKills = 0, appendKills = 0;
     std::size_t lastRecords = 0;
     while (kills < kKills) {
