@@ -1,10 +1,24 @@
 set(CMAKE_AUTOMOC ON)
+# The tests that run threads of ours (test-set evaluation, the training loop, the GUI worker, the robot link): they get
+# the label "threaded" (infosearch_add_qtest), and the CI's TSan stage builds infosearch_threaded_tests and runs
+# `ctest -L threaded`.
+set(INFOSEARCH_THREADED_TESTS core_test_evaluation core_test_training_loop app_test_gui_main_window)
+add_custom_target(infosearch_threaded_tests)
 add_subdirectory(smoke)
-foreach(area core sim app widgets hardware slurm)
+foreach(area core sim app widgets hardware slurm fuzz crash)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
 endforeach()
 if(INFOSEARCH_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
+endif()
+
+foreach(test ${INFOSEARCH_THREADED_TESTS})
+  if(TARGET ${test})
+    add_dependencies(infosearch_threaded_tests ${test})
+  endif()
+endforeach()
+if(TARGET app_test_gui_main_window)
+  add_dependencies(infosearch_threaded_tests infosearch)
 endif()

@@ -66,7 +66,14 @@ private:
 
 // The shortest useful rendering of a JSON value for an error message (long values are cut).
 std::string describeJsonValue(const nlohmann::json& value);
-// A parse error's message without nlohmann's "[json.exception.parse_error.101] " id, which means nothing to a user.
-std::string parseErrorMessage(const nlohmann::json::parse_error& error);
+// A parse error's message (a syntax error, or a number too large for a double: nlohmann reports out_of_range.406)
+// without nlohmann's "[json.exception.parse_error.101] " id, which means nothing to a user.
+std::string parseErrorMessage(const nlohmann::json::exception& error);
+
+// Parses one JSON document read from outside (config.json, a log line). Nesting deeper than kMaxJsonDepth is refused
+// like a syntax error: nlohmann copies and prints values recursively, so a 100 000-deep array would overflow the stack
+// later (found by tests/fuzz). Throws std::invalid_argument with the reason, without nlohmann's id.
+inline constexpr int kMaxJsonDepth = 64;
+nlohmann::json parseJsonDocument(const std::string& text);
 
 }  // namespace infosearch::core::detail
