@@ -43,12 +43,13 @@ std::string parseErrorMessage(const nlohmann::json::exception& error) {
   std::string text = error.what();
   const auto end = text.find("] ");
   if (text.starts_with('[') && end != std::string::npos) text = text.substr(end + 2);
-  // nlohmann quotes everything it read of the bad token ("last read: '...'"), which may be a 10 MB line: keep its end,
-  // where the error is.
-  constexpr std::string_view kLastRead = "last read: '";
+  // nlohmann quotes everything it read of the bad token ("last read: '...'", or "number overflow parsing '...'"),
+  // which may be a 10 MB line: keep its end, where the error is.
   constexpr std::size_t kKept = 60;
-  if (const auto at = text.find(kLastRead); at != std::string::npos) {
-    const std::size_t from = at + kLastRead.size();
+  for (const std::string_view quote : {std::string_view("last read: '"), std::string_view("parsing '")}) {
+    const auto at = text.find(quote);
+    if (at == std::string::npos) continue;
+    const std::size_t from = at + quote.size();
     const std::size_t close = text.rfind('\'') > from ? text.rfind('\'') : text.size();
     if (close - from > kKept) text = text.substr(0, from) + "..." + text.substr(close - kKept);
   }

@@ -19,7 +19,7 @@ private slots:
     const std::vector<double> angle{0.0, 10.0, 40.0};
     const std::vector<double> distance{0.0, 10.0, 30.0};
     const std::vector<double> variance{1.0, 0.1, 0.3};
-    InverseInputs inputs{angle, distance, {}, variance, 1.0, {}};
+    InverseInputs inputs{angle, distance, {}, variance, 1.0, {}, {}};
     const InverseResult r = invertModel(inputs, Target{0.0, 0.0}, InverseConfig{});
     QVERIFY(r.reachable);
     QCOMPARE(r.index, std::size_t{1});
@@ -37,7 +37,7 @@ private slots:
     const std::vector<double> angle{10.0, 12.0, 30.0};
     const std::vector<double> distance{20.0, 20.0, 20.0};
     const std::vector<unsigned char> failed{1, 0, 0};
-    InverseInputs inputs{angle, distance, {}, {}, 1.0, failed};
+    InverseInputs inputs{angle, distance, {}, {}, 1.0, failed, {}};
     QCOMPARE(invertModel(inputs, Target{10.0, 20.0}, InverseConfig{}).index, std::size_t{1});
     InverseConfig keep;
     keep.excludeFailed = false;
@@ -51,7 +51,7 @@ private slots:
     const std::vector<double> distance{20.0, 20.0, 20.0};
     const std::vector<double> penalty{0.05, 0.22, 0.3};
     const std::vector<unsigned char> failed{1, 0, 0};
-    const InverseResult r = invertModel(InverseInputs{angle, distance, penalty, {}, 1.0, failed},
+    const InverseResult r = invertModel(InverseInputs{angle, distance, penalty, {}, 1.0, failed, {}},
                                         Target{10.0, 20.0}, InverseConfig{});
     QVERIFY(r.reachable);
     QCOMPARE(r.index, std::size_t{1});
@@ -82,14 +82,14 @@ private slots:
     InverseConfig unconstrained;
     unconstrained.epsilon = 1.0;
     unconstrained.epsilonMax = 1.0;
-    QVERIFY(!invertModel(InverseInputs{angle, distance, {}, variance, 1.0, {}}, Target{}, InverseConfig{}).reachable);
+    QVERIFY(!invertModel(InverseInputs{angle, distance, {}, variance, 1.0, {}, {}}, Target{}, InverseConfig{}).reachable);
     const std::vector<double> penalty{0.01, 0.01};
-    QVERIFY(!invertModel(InverseInputs{angle, distance, penalty, variance, 1.0, {}}, Target{}, unconstrained).reachable);
+    QVERIFY(!invertModel(InverseInputs{angle, distance, penalty, variance, 1.0, {}, {}}, Target{}, unconstrained).reachable);
     // A ratio outside (0, 1] is refused.
     InverseConfig bad;
     bad.maxVarianceRatio = 0.0;
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
-                             invertModel(InverseInputs{angle, distance, {}, variance, 1.0, {}}, Target{}, bad));
+                             invertModel(InverseInputs{angle, distance, {}, variance, 1.0, {}, {}}, Target{}, bad));
   }
 
   void knownAnswerUnconstrained() {

@@ -190,7 +190,7 @@ private slots:
     std::vector<unsigned char> failed(environment.space().size(), 0);
     for (const TrialRecord& t : snap->trials) failed[t.index] = t.outcome.isFailure() ? 1 : 0;
     const InverseInputs inputs{snap->angle, snap->distance, snap->penalisation, snap->modelVariance,
-                               learner.config().kernel.signalVariance, failed};
+                               learner.config().kernel.signalVariance, failed, {}};
     QCOMPARE(invertModel(inputs, target, learner.config().inverse).index, r.index);
   }
 

@@ -170,7 +170,7 @@ private slots:
     env->abort();
     runner.join();
     QVERIFY(last.isUnknown());
-    QCOMPARE(QString::fromStdString(last.reason), QString(unknown::kAborted.data()));
+    QCOMPARE(QString::fromStdString(last.reason), QString(infosearch::core::unknown::kAborted.data()));
     QVERIFY(std::chrono::duration<double>(finished - aborted).count() < 0.05);
     QVERIFY(env->execute(kHit2).isUnknown());  // stays aborted until cleared
     env->clearAbort();
