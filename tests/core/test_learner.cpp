@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <numeric>
+#include <set>
 
 using namespace infosearch;
 using namespace infosearch::core;
@@ -219,6 +220,43 @@ private slots:
       }
     }
     QVERIFY(reachable > 0);
+  }
+
+  void degenerateFallbacks() {
+    // A failure bump far wider than the grid closes everything after one failure: every later pick is a fallback.
+    // `uncertainty` takes the highest uncertainty; `least_penalised` does the same when every penalty is clipped to 1
+    // (ties by uncertainty); `random` takes any untried point, seeded: repeatable, and not the uncertainty's picks.
+    // Every trial fails, so nothing ever reopens the grid.
+    class AlwaysFails final : public Environment {
+    public:
+      std::string name() const override { return "always-fails"; }
+      const ParameterSpace& space() const override { return m_space; }
+      Outcome execute(std::span<const double>, std::optional<Target>) override { return Outcome::failure("collision"); }
+
+    private:
+      ParameterSpace m_space{{Dimension{"a", "", 0.0, 1.0, 12}, Dimension{"b", "", 0.0, 1.0, 12}}};
+    } environment;
+    const auto run = [&](DegenerateFallback fallback, std::uint64_t seed) {
+      LearnerConfig config;
+      config.penalisation.cov = 1000.0;
+      config.degenerateFallback = fallback;
+      config.seed = seed;
+      config.stopping.maxTrials = 25;
+      Learner learner(environment.space(), config);
+      std::vector<std::size_t> picks;
+      while (!learner.stopReason()) picks.push_back(learner.step(environment).index);
+      return std::make_pair(picks, learner.degenerateSelections());
+    };
+    const auto [byUncertainty, degenerate] = run(DegenerateFallback::Uncertainty, 3);
+    QCOMPARE(degenerate, std::size_t{24});  // all but the first pick
+    QVERIFY(run(DegenerateFallback::LeastPenalised, 3).first == byUncertainty);
+    const auto [randomly, randomDegenerate] = run(DegenerateFallback::Random, 3);
+    QCOMPARE(randomDegenerate, std::size_t{24});
+    QVERIFY(run(DegenerateFallback::Random, 3).first == randomly);
+    QVERIFY(randomly != byUncertainty);
+    QVERIFY(run(DegenerateFallback::Random, 4).first != randomly);
+    std::set<std::size_t> distinct(randomly.begin(), randomly.end());
+    QCOMPARE(distinct.size(), randomly.size());  // never a point twice
   }
 
   void rejectsBadConfigAndWrongEnvironment() {

@@ -229,6 +229,28 @@ private slots:
     QVERIFY(std::abs(pen.penalty(space.size() - 1) - (1.0 / 900.0 + std::exp(-0.5 * q))) < 1e-15);
   }
 
+  void covUnitsScaleEachDimension() {
+    // One failure at (2, 2) of grid5 (ranges 4 and 2, steps 1 and 0.5), with cov given per unit: the variance along
+    // d is cov·range_d² (range) or cov·step_d² (cells), so the bump one step away along each dimension is exactly
+    // exp(−½·step_d²/var_d).
+    const std::size_t centre = grid5().index(std::vector<int>{2, 2});
+    for (const CovUnit unit : {CovUnit::Range, CovUnit::Cells}) {
+      PenalisationConfig config;
+      config.covUnit = unit;
+      config.cov = unit == CovUnit::Range ? 0.01 : 2.0;
+      Penalisation pen(grid5(), config);
+      pen.addFailure(centre);
+      const double var0 = config.cov * (unit == CovUnit::Range ? 16.0 : 1.0);
+      const double var1 = config.cov * (unit == CovUnit::Range ? 4.0 : 0.25);
+      const double along0 = pen.penalty(grid5().index(std::vector<int>{3, 2}));
+      const double along1 = pen.penalty(grid5().index(std::vector<int>{2, 3}));
+      QVERIFY(std::abs(along0 - std::min(1.0, 1.0 / 25.0 + std::exp(-0.5 * 1.0 / var0))) < 1e-15);
+      QVERIFY(std::abs(along1 - std::min(1.0, 1.0 / 25.0 + std::exp(-0.5 * 0.25 / var1))) < 1e-15);
+      // Under `cells` both dimensions see the same bump one step away (σ = √2 cells each).
+      if (unit == CovUnit::Cells) QCOMPARE(along0, along1);
+    }
+  }
+
   void rejectsBadConfig() {
     PenalisationConfig config;
     config.cov = 0.0;
