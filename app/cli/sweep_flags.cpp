@@ -133,7 +133,7 @@ void addSweepPlanFlags(VerbParser& verb) {
   verb.addValue("env", "Environment name (see `envs`).", "NAME");
   verb.addValue("resolution", "Values per dimension: N for all, or N1,N2,... (default: the env's or preset's).", "N");
   verb.addValue("preset", "Hyperparameter preset (see `presets`) under the other flags.", "NAME");
-  verb.addValue("profile", "reference (default) | paper: which reading of the method.", "NAME");
+  verb.addValue("profile", "reference (default) | paper | studio: which reading of the method.", "NAME");
   verb.addValue("test-set", "Test set for the evaluations: sim-paper (default) | robot-paper.", "NAME");
   verb.addValue("strategies", "Comma-separated strategies: informed,random,uncertainty,entropy,bo.", "LIST");
   verb.addValue("kernels", "Comma-separated kernels: se,rq,matern52.", "LIST");

@@ -116,8 +116,8 @@ std::vector<LearnerOption> buildTable() {
       {.path = {"profile"},
        .flag = "profile",
        .label = "Profile",
-       .help = "Which reading of the method: the reference implementation's or the paper's text; "
-               "the other defaults follow it."},
+       .help = "Which reading of the method: the reference implementation's, the paper's text, or the "
+               "readings the project's study found best (studio); the other defaults follow it."},
       kProfiles, [](auto& c) -> auto& { return c.profile; }));
   t.push_back(enumeration(
       {.path = {"strategy"},
