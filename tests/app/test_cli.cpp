@@ -10,6 +10,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <utility>
+
 namespace {
 
 struct Run {
@@ -208,35 +210,64 @@ private slots:
     QCOMPARE(cli({"train", "--env", "reacher2", "--resolution", "10", "--trials", "5", "--out", session}).status, 0);
     const QByteArray digest = digestOf(session);
 
-    const QList<QStringList> bad = {
-        {"train", "--env", "reacher2", "--trials", "5", "--out", session},  // existing session
-        {"train", "--env", "nope", "--out", m_dir.filePath("x")},
-        {"train", "--env", "reacher2", "--trials", "many", "--out", m_dir.filePath("x")},
-        {"train", "--env", "reacher2", "--kernel", "cubic", "--out", m_dir.filePath("x")},
-        {"train", "--bogus-flag"},
-        {"resume", m_dir.filePath("missing")},
-        {"evaluate", session, "--at-trial", "-1"},
-        {"test-target", session, "--angle", "x", "--distance", "3"},
-        {"export", session, "--what", "nonsense", "--csv", m_dir.filePath("n.csv")},
-        {"render", session, "--trial", "99", "--png", m_dir.filePath("n.png")},
-        {"run-trial", "--env", "reacher2", "--params", "1"},
-        {"no-such-verb"},
+    // Each case with its exact one-line message (what was wrong and where), then the usage text only for a bad verb.
+    const QString x = m_dir.filePath("x");
+    const QString envs = "reacher2, reacher2-tip, reacher2-nl, reacher2-nl-tip, reacher2-heavy, reacher2-heavy-tip, "
+                         "reacher2-damped, reacher2-damped-tip, reacher5, reacher5-tip, reacher5-nl, reacher5-nl-tip, "
+                         "reacher5-heavy, reacher5-heavy-tip, reacher5-damped, reacher5-damped-tip";
+    const QList<std::pair<QStringList, QString>> bad = {
+        {{"train", "--env", "reacher2", "--trials", "5", "--out", session},
+         "infosearch-cli train: " + session +
+             " already holds a session (config.json exists); open it to resume, or create with force to replace it"},
+        {{"train", "--env", "nope", "--out", x},
+         "infosearch-cli train: unknown environment 'nope' (known: " + envs + "; or --env-file FILE.xml)"},
+        {{"train", "--env", "reacher2", "--trials", "many", "--out", x},
+         "infosearch-cli train: --trials: expected an integer >= 1, got 'many'"},
+        {{"train", "--env", "reacher2", "--kernel", "cubic", "--out", x},
+         "infosearch-cli train: --kernel: expected one of 'se', 'rq', 'matern52', got 'cubic'"},
+        {{"train", "--bogus-flag"}, "infosearch-cli train: Unknown option 'bogus-flag'."},
+        {{"resume", m_dir.filePath("missing")},
+         "infosearch-cli resume: session directory " + m_dir.filePath("missing") + " does not exist"},
+        {{"evaluate", session, "--at-trial", "-1"},
+         "infosearch-cli evaluate: --at-trial expects an integer >= 0, got '-1'"},
+        {{"test-target", session, "--angle", "x", "--distance", "3"},
+         "infosearch-cli test-target: --angle expects a number, got 'x'"},
+        {{"export", session, "--what", "nonsense", "--csv", m_dir.filePath("n.csv")},
+         "infosearch-cli export: --what expects penalisation | uncertainty | selection | angle | distance | "
+         "model_variance, got 'nonsense'"},
+        {{"render", session, "--trial", "99", "--png", m_dir.filePath("n.png")},
+         "infosearch-cli render: --trial 99 but the session has 5 trials"},
+        {{"run-trial", "--env", "reacher2", "--params", "1"},
+         "infosearch-cli run-trial: --params: expected 2 values, got 1"},
+        {{"no-such-verb"}, "infosearch-cli: unknown verb 'no-such-verb'"},
         // Found in review: each of these once changed or replaced the session's files.
-        {"train", "--env", "reacher2", "--resolution", "10", "--trials", "5", "--out", session, "--force",
-         "--threads", "abc"},
-        {"export", session, "--what", "selection", "--csv", session + "/trials.jsonl"},
-        {"export", session, "--curves", session + "/config.json"},
-        {"render", session, "--trial", "1", "--png", session + "/evaluations.jsonl"},
-        {"evaluate", session, "--at-trial", "1000"},
-        {"envs", "extra"},
-        {"train", "--env", "reacher2", "--noise", "-1", "--out", m_dir.filePath("x")},
+        {{"train", "--env", "reacher2", "--resolution", "10", "--trials", "5", "--out", session, "--force", "--threads",
+          "abc"},
+         "infosearch-cli train: --threads expects an integer >= 1, got 'abc'"},
+        {{"export", session, "--what", "selection", "--csv", session + "/trials.jsonl"},
+         "infosearch-cli export: refusing to write " + session + "/trials.jsonl: it is the session's own trials.jsonl"},
+        {{"export", session, "--curves", session + "/config.json"},
+         "infosearch-cli export: refusing to write " + session + "/config.json: it is the session's own config.json"},
+        {{"render", session, "--trial", "1", "--png", session + "/evaluations.jsonl"},
+         "infosearch-cli render: refusing to write " + session +
+             "/evaluations.jsonl: it is the session's own evaluations.jsonl"},
+        {{"evaluate", session, "--at-trial", "1000"},
+         "infosearch-cli evaluate: --at-trial 1000, but " + session + " has 5 logged trials"},
+        {{"envs", "extra"}, "infosearch-cli envs: unexpected argument 'extra'"},
+        {{"train", "--env", "reacher2", "--noise", "-1", "--out", x},
+         "infosearch-cli train: --noise: expected a number >= 0, got '-1'"},
+        {{"train", "--env", "reacher2", "--set", "inverse.max_variance_ratio=2", "--out", x},
+         "infosearch-cli train: learner.inverse.max_variance_ratio: expected a number in [0, 1], got '2'"},
+        {{"train", "--env", "reacher2", "--set", "nonsense", "--out", x},
+         "infosearch-cli train: --set: expected key=value, got 'nonsense'"},
     };
-    for (const QStringList& args : bad) {
+    for (const auto& [args, expected] : bad) {
       const Run run = cli(args);
       QVERIFY2(run.status == 2, qPrintable(args.join(' ') + " -> " + QString::number(run.status) + " " + run.err));
       const QStringList errLines = run.err.trimmed().split('\n');
-      QVERIFY2(!run.err.trimmed().isEmpty(), qPrintable(args.join(' ')));
-      QVERIFY2(errLines.front().startsWith("infosearch-cli"), qPrintable(run.err));
+      QCOMPARE(errLines.front(), expected);
+      // One line, but for the verb list after an unknown verb.
+      if (args.front() != "no-such-verb") QVERIFY2(errLines.size() == 1, qPrintable(run.err));
     }
     QCOMPARE(digestOf(session), digest);
     QVERIFY2(!QDir(m_dir.filePath("x")).exists(), "a refused train left a directory behind");
