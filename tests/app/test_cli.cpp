@@ -1,5 +1,7 @@
 // infosearch-cli end to end on small budgets: train → resume → evaluate → test-target → export → render →
 // transfer, then bad arguments and corrupted sessions (exit 2, a clear message, files untouched).
+#include "cli_test_support.h"
+
 #include <nlohmann/json.hpp>
 
 #include <QCryptographicHash>
@@ -14,28 +16,10 @@
 
 namespace {
 
-struct Run {
-  int status = -1;
-  QString out;
-  QString err;
-};
-
-Run cli(const QStringList& args, const QByteArray& input = {}) {
-  QProcess process;
-  process.setProgram(INFOSEARCH_CLI);
-  process.setArguments(args);
-  process.start();
-  if (!input.isEmpty()) process.write(input);
-  process.closeWriteChannel();
-  process.waitForFinished(600000);
-  return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1,
-          QString::fromUtf8(process.readAllStandardOutput()), QString::fromUtf8(process.readAllStandardError())};
-}
-
-QByteArray readAll(const QString& path) {
-  QFile file(path);
-  return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
-}
+using infosearch::test::cli;
+using infosearch::test::jsonLines;
+using infosearch::test::readAll;
+using Run = infosearch::test::CliRun;
 
 QByteArray digestOf(const QString& directory) {
   QCryptographicHash hash(QCryptographicHash::Sha256);
@@ -44,14 +28,6 @@ QByteArray digestOf(const QString& directory) {
     hash.addData(readAll(directory + "/" + name));
   }
   return hash.result();
-}
-
-QList<nlohmann::json> jsonLines(const QString& path) {
-  QList<nlohmann::json> lines;
-  for (const QByteArray& line : readAll(path).split('\n')) {
-    if (!line.isEmpty()) lines << nlohmann::json::parse(line.toStdString());
-  }
-  return lines;
 }
 
 }  // namespace

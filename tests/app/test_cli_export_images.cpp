@@ -2,6 +2,8 @@
 // heat-map pixels are checked against the function values the same command exports as CSV, sliced here by hand and
 // colour-mapped with the widgets' ColourMap; where they land comes from a HeatmapView of the same size given the
 // same panel (title, axes, markers), which the test builds itself from the session.
+#include "cli_test_support.h"
+
 #include "panel_content.h"
 
 #include "infosearch/core/grid_slice.h"
@@ -23,31 +25,14 @@
 
 namespace {
 
+using infosearch::test::cli;
+using infosearch::test::jsonLines;
+using infosearch::test::readAll;
+using Run = infosearch::test::CliRun;
+
 using infosearch::app::PanelContent;
 namespace core = infosearch::core;
 namespace widgets = infosearch::widgets;
-
-struct Run {
-  int status = -1;
-  QString out;
-  QString err;
-};
-
-Run cli(const QStringList& args) {
-  QProcess process;
-  process.setProgram(INFOSEARCH_CLI);
-  process.setArguments(args);
-  process.start();
-  process.closeWriteChannel();
-  process.waitForFinished(600000);
-  return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1,
-          QString::fromUtf8(process.readAllStandardOutput()), QString::fromUtf8(process.readAllStandardError())};
-}
-
-QByteArray readAll(const QString& path) {
-  QFile file(path);
-  return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
-}
 
 // The last column of an exported CSV, by grid index (NaN for an empty cell).
 std::vector<double> csvValues(const QString& path) {

@@ -2,6 +2,8 @@
 // real reacher2 sessions (--resolution 20, 10 trials, evaluated at 5 and 10) as the runs the report shows, and a
 // hand-written sweep.json and summary.csv whose numbers give a known ranking (with a tie broken by failed tests and
 // an all-failed evaluation scored at the penalty) and known means and standard deviations.
+#include "cli_test_support.h"
+
 #include "infosearch/core/outcome_table.h"
 #include "infosearch/core/session.h"
 #include "infosearch/core/test_set.h"
@@ -24,30 +26,13 @@
 
 namespace {
 
+using infosearch::test::cli;
+using infosearch::test::jsonLines;
+using infosearch::test::readAll;
+using Run = infosearch::test::CliRun;
+
 namespace core = infosearch::core;
 namespace widgets = infosearch::widgets;
-
-struct Run {
-  int status = -1;
-  QString out;
-  QString err;
-};
-
-Run cli(const QStringList& args) {
-  QProcess process;
-  process.setProgram(INFOSEARCH_CLI);
-  process.setArguments(args);
-  process.start();
-  process.closeWriteChannel();
-  process.waitForFinished(600000);
-  return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1,
-          QString::fromUtf8(process.readAllStandardOutput()), QString::fromUtf8(process.readAllStandardError())};
-}
-
-QByteArray readAll(const QString& path) {
-  QFile file(path);
-  return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
-}
 
 void writeFile(const QString& path, const QByteArray& text) {
   QFile file(path);

@@ -2,6 +2,8 @@
 // rule, summary.csv rows against the runs' logs, a sweep SIGKILLed (parent and workers) at seeded random
 // instants and restarted (finished runs untouched, summary.csv byte-identical to an uninterrupted sweep), sweep-run
 // idempotence, the plan-mismatch error and one exact message per bad flag.
+#include "cli_test_support.h"
+
 #include <nlohmann/json.hpp>
 
 #include <QDir>
@@ -20,35 +22,10 @@
 
 namespace {
 
-struct Run {
-  int status = -1;
-  QString out;
-  QString err;
-};
-
-Run cli(const QStringList& args) {
-  QProcess process;
-  process.setProgram(INFOSEARCH_CLI);
-  process.setArguments(args);
-  process.start();
-  process.closeWriteChannel();
-  process.waitForFinished(600000);
-  return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1,
-          QString::fromUtf8(process.readAllStandardOutput()), QString::fromUtf8(process.readAllStandardError())};
-}
-
-QByteArray readAll(const QString& path) {
-  QFile file(path);
-  return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
-}
-
-QList<nlohmann::json> jsonLines(const QString& path) {
-  QList<nlohmann::json> lines;
-  for (const QByteArray& line : readAll(path).split('\n')) {
-    if (!line.isEmpty()) lines << nlohmann::json::parse(line.toStdString());
-  }
-  return lines;
-}
+using infosearch::test::cli;
+using infosearch::test::jsonLines;
+using infosearch::test::readAll;
+using Run = infosearch::test::CliRun;
 
 nlohmann::json jsonFile(const QString& path) { return nlohmann::json::parse(readAll(path).toStdString()); }
 

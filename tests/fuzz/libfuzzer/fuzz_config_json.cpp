@@ -1,10 +1,11 @@
 // libFuzzer target: config.json text through nlohmann's parser and sessionConfigFromJson (docs/sessions.md). Anything
 // but a parse error or std::invalid_argument (the documented refusals) is a finding; so is a crash or a leak.
+#include "fuzz_assert.h"
+
 #include "infosearch/core/session_config.h"
 
 #include <cstddef>
 #include <cstdint>
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -20,9 +21,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto config = infosearch::core::sessionConfigFromJson(json);
     // Accepted: it must write and read back unchanged.
     const nlohmann::json written = infosearch::core::toJson(config);
-    if (infosearch::core::toJson(infosearch::core::sessionConfigFromJson(written)) != written) std::abort();
+    infosearch::test::fuzzAssert(infosearch::core::toJson(infosearch::core::sessionConfigFromJson(written)) == written,
+                                 "an accepted config.json writes and reads back unchanged");
   } catch (const std::invalid_argument& e) {
-    if (std::string(e.what()).empty()) std::abort();
+    infosearch::test::fuzzAssert(!std::string(e.what()).empty(), "a refused config.json says why");
   }
   return 0;
 }

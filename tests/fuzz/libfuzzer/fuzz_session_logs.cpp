@@ -1,12 +1,13 @@
 // libFuzzer target: the input is trials.jsonl of a session directory with a valid config and evaluations.jsonl is a
 // copy of it; Session::open must accept it or throw SessionError, and never change a byte (docs/sessions.md).
+#include "fuzz_assert.h"
+
 #include "infosearch/core/session.h"
 
 #include <unistd.h>
 
 #include <cstddef>
 #include <cstdint>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -50,8 +51,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const Session session = Session::open(dir);
     (void)session.loggedTrials().size();
   } catch (const SessionError& e) {
-    if (std::string(e.what()).empty()) std::abort();
+    infosearch::test::fuzzAssert(!std::string(e.what()).empty(), "a refused log says why");
   }
-  if (read(dir / "trials.jsonl") != log || read(dir / "evaluations.jsonl") != log) std::abort();
+  infosearch::test::fuzzAssert(read(dir / "trials.jsonl") == log && read(dir / "evaluations.jsonl") == log,
+                               "opening a session never changes its logs");
   return 0;
 }
