@@ -1,4 +1,4 @@
-// Turns the camera frames taken before and after a swing into the trial's outcome (docs/robot.md "Vision"):
+// Turns the camera frames taken before and after a swing into the trial's outcome (docs/robot-vision.md):
 // where the puck came to rest on the floor, in polar coordinates about the configured origin, or that it did
 // not move, or that it could not be seen. The robot environment depends only on this interface; the OpenCV
 // tracker with its floor homography implements it.
