@@ -55,7 +55,7 @@ int runRender(const QStringList& args) {
   if (width > 1920 || height > 1440) throw UsageError("at most 1920x1440");
   const int stride = static_cast<int>(verb.integerValue("stride", 1));
 
-  auto environment = createEnvironment(session.config());
+  auto environment = createEnvironment(session.config(), session.directory());
   auto* striker = dynamic_cast<sim::StrikerEnvironment*>(environment.get());
   if (striker == nullptr) throw UsageError("environment '" + session.config().environment + "' has no scene");
   const core::TrialRecord& record = trials[k - 1];

@@ -51,8 +51,13 @@ std::unique_ptr<sim::StrikerEnvironment> createEnvironment(const EnvironmentChoi
   }
 }
 
-std::unique_ptr<sim::StrikerEnvironment> createEnvironment(const core::SessionConfig& config) {
-  return createEnvironment(EnvironmentChoice{config.environment, config.environmentOptions});
+std::unique_ptr<sim::StrikerEnvironment> createEnvironment(const core::SessionConfig& config,
+                                                           const std::filesystem::path& sessionDirectory) {
+  try {
+    return sim::EnvironmentFactory::create(EnvironmentChoice{config.environment, config.environmentOptions});
+  } catch (const sim::EnvironmentError& error) {
+    throw UsageError((sessionDirectory / "config.json").string() + ": " + error.what());
+  }
 }
 
 }  // namespace infosearch::app

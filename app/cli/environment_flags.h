@@ -7,6 +7,7 @@
 
 #include "verb_parser.h"
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <utility>
@@ -30,6 +31,8 @@ std::vector<std::pair<std::string, std::string>> environmentCatalog();
 
 // sim::EnvironmentFactory::create with its errors as UsageError.
 std::unique_ptr<sim::StrikerEnvironment> createEnvironment(const EnvironmentChoice& choice);
-std::unique_ptr<sim::StrikerEnvironment> createEnvironment(const core::SessionConfig& config);
+// The environment a session's config.json names; a UsageError names that config.json.
+std::unique_ptr<sim::StrikerEnvironment> createEnvironment(const core::SessionConfig& config,
+                                                           const std::filesystem::path& sessionDirectory);
 
 }  // namespace infosearch::app

@@ -60,8 +60,9 @@ std::string outcomeTableOptionValue(const std::filesystem::path& table, const st
 
 std::unique_ptr<core::Environment> createTrialEnvironment(const core::SessionConfig& config,
                                                           const std::filesystem::path& sessionDirectory) {
-  const EnvironmentChoice choice{config.environment, config.environmentOptions};
-  auto live = createEnvironment(withoutTable(choice));
+  core::SessionConfig simulated = config;
+  simulated.environmentOptions.erase(kOutcomeTableOption);
+  std::unique_ptr<core::Environment> live = createEnvironment(simulated, sessionDirectory);
   const auto found = config.environmentOptions.find(kOutcomeTableOption);
   if (found == config.environmentOptions.end() || !found->is_string()) return live;
   const std::filesystem::path file = sessionDirectory / found->get<std::string>();

@@ -30,3 +30,15 @@ infosearch_add_qtest(app_test_cli_report SOURCES test_cli_report.cpp
   LIBS infosearch::widgets Qt6::Gui Qt6::Widgets GUI LABELS app TIMEOUT 900)
 target_compile_definitions(app_test_cli_report PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>")
 add_dependencies(app_test_cli_report infosearch-cli)
+
+# Damaged session files, test sets and outcome tables: the exact one-line message each gets.
+infosearch_add_qtest(app_test_cli_bad_files SOURCES test_cli_bad_files.cpp LIBS Qt6::Core nlohmann_json::nlohmann_json
+  LABELS app TIMEOUT 600)
+target_compile_definitions(app_test_cli_bad_files PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>")
+add_dependencies(app_test_cli_bad_files infosearch-cli)
+
+# render's pixels and test-target's numbers against independent computations (links sim for the camera model).
+infosearch_add_qtest(app_test_cli_trial_outputs SOURCES test_cli_trial_outputs.cpp LIBS infosearch::sim Qt6::Gui
+  LABELS app TIMEOUT 600)
+target_compile_definitions(app_test_cli_trial_outputs PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>")
+add_dependencies(app_test_cli_trial_outputs infosearch-cli)

@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include <QByteArray>
+#include <QCryptographicHash>
+#include <QDir>
 #include <QFile>
 #include <QList>
 #include <QProcess>
@@ -45,6 +47,16 @@ inline QList<nlohmann::json> jsonLines(const QString& path) {
     if (!line.isEmpty()) lines << nlohmann::json::parse(line.toStdString());
   }
   return lines;
+}
+
+// SHA-256 over the names and bytes of the directory's files (not recursive): equal digests mean nothing changed.
+inline QByteArray digestOf(const QString& directory) {
+  QCryptographicHash hash(QCryptographicHash::Sha256);
+  for (const QString& name : QDir(directory).entryList(QDir::Files, QDir::Name)) {
+    hash.addData(name.toUtf8());
+    hash.addData(readAll(directory + "/" + name));
+  }
+  return hash.result();
 }
 
 }  // namespace infosearch::test

@@ -4,7 +4,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <QCryptographicHash>
 #include <QDir>
 #include <QFile>
 #include <QImage>
@@ -19,16 +18,8 @@ namespace {
 using infosearch::test::cli;
 using infosearch::test::jsonLines;
 using infosearch::test::readAll;
+using infosearch::test::digestOf;
 using Run = infosearch::test::CliRun;
-
-QByteArray digestOf(const QString& directory) {
-  QCryptographicHash hash(QCryptographicHash::Sha256);
-  for (const QString& name : QDir(directory).entryList(QDir::Files, QDir::Name)) {
-    hash.addData(name.toUtf8());
-    hash.addData(readAll(directory + "/" + name));
-  }
-  return hash.result();
-}
 
 }  // namespace
 
