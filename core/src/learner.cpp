@@ -70,7 +70,7 @@ struct Learner::State {
       : space(std::move(s)),
         config(validated(std::move(c))),
         kernel(config.kernel, space.dimensions()),
-        taskModel(space, kernel, 2),
+        taskModel(space, kernel, config.taskPriorMean == TaskPriorMean::Successes ? 3 : 2),
         strategy(makeStrategy(space, config)),
         rng(config.seed),
         tried(space.size(), 0),
@@ -82,6 +82,9 @@ struct Learner::State {
     } else {
       Penalisation::validate(config.penalisation);  // rejected even when this strategy keeps none
     }
+    if (config.taskPriorMean == TaskPriorMean::Successes) {
+      for (auto& field : priorMeanField) field.assign(space.size(), 0.0);
+    }
     uncertainty.reset(uncertaintyVariance(), config.uncertaintyMeasure);
     meanUncertainty = uncertainty.mean();
     scores.resize(space.size());
@@ -91,7 +94,11 @@ struct Learner::State {
   ParameterSpace space;
   LearnerConfig config;
   Kernel kernel;
-  GridGp taskModel;                        // successes only; outputs θ, L
+  GridGp taskModel;                        // successes only; outputs θ, L (and 1, for TaskPriorMean::Successes)
+  // TaskPriorMean::Successes: with the prior mean m the posterior mean is m·(1 − s(x)) + μ(x), where μ is the
+  // zero-mean posterior and s(x) = k(x)ᵀ(K + σ²I)⁻¹1 is the posterior mean of the constant 1 (the third output).
+  std::array<std::vector<double>, 2> priorMeanField;
+  std::array<double, 2> outcomeSums{0.0, 0.0};
   std::optional<GridGp> uncertaintyModel;  // all trials; absent when the UIDF is the task model's own variance
   std::optional<Penalisation> penalisation;
   std::unique_ptr<Strategy> strategy;
@@ -123,6 +130,31 @@ struct Learner::State {
     bool penaltyStale = true, uncertaintyStale = true, taskStale = true, triedStale = true;
   };
   mutable SnapshotCache cache;
+
+  // The task model's posterior mean of output o (0 angle, 1 distance) under the configured prior mean.
+  std::span<const double> taskMean(std::size_t o) const {
+    return config.taskPriorMean == TaskPriorMean::Successes ? std::span<const double>(priorMeanField[o])
+                                                            : taskModel.mean(o);
+  }
+
+  void addSuccessToTaskModel(std::size_t index, double angle, double distance) {
+    if (config.taskPriorMean == TaskPriorMean::Zero) {
+      const std::array<double, 2> observed{angle, distance};
+      taskModel.add(index, observed);
+      return;
+    }
+    const std::array<double, 3> observed{angle, distance, 1.0};
+    taskModel.add(index, observed);
+    outcomeSums[0] += angle;
+    outcomeSums[1] += distance;
+    const std::span<const double> ones = taskModel.mean(2);
+    for (std::size_t o = 0; o < 2; ++o) {
+      const double prior = outcomeSums[o] / static_cast<double>(taskModel.size());
+      const std::span<const double> mu = taskModel.mean(o);
+      priorMeanField[o].resize(mu.size());
+      for (std::size_t i = 0; i < mu.size(); ++i) priorMeanField[o][i] = prior * (1.0 - ones[i]) + mu[i];
+    }
+  }
 
   std::span<const double> uncertaintyVariance() const {
     return uncertaintyModel ? uncertaintyModel->variance() : taskModel.variance();
@@ -233,8 +265,7 @@ const TrialRecord& Learner::record(std::size_t index, const Outcome& outcome) {
     if (outcome.isSuccess()) {
       ++s.successes;
       s.succeeded[index] = 1;
-      const std::array<double, 2> observed{outcome.angle, outcome.distance};
-      s.taskModel.add(index, observed);
+      s.addSuccessToTaskModel(index, outcome.angle, outcome.distance);
       if (s.penalisation) s.penalisation->addSuccess(index);
     } else {
       ++s.failures;
@@ -308,8 +339,8 @@ SnapshotPtr Learner::snapshot() const {
   if (c.penaltyStale) c.penalty = s.penalisation ? copy(s.penalisation->penalty()) : SharedField();
   if (c.uncertaintyStale) c.uncertainty = SharedField(s.uncertainty.vector());
   if (c.taskStale) {
-    c.angle = copy(s.taskModel.mean(0));
-    c.distance = copy(s.taskModel.mean(1));
+    c.angle = copy(s.taskMean(0));
+    c.distance = copy(s.taskMean(1));
     c.variance = copy(s.taskModel.variance());
   }
   if (c.triedStale) c.tried = SharedArray<unsigned char>(s.tried);
@@ -354,7 +385,7 @@ SnapshotPtr Learner::snapshot() const {
 InverseResult Learner::invert(const Target& target) const {
   const State& s = *m_state;
   const std::span<const double> penalty = s.penalisation ? s.penalisation->penalty() : std::span<const double>{};
-  const InverseInputs inputs{s.taskModel.mean(0), s.taskModel.mean(1), penalty, s.taskModel.variance(),
+  const InverseInputs inputs{s.taskMean(0), s.taskMean(1), penalty, s.taskModel.variance(),
                              s.config.kernel.signalVariance, s.failed, s.succeeded};
   return invertModel(inputs, target, s.config.inverse);
 }

@@ -71,6 +71,10 @@ constexpr std::array<std::pair<CovUnit, const char*>, 3> kCovUnits{{
     {CovUnit::Range, "range"},
     {CovUnit::Cells, "cells"},
 }};
+constexpr std::array<std::pair<TaskPriorMean, const char*>, 2> kTaskPriorMeans{{
+    {TaskPriorMean::Zero, "zero"},
+    {TaskPriorMean::Successes, "successes"},
+}};
 constexpr std::array<std::pair<DegenerateFallback, const char*>, 3> kDegenerateFallbacks{{
     {DegenerateFallback::Uncertainty, "uncertainty"},
     {DegenerateFallback::Random, "random"},
@@ -111,6 +115,9 @@ std::string toString(CovUnit value) {
 }
 std::string toString(DegenerateFallback value) {
   return nameOf(kDegenerateFallbacks, value);
+}
+std::string toString(TaskPriorMean value) {
+  return nameOf(kTaskPriorMeans, value);
 }
 std::string toString(Profile value) {
   return nameOf(kProfiles, value);

@@ -28,6 +28,7 @@ constexpr std::array kBoReadings{BoReading::Standard, BoReading::Reference};
 constexpr std::array kCovUnits{CovUnit::Raw, CovUnit::Range, CovUnit::Cells};
 constexpr std::array kDegenerateFallbacks{DegenerateFallback::Uncertainty, DegenerateFallback::Random,
                                           DegenerateFallback::LeastPenalised};
+constexpr std::array kTaskPriorMeans{TaskPriorMean::Zero, TaskPriorMean::Successes};
 
 // The descriptive part of an entry; the helpers below add the kind, range and accessors.
 struct Meta {
@@ -217,6 +218,14 @@ std::vector<LearnerOption> buildTable() {
                "uniformly random point, or the least-penalised point.",
        .advanced = true},
       kDegenerateFallbacks, [](auto& c) -> auto& { return c.degenerateFallback; }));
+  t.push_back(enumeration(
+      {.path = {"task_prior_mean"},
+       .flag = "task-prior-mean",
+       .label = "Task-model prior mean",
+       .help = "Prior mean of the angle and distance models: 0, or the mean of the successful outcomes so far "
+               "(predictions between sparse successes do not shrink towards 0).",
+       .advanced = true},
+      kTaskPriorMeans, [](auto& c) -> auto& { return c.taskPriorMean; }));
   t.push_back(real(
       {.path = {"bo", "undecided_band"},
        .label = "BO undecided band",

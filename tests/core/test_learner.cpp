@@ -2,6 +2,8 @@
 // observer, inversion with and without a constraint, config validation, option names and profiles.
 #include "analytic_striker.h"
 
+#include "infosearch/core/dense_gp.h"
+#include "infosearch/core/kernel.h"
 #include "infosearch/core/learner.h"
 #include "infosearch/core/snapshot.h"
 #include "infosearch/core/selection_function.h"
@@ -220,6 +222,49 @@ private slots:
       }
     }
     QVERIFY(reachable > 0);
+  }
+
+  // TaskPriorMean::Successes: the models equal a dense GP on the outcomes minus their mean, plus that mean
+  // (docs/method.md "Task model"); the selection, which never reads the task means, is unchanged.
+  void taskPriorMeanOfSuccesses() {
+    test::AnalyticStriker environment;
+    LearnerConfig zeroConfig = strikerConfig(5, 25);
+    LearnerConfig config = zeroConfig;
+    config.taskPriorMean = TaskPriorMean::Successes;
+    Learner zero(environment.space(), zeroConfig);
+    Learner learner(environment.space(), config);
+    const SnapshotPtr before = learner.snapshot();
+    QCOMPARE(before->angle[0], 0.0);  // no success yet: the prior is 0 everywhere
+    while (!learner.stopReason()) {
+      const TrialRecord a = learner.step(environment);
+      QCOMPARE(zero.step(environment).index, a.index);
+    }
+    std::vector<std::size_t> indices;
+    std::vector<std::vector<double>> centred(2);
+    std::array<double, 2> means{0.0, 0.0};
+    for (const TrialRecord& t : learner.trials()) {
+      if (!t.outcome.isSuccess()) continue;
+      indices.push_back(t.index);
+      centred[0].push_back(t.outcome.angle);
+      centred[1].push_back(t.outcome.distance);
+    }
+    QVERIFY(indices.size() >= 3);
+    for (std::size_t o = 0; o < 2; ++o) {
+      means[o] = std::accumulate(centred[o].begin(), centred[o].end(), 0.0) / static_cast<double>(indices.size());
+      for (double& y : centred[o]) y -= means[o];
+    }
+    const Kernel kernel(config.kernel, environment.space().dimensions());
+    const DensePosterior dense = densePosterior(environment.space(), kernel, indices, centred);
+    const SnapshotPtr snapshot = learner.snapshot();
+    const SnapshotPtr reference = zero.snapshot();
+    double largestShift = 0.0;
+    for (std::size_t i = 0; i < environment.space().size(); ++i) {
+      QVERIFY(std::abs(snapshot->angle[i] - (means[0] + dense.means[0][i])) < 1e-6);
+      QVERIFY(std::abs(snapshot->distance[i] - (means[1] + dense.means[1][i])) < 1e-6);
+      largestShift = std::max(largestShift, std::abs(snapshot->distance[i] - reference->distance[i]));
+    }
+    QVERIFY(largestShift > 1.0);  // the option does change the model
+    QCOMPARE(snapshot->modelVariance[7], reference->modelVariance[7]);
   }
 
   void degenerateFallbacks() {

@@ -38,6 +38,7 @@ LearnerConfig everyOptionChanged() {
   c.penalisation.covUnit = CovUnit::Cells;
   c.inverse.trustSuccesses = true;
   c.degenerateFallback = DegenerateFallback::LeastPenalised;
+  c.taskPriorMean = TaskPriorMean::Successes;
   c.stopping.maxTrials = 321;
   c.stopping.meanUncertaintyBelow = 0.0042;
   c.seed = 18'446'744'073'709'551'557ULL;
@@ -136,7 +137,7 @@ private slots:
     const std::set<std::string> expected{
         "strategy", "profile",          "kernel", "lengthscale-sq",     "cov", "noise", "trials",
         "seed",     "stop-uncertainty", "sample", "constrain-baselines", "cov-unit", "degenerate-fallback",
-        "max-variance-ratio"};
+        "max-variance-ratio", "task-prior-mean"};
     QVERIFY(flags == expected);
     QVERIFY((switches == std::set<std::string>{"sample", "constrain-baselines"}));
     QCOMPARE(learnerOptionByFlag("sample")->key(), std::string("selection"));

@@ -53,6 +53,9 @@ enum class CovUnit { Raw, Range, Cells };
 // selection"): the highest uncertainty (today's default), a uniformly random untried point (what the reference
 // implementation does), or the least-penalised untried point (ties by the highest uncertainty).
 enum class DegenerateFallback { Uncertainty, Random, LeastPenalised };
+// The task models' prior mean (docs/method.md "Task model"): 0 (the reference), or the mean of the successful
+// outcomes so far, which keeps predictions between sparse successes from shrinking towards 0°, 0 cm.
+enum class TaskPriorMean { Zero, Successes };
 
 struct PenalisationConfig {
   double cov = 10.0;                   // the PIDF covariance coefficient, in covUnit
@@ -92,6 +95,7 @@ struct LearnerConfig {
   bool constrainBaselines = false;   // keep a penalisation for baselines too (test-time constraint only)
   BoReading boReading = BoReading::Standard;
   DegenerateFallback degenerateFallback = DegenerateFallback::Uncertainty;
+  TaskPriorMean taskPriorMean = TaskPriorMean::Zero;
   double boUndecidedBand = 0.1;      // b: add σ_F where |μ_F − 0.5| < b
   InverseConfig inverse;
   StoppingConfig stopping;
@@ -115,6 +119,7 @@ std::string toString(UncertaintyMeasure value);
 std::string toString(BoReading value);
 std::string toString(CovUnit value);
 std::string toString(DegenerateFallback value);
+std::string toString(TaskPriorMean value);
 Profile profileFromString(std::string_view name);
 StrategyKind strategyFromString(std::string_view name);
 
