@@ -166,7 +166,9 @@ private slots:
   }
 
   void killedDuringForcedReplacementResumesToTheOldOrTheNewRun() {
-    // A small old run and a small new one (another seed); the replacement is killed in its first 1.5 s at 12 instants.
+    // A small old run and a small new one (another seed); the replacement is killed at 12 instants spread over the
+    // time an uninterrupted replacement takes on this machine (measured first, so a loaded machine still kills it
+    // after it has started writing).
     const QString oldRun = m_dir.filePath("old"), newRun = m_dir.filePath("new");
     QCOMPARE(runCli(trainArgs(oldRun, "5", "30", "10")).status, 0);
     QCOMPARE(runCli(trainArgs(newRun, "6", "30", "10")).status, 0);
@@ -174,18 +176,27 @@ private slots:
     const auto oldEvaluations = evaluationsByTrial(oldRun + "/evaluations.jsonl");
     const auto newEvaluations = evaluationsByTrial(newRun + "/evaluations.jsonl");
     QVERIFY(oldTrials != newTrials);
+    const auto copyOldRun = [&](const QString& dir) {
+      if (!QDir().mkpath(dir)) return false;
+      for (const char* name : {"config.json", "trials.jsonl", "evaluations.jsonl"}) {
+        if (!QFile::copy(oldRun + "/" + name, dir + "/" + name)) return false;
+      }
+      return true;
+    };
+    QVERIFY(copyOldRun(m_dir.filePath("force-timed")));
+    QElapsedTimer timer;
+    timer.start();
+    QCOMPARE(runCli(trainArgs(m_dir.filePath("force-timed"), "6", "30", "10") << "--force").status, 0);
+    const qint64 replaceMs = std::max<qint64>(timer.elapsed(), 100);
     std::mt19937_64 rng(99);
     int asOld = 0, asNew = 0;
     for (int k = 0; k < 12; ++k) {
       const QString dir = m_dir.filePath(QString("force%1").arg(k));
-      QVERIFY(QDir().mkpath(dir));
-      for (const char* name : {"config.json", "trials.jsonl", "evaluations.jsonl"}) {
-        QVERIFY(QFile::copy(oldRun + "/" + name, dir + "/" + name));
-      }
+      QVERIFY(copyOldRun(dir));
       QProcess process;
       process.start(INFOSEARCH_CLI, trainArgs(dir, "6", "30", "10") << "--force");
       QVERIFY(process.waitForStarted());
-      process.waitForFinished(static_cast<int>(rng() % 1500));
+      process.waitForFinished(static_cast<int>(rng() % static_cast<std::uint64_t>(replaceMs)));
       process.kill();
       process.waitForFinished(30000);
       const CliRun resume = runCli({"resume", dir, "--quiet"});
@@ -199,7 +210,9 @@ private slots:
       QVERIFY2(isOld || isNew, qPrintable(QString("after kill %1 the session is neither the old run nor the new").arg(k)));
       (isOld ? asOld : asNew) += 1;
     }
-    qInfo("forced replacement killed 12 times: %d resumed to the old run, %d to the new", asOld, asNew);
+    qInfo("forced replacement (%lld ms uninterrupted) killed 12 times: %d resumed to the old run, %d to the new",
+          static_cast<long long>(replaceMs), asOld, asNew);
+    QVERIFY2(asNew > 0, "no kill landed after the replacement had begun: the test did not exercise it");
   }
 
 private:
