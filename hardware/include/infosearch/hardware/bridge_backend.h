@@ -1,0 +1,32 @@
+// What a robot (or a simulator) implements to be served over the robot protocol by BridgeServer
+// (docs/robot-protocol.md "Connecting your own robot"). The server turns each request into one call and each return
+// value into the reply; an exception becomes an "error" reply with code "internal" and the exception's text.
+//
+// Thread rules: welcome(), state(), execute(), capture() and reset() are called from one server thread, one at a time.
+// emergencyStop() is called from another thread, also while execute() runs (an "estop" request, or the client lost
+// during an execute); execute() must then stop the robot and return promptly (SwingResult::unknown("aborted")).
+#pragma once
+
+#include "infosearch/hardware/protocol_types.h"
+
+namespace infosearch::hardware {
+
+class BridgeBackend {
+public:
+  virtual ~BridgeBackend() = default;
+
+  // Name, capabilities and parameter names, sent in the welcome of every connection (version is the server's).
+  virtual RobotInfo welcome() = 0;
+  // Current hand positions (task frame, m) and joint positions.
+  virtual RobotState state() = 0;
+  // One swing with the parameters by name; returns when the robot is still again (or was stopped).
+  virtual SwingResult execute(const SwingParameters& parameters) = 0;
+  // One camera image, already encoded (PNG or JPEG).
+  virtual EncodedFrame capture() = 0;
+  // Puts the puck back at its start and the robot in its start pose; returns when done.
+  virtual void reset() = 0;
+  // Stops the robot at once. Any thread; must not block on a running execute().
+  virtual void emergencyStop() = 0;
+};
+
+}  // namespace infosearch::hardware

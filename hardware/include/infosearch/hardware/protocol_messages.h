@@ -1,0 +1,81 @@
+// The messages of the robot protocol (docs/robot-protocol.md "Messages"), one struct per "type". Requests carry an
+// "id" chosen by the client; the reply to a request echoes it. Only hello and welcome carry the protocol version.
+#pragma once
+
+#include "infosearch/hardware/protocol_types.h"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+
+namespace infosearch::hardware::protocol {
+
+// Requests (client → robot).
+struct Hello {            // "hello": the first line of every connection
+  std::uint64_t id = 0;
+  int version = kProtocolVersion;
+  std::string client;     // a free name, e.g. "infosearch"
+};
+struct StateRequest {     // "get_state"
+  std::uint64_t id = 0;
+};
+struct Execute {          // "execute": one swing
+  std::uint64_t id = 0;
+  SwingParameters parameters;
+};
+struct FrameRequest {     // "get_frame"
+  std::uint64_t id = 0;
+};
+struct Reset {            // "reset": put the puck back at its start
+  std::uint64_t id = 0;
+};
+struct EStop {            // "estop": stop at once; may be sent at any time, also during an execute
+  std::uint64_t id = 0;
+};
+struct Ping {             // "ping": heartbeat; may be sent at any time, also during an execute
+  std::uint64_t id = 0;
+};
+
+// Replies (robot → client).
+struct Welcome {          // "welcome", reply to hello
+  std::uint64_t id = 0;
+  RobotInfo info;
+};
+struct State {            // "state", reply to get_state
+  std::uint64_t id = 0;
+  RobotState state;
+};
+struct Result {           // "result", reply to execute
+  std::uint64_t id = 0;
+  SwingResult result;
+};
+struct Frame {            // "frame", reply to get_frame
+  std::uint64_t id = 0;
+  EncodedFrame frame;
+};
+struct ResetDone {        // "reset_done", reply to reset
+  std::uint64_t id = 0;
+};
+struct EStopped {         // "estopped", reply to estop
+  std::uint64_t id = 0;
+};
+struct Pong {             // "pong", reply to ping
+  std::uint64_t id = 0;
+};
+struct Error {            // "error", reply to a request that cannot be served; id absent when the request had none
+  std::optional<std::uint64_t> id;
+  std::string code;       // bad_request, version, no_hello, busy, unsupported, internal (docs/robot-protocol.md)
+  std::string message;    // one line for a human
+};
+
+using Message = std::variant<Hello, StateRequest, Execute, FrameRequest, Reset, EStop, Ping, Welcome, State, Result,
+                             Frame, ResetDone, EStopped, Pong, Error>;
+
+// The "type" word of a message, e.g. "get_state".
+std::string_view typeName(const Message& message);
+// The message's id (an error's may be absent).
+std::optional<std::uint64_t> messageId(const Message& message);
+
+}  // namespace infosearch::hardware::protocol

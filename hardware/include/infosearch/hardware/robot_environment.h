@@ -1,0 +1,51 @@
+// core::Environment over a robot (docs/robot.md "A trial"): for each trial reset → state → SafetyGuard → frame
+// before → execute → frame after → PuckObserver → Outcome. A violation of the guard is a failure "constraint" and
+// no execute is sent; a robot failure passes its reason on; a lost link, a timeout, an unseen puck or an abort give
+// an unknown outcome (the trial is repeated), never a success or failure. The robot's "debug" object is copied into
+// the outcome's extras under "bridge", for the log only.
+#pragma once
+
+#include "infosearch/core/environment.h"
+#include "infosearch/hardware/puck_observer.h"
+#include "infosearch/hardware/robot_link.h"
+#include "infosearch/hardware/safety_guard.h"
+
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+
+namespace infosearch::hardware {
+
+struct RobotEnvironmentOptions {
+  bool resetEachTrial = true;  // ask the robot to put the puck back before every trial
+};
+
+class RobotEnvironment : public core::Environment {
+public:
+  // The space's dimension names are the parameter names sent in execute (robotParameterSpace() gives l_x ... s).
+  RobotEnvironment(std::shared_ptr<RobotLink> link, std::shared_ptr<const PuckObserver> observer, SafetyGuard guard,
+                   core::ParameterSpace space, RobotEnvironmentOptions options = {});
+
+  std::string name() const override { return "robot"; }
+  const core::ParameterSpace& space() const override { return m_space; }
+  core::Outcome execute(std::span<const double> parameters, std::optional<core::Target> target = std::nullopt) override;
+
+  // Any thread: sends estop on the link at once; the running execute returns unknown("aborted"), and so does every
+  // later one until clearAbort() (core::Environment's rule).
+  void abort() override;
+  // The same as abort(), by the name the GUI's e-stop button and the CLI's Ctrl-C use.
+  void emergencyStop() { abort(); }
+
+  RobotLink& link() { return *m_link; }
+  const SafetyGuard& guard() const { return m_guard; }
+
+private:
+  std::shared_ptr<RobotLink> m_link;
+  std::shared_ptr<const PuckObserver> m_observer;
+  SafetyGuard m_guard;
+  core::ParameterSpace m_space;
+  RobotEnvironmentOptions m_options;
+};
+
+}  // namespace infosearch::hardware
