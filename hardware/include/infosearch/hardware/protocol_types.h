@@ -24,6 +24,7 @@ struct RobotInfo {
   std::string robot;                      // a free name, e.g. "infosearch-robot-sim"
   std::vector<std::string> capabilities;  // e.g. "state", "execute", "frame", "reset", "estop"
   std::vector<std::string> parameters;    // the names execute accepts, e.g. l_x, l_y, r_x, r_y, w, s
+  bool operator==(const RobotInfo&) const = default;
 };
 
 // Where the robot is now, in its task frame (metres) and joint space (radians or metres, per joint).
@@ -31,6 +32,7 @@ struct RobotState {
   std::array<double, 3> left{};   // left hand position [x, y, z], m
   std::array<double, 3> right{};  // right hand position [x, y, z], m
   std::vector<double> joints;     // joint positions, in the robot's own order
+  bool operator==(const RobotState&) const = default;
 };
 
 // One swing's parameters by name (docs/robot.md "Parameters"): l_x, l_y, r_x, r_y (m), w (rad), s.
@@ -54,6 +56,7 @@ struct SwingResult {
   static SwingResult unknown(std::string reason, nlohmann::json debug = nlohmann::json::object()) {
     return {Status::Unknown, std::move(reason), std::move(debug)};
   }
+  bool operator==(const SwingResult&) const = default;
 };
 
 // A camera image as the robot encoded it (PNG or JPEG bytes, not base64: the codec does that).
@@ -62,6 +65,7 @@ struct EncodedFrame {
   int width = 0;                 // pixels
   int height = 0;                // pixels
   std::string bytes;             // the encoded image file
+  bool operator==(const EncodedFrame&) const = default;
 };
 
 }  // namespace infosearch::hardware

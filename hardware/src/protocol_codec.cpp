@@ -1,0 +1,427 @@
+#include "infosearch/hardware/protocol_codec.h"
+
+#include "base64.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+namespace infosearch::hardware::protocol {
+
+namespace {
+
+using nlohmann::json;
+
+// Nesting limit of a line: the deepest message (a result's debug object) needs a few levels; nlohmann copies and
+// prints recursively, so a 100 000-deep array would overflow the stack later (docs/robot-protocol.md "Lines").
+constexpr int kMaxDepth = 32;
+constexpr std::size_t kMaxWord = 64;
+constexpr int kMaxImageSide = 65536;
+
+// A value as an error message shows it: short, valid UTF-8 whatever the input.
+std::string describe(const json& value) {
+  std::string text = value.dump(-1, ' ', false, json::error_handler_t::replace);
+  constexpr std::size_t kMax = 60;
+  if (text.size() > kMax) text = text.substr(0, kMax) + "...";
+  return text;
+}
+
+std::string shortened(std::string_view text, std::size_t max = 60) {
+  std::string out(text.substr(0, max));
+  if (text.size() > max) out += "...";
+  // A key or word from outside may hold control bytes; keep the message one printable line.
+  for (char& c : out) {
+    if (static_cast<unsigned char>(c) < 0x20) c = '?';
+  }
+  return out;
+}
+
+bool isWord(std::string_view text, bool allowUpper) {
+  if (text.empty() || text.size() > kMaxWord) return false;
+  return std::all_of(text.begin(), text.end(), [allowUpper](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || (allowUpper && c >= 'A' && c <= 'Z');
+  });
+}
+
+// Reads the fields of one message object; every problem is one ProtocolError naming the message type, the field
+// and what was expected, e.g.  execute: field "parameters.l_x": expected a finite number, got "abc"
+class Fields {
+public:
+  Fields(const json& object, std::string type, std::optional<std::uint64_t> id)
+      : m_object(object), m_type(std::move(type)), m_id(id) {}
+
+  [[noreturn]] void fail(const std::string& field, const std::string& expected, const json* got,
+                         const std::string& code = "bad_request") const {
+    throw ProtocolError(m_type + ": field \"" + field + "\": expected " + expected + ", got " +
+                            (got ? describe(*got) : std::string("nothing (the field is missing)")),
+                        code, m_id);
+  }
+
+  const json* find(const std::string& key) const {
+    const auto it = m_object.find(key);
+    return it == m_object.end() ? nullptr : &*it;
+  }
+  const json& required(const std::string& key) const {
+    const json* value = find(key);
+    if (!value) fail(key, "a value", nullptr);
+    return *value;
+  }
+
+  std::string string(const std::string& key) const {
+    const json& value = required(key);
+    if (!value.is_string()) fail(key, "a string", &value);
+    return value.get<std::string>();
+  }
+  std::string word(const std::string& key, bool allowUpper = false) const {
+    const json& value = required(key);
+    if (!value.is_string() || !isWord(value.get_ref<const std::string&>(), allowUpper)) {
+      fail(key, std::string("a word of 1 to 64 characters [") + (allowUpper ? "A-Za-z0-9_" : "a-z0-9_") + "]", &value);
+    }
+    return value.get<std::string>();
+  }
+  long long integer(const std::string& key, long long lo, long long hi) const {
+    const json& value = required(key);
+    if (!value.is_number_integer() || (value.is_number_unsigned() && value.get<std::uint64_t>() >
+                                                                         static_cast<std::uint64_t>(hi)) ||
+        value.get<long long>() < lo || value.get<long long>() > hi) {
+      fail(key, "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]", &value);
+    }
+    return value.get<long long>();
+  }
+  static bool finite(const json& value) { return value.is_number() && std::isfinite(value.get<double>()); }
+  std::vector<double> numbers(const std::string& key, std::optional<std::size_t> count) const {
+    const json& value = required(key);
+    const std::string expected = count ? "an array of " + std::to_string(*count) + " finite numbers"
+                                       : std::string("an array of finite numbers");
+    if (!value.is_array() || (count && value.size() != *count)) fail(key, expected, &value);
+    std::vector<double> out;
+    out.reserve(value.size());
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      if (!finite(value[i])) fail(key + "[" + std::to_string(i) + "]", "a finite number", &value[i]);
+      out.push_back(value[i].get<double>());
+    }
+    return out;
+  }
+  std::vector<std::string> words(const std::string& key, bool allowUpper) const {
+    const json& value = required(key);
+    if (!value.is_array()) fail(key, "an array of words", &value);
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      if (!value[i].is_string() || !isWord(value[i].get_ref<const std::string&>(), allowUpper)) {
+        fail(key + "[" + std::to_string(i) + "]", "a word of 1 to 64 characters [A-Za-z0-9_]", &value[i]);
+      }
+      out.push_back(value[i].get<std::string>());
+    }
+    return out;
+  }
+
+private:
+  const json& m_object;
+  std::string m_type;
+  std::optional<std::uint64_t> m_id;
+};
+
+std::array<double, 3> position(const Fields& fields, const std::string& key) {
+  const std::vector<double> v = fields.numbers(key, 3);
+  return {v[0], v[1], v[2]};
+}
+
+std::string_view statusName(SwingResult::Status status) {
+  switch (status) {
+    case SwingResult::Status::Done: return "done";
+    case SwingResult::Status::Failure: return "failure";
+    case SwingResult::Status::Unknown: return "unknown";
+  }
+  return "done";
+}
+
+// --- encoding -------------------------------------------------------------------------------------------------
+
+[[noreturn]] void refuse(std::string_view type, const std::string& what) {
+  throw ProtocolError("cannot send " + std::string(type) + ": " + what);
+}
+
+json finiteNumber(std::string_view type, const std::string& field, double value) {
+  if (!std::isfinite(value)) refuse(type, "field \"" + field + "\" is not a finite number");
+  return value;
+}
+
+json positionJson(std::string_view type, const std::string& field, const std::array<double, 3>& p) {
+  json out = json::array();
+  for (std::size_t i = 0; i < 3; ++i) out.push_back(finiteNumber(type, field + "[" + std::to_string(i) + "]", p[i]));
+  return out;
+}
+
+json wordsJson(std::string_view type, const std::string& field, const std::vector<std::string>& words) {
+  json out = json::array();
+  for (const std::string& w : words) {
+    if (!isWord(w, true)) refuse(type, "field \"" + field + "\" holds \"" + shortened(w) + "\", not a word");
+    out.push_back(w);
+  }
+  return out;
+}
+
+struct ToJson {
+  json operator()(const Hello& m) const {
+    return {{"type", "hello"}, {"id", m.id}, {"version", m.version}, {"client", m.client}};
+  }
+  json operator()(const StateRequest& m) const { return {{"type", "get_state"}, {"id", m.id}}; }
+  json operator()(const Execute& m) const {
+    json parameters = json::object();
+    for (const auto& [name, value] : m.parameters) {
+      if (!isWord(name, true)) refuse("execute", "parameter name \"" + shortened(name) + "\" is not a word");
+      parameters[name] = finiteNumber("execute", "parameters." + name, value);
+    }
+    return {{"type", "execute"}, {"id", m.id}, {"parameters", parameters}};
+  }
+  json operator()(const FrameRequest& m) const { return {{"type", "get_frame"}, {"id", m.id}}; }
+  json operator()(const Reset& m) const { return {{"type", "reset"}, {"id", m.id}}; }
+  json operator()(const EStop& m) const { return {{"type", "estop"}, {"id", m.id}}; }
+  json operator()(const Ping& m) const { return {{"type", "ping"}, {"id", m.id}}; }
+  json operator()(const Welcome& m) const {
+    return {{"type", "welcome"},
+            {"id", m.id},
+            {"version", m.info.version},
+            {"robot", m.info.robot},
+            {"capabilities", wordsJson("welcome", "capabilities", m.info.capabilities)},
+            {"parameters", wordsJson("welcome", "parameters", m.info.parameters)}};
+  }
+  json operator()(const State& m) const {
+    json joints = json::array();
+    for (std::size_t i = 0; i < m.state.joints.size(); ++i) {
+      joints.push_back(finiteNumber("state", "joints[" + std::to_string(i) + "]", m.state.joints[i]));
+    }
+    return {{"type", "state"},
+            {"id", m.id},
+            {"left", positionJson("state", "left", m.state.left)},
+            {"right", positionJson("state", "right", m.state.right)},
+            {"joints", joints}};
+  }
+  json operator()(const Result& m) const {
+    json out = {{"type", "result"}, {"id", m.id}, {"status", statusName(m.result.status)}};
+    if (m.result.status != SwingResult::Status::Done) {
+      if (!isWord(m.result.reason, false)) {
+        refuse("result", "reason \"" + shortened(m.result.reason) + "\" is not a word [a-z0-9_]");
+      }
+      out["reason"] = m.result.reason;
+    }
+    if (!m.result.debug.is_object()) refuse("result", "field \"debug\" is not an object");
+    if (!m.result.debug.empty()) out["debug"] = m.result.debug;
+    return out;
+  }
+  json operator()(const Frame& m) const {
+    const EncodedFrame& f = m.frame;
+    if (f.encoding != "png" && f.encoding != "jpeg") {
+      refuse("frame", "encoding \"" + shortened(f.encoding) + "\" is not \"png\" or \"jpeg\"");
+    }
+    if (f.width < 1 || f.width > kMaxImageSide || f.height < 1 || f.height > kMaxImageSide) {
+      refuse("frame", "size " + std::to_string(f.width) + "x" + std::to_string(f.height) + " is out of range");
+    }
+    return {{"type", "frame"},       {"id", m.id},          {"encoding", f.encoding},
+            {"width", f.width},      {"height", f.height},  {"data", detail::base64Encode(f.bytes)}};
+  }
+  json operator()(const ResetDone& m) const { return {{"type", "reset_done"}, {"id", m.id}}; }
+  json operator()(const EStopped& m) const { return {{"type", "estopped"}, {"id", m.id}}; }
+  json operator()(const Pong& m) const { return {{"type", "pong"}, {"id", m.id}}; }
+  json operator()(const Error& m) const {
+    if (!isWord(m.code, false)) refuse("error", "code \"" + shortened(m.code) + "\" is not a word [a-z0-9_]");
+    json out = {{"type", "error"}, {"code", m.code}, {"message", m.message}};
+    out["id"] = m.id ? json(*m.id) : json(nullptr);
+    return out;
+  }
+};
+
+// --- decoding -------------------------------------------------------------------------------------------------
+
+const std::array<std::string_view, 15> kTypes = {"hello",  "get_state", "execute", "get_frame",  "reset",
+                                                 "estop",  "ping",      "welcome", "state",      "result",
+                                                 "frame",  "reset_done", "estopped", "pong",     "error"};
+
+std::string knownTypes() {
+  std::string out;
+  for (std::string_view t : kTypes) out += (out.empty() ? "" : ", ") + std::string(t);
+  return out;
+}
+
+std::string parseErrorText(const json::exception& error) {
+  std::string text = error.what();
+  const auto end = text.find("] ");
+  if (text.starts_with('[') && end != std::string::npos) text = text.substr(end + 2);
+  // nlohmann quotes what it read of the bad token, which may be megabytes: keep its end, where the error is.
+  constexpr std::size_t kKept = 60;
+  for (const std::string_view quote : {std::string_view("last read: '"), std::string_view("parsing '")}) {
+    const auto at = text.find(quote);
+    if (at == std::string::npos) continue;
+    const std::size_t from = at + quote.size();
+    const std::size_t close = text.rfind('\'') > from ? text.rfind('\'') : text.size();
+    if (close - from > kKept) text = text.substr(0, from) + "..." + text.substr(close - kKept);
+  }
+  return shortened(text, 300);
+}
+
+json parseLine(std::string_view line) {
+  const json::parser_callback_t limitDepth = [](int depth, json::parse_event_t event, json&) {
+    if (depth >= kMaxDepth && (event == json::parse_event_t::object_start || event == json::parse_event_t::array_start)) {
+      throw ProtocolError("not a protocol line: JSON nested deeper than " + std::to_string(kMaxDepth) + " levels");
+    }
+    return true;
+  };
+  try {
+    return json::parse(line.begin(), line.end(), limitDepth);
+  } catch (const json::exception& e) {  // a syntax error, invalid UTF-8, or a number like 1e400
+    throw ProtocolError("not JSON: " + parseErrorText(e));
+  }
+}
+
+std::optional<std::uint64_t> readId(const json& object, std::string_view type, bool optional) {
+  const auto it = object.find("id");
+  if (it == object.end() || it->is_null()) {
+    if (optional) return std::nullopt;
+    throw ProtocolError(std::string(type) + ": field \"id\": expected a non-negative integer, got nothing (the field "
+                        "is missing)");
+  }
+  if (it->is_number_unsigned()) return it->get<std::uint64_t>();
+  if (it->is_number_integer() && it->get<std::int64_t>() >= 0) return static_cast<std::uint64_t>(it->get<std::int64_t>());
+  throw ProtocolError(std::string(type) + ": field \"id\": expected a non-negative integer, got " + describe(*it));
+}
+
+int readVersion(const Fields& fields) {
+  const json& value = fields.required("version");
+  if (!value.is_number_integer()) fields.fail("version", "an integer", &value);
+  if (value != json(kProtocolVersion)) {
+    fields.fail("version",
+                std::to_string(kProtocolVersion) + " (this side speaks protocol version " +
+                    std::to_string(kProtocolVersion) + ")",
+                &value, "version");
+  }
+  return kProtocolVersion;
+}
+
+Message decodeObject(const json& object) {
+  const auto typeIt = object.find("type");
+  if (typeIt == object.end()) {
+    throw ProtocolError("message: field \"type\": expected one of " + knownTypes() + ", got nothing (the field is missing)");
+  }
+  if (!typeIt->is_string()) throw ProtocolError("message: field \"type\": expected a string, got " + describe(*typeIt));
+  const std::string& type = typeIt->get_ref<const std::string&>();
+  if (std::find(kTypes.begin(), kTypes.end(), type) == kTypes.end()) {
+    // The id, when readable, lets a bridge answer the request with an error instead of dropping it.
+    std::optional<std::uint64_t> id;
+    try {
+      id = readId(object, "message", true);
+    } catch (const ProtocolError&) {
+    }
+    throw ProtocolError("unknown message type \"" + shortened(type) + "\" (known: " + knownTypes() + ")",
+                        "bad_request", id);
+  }
+  const std::optional<std::uint64_t> id = readId(object, type, type == "error");
+  const Fields fields(object, type, id);
+  const std::uint64_t rid = id.value_or(0);
+
+  if (type == "hello") {
+    Hello m{rid, readVersion(fields), {}};
+    if (fields.find("client")) m.client = fields.string("client");
+    return m;
+  }
+  if (type == "get_state") return StateRequest{rid};
+  if (type == "execute") {
+    const json& parameters = fields.required("parameters");
+    if (!parameters.is_object()) fields.fail("parameters", "an object of parameter names to numbers", &parameters);
+    Execute m{rid, {}};
+    for (const auto& [name, value] : parameters.items()) {
+      if (!isWord(name, true)) {
+        throw ProtocolError("execute: field \"parameters\": expected parameter names that are words [A-Za-z0-9_], "
+                            "got \"" + shortened(name) + "\"", "bad_request", id);
+      }
+      if (!Fields::finite(value)) fields.fail("parameters." + name, "a finite number", &value);
+      m.parameters[name] = value.get<double>();
+    }
+    return m;
+  }
+  if (type == "get_frame") return FrameRequest{rid};
+  if (type == "reset") return Reset{rid};
+  if (type == "estop") return EStop{rid};
+  if (type == "ping") return Ping{rid};
+  if (type == "welcome") {
+    Welcome m{rid, {}};
+    m.info.version = readVersion(fields);
+    m.info.robot = fields.string("robot");
+    m.info.capabilities = fields.words("capabilities", true);
+    m.info.parameters = fields.words("parameters", true);
+    return m;
+  }
+  if (type == "state") {
+    State m{rid, {}};
+    m.state.left = position(fields, "left");
+    m.state.right = position(fields, "right");
+    m.state.joints = fields.numbers("joints", std::nullopt);
+    return m;
+  }
+  if (type == "result") {
+    Result m{rid, {}};
+    const json& status = fields.required("status");
+    if (status == "done") m.result.status = SwingResult::Status::Done;
+    else if (status == "failure") m.result.status = SwingResult::Status::Failure;
+    else if (status == "unknown") m.result.status = SwingResult::Status::Unknown;
+    else fields.fail("status", "one of \"done\", \"failure\", \"unknown\"", &status);
+    if (m.result.status != SwingResult::Status::Done) m.result.reason = fields.word("reason");
+    if (const json* debug = fields.find("debug"); debug && !debug->is_null()) {
+      if (!debug->is_object()) fields.fail("debug", "an object", debug);
+      m.result.debug = *debug;
+    }
+    return m;
+  }
+  if (type == "frame") {
+    Frame m{rid, {}};
+    const json& encoding = fields.required("encoding");
+    if (encoding != "png" && encoding != "jpeg") fields.fail("encoding", "\"png\" or \"jpeg\"", &encoding);
+    m.frame.encoding = encoding.get<std::string>();
+    m.frame.width = static_cast<int>(fields.integer("width", 1, kMaxImageSide));
+    m.frame.height = static_cast<int>(fields.integer("height", 1, kMaxImageSide));
+    const json& data = fields.required("data");
+    if (!data.is_string()) fields.fail("data", "a base64 string", &data);
+    std::optional<std::string> bytes = detail::base64Decode(data.get_ref<const std::string&>());
+    if (!bytes) fields.fail("data", "base64 (RFC 4648: A-Z a-z 0-9 + /, '=' padding, length a multiple of 4)", &data);
+    m.frame.bytes = std::move(*bytes);
+    return m;
+  }
+  if (type == "reset_done") return ResetDone{rid};
+  if (type == "estopped") return EStopped{rid};
+  if (type == "pong") return Pong{rid};
+  // error
+  Error m{id, fields.word("code"), {}};
+  m.message = fields.string("message");
+  return m;
+}
+
+}  // namespace
+
+nlohmann::json toJson(const Message& message) { return std::visit(ToJson{}, message); }
+
+std::string encode(const Message& message) {
+  // Replacing invalid UTF-8 (say, in an error message made from an exception) keeps the line valid JSON.
+  std::string line = toJson(message).dump(-1, ' ', false, json::error_handler_t::replace);
+  if (line.size() > kMaxLineBytes) {
+    throw ProtocolError("cannot send " + std::string(typeName(message)) + ": the line would be " +
+                        std::to_string(line.size()) + " bytes, more than the limit of " +
+                        std::to_string(kMaxLineBytes));
+  }
+  line += '\n';
+  return line;
+}
+
+Message decode(std::string_view line) {
+  if (line.ends_with('\n')) line.remove_suffix(1);
+  if (line.ends_with('\r')) line.remove_suffix(1);
+  if (line.size() > kMaxLineBytes) {
+    throw ProtocolError("line of " + std::to_string(line.size()) + " bytes is longer than the limit of " +
+                        std::to_string(kMaxLineBytes) + " bytes");
+  }
+  if (line.empty()) throw ProtocolError("empty line (expected one JSON object)");
+  const json object = parseLine(line);
+  if (!object.is_object()) throw ProtocolError("expected a JSON object, got " + describe(object));
+  return decodeObject(object);
+}
+
+}  // namespace infosearch::hardware::protocol

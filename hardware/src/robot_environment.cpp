@@ -1,0 +1,120 @@
+#include "infosearch/hardware/robot_environment.h"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <stdexcept>
+
+namespace infosearch::hardware {
+
+namespace {
+
+using core::Outcome;
+using nlohmann::json;
+
+// A frame the robot sent that is no image (or not the size it says) makes the trial unknown, like an unseen puck.
+struct BadFrame : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+cv::Mat decodeFrame(const EncodedFrame& frame, const char* which) {
+  if (frame.bytes.empty()) throw BadFrame(std::string("the ") + which + " frame is empty");
+  const cv::Mat encoded(1, static_cast<int>(frame.bytes.size()), CV_8U, const_cast<char*>(frame.bytes.data()));
+  cv::Mat image = cv::imdecode(encoded, cv::IMREAD_COLOR);
+  if (image.empty()) {
+    throw BadFrame(std::string("the ") + which + " frame is not a readable " + frame.encoding + " image");
+  }
+  if (image.cols != frame.width || image.rows != frame.height) {
+    throw BadFrame(std::string("the ") + which + " frame is " + std::to_string(image.cols) + "x" +
+                   std::to_string(image.rows) + ", the robot said " + std::to_string(frame.width) + "x" +
+                   std::to_string(frame.height));
+  }
+  return image;
+}
+
+std::string_view kindName(LinkError::Kind kind) {
+  switch (kind) {
+    case LinkError::Kind::Lost: return "lost";
+    case LinkError::Kind::Timeout: return "timeout";
+    case LinkError::Kind::Refused: return "refused";
+    case LinkError::Kind::Aborted: return "aborted";
+  }
+  return "lost";
+}
+
+}  // namespace
+
+RobotEnvironment::RobotEnvironment(std::shared_ptr<RobotLink> link, std::shared_ptr<const PuckObserver> observer,
+                                   SafetyGuard guard, core::ParameterSpace space, RobotEnvironmentOptions options)
+    : m_link(std::move(link)), m_observer(std::move(observer)), m_guard(std::move(guard)), m_space(std::move(space)),
+      m_options(options) {
+  if (!m_link) throw std::invalid_argument("RobotEnvironment: no link");
+  if (!m_observer) throw std::invalid_argument("RobotEnvironment: no puck observer");
+}
+
+void RobotEnvironment::abort() {
+  core::Environment::abort();
+  m_link->emergencyStop();
+}
+
+Outcome RobotEnvironment::execute(std::span<const double> parameters, std::optional<core::Target> target) {
+  (void)target;  // a robot has no scene to show it in
+  if (parameters.size() != m_space.dimensions()) {
+    throw std::invalid_argument("robot: expected " + std::to_string(m_space.dimensions()) + " parameters, got " +
+                                std::to_string(parameters.size()));
+  }
+  if (abortRequested()) return Outcome::unknown(core::unknown::kAborted);
+  SwingParameters swing;
+  for (std::size_t d = 0; d < parameters.size(); ++d) swing[m_space.dimension(d).name] = parameters[d];
+
+  json extras = json::object();
+  // Where in the trial the link went, for the log: a link lost after "execute" was sent may have moved the robot.
+  std::string step = "reset";
+  try {
+    if (m_options.resetEachTrial) m_link->reset();
+    step = "state";
+    const RobotState now = m_link->state();
+    if (const auto violation = m_guard.check(now, swing)) {
+      extras["safety"] = violation->numbers;
+      extras["safety_violation"] = violation->what;
+      return Outcome::failure(core::failure::kConstraint, std::move(extras));
+    }
+    step = "frame_before";
+    const cv::Mat before = decodeFrame(m_link->capture(), "before");
+    if (abortRequested()) return Outcome::unknown(core::unknown::kAborted, {{"step", step}});
+    step = "execute";
+    const SwingResult result = m_link->execute(swing);
+    if (!result.debug.empty()) extras["bridge"] = result.debug;  // for the log only, never for the outcome
+    if (result.status == SwingResult::Status::Failure) return Outcome::failure(result.reason, std::move(extras));
+    if (result.status == SwingResult::Status::Unknown) return Outcome::unknown(result.reason, std::move(extras));
+    step = "frame_after";
+    const cv::Mat after = decodeFrame(m_link->capture(), "after");
+    const PuckObservation seen = m_observer->observe(before, after);
+    switch (seen.kind) {
+      case PuckObservation::Kind::Moved:
+        extras["floor"] = json::array({seen.floor.x, seen.floor.y});
+        return Outcome::success(seen.polar.angle, seen.polar.distance, std::move(extras));
+      case PuckObservation::Kind::NotMoved:
+        if (!seen.detail.empty()) extras["observer"] = seen.detail;
+        return Outcome::failure(core::failure::kNoContact, std::move(extras));
+      case PuckObservation::Kind::NotSeen:
+        if (!seen.detail.empty()) extras["observer"] = seen.detail;
+        return Outcome::unknown("puck_not_seen", std::move(extras));
+    }
+    return Outcome::unknown(core::unknown::kUnknown, std::move(extras));
+  } catch (const LinkError& e) {
+    extras["link_error"] = e.what();
+    extras["link_error_kind"] = kindName(e.kind());
+    extras["step"] = step;
+    if (e.kind() == LinkError::Kind::Aborted || abortRequested()) {
+      return Outcome::unknown(core::unknown::kAborted, std::move(extras));
+    }
+    if (e.kind() == LinkError::Kind::Refused) return Outcome::unknown("robot_error", std::move(extras));
+    return Outcome::unknown(core::unknown::kLinkLost, std::move(extras));
+  } catch (const BadFrame& e) {
+    extras["frame_error"] = e.what();
+    extras["step"] = step;
+    return Outcome::unknown("bad_frame", std::move(extras));
+  }
+}
+
+}  // namespace infosearch::hardware

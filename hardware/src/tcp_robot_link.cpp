@@ -1,0 +1,431 @@
+#include "infosearch/hardware/tcp_robot_link.h"
+
+#include "infosearch/hardware/protocol_codec.h"
+
+#include <asio.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <deque>
+#include <future>
+#include <map>
+#include <mutex>
+#include <thread>
+
+namespace infosearch::hardware {
+
+namespace {
+
+using asio::ip::tcp;
+using Clock = std::chrono::steady_clock;
+
+std::string millis(std::chrono::milliseconds ms) { return std::to_string(ms.count()) + " ms"; }
+
+}  // namespace
+
+// The socket, its buffers and the heartbeat live on the link's io thread. Callers wait on a promise per request,
+// filled by the read loop when the reply with the request's id arrives, or failed with a LinkError when the
+// connection is lost, times out or an e-stop aborts the request (docs/robot-protocol.md "Timeouts and reconnecting").
+class TcpRobotLink::Impl {
+public:
+  explicit Impl(TcpRobotLinkOptions options)
+      : m_options(std::move(options)), m_work(asio::make_work_guard(m_io)), m_thread([this] { m_io.run(); }) {}
+
+  ~Impl() {
+    disconnect("the link is closed");
+    m_work.reset();
+    m_io.stop();
+    m_thread.join();
+  }
+
+  RobotInfo info() {
+    std::lock_guard call(m_callMutex);
+    ensureConnected();
+    std::lock_guard lock(m_mutex);
+    return m_info;
+  }
+
+  RobotState state() {
+    return std::get<protocol::State>(call(protocol::StateRequest{}, "state", m_options.requestTimeout)).state;
+  }
+  SwingResult execute(const SwingParameters& parameters) {
+    return std::get<protocol::Result>(call(protocol::Execute{0, parameters}, "result", m_options.executeTimeout))
+        .result;
+  }
+  EncodedFrame capture() {
+    return std::get<protocol::Frame>(call(protocol::FrameRequest{}, "frame", m_options.requestTimeout)).frame;
+  }
+  void reset() { call(protocol::Reset{}, "reset_done", m_options.requestTimeout); }
+
+  RobotInfo connect() {
+    std::lock_guard call(m_callMutex);
+    ensureConnected();
+    std::lock_guard lock(m_mutex);
+    return m_info;
+  }
+
+  // Any thread, without the call mutex: a running call is failed at once and estop goes out on the open connection.
+  // With no connection nothing of ours runs on the robot, and a bridge stops a swing whose client is lost.
+  void emergencyStop() {
+    m_estops.fetch_add(1);
+    std::shared_ptr<Connection> connection;
+    {
+      std::lock_guard lock(m_mutex);
+      failPending(LinkError::Kind::Aborted, "emergency stop");
+      connection = m_connection;
+    }
+    if (connection) send(connection, protocol::encode(protocol::EStop{m_nextId.fetch_add(1)}));
+  }
+
+  bool connected() const {
+    std::lock_guard lock(m_mutex);
+    return m_connection && m_connection->ready;
+  }
+
+  std::string describe() const {
+    std::lock_guard lock(m_mutex);
+    std::string text = m_options.host + ":" + std::to_string(m_options.port);
+    if (m_connection && m_connection->ready) return text + " connected (" + m_info.robot + ")";
+    return text + " not connected" + (m_lastError.empty() ? std::string() : ": " + m_lastError);
+  }
+
+  void disconnect(const std::string& why) {
+    std::shared_ptr<Connection> connection;
+    {
+      std::lock_guard lock(m_mutex);
+      connection = m_connection;
+    }
+    if (connection) close(connection, why);
+  }
+
+  std::size_t connectionsMade() const { return m_connections.load(); }
+
+private:
+  struct Connection {
+    explicit Connection(asio::io_context& io, std::size_t maxLine) : socket(io), buffer(maxLine + 1), heartbeat(io) {}
+    // io thread only
+    tcp::socket socket;
+    asio::streambuf buffer;
+    std::deque<std::string> writes;
+    bool writing = false;
+    asio::steady_timer heartbeat;
+    std::optional<std::uint64_t> pingId;
+    Clock::time_point pingSent;
+    Clock::time_point lastPing = Clock::now();
+    // under m_mutex
+    bool open = true;
+    bool ready = false;  // the handshake is done
+  };
+
+  struct Pending {
+    std::promise<protocol::Message> promise;
+  };
+
+  // --- requests -----------------------------------------------------------------------------------------------
+
+  protocol::Message call(protocol::Message message, std::string_view expected, std::chrono::milliseconds timeout) {
+    std::lock_guard call(m_callMutex);
+    const std::uint64_t estops = m_estops.load();
+    ensureConnected();
+    return request(std::move(message), expected, timeout, estops);
+  }
+
+  // Sends one request on the current connection and waits for its reply (m_callMutex held by the caller).
+  // `estops` is m_estops when the call began: an e-stop since then aborts it before anything is sent.
+  protocol::Message request(protocol::Message message, std::string_view expected, std::chrono::milliseconds timeout,
+                            std::uint64_t estops) {
+    const std::uint64_t id = m_nextId.fetch_add(1);
+    std::visit([id](auto& m) { m.id = id; }, message);
+    const std::string type(protocol::typeName(message));
+    const std::string line = protocol::encode(message);  // throws ProtocolError on e.g. a NaN parameter
+    std::future<protocol::Message> reply;
+    std::shared_ptr<Connection> connection;
+    {
+      std::lock_guard lock(m_mutex);
+      connection = m_connection;
+      if (m_estops.load() != estops) throw LinkError(LinkError::Kind::Aborted, "emergency stop");
+      if (!connection || !connection->open) {
+        throw LinkError(LinkError::Kind::Lost, "not connected to " + address() + ": " + m_lastError);
+      }
+      auto pending = std::make_shared<Pending>();
+      reply = pending->promise.get_future();
+      m_pending[id] = std::move(pending);
+    }
+    send(connection, line);
+    if (reply.wait_for(timeout) == std::future_status::timeout) {
+      {
+        std::lock_guard lock(m_mutex);
+        m_pending.erase(id);
+      }
+      // A late reply must not be read as the answer to the next request: the connection goes, the next call
+      // reconnects.
+      const std::string why = "no reply to " + type + " from " + address() + " within " + millis(timeout);
+      close(connection, why);
+      throw LinkError(LinkError::Kind::Timeout, why);
+    }
+    protocol::Message answer = reply.get();  // throws the LinkError it was failed with
+    if (const auto* error = std::get_if<protocol::Error>(&answer)) {
+      throw LinkError(LinkError::Kind::Refused,
+                      "the robot answered " + type + " with error " + error->code + ": " + error->message);
+    }
+    if (protocol::typeName(answer) != expected) {
+      const std::string why = "the robot answered " + type + " with \"" + std::string(protocol::typeName(answer)) +
+                              "\", expected \"" + std::string(expected) + "\"";
+      close(connection, why);
+      throw LinkError(LinkError::Kind::Lost, why);
+    }
+    return answer;
+  }
+
+  // --- connecting ---------------------------------------------------------------------------------------------
+
+  std::string address() const { return m_options.host + ":" + std::to_string(m_options.port); }
+
+  void ensureConnected() {
+    {
+      std::lock_guard lock(m_mutex);
+      if (m_connection && m_connection->open && m_connection->ready) return;
+    }
+    const std::uint64_t estops = m_estops.load();
+    std::chrono::milliseconds backoff = m_options.backoffInitial;
+    std::string last;
+    const int attempts = std::max(1, m_options.reconnectAttempts);
+    for (int attempt = 0; attempt < attempts; ++attempt) {
+      if (attempt > 0) {
+        std::this_thread::sleep_for(backoff);
+        backoff = std::min(backoff * 2, m_options.backoffMax);
+      }
+      if (m_estops.load() != estops) throw LinkError(LinkError::Kind::Aborted, "emergency stop while connecting");
+      try {
+        connectOnce(estops);
+        return;
+      } catch (const LinkError& e) {
+        if (e.kind() == LinkError::Kind::Aborted) throw;
+        last = e.what();
+      }
+    }
+    throw LinkError(LinkError::Kind::Lost, "cannot connect to the robot at " + address() + " after " +
+                                               std::to_string(attempts) + " attempts: " + last);
+  }
+
+  void connectOnce(std::uint64_t estops) {
+    disconnect("reconnecting");
+    auto connection = std::make_shared<Connection>(m_io, m_options.maxLineBytes);
+    std::promise<asio::error_code> connected;
+    auto result = connected.get_future();
+    tcp::resolver resolver(m_io);
+    asio::error_code ec;
+    const auto endpoints = resolver.resolve(m_options.host, std::to_string(m_options.port), ec);
+    if (ec) throw fail("cannot resolve " + m_options.host + ": " + ec.message());
+    asio::post(m_io, [connection, endpoints, &connected] {
+      asio::async_connect(connection->socket, endpoints,
+                          [&connected](const asio::error_code& error, const tcp::endpoint&) { connected.set_value(error); });
+    });
+    if (result.wait_for(m_options.connectTimeout) == std::future_status::timeout) {
+      asio::post(m_io, [connection] {
+        asio::error_code ignored;
+        connection->socket.close(ignored);
+      });
+      result.wait();  // the handler runs (with operation_aborted) before `connected` goes out of scope
+      throw fail("connecting to " + address() + " timed out after " + millis(m_options.connectTimeout));
+    }
+    if (const asio::error_code error = result.get()) {
+      throw fail("cannot connect to " + address() + ": " + error.message());
+    }
+    {
+      std::lock_guard lock(m_mutex);
+      m_connection = connection;
+    }
+    asio::post(m_io, [this, connection] {
+      asio::error_code ignored;
+      connection->socket.set_option(tcp::no_delay(true), ignored);
+      read(connection);
+      armHeartbeat(connection);
+    });
+    protocol::Message welcome;
+    try {
+      welcome = request(protocol::Hello{0, kProtocolVersion, m_options.clientName}, "welcome", m_options.connectTimeout,
+                        estops);
+    } catch (const LinkError& e) {
+      close(connection, e.what());
+      if (e.kind() == LinkError::Kind::Aborted) throw;
+      throw fail(std::string("handshake with ") + address() + " failed: " + e.what());
+    }
+    std::lock_guard lock(m_mutex);
+    m_info = std::get<protocol::Welcome>(welcome).info;
+    connection->ready = connection->open;
+    if (!connection->ready) throw LinkError(LinkError::Kind::Lost, "the connection closed after the handshake");
+    m_lastError.clear();
+    m_connections.fetch_add(1);
+  }
+
+  LinkError fail(const std::string& why) {
+    std::lock_guard lock(m_mutex);
+    m_lastError = why;
+    return LinkError(LinkError::Kind::Lost, why);
+  }
+
+  // Any thread. Fails what waits on this connection and closes its socket on the io thread.
+  void close(const std::shared_ptr<Connection>& connection, const std::string& why) {
+    {
+      std::lock_guard lock(m_mutex);
+      if (!connection->open) return;
+      connection->open = false;
+      connection->ready = false;
+      m_lastError = why;
+      if (m_connection == connection) {
+        m_connection.reset();
+        failPending(LinkError::Kind::Lost, why);
+      }
+    }
+    asio::post(m_io, [connection] {
+      asio::error_code ignored;
+      connection->heartbeat.cancel();
+      connection->socket.shutdown(tcp::socket::shutdown_both, ignored);
+      connection->socket.close(ignored);
+    });
+  }
+
+  // m_mutex held.
+  void failPending(LinkError::Kind kind, const std::string& why) {
+    for (auto& [id, pending] : m_pending) {
+      pending->promise.set_exception(std::make_exception_ptr(LinkError(kind, why)));
+    }
+    m_pending.clear();
+  }
+
+  // --- the io thread ------------------------------------------------------------------------------------------
+
+  void send(const std::shared_ptr<Connection>& connection, std::string line) {
+    asio::post(m_io, [this, connection, line = std::move(line)]() mutable {
+      connection->writes.push_back(std::move(line));
+      if (!connection->writing) writeNext(connection);
+    });
+  }
+
+  void writeNext(const std::shared_ptr<Connection>& connection) {
+    if (connection->writes.empty()) {
+      connection->writing = false;
+      return;
+    }
+    connection->writing = true;
+    asio::async_write(connection->socket, asio::buffer(connection->writes.front()),
+                      [this, connection](const asio::error_code& ec, std::size_t) {
+      connection->writes.pop_front();
+      if (ec) {
+        connection->writing = false;
+        close(connection, "sending to " + address() + " failed: " + ec.message());
+        return;
+      }
+      writeNext(connection);
+    });
+  }
+
+  void read(const std::shared_ptr<Connection>& connection) {
+    asio::async_read_until(connection->socket, connection->buffer, '\n',
+                           [this, connection](const asio::error_code& ec, std::size_t length) {
+      if (ec == asio::error::not_found) {
+        close(connection, "the robot sent a line longer than " + std::to_string(m_options.maxLineBytes) + " bytes");
+        return;
+      }
+      if (ec) {
+        close(connection, ec == asio::error::eof ? "the robot at " + address() + " closed the connection"
+                                                 : "connection to " + address() + " lost: " + ec.message());
+        return;
+      }
+      const std::string line(asio::buffers_begin(connection->buffer.data()),
+                             asio::buffers_begin(connection->buffer.data()) + static_cast<std::ptrdiff_t>(length));
+      connection->buffer.consume(length);
+      protocol::Message message;
+      try {
+        message = protocol::decode(line);
+      } catch (const ProtocolError& e) {
+        // Garbage mid-stream: what follows cannot be trusted either; the next call reconnects.
+        close(connection, std::string("the robot sent a line that is not the protocol: ") + e.what());
+        return;
+      }
+      dispatch(connection, std::move(message));
+      read(connection);
+    });
+  }
+
+  void dispatch(const std::shared_ptr<Connection>& connection, protocol::Message message) {
+    const std::optional<std::uint64_t> id = protocol::messageId(message);
+    if (std::holds_alternative<protocol::Pong>(message)) {
+      if (connection->pingId == id) connection->pingId.reset();
+      return;
+    }
+    if (!id) {  // an error about nothing we sent, e.g. "busy": another client holds the bridge
+      const auto& error = std::get<protocol::Error>(message);
+      close(connection, "the robot refused the connection: " + error.code + ": " + error.message);
+      return;
+    }
+    std::lock_guard lock(m_mutex);
+    const auto it = m_pending.find(*id);
+    if (it == m_pending.end()) return;  // a reply to a request already given up (timed out, e-stopped)
+    it->second->promise.set_value(std::move(message));
+    m_pending.erase(it);
+  }
+
+  // A ping when heartbeatInterval passed since the last one; no pong within heartbeatTimeout closes the link.
+  void armHeartbeat(const std::shared_ptr<Connection>& connection) {
+    const auto tick = std::max(std::chrono::milliseconds(10),
+                               std::min(m_options.heartbeatInterval, m_options.heartbeatTimeout) / 4);
+    connection->heartbeat.expires_after(tick);
+    connection->heartbeat.async_wait([this, connection](const asio::error_code& ec) {
+      if (ec) return;
+      {
+        std::lock_guard lock(m_mutex);
+        if (!connection->open) return;
+      }
+      const auto now = Clock::now();
+      if (connection->pingId && now - connection->pingSent > m_options.heartbeatTimeout) {
+        close(connection, "the robot at " + address() + " did not answer a ping within " +
+                              millis(m_options.heartbeatTimeout));
+        return;
+      }
+      if (!connection->pingId && now - connection->lastPing >= m_options.heartbeatInterval) {
+        const std::uint64_t id = m_nextId.fetch_add(1);
+        connection->pingId = id;
+        connection->pingSent = now;
+        connection->lastPing = now;
+        connection->writes.push_back(protocol::encode(protocol::Ping{id}));
+        if (!connection->writing) writeNext(connection);
+      }
+      armHeartbeat(connection);
+    });
+  }
+
+  TcpRobotLinkOptions m_options;
+  asio::io_context m_io;
+  asio::executor_work_guard<asio::io_context::executor_type> m_work;
+
+  mutable std::mutex m_mutex;  // m_connection, m_pending, m_info, m_lastError, Connection::open/ready
+  std::shared_ptr<Connection> m_connection;
+  std::map<std::uint64_t, std::shared_ptr<Pending>> m_pending;
+  RobotInfo m_info;
+  std::string m_lastError;
+
+  std::mutex m_callMutex;  // one request at a time
+  std::atomic<std::uint64_t> m_nextId{1};
+  std::atomic<std::uint64_t> m_estops{0};
+  std::atomic<std::size_t> m_connections{0};
+  std::thread m_thread;  // last: it starts running m_io in the constructor
+};
+
+TcpRobotLink::TcpRobotLink(TcpRobotLinkOptions options) : m_impl(std::make_unique<Impl>(std::move(options))) {}
+TcpRobotLink::~TcpRobotLink() = default;
+
+RobotInfo TcpRobotLink::info() { return m_impl->info(); }
+RobotState TcpRobotLink::state() { return m_impl->state(); }
+SwingResult TcpRobotLink::execute(const SwingParameters& parameters) { return m_impl->execute(parameters); }
+EncodedFrame TcpRobotLink::capture() { return m_impl->capture(); }
+void TcpRobotLink::reset() { m_impl->reset(); }
+void TcpRobotLink::emergencyStop() { m_impl->emergencyStop(); }
+bool TcpRobotLink::connected() const { return m_impl->connected(); }
+std::string TcpRobotLink::describe() const { return m_impl->describe(); }
+RobotInfo TcpRobotLink::connect() { return m_impl->connect(); }
+void TcpRobotLink::disconnect() { m_impl->disconnect("disconnected on request"); }
+std::size_t TcpRobotLink::connectionsMade() const { return m_impl->connectionsMade(); }
+
+}  // namespace infosearch::hardware
