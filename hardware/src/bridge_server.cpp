@@ -112,11 +112,12 @@ private:
     std::deque<std::string> writes;
     bool writing = false;
     bool open = true;
-    bool greeted = false;     // hello received
-    bool busy = false;        // a backend call in flight
-    bool executing = false;   // ... and it is an execute
-    bool dropAtResult = false;  // the drop fault chose this execute
+    bool greeted = false;  // hello received
     std::size_t number = 0;
+    // Shared with the worker thread.
+    std::mutex jobMutex;
+    bool alive = true;       // false once closed: queued requests are skipped
+    bool executing = false;  // the worker is in the backend's execute() for this client
   };
 
   BridgeFaults faults() {
@@ -157,8 +158,14 @@ private:
     if (!client.open) return;
     client.open = false;
     log({{"connection", client.number}, {"closed", why}});
+    bool executing = false;
+    {
+      std::lock_guard lock(client.jobMutex);
+      client.alive = false;
+      executing = client.executing;
+    }
     // A client lost during a swing cannot stop it any more: the bridge does (docs/robot-protocol.md "E-stop").
-    if (client.executing) m_backend.emergencyStop();
+    if (executing) m_backend.emergencyStop();
     asio::error_code ignored;
     client.socket.shutdown(tcp::socket::shutdown_both, ignored);
     client.socket.close(ignored);
@@ -240,25 +247,26 @@ private:
                                     "\"" + std::string(protocol::typeName(message)) + "\" is a reply, not a request"});
       return;
     }
-    if (client->busy) {
-      reply(client, protocol::Error{id, "busy",
-                                    "a request is still running; send one at a time (ping and estop excepted)"});
-      return;
-    }
-    client->busy = true;
-    if (std::holds_alternative<protocol::Execute>(message)) {
-      client->executing = true;
-      const int drop = faults().dropDuringExecute;
+    // Requests are served in order, one at a time; one sent while another runs waits for it.
+    const bool execute = std::holds_alternative<protocol::Execute>(message);
+    bool drop = false;
+    if (execute) {
+      const int dropAt = faults().dropDuringExecute;
       ++m_executes;
-      if (drop > 0 && m_executes == static_cast<std::size_t>(drop)) client->dropAtResult = true;
+      drop = dropAt > 0 && m_executes == static_cast<std::size_t>(dropAt);
     }
-    submit([this, client, message = std::move(message), id] {
+    submit([this, client, message = std::move(message), id, execute, drop] {
+      {
+        std::lock_guard lock(client->jobMutex);
+        if (!client->alive) return;  // the client is gone: its queued requests are not served
+        client->executing = execute;
+      }
       protocol::Message answer = serve(message, id);
-      asio::post(m_io, [this, client, answer = std::move(answer)] {
-        client->busy = false;
-        const bool drop = client->dropAtResult;
+      {
+        std::lock_guard lock(client->jobMutex);
         client->executing = false;
-        client->dropAtResult = false;
+      }
+      asio::post(m_io, [this, client, drop, answer = std::move(answer)] {
         if (!client->open) return;
         if (drop) {
           closeClient(*client, "fault: dropped during execute");

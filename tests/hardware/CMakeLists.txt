@@ -5,4 +5,6 @@ foreach(source ${hardware_tests})
   get_filename_component(name ${source} NAME_WE)
   infosearch_add_qtest(hardware_${name} SOURCES ${source} LIBS infosearch::hardware LABELS hardware TIMEOUT 300)
   target_include_directories(hardware_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # The link tests run small raw-socket robots of their own (link_fixture.h).
+  target_compile_definitions(hardware_${name} PRIVATE ASIO_STANDALONE ASIO_NO_DEPRECATED)
 endforeach()
