@@ -1,5 +1,5 @@
-# Fuzz/property tests (seeded, bounded, in CTest): mutated config.json, session logs, run-trial parameter lines and
-# user MuJoCo models. One QTest executable per tests/fuzz/test_fuzz_*.cpp; mutator.h and fuzz_support.h are shared.
+# Fuzz/property tests (seeded, bounded, in CTest): mutated config.json, session logs, run-trial parameter lines, user
+# MuJoCo models and robot-protocol lines. One QTest executable per tests/fuzz/test_fuzz_*.cpp; mutator.h and fuzz_support.h are shared.
 set(fuzz_support_dir ${CMAKE_CURRENT_SOURCE_DIR})
 
 foreach(name test_fuzz_config test_fuzz_logs)
@@ -17,6 +17,11 @@ add_dependencies(fuzz_test_fuzz_params infosearch-cli)
 
 infosearch_add_qtest(fuzz_test_fuzz_model SOURCES test_fuzz_model.cpp LIBS infosearch::sim LABELS fuzz TIMEOUT 600)
 target_include_directories(fuzz_test_fuzz_model PRIVATE ${fuzz_support_dir})
+
+# The robot protocol's codec, and a BridgeServer fed mutated lines over loopback.
+infosearch_add_qtest(fuzz_test_fuzz_protocol SOURCES test_fuzz_protocol.cpp LIBS infosearch::hardware LABELS fuzz TIMEOUT 600)
+target_include_directories(fuzz_test_fuzz_protocol PRIVATE ${fuzz_support_dir})
+target_compile_definitions(fuzz_test_fuzz_protocol PRIVATE ASIO_STANDALONE ASIO_NO_DEPRECATED)
 
 # Real libFuzzer targets, only with -DINFOSEARCH_FUZZ=ON and clang++ (docs in README "Tests").
 if(INFOSEARCH_FUZZ)
