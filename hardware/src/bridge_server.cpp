@@ -175,28 +175,28 @@ private:
   // --- reading ------------------------------------------------------------------------------------------------
 
   void read(const std::shared_ptr<Client>& client) {
-    asio::async_read_until(client->socket, client->buffer, '\n',
-                           [this, client](const asio::error_code& ec, std::size_t length) {
-      if (!client->open) return;
-      if (ec == asio::error::not_found) {  // the buffer is full and holds no '\n': a line over the limit
-        log({{"connection", client->number},
-             {"malformed", "(a line longer than " + std::to_string(m_options.maxLineBytes) + " bytes)"}});
-        sendNow(client, protocol::encode(protocol::Error{
-                             std::nullopt, "bad_request",
-                             "line longer than " + std::to_string(m_options.maxLineBytes) + " bytes; closing"}));
-        closeAfterWrites(client);
-        return;
-      }
-      if (ec) {
-        closeClient(*client, ec == asio::error::eof ? "the client closed the connection" : ec.message());
-        return;
-      }
-      std::string line(asio::buffers_begin(client->buffer.data()),
-                       asio::buffers_begin(client->buffer.data()) + static_cast<std::ptrdiff_t>(length));
-      client->buffer.consume(length);
-      handleLine(client, line);
-      if (client->open) read(client);
-    });
+    asio::async_read_until(
+        client->socket, client->buffer, '\n', [this, client](const asio::error_code& ec, std::size_t length) {
+          if (!client->open) return;
+          if (ec == asio::error::not_found) {  // the buffer is full and holds no '\n': a line over the limit
+            log({{"connection", client->number},
+                 {"malformed", "(a line longer than " + std::to_string(m_options.maxLineBytes) + " bytes)"}});
+            sendNow(client, protocol::encode(protocol::Error{
+                                std::nullopt, "bad_request",
+                                "line longer than " + std::to_string(m_options.maxLineBytes) + " bytes; closing"}));
+            closeAfterWrites(client);
+            return;
+          }
+          if (ec) {
+            closeClient(*client, ec == asio::error::eof ? "the client closed the connection" : ec.message());
+            return;
+          }
+          std::string line(asio::buffers_begin(client->buffer.data()),
+                           asio::buffers_begin(client->buffer.data()) + static_cast<std::ptrdiff_t>(length));
+          client->buffer.consume(length);
+          handleLine(client, line);
+          if (client->open) read(client);
+        });
   }
 
   void handleLine(const std::shared_ptr<Client>& client, const std::string& line) {
@@ -237,11 +237,10 @@ private:
       }
       client->greeted = true;
     }
-    const bool isRequest = std::holds_alternative<protocol::Hello>(message) ||
-                           std::holds_alternative<protocol::StateRequest>(message) ||
-                           std::holds_alternative<protocol::Execute>(message) ||
-                           std::holds_alternative<protocol::FrameRequest>(message) ||
-                           std::holds_alternative<protocol::Reset>(message);
+    const bool isRequest =
+        std::holds_alternative<protocol::Hello>(message) || std::holds_alternative<protocol::StateRequest>(message) ||
+        std::holds_alternative<protocol::Execute>(message) || std::holds_alternative<protocol::FrameRequest>(message) ||
+        std::holds_alternative<protocol::Reset>(message);
     if (!isRequest) {
       reply(client, protocol::Error{id, "bad_request",
                                     "\"" + std::string(protocol::typeName(message)) + "\" is a reply, not a request"});
@@ -336,14 +335,14 @@ private:
     client->writing = true;
     asio::async_write(client->socket, asio::buffer(client->writes.front()),
                       [this, client](const asio::error_code& ec, std::size_t) {
-      client->writes.pop_front();
-      if (ec) {
-        client->writing = false;
-        closeClient(*client, "write failed: " + ec.message());
-        return;
-      }
-      writeNext(client);
-    });
+                        client->writes.pop_front();
+                        if (ec) {
+                          client->writing = false;
+                          closeClient(*client, "write failed: " + ec.message());
+                          return;
+                        }
+                        writeNext(client);
+                      });
   }
 
   void closeAfterWrites(const std::shared_ptr<Client>& client) {
@@ -418,12 +417,26 @@ BridgeServer::BridgeServer(BridgeBackend& backend, BridgeServerOptions options)
 
 BridgeServer::~BridgeServer() = default;
 
-void BridgeServer::start() { m_impl->start(); }
-std::uint16_t BridgeServer::port() const { return m_impl->port(); }
-void BridgeServer::stop() { m_impl->stop(); }
-void BridgeServer::wait() { m_impl->wait(); }
-void BridgeServer::setFaults(const BridgeFaults& faults) { m_impl->setFaults(faults); }
-void BridgeServer::dropClient() { m_impl->dropClient(); }
-std::size_t BridgeServer::connectionsServed() const { return m_impl->connectionsServed(); }
+void BridgeServer::start() {
+  m_impl->start();
+}
+std::uint16_t BridgeServer::port() const {
+  return m_impl->port();
+}
+void BridgeServer::stop() {
+  m_impl->stop();
+}
+void BridgeServer::wait() {
+  m_impl->wait();
+}
+void BridgeServer::setFaults(const BridgeFaults& faults) {
+  m_impl->setFaults(faults);
+}
+void BridgeServer::dropClient() {
+  m_impl->dropClient();
+}
+std::size_t BridgeServer::connectionsServed() const {
+  return m_impl->connectionsServed();
+}
 
 }  // namespace infosearch::hardware

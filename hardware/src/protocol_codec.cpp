@@ -82,8 +82,8 @@ public:
   }
   long long integer(const std::string& key, long long lo, long long hi) const {
     const json& value = required(key);
-    if (!value.is_number_integer() || (value.is_number_unsigned() && value.get<std::uint64_t>() >
-                                                                         static_cast<std::uint64_t>(hi)) ||
+    if (!value.is_number_integer() ||
+        (value.is_number_unsigned() && value.get<std::uint64_t>() > static_cast<std::uint64_t>(hi)) ||
         value.get<long long>() < lo || value.get<long long>() > hi) {
       fail(key, "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]", &value);
     }
@@ -92,8 +92,8 @@ public:
   static bool finite(const json& value) { return value.is_number() && std::isfinite(value.get<double>()); }
   std::vector<double> numbers(const std::string& key, std::optional<std::size_t> count) const {
     const json& value = required(key);
-    const std::string expected = count ? "an array of " + std::to_string(*count) + " finite numbers"
-                                       : std::string("an array of finite numbers");
+    const std::string expected =
+        count ? "an array of " + std::to_string(*count) + " finite numbers" : std::string("an array of finite numbers");
     if (!value.is_array() || (count && value.size() != *count)) fail(key, expected, &value);
     std::vector<double> out;
     out.reserve(value.size());
@@ -129,9 +129,12 @@ std::array<double, 3> position(const Fields& fields, const std::string& key) {
 
 std::string_view statusName(SwingResult::Status status) {
   switch (status) {
-    case SwingResult::Status::Done: return "done";
-    case SwingResult::Status::Failure: return "failure";
-    case SwingResult::Status::Unknown: return "unknown";
+    case SwingResult::Status::Done:
+      return "done";
+    case SwingResult::Status::Failure:
+      return "failure";
+    case SwingResult::Status::Unknown:
+      return "unknown";
   }
   return "done";
 }
@@ -218,8 +221,8 @@ struct ToJson {
     if (f.width < 1 || f.width > kMaxImageSide || f.height < 1 || f.height > kMaxImageSide) {
       refuse("frame", "size " + std::to_string(f.width) + "x" + std::to_string(f.height) + " is out of range");
     }
-    return {{"type", "frame"},       {"id", m.id},          {"encoding", f.encoding},
-            {"width", f.width},      {"height", f.height},  {"data", detail::base64Encode(f.bytes)}};
+    return {{"type", "frame"},  {"id", m.id},         {"encoding", f.encoding},
+            {"width", f.width}, {"height", f.height}, {"data", detail::base64Encode(f.bytes)}};
   }
   json operator()(const ResetDone& m) const { return {{"type", "reset_done"}, {"id", m.id}}; }
   json operator()(const EStopped& m) const { return {{"type", "estopped"}, {"id", m.id}}; }
@@ -234,9 +237,9 @@ struct ToJson {
 
 // --- decoding -------------------------------------------------------------------------------------------------
 
-const std::array<std::string_view, 15> kTypes = {"hello",  "get_state", "execute", "get_frame",  "reset",
-                                                 "estop",  "ping",      "welcome", "state",      "result",
-                                                 "frame",  "reset_done", "estopped", "pong",     "error"};
+const std::array<std::string_view, 15> kTypes = {"hello", "get_state",  "execute",  "get_frame", "reset",
+                                                 "estop", "ping",       "welcome",  "state",     "result",
+                                                 "frame", "reset_done", "estopped", "pong",      "error"};
 
 std::string knownTypes() {
   std::string out;
@@ -262,7 +265,8 @@ std::string parseErrorText(const json::exception& error) {
 
 json parseLine(std::string_view line) {
   const json::parser_callback_t limitDepth = [](int depth, json::parse_event_t event, json&) {
-    if (depth >= kMaxDepth && (event == json::parse_event_t::object_start || event == json::parse_event_t::array_start)) {
+    if (depth >= kMaxDepth &&
+        (event == json::parse_event_t::object_start || event == json::parse_event_t::array_start)) {
       throw ProtocolError("not a protocol line: JSON nested deeper than " + std::to_string(kMaxDepth) + " levels");
     }
     return true;
@@ -278,11 +282,13 @@ std::optional<std::uint64_t> readId(const json& object, std::string_view type, b
   const auto it = object.find("id");
   if (it == object.end() || it->is_null()) {
     if (optional) return std::nullopt;
-    throw ProtocolError(std::string(type) + ": field \"id\": expected a non-negative integer, got nothing (the field "
+    throw ProtocolError(std::string(type) +
+                        ": field \"id\": expected a non-negative integer, got nothing (the field "
                         "is missing)");
   }
   if (it->is_number_unsigned()) return it->get<std::uint64_t>();
-  if (it->is_number_integer() && it->get<std::int64_t>() >= 0) return static_cast<std::uint64_t>(it->get<std::int64_t>());
+  if (it->is_number_integer() && it->get<std::int64_t>() >= 0)
+    return static_cast<std::uint64_t>(it->get<std::int64_t>());
   throw ProtocolError(std::string(type) + ": field \"id\": expected a non-negative integer, got " + describe(*it));
 }
 
@@ -301,7 +307,8 @@ int readVersion(const Fields& fields) {
 Message decodeObject(const json& object) {
   const auto typeIt = object.find("type");
   if (typeIt == object.end()) {
-    throw ProtocolError("message: field \"type\": expected one of " + knownTypes() + ", got nothing (the field is missing)");
+    throw ProtocolError("message: field \"type\": expected one of " + knownTypes() +
+                        ", got nothing (the field is missing)");
   }
   if (!typeIt->is_string()) throw ProtocolError("message: field \"type\": expected a string, got " + describe(*typeIt));
   const std::string& type = typeIt->get_ref<const std::string&>();
@@ -312,8 +319,8 @@ Message decodeObject(const json& object) {
       id = readId(object, "message", true);
     } catch (const ProtocolError&) {
     }
-    throw ProtocolError("unknown message type \"" + shortened(type) + "\" (known: " + knownTypes() + ")",
-                        "bad_request", id);
+    throw ProtocolError("unknown message type \"" + shortened(type) + "\" (known: " + knownTypes() + ")", "bad_request",
+                        id);
   }
   const std::optional<std::uint64_t> id = readId(object, type, type == "error");
   const Fields fields(object, type, id);
@@ -331,8 +338,11 @@ Message decodeObject(const json& object) {
     Execute m{rid, {}};
     for (const auto& [name, value] : parameters.items()) {
       if (!isWord(name, true)) {
-        throw ProtocolError("execute: field \"parameters\": expected parameter names that are words [A-Za-z0-9_], "
-                            "got \"" + shortened(name) + "\"", "bad_request", id);
+        throw ProtocolError(
+            "execute: field \"parameters\": expected parameter names that are words [A-Za-z0-9_], "
+            "got \"" +
+                shortened(name) + "\"",
+            "bad_request", id);
       }
       if (!Fields::finite(value)) fields.fail("parameters." + name, "a finite number", &value);
       m.parameters[name] = value.get<double>();
@@ -361,10 +371,14 @@ Message decodeObject(const json& object) {
   if (type == "result") {
     Result m{rid, {}};
     const json& status = fields.required("status");
-    if (status == "done") m.result.status = SwingResult::Status::Done;
-    else if (status == "failure") m.result.status = SwingResult::Status::Failure;
-    else if (status == "unknown") m.result.status = SwingResult::Status::Unknown;
-    else fields.fail("status", "one of \"done\", \"failure\", \"unknown\"", &status);
+    if (status == "done")
+      m.result.status = SwingResult::Status::Done;
+    else if (status == "failure")
+      m.result.status = SwingResult::Status::Failure;
+    else if (status == "unknown")
+      m.result.status = SwingResult::Status::Unknown;
+    else
+      fields.fail("status", "one of \"done\", \"failure\", \"unknown\"", &status);
     if (m.result.status != SwingResult::Status::Done) m.result.reason = fields.word("reason");
     if (const json* debug = fields.find("debug"); debug && !debug->is_null()) {
       if (!debug->is_object()) fields.fail("debug", "an object", debug);
@@ -397,7 +411,9 @@ Message decodeObject(const json& object) {
 
 }  // namespace
 
-nlohmann::json toJson(const Message& message) { return std::visit(ToJson{}, message); }
+nlohmann::json toJson(const Message& message) {
+  return std::visit(ToJson{}, message);
+}
 
 std::string encode(const Message& message) {
   // Replacing invalid UTF-8 (say, in an error message made from an exception) keeps the line valid JSON.

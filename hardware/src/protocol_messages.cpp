@@ -24,12 +24,12 @@ struct TypeName {
 
 }  // namespace
 
-std::string_view typeName(const Message& message) { return std::visit(TypeName{}, message); }
+std::string_view typeName(const Message& message) {
+  return std::visit(TypeName{}, message);
+}
 
 std::optional<std::uint64_t> messageId(const Message& message) {
-  return std::visit(
-      [](const auto& m) -> std::optional<std::uint64_t> { return m.id; },
-      message);
+  return std::visit([](const auto& m) -> std::optional<std::uint64_t> { return m.id; }, message);
 }
 
 }  // namespace infosearch::hardware::protocol

@@ -33,10 +33,14 @@ cv::Mat decodeFrame(const EncodedFrame& frame, const char* which) {
 
 std::string_view kindName(LinkError::Kind kind) {
   switch (kind) {
-    case LinkError::Kind::Lost: return "lost";
-    case LinkError::Kind::Timeout: return "timeout";
-    case LinkError::Kind::Refused: return "refused";
-    case LinkError::Kind::Aborted: return "aborted";
+    case LinkError::Kind::Lost:
+      return "lost";
+    case LinkError::Kind::Timeout:
+      return "timeout";
+    case LinkError::Kind::Refused:
+      return "refused";
+    case LinkError::Kind::Aborted:
+      return "aborted";
   }
   return "lost";
 }
@@ -45,7 +49,10 @@ std::string_view kindName(LinkError::Kind kind) {
 
 RobotEnvironment::RobotEnvironment(std::shared_ptr<RobotLink> link, std::shared_ptr<const PuckObserver> observer,
                                    SafetyGuard guard, core::ParameterSpace space, RobotEnvironmentOptions options)
-    : m_link(std::move(link)), m_observer(std::move(observer)), m_guard(std::move(guard)), m_space(std::move(space)),
+    : m_link(std::move(link)),
+      m_observer(std::move(observer)),
+      m_guard(std::move(guard)),
+      m_space(std::move(space)),
       m_options(options) {
   if (!m_link) throw std::invalid_argument("RobotEnvironment: no link");
   if (!m_observer) throw std::invalid_argument("RobotEnvironment: no puck observer");

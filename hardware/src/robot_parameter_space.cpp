@@ -30,7 +30,9 @@ std::string describe(const json& value) {
 
 }  // namespace
 
-core::ParameterSpace robotParameterSpace() { return core::ParameterSpace(authorsDimensions()); }
+core::ParameterSpace robotParameterSpace() {
+  return core::ParameterSpace(authorsDimensions());
+}
 
 core::ParameterSpace robotParameterSpace(const nlohmann::json& environmentOptions) {
   std::vector<core::Dimension> dims = authorsDimensions();

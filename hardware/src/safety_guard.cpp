@@ -64,7 +64,8 @@ HandWorkspace workspace(const json& object, const std::string& key, const std::s
 }
 
 json intervalJson(const SafetyInterval& i) {
-  return json::array({std::isfinite(i.lo) ? json(i.lo) : json(nullptr), std::isfinite(i.hi) ? json(i.hi) : json(nullptr)});
+  return json::array(
+      {std::isfinite(i.lo) ? json(i.lo) : json(nullptr), std::isfinite(i.hi) ? json(i.hi) : json(nullptr)});
 }
 
 json workspaceJson(const HandWorkspace& w) {
@@ -116,17 +117,18 @@ std::optional<SafetyViolation> SafetyGuard::check(const RobotState& now, const S
                                        now.right[1] + parameter(parameters, "r_y"), now.right[2]};
   const double dx = std::abs(left[0] - right[0]);
   const double dy = std::abs(left[1] - right[1]);
-  json numbers = {{"left_target", left}, {"right_target", right}, {"dx", dx}, {"dy", dy},
+  json numbers = {{"left_target", left},      {"right_target", right},   {"dx", dx}, {"dy", dy},
                   {"max_dx", m_limits.maxDx}, {"max_dy", m_limits.maxDy}};
 
   // Workspaces first: a hand outside its box is the more basic fault.
-  for (const auto& [hand, target, box] : {std::tuple{"left", left, m_limits.left}, std::tuple{"right", right, m_limits.right}}) {
+  for (const auto& [hand, target, box] :
+       {std::tuple{"left", left, m_limits.left}, std::tuple{"right", right, m_limits.right}}) {
     const std::array<SafetyInterval, 3> axes = {box.x, box.y, box.z};
     for (std::size_t a = 0; a < 3; ++a) {
       if (target[a] < axes[a].lo || target[a] > axes[a].hi) {
         const char axis = "xyz"[a];
-        numbers["workspace"] = {{"hand", hand}, {"axis", std::string(1, axis)}, {"target", target[a]},
-                                {"limits", intervalJson(axes[a])}};
+        numbers["workspace"] = {
+            {"hand", hand}, {"axis", std::string(1, axis)}, {"target", target[a]}, {"limits", intervalJson(axes[a])}};
         return SafetyViolation{std::string("workspace: the ") + hand + " hand's target " + axis + " = " +
                                    format(target[a]) + " m is outside [" + format(axes[a].lo) + ", " +
                                    format(axes[a].hi) + "]",
@@ -135,14 +137,14 @@ std::optional<SafetyViolation> SafetyGuard::check(const RobotState& now, const S
     }
   }
   if (dx > m_limits.maxDx) {
-    return SafetyViolation{"stick constraint: the hands' targets differ by " + format(dx) + " m in x (max " +
-                               format(m_limits.maxDx) + ")",
-                           numbers};
+    return SafetyViolation{
+        "stick constraint: the hands' targets differ by " + format(dx) + " m in x (max " + format(m_limits.maxDx) + ")",
+        numbers};
   }
   if (dy > m_limits.maxDy) {
-    return SafetyViolation{"stick constraint: the hands' targets differ by " + format(dy) + " m in y (max " +
-                               format(m_limits.maxDy) + ")",
-                           numbers};
+    return SafetyViolation{
+        "stick constraint: the hands' targets differ by " + format(dy) + " m in y (max " + format(m_limits.maxDy) + ")",
+        numbers};
   }
   return std::nullopt;
 }

@@ -19,7 +19,9 @@ namespace {
 using asio::ip::tcp;
 using Clock = std::chrono::steady_clock;
 
-std::string millis(std::chrono::milliseconds ms) { return std::to_string(ms.count()) + " ms"; }
+std::string millis(std::chrono::milliseconds ms) {
+  return std::to_string(ms.count()) + " ms";
+}
 
 }  // namespace
 
@@ -218,8 +220,9 @@ private:
     const auto endpoints = resolver.resolve(m_options.host, std::to_string(m_options.port), ec);
     if (ec) throw fail("cannot resolve " + m_options.host + ": " + ec.message());
     asio::post(m_io, [connection, endpoints, &connected] {
-      asio::async_connect(connection->socket, endpoints,
-                          [&connected](const asio::error_code& error, const tcp::endpoint&) { connected.set_value(error); });
+      asio::async_connect(
+          connection->socket, endpoints,
+          [&connected](const asio::error_code& error, const tcp::endpoint&) { connected.set_value(error); });
     });
     if (result.wait_for(m_options.connectTimeout) == std::future_status::timeout) {
       asio::post(m_io, [connection] {
@@ -311,42 +314,43 @@ private:
     connection->writing = true;
     asio::async_write(connection->socket, asio::buffer(connection->writes.front()),
                       [this, connection](const asio::error_code& ec, std::size_t) {
-      connection->writes.pop_front();
-      if (ec) {
-        connection->writing = false;
-        close(connection, "sending to " + address() + " failed: " + ec.message());
-        return;
-      }
-      writeNext(connection);
-    });
+                        connection->writes.pop_front();
+                        if (ec) {
+                          connection->writing = false;
+                          close(connection, "sending to " + address() + " failed: " + ec.message());
+                          return;
+                        }
+                        writeNext(connection);
+                      });
   }
 
   void read(const std::shared_ptr<Connection>& connection) {
-    asio::async_read_until(connection->socket, connection->buffer, '\n',
-                           [this, connection](const asio::error_code& ec, std::size_t length) {
-      if (ec == asio::error::not_found) {
-        close(connection, "the robot sent a line longer than " + std::to_string(m_options.maxLineBytes) + " bytes");
-        return;
-      }
-      if (ec) {
-        close(connection, ec == asio::error::eof ? "the robot at " + address() + " closed the connection"
-                                                 : "connection to " + address() + " lost: " + ec.message());
-        return;
-      }
-      const std::string line(asio::buffers_begin(connection->buffer.data()),
-                             asio::buffers_begin(connection->buffer.data()) + static_cast<std::ptrdiff_t>(length));
-      connection->buffer.consume(length);
-      protocol::Message message;
-      try {
-        message = protocol::decode(line);
-      } catch (const ProtocolError& e) {
-        // Garbage mid-stream: what follows cannot be trusted either; the next call reconnects.
-        close(connection, std::string("the robot sent a line that is not the protocol: ") + e.what());
-        return;
-      }
-      dispatch(connection, std::move(message));
-      read(connection);
-    });
+    asio::async_read_until(
+        connection->socket, connection->buffer, '\n',
+        [this, connection](const asio::error_code& ec, std::size_t length) {
+          if (ec == asio::error::not_found) {
+            close(connection, "the robot sent a line longer than " + std::to_string(m_options.maxLineBytes) + " bytes");
+            return;
+          }
+          if (ec) {
+            close(connection, ec == asio::error::eof ? "the robot at " + address() + " closed the connection"
+                                                     : "connection to " + address() + " lost: " + ec.message());
+            return;
+          }
+          const std::string line(asio::buffers_begin(connection->buffer.data()),
+                                 asio::buffers_begin(connection->buffer.data()) + static_cast<std::ptrdiff_t>(length));
+          connection->buffer.consume(length);
+          protocol::Message message;
+          try {
+            message = protocol::decode(line);
+          } catch (const ProtocolError& e) {
+            // Garbage mid-stream: what follows cannot be trusted either; the next call reconnects.
+            close(connection, std::string("the robot sent a line that is not the protocol: ") + e.what());
+            return;
+          }
+          dispatch(connection, std::move(message));
+          read(connection);
+        });
   }
 
   void dispatch(const std::shared_ptr<Connection>& connection, protocol::Message message) {
@@ -369,8 +373,8 @@ private:
 
   // A ping when heartbeatInterval passed since the last one; no pong within heartbeatTimeout closes the link.
   void armHeartbeat(const std::shared_ptr<Connection>& connection) {
-    const auto tick = std::max(std::chrono::milliseconds(10),
-                               std::min(m_options.heartbeatInterval, m_options.heartbeatTimeout) / 4);
+    const auto tick =
+        std::max(std::chrono::milliseconds(10), std::min(m_options.heartbeatInterval, m_options.heartbeatTimeout) / 4);
     connection->heartbeat.expires_after(tick);
     connection->heartbeat.async_wait([this, connection](const asio::error_code& ec) {
       if (ec) return;
@@ -380,8 +384,8 @@ private:
       }
       const auto now = Clock::now();
       if (connection->pingId && now - connection->pingSent > m_options.heartbeatTimeout) {
-        close(connection, "the robot at " + address() + " did not answer a ping within " +
-                              millis(m_options.heartbeatTimeout));
+        close(connection,
+              "the robot at " + address() + " did not answer a ping within " + millis(m_options.heartbeatTimeout));
         return;
       }
       if (!connection->pingId && now - connection->lastPing >= m_options.heartbeatInterval) {
@@ -416,16 +420,38 @@ private:
 TcpRobotLink::TcpRobotLink(TcpRobotLinkOptions options) : m_impl(std::make_unique<Impl>(std::move(options))) {}
 TcpRobotLink::~TcpRobotLink() = default;
 
-RobotInfo TcpRobotLink::info() { return m_impl->info(); }
-RobotState TcpRobotLink::state() { return m_impl->state(); }
-SwingResult TcpRobotLink::execute(const SwingParameters& parameters) { return m_impl->execute(parameters); }
-EncodedFrame TcpRobotLink::capture() { return m_impl->capture(); }
-void TcpRobotLink::reset() { m_impl->reset(); }
-void TcpRobotLink::emergencyStop() { m_impl->emergencyStop(); }
-bool TcpRobotLink::connected() const { return m_impl->connected(); }
-std::string TcpRobotLink::describe() const { return m_impl->describe(); }
-RobotInfo TcpRobotLink::connect() { return m_impl->connect(); }
-void TcpRobotLink::disconnect() { m_impl->disconnect("disconnected on request"); }
-std::size_t TcpRobotLink::connectionsMade() const { return m_impl->connectionsMade(); }
+RobotInfo TcpRobotLink::info() {
+  return m_impl->info();
+}
+RobotState TcpRobotLink::state() {
+  return m_impl->state();
+}
+SwingResult TcpRobotLink::execute(const SwingParameters& parameters) {
+  return m_impl->execute(parameters);
+}
+EncodedFrame TcpRobotLink::capture() {
+  return m_impl->capture();
+}
+void TcpRobotLink::reset() {
+  m_impl->reset();
+}
+void TcpRobotLink::emergencyStop() {
+  m_impl->emergencyStop();
+}
+bool TcpRobotLink::connected() const {
+  return m_impl->connected();
+}
+std::string TcpRobotLink::describe() const {
+  return m_impl->describe();
+}
+RobotInfo TcpRobotLink::connect() {
+  return m_impl->connect();
+}
+void TcpRobotLink::disconnect() {
+  m_impl->disconnect("disconnected on request");
+}
+std::size_t TcpRobotLink::connectionsMade() const {
+  return m_impl->connectionsMade();
+}
 
 }  // namespace infosearch::hardware

@@ -22,8 +22,8 @@ namespace {
 constexpr std::size_t kCases = 10000;
 
 std::vector<std::string> validLines() {
-  RobotInfo info{kProtocolVersion, "sim", {"state", "execute", "frame", "reset", "estop"},
-                 {"l_x", "l_y", "r_x", "r_y", "w", "s"}};
+  RobotInfo info{
+      kProtocolVersion, "sim", {"state", "execute", "frame", "reset", "estop"}, {"l_x", "l_y", "r_x", "r_y", "w", "s"}};
   const std::vector<Message> messages = {
       Hello{1, kProtocolVersion, "infosearch"},
       StateRequest{2},

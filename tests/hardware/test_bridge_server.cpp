@@ -67,8 +67,10 @@ private slots:
     ServerBench bench;
     RawClient client(bench.server->port());
     client.send(StateRequest{1});
-    QCOMPARE(client.readLine(),
-             std::string(R"({"code":"no_hello","id":1,"message":"the first request of a connection must be hello","type":"error"})"));
+    QCOMPARE(
+        client.readLine(),
+        std::string(
+            R"({"code":"no_hello","id":1,"message":"the first request of a connection must be hello","type":"error"})"));
     client.send(Hello{2, 1, "raw"});
     const auto welcome = std::get<Welcome>(client.read());
     QCOMPARE(welcome.id, std::uint64_t{2});
@@ -89,7 +91,8 @@ private slots:
     QCOMPARE(garbage.code, std::string("bad_request"));
     QVERIFY(!garbage.id);
     QVERIFY2(garbage.message.starts_with("not JSON: "), garbage.message.c_str());
-    client.send(R"({"type": "jump", "id": 8})" "\n");
+    client.send(R"({"type": "jump", "id": 8})"
+                "\n");
     const auto unknown = std::get<Error>(client.read());
     QCOMPARE(unknown.id.value_or(0), std::uint64_t{8});
     client.send(Pong{9});
@@ -105,23 +108,28 @@ private slots:
       const auto entry = nlohmann::json::parse(line);
       QVERIFY(entry.contains("t_ms"));
       QCOMPARE(entry["connection"].get<int>(), 1);
-      if (entry.contains("received")) kinds.push_back(entry["received"]["type"].get<std::string>());
-      else if (entry.contains("malformed")) kinds.push_back("malformed:" + entry["malformed"].get<std::string>());
-      else kinds.push_back("closed");
+      if (entry.contains("received"))
+        kinds.push_back(entry["received"]["type"].get<std::string>());
+      else if (entry.contains("malformed"))
+        kinds.push_back("malformed:" + entry["malformed"].get<std::string>());
+      else
+        kinds.push_back("closed");
     }
     QCOMPARE(kinds, (std::vector<std::string>{"get_state", "hello", "hello", "get_state", "execute", "get_frame",
-                                              "reset", "malformed:this is not JSON", "malformed:{\"type\": \"jump\", \"id\": 8}",
-                                              "pong", "ping", "closed"}));
+                                              "reset", "malformed:this is not JSON",
+                                              "malformed:{\"type\": \"jump\", \"id\": 8}", "pong", "ping", "closed"}));
   }
 
   void wrongVersionIsRefusedWithCodeVersion() {
     ServerBench bench;
     RawClient client(bench.server->port());
-    client.send(R"({"type": "hello", "id": 1, "version": 2})" "\n");
+    client.send(R"({"type": "hello", "id": 1, "version": 2})"
+                "\n");
     const auto error = std::get<Error>(client.read());
     QCOMPARE(error.code, std::string("version"));
     QCOMPARE(error.id.value_or(0), std::uint64_t{1});
-    QCOMPARE(error.message, std::string("hello: field \"version\": expected 1 (this side speaks protocol version 1), got 2"));
+    QCOMPARE(error.message,
+             std::string("hello: field \"version\": expected 1 (this side speaks protocol version 1), got 2"));
   }
 
   void pingAndEstopAreAnsweredWhileAnExecuteRuns() {

@@ -14,7 +14,9 @@ using namespace infosearch::hardware::protocol;
 namespace {
 
 std::vector<Message> everyMessage() {
-  RobotInfo info{kProtocolVersion, "robot \"Å\"", {"state", "execute", "frame", "reset", "estop"},
+  RobotInfo info{kProtocolVersion,
+                 "robot \"Å\"",
+                 {"state", "execute", "frame", "reset", "estop"},
                  {"l_x", "l_y", "r_x", "r_y", "w", "s"}};
   RobotState state{{0.45, 0.2, 0.91}, {0.4, -0.25, 0.905}, {0.1, -1.5707963267948966, 3.0e-7}};
   std::string bytes;
@@ -78,12 +80,18 @@ private slots:
 
   void linesAsDocumented() {
     // The examples of docs/robot-protocol.md, byte for byte (keys in alphabetical order, as nlohmann writes them).
-    QCOMPARE(encode(Hello{1, 1, "infosearch"}), std::string(R"({"client":"infosearch","id":1,"type":"hello","version":1})" "\n"));
+    QCOMPARE(encode(Hello{1, 1, "infosearch"}),
+             std::string(R"({"client":"infosearch","id":1,"type":"hello","version":1})"
+                         "\n"));
     QCOMPARE(encode(Result{4, SwingResult::failure("no_ik")}),
-             std::string(R"({"id":4,"reason":"no_ik","status":"failure","type":"result"})" "\n"));
+             std::string(R"({"id":4,"reason":"no_ik","status":"failure","type":"result"})"
+                         "\n"));
     QCOMPARE(encode(Frame{5, {"png", 2, 1, "abc"}}),
-             std::string(R"({"data":"YWJj","encoding":"png","height":1,"id":5,"type":"frame","width":2})" "\n"));
-    QCOMPARE(encode(Error{std::nullopt, "busy", "m"}), std::string(R"({"code":"busy","id":null,"message":"m","type":"error"})" "\n"));
+             std::string(R"({"data":"YWJj","encoding":"png","height":1,"id":5,"type":"frame","width":2})"
+                         "\n"));
+    QCOMPARE(encode(Error{std::nullopt, "busy", "m"}),
+             std::string(R"({"code":"busy","id":null,"message":"m","type":"error"})"
+                         "\n"));
     // A client may write keys in any order, with spaces and CRLF, and add fields we do not know.
     const Message m = decode("{ \"type\" : \"execute\", \"id\": 9, \"future\": [1], \"parameters\": {\"s\": 1} }\r\n");
     QVERIFY((m == Message{Execute{9, {{"s", 1.0}}}}));
@@ -102,8 +110,10 @@ private slots:
                          "ping, welcome, state, result, frame, reset_done, estopped, pong, error)"));
     QCOMPARE(errorOf(R"({"type": "ping"})"),
              std::string("ping: field \"id\": expected a non-negative integer, got nothing (the field is missing)"));
-    QCOMPARE(errorOf(R"({"type": "ping", "id": -1})"), std::string("ping: field \"id\": expected a non-negative integer, got -1"));
-    QCOMPARE(errorOf(R"({"type": "ping", "id": 1.5})"), std::string("ping: field \"id\": expected a non-negative integer, got 1.5"));
+    QCOMPARE(errorOf(R"({"type": "ping", "id": -1})"),
+             std::string("ping: field \"id\": expected a non-negative integer, got -1"));
+    QCOMPARE(errorOf(R"({"type": "ping", "id": 1.5})"),
+             std::string("ping: field \"id\": expected a non-negative integer, got 1.5"));
     QCOMPARE(errorOf(R"({"type": "hello", "id": 1, "version": 2})"),
              std::string("hello: field \"version\": expected 1 (this side speaks protocol version 1), got 2"));
     QCOMPARE(codeOf(R"({"type": "hello", "id": 1, "version": 2})"), std::string("version"));
@@ -146,15 +156,18 @@ private slots:
       QVERIFY(message.find('\n') == std::string::npos);
     }
     QCOMPARE(errorOf("{\"type\": \"ping\", \"id\": NaN}").substr(0, 10), std::string("not JSON: "));
-    QCOMPARE(errorOf("{\"type\": \"execute\", \"id\": 1, \"parameters\": {\"s\": 1e400}}").substr(0, 10), std::string("not JSON: "));
+    QCOMPARE(errorOf("{\"type\": \"execute\", \"id\": 1, \"parameters\": {\"s\": 1e400}}").substr(0, 10),
+             std::string("not JSON: "));
     // 1e308 is JSON and finite; a number too large for uint64 as an id becomes a double and is refused.
     QCOMPARE(errorOf(R"({"type": "ping", "id": 18446744073709551616})"),
              std::string("ping: field \"id\": expected a non-negative integer, got 1.8446744073709552e+19"));
-    const std::string deep = "{\"type\": \"result\", \"id\": 1, \"status\": \"done\", \"debug\": {\"a\":" +
-                             std::string(40, '[') + std::string(40, ']') + "}}";
+    const std::string deep =
+        "{\"type\": \"result\", \"id\": 1, \"status\": \"done\", \"debug\": {\"a\":" + std::string(40, '[') +
+        std::string(40, ']') + "}}";
     QCOMPARE(errorOf(deep), std::string("not a protocol line: JSON nested deeper than 32 levels"));
     const std::string huge = "{\"type\": \"ping\", \"id\": 1, \"pad\": \"" + std::string(kMaxLineBytes, 'x') + "\"}";
-    QCOMPARE(errorOf(huge), "line of " + std::to_string(huge.size()) + " bytes is longer than the limit of 16777216 bytes");
+    QCOMPARE(errorOf(huge),
+             "line of " + std::to_string(huge.size()) + " bytes is longer than the limit of 16777216 bytes");
     // A frame just under the limit still passes: 12 MB of image.
     const std::string image(12'000'000, '\x7f');
     const Message big = Frame{1, {"jpeg", 4000, 3000, image}};
@@ -182,11 +195,14 @@ private slots:
     };
     QCOMPARE(refused(Execute{1, {{"l_x", std::nan("")}}}),
              std::string("cannot send execute: field \"parameters.l_x\" is not a finite number"));
-    QCOMPARE(refused(Execute{1, {{"l x", 0.0}}}), std::string("cannot send execute: parameter name \"l x\" is not a word"));
-    QCOMPARE(refused(Result{1, SwingResult::failure("")}), std::string("cannot send result: reason \"\" is not a word [a-z0-9_]"));
+    QCOMPARE(refused(Execute{1, {{"l x", 0.0}}}),
+             std::string("cannot send execute: parameter name \"l x\" is not a word"));
+    QCOMPARE(refused(Result{1, SwingResult::failure("")}),
+             std::string("cannot send result: reason \"\" is not a word [a-z0-9_]"));
     QCOMPARE(refused(State{1, {{0, std::numeric_limits<double>::infinity(), 0}, {}, {}}}),
              std::string("cannot send state: field \"left[1]\" is not a finite number"));
-    QCOMPARE(refused(Frame{1, {"gif", 1, 1, "x"}}), std::string("cannot send frame: encoding \"gif\" is not \"png\" or \"jpeg\""));
+    QCOMPARE(refused(Frame{1, {"gif", 1, 1, "x"}}),
+             std::string("cannot send frame: encoding \"gif\" is not \"png\" or \"jpeg\""));
     // Invalid UTF-8 in an error message is replaced, so the line stays JSON.
     const std::string line = encode(Error{1, "internal", "bad \xff byte"});
     QCOMPARE(std::get<Error>(decode(line)).message, std::string("bad \xEF\xBF\xBD byte"));

@@ -47,7 +47,8 @@ private slots:
   }
 
   void overridesPerDimension() {
-    const auto space = robotParameterSpace({{"space", {{"l_x", {{"lo", -0.2}, {"hi", 0.1}, {"count", 4}}}, {"s", {{"count", 3}}}}}});
+    const auto space =
+        robotParameterSpace({{"space", {{"l_x", {{"lo", -0.2}, {"hi", 0.1}, {"count", 4}}}, {"s", {{"count", 3}}}}}});
     QCOMPARE(space.size(), std::size_t{4 * 5 * 5 * 5 * 6 * 3});
     QCOMPARE(space.dimension(0).value(1), -0.1);
     QCOMPARE(space.dimension(5).lo, 0.5);
@@ -63,9 +64,10 @@ private slots:
              std::string("field \"environment_options.space.w.lo\": expected a finite number, got \"a\""));
     QCOMPARE(errorOf({{"space", {{"w", {{"lo", 1.0}}}}}}),
              std::string("field \"environment_options.space.w\": expected lo < hi, got {\"lo\":1.0}"));
-    QCOMPARE(errorOf({{"space", {{"z", {{"count", 2}}}}}}),
-             std::string("field \"environment_options.space.z\": expected no such dimension (l_x, l_y, r_x, r_y, w, s), "
-                         "got {\"count\":2}"));
+    QCOMPARE(
+        errorOf({{"space", {{"z", {{"count", 2}}}}}}),
+        std::string("field \"environment_options.space.z\": expected no such dimension (l_x, l_y, r_x, r_y, w, s), "
+                    "got {\"count\":2}"));
     QCOMPARE(errorOf({{"space", {{"s", {{"step", 2}}}}}}),
              std::string("field \"environment_options.space.s.step\": expected no such field (lo, hi, count), got 2"));
     QCOMPARE(errorOf({{"space", {{"s", 3}}}}),
@@ -73,8 +75,8 @@ private slots:
     QCOMPARE(errorOf({{"space", 3}}),
              std::string("field \"environment_options.space\": expected an object of dimension names (l_x, l_y, r_x, "
                          "r_y, w, s), got 3"));
-    QVERIFY(errorOf({{"space", {{"l_x", {{"count", 10000}}}, {"l_y", {{"count", 10000}}}}}}).starts_with(
-        "field \"environment_options.space\": "));
+    QVERIFY(errorOf({{"space", {{"l_x", {{"count", 10000}}}, {"l_y", {{"count", 10000}}}}}})
+                .starts_with("field \"environment_options.space\": "));
   }
 };
 

@@ -81,9 +81,10 @@ private slots:
              std::string("field \"environment_options.safety.max_dx\": expected a positive number (m), got -1"));
     QCOMPARE(errorOf({{"max_dy", "0.7"}}),
              std::string("field \"environment_options.safety.max_dy\": expected a positive number (m), got \"0.7\""));
-    QCOMPARE(errorOf({{"left", {{"x", {1.0, 0.0}}}}}),
-             std::string("field \"environment_options.safety.left.x\": expected [lo, hi] in m with lo < hi (null for no "
-                         "bound), got [1.0,0.0]"));
+    QCOMPARE(
+        errorOf({{"left", {{"x", {1.0, 0.0}}}}}),
+        std::string("field \"environment_options.safety.left.x\": expected [lo, hi] in m with lo < hi (null for no "
+                    "bound), got [1.0,0.0]"));
     QCOMPARE(errorOf({{"left", {{"w", {0, 1}}}}}),
              std::string("field \"environment_options.safety.left.w\": expected no such field (x, y, z), got [0,1]"));
     QCOMPARE(errorOf({{"max_dz", 1}}),

@@ -25,7 +25,9 @@ std::pair<LinkError::Kind, std::string> linkErrorOf(F&& call) {
   return {LinkError::Kind::Refused, "(no error)"};
 }
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
 
 }  // namespace
 
@@ -85,9 +87,8 @@ private slots:
     test::LinkBench bench;
     bench.link->connect();
     bench.backend.hold();
-    auto running = std::async(std::launch::async, [&] {
-      return linkErrorOf([&] { bench.link->execute(test::swing(0, 0, 0, 0)); });
-    });
+    auto running = std::async(std::launch::async,
+                              [&] { return linkErrorOf([&] { bench.link->execute(test::swing(0, 0, 0, 0)); }); });
     QVERIFY(bench.backend.waitUntilExecuting());
     const auto stopAt = std::chrono::steady_clock::now();
     bench.link->emergencyStop();  // from this thread, while the execute runs on the other
@@ -131,9 +132,8 @@ private slots:
     test::LinkBench bench;
     bench.link->connect();
     bench.backend.hold();
-    auto running = std::async(std::launch::async, [&] {
-      return linkErrorOf([&] { bench.link->execute(test::swing(0, 0, 0, 0)); });
-    });
+    auto running = std::async(std::launch::async,
+                              [&] { return linkErrorOf([&] { bench.link->execute(test::swing(0, 0, 0, 0)); }); });
     QVERIFY(bench.backend.waitUntilExecuting());
     const std::uint16_t port = bench.port;
     bench.server->stop();  // the bridge goes away mid-swing (and stops the robot: its client is gone)
@@ -241,7 +241,8 @@ private slots:
     TcpRobotLink link(test::quickLinkOptions(server.port()));
     const auto [stateKind, stateMessage] = linkErrorOf([&] { link.state(); });
     QVERIFY(stateKind == LinkError::Kind::Refused);
-    QCOMPARE(stateMessage, std::string("the robot answered get_state with error internal: get_state failed: encoder fault"));
+    QCOMPARE(stateMessage,
+             std::string("the robot answered get_state with error internal: get_state failed: encoder fault"));
     QVERIFY(link.connected());  // an error reply is an answer: the link stays up
   }
 };

@@ -17,9 +17,9 @@
 namespace infosearch::hardware {
 
 struct BridgeServerOptions {
-  std::string host = "127.0.0.1";       // address to listen on ("0.0.0.0" for every interface)
-  std::uint16_t port = 0;               // 0: a free port chosen by the system, see BridgeServer::port()
-  std::filesystem::path commandLog;     // NDJSON, one line per received line; empty: no log
+  std::string host = "127.0.0.1";    // address to listen on ("0.0.0.0" for every interface)
+  std::uint16_t port = 0;            // 0: a free port chosen by the system, see BridgeServer::port()
+  std::filesystem::path commandLog;  // NDJSON, one line per received line; empty: no log
   BridgeFaults faults;
   std::size_t maxLineBytes = kMaxLineBytes;
 };

@@ -13,75 +13,75 @@
 namespace infosearch::hardware::protocol {
 
 // Requests (client → robot).
-struct Hello {            // "hello": the first line of every connection
+struct Hello {  // "hello": the first line of every connection
   std::uint64_t id = 0;
   int version = kProtocolVersion;
-  std::string client;     // a free name, e.g. "infosearch"
+  std::string client;  // a free name, e.g. "infosearch"
   bool operator==(const Hello&) const = default;
 };
-struct StateRequest {     // "get_state"
+struct StateRequest {  // "get_state"
   std::uint64_t id = 0;
   bool operator==(const StateRequest&) const = default;
 };
-struct Execute {          // "execute": one swing
+struct Execute {  // "execute": one swing
   std::uint64_t id = 0;
   SwingParameters parameters;
   bool operator==(const Execute&) const = default;
 };
-struct FrameRequest {     // "get_frame"
+struct FrameRequest {  // "get_frame"
   std::uint64_t id = 0;
   bool operator==(const FrameRequest&) const = default;
 };
-struct Reset {            // "reset": put the puck back at its start
+struct Reset {  // "reset": put the puck back at its start
   std::uint64_t id = 0;
   bool operator==(const Reset&) const = default;
 };
-struct EStop {            // "estop": stop at once; may be sent at any time, also during an execute
+struct EStop {  // "estop": stop at once; may be sent at any time, also during an execute
   std::uint64_t id = 0;
   bool operator==(const EStop&) const = default;
 };
-struct Ping {             // "ping": heartbeat; may be sent at any time, also during an execute
+struct Ping {  // "ping": heartbeat; may be sent at any time, also during an execute
   std::uint64_t id = 0;
   bool operator==(const Ping&) const = default;
 };
 
 // Replies (robot → client).
-struct Welcome {          // "welcome", reply to hello
+struct Welcome {  // "welcome", reply to hello
   std::uint64_t id = 0;
   RobotInfo info;
   bool operator==(const Welcome&) const = default;
 };
-struct State {            // "state", reply to get_state
+struct State {  // "state", reply to get_state
   std::uint64_t id = 0;
   RobotState state;
   bool operator==(const State&) const = default;
 };
-struct Result {           // "result", reply to execute
+struct Result {  // "result", reply to execute
   std::uint64_t id = 0;
   SwingResult result;
   bool operator==(const Result&) const = default;
 };
-struct Frame {            // "frame", reply to get_frame
+struct Frame {  // "frame", reply to get_frame
   std::uint64_t id = 0;
   EncodedFrame frame;
   bool operator==(const Frame&) const = default;
 };
-struct ResetDone {        // "reset_done", reply to reset
+struct ResetDone {  // "reset_done", reply to reset
   std::uint64_t id = 0;
   bool operator==(const ResetDone&) const = default;
 };
-struct EStopped {         // "estopped", reply to estop
+struct EStopped {  // "estopped", reply to estop
   std::uint64_t id = 0;
   bool operator==(const EStopped&) const = default;
 };
-struct Pong {             // "pong", reply to ping
+struct Pong {  // "pong", reply to ping
   std::uint64_t id = 0;
   bool operator==(const Pong&) const = default;
 };
-struct Error {            // "error", reply to a request that cannot be served; id absent when the request had none
+struct Error {  // "error", reply to a request that cannot be served; id absent when the request had none
   std::optional<std::uint64_t> id;
-  std::string code;       // bad_request, version, no_hello, busy, unsupported, internal (docs/robot-protocol.md)
-  std::string message;    // one line for a human
+  std::string code;     // bad_request, version, no_hello, busy, unsupported, internal (docs/robot-protocol.md)
+  std::string message;  // one line for a human
   bool operator==(const Error&) const = default;
 };
 

@@ -44,8 +44,8 @@ using SwingParameters = std::map<std::string, double>;
 struct SwingResult {
   enum class Status { Done, Failure, Unknown };
   Status status = Status::Done;
-  std::string reason;                                   // failure and unknown only: a word [a-z0-9_]
-  nlohmann::json debug = nlohmann::json::object();      // always an object, may be empty
+  std::string reason;                               // failure and unknown only: a word [a-z0-9_]
+  nlohmann::json debug = nlohmann::json::object();  // always an object, may be empty
 
   static SwingResult done(nlohmann::json debug = nlohmann::json::object()) {
     return {Status::Done, {}, std::move(debug)};

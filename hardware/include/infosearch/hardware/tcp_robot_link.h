@@ -17,14 +17,14 @@ namespace infosearch::hardware {
 struct TcpRobotLinkOptions {
   std::string host = "127.0.0.1";
   std::uint16_t port = 0;
-  std::chrono::milliseconds connectTimeout{2000};    // TCP connect plus hello → welcome
-  std::chrono::milliseconds requestTimeout{5000};    // get_state, get_frame, reset
-  std::chrono::milliseconds executeTimeout{60000};   // execute (a swing, or an operator resetting a real rig)
-  std::chrono::milliseconds heartbeatInterval{1000}; // a ping when this long passed since the last one
-  std::chrono::milliseconds heartbeatTimeout{3000};  // no pong this long after a ping: the link is lost
-  int reconnectAttempts = 5;                         // per call that finds the link down
-  std::chrono::milliseconds backoffInitial{100};     // wait before the 2nd attempt, doubled each time...
-  std::chrono::milliseconds backoffMax{2000};        // ... up to this
+  std::chrono::milliseconds connectTimeout{2000};     // TCP connect plus hello → welcome
+  std::chrono::milliseconds requestTimeout{5000};     // get_state, get_frame, reset
+  std::chrono::milliseconds executeTimeout{60000};    // execute (a swing, or an operator resetting a real rig)
+  std::chrono::milliseconds heartbeatInterval{1000};  // a ping when this long passed since the last one
+  std::chrono::milliseconds heartbeatTimeout{3000};   // no pong this long after a ping: the link is lost
+  int reconnectAttempts = 5;                          // per call that finds the link down
+  std::chrono::milliseconds backoffInitial{100};      // wait before the 2nd attempt, doubled each time...
+  std::chrono::milliseconds backoffMax{2000};         // ... up to this
   std::size_t maxLineBytes = kMaxLineBytes;
   std::string clientName = "infosearch";
 };
