@@ -15,8 +15,8 @@ PACKAGES=(
   libmujoco-dev libqhull-dev libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev
   # vision
   libopencv-core-dev libopencv-imgproc-dev libopencv-calib3d-dev libopencv-imgcodecs-dev
-  # robot link
-  libasio-dev
+  # robot link; python3 runs the protocol client written from docs/robot-protocol.md (tests/hardware)
+  libasio-dev python3
   # GUI checks and screenshots
   xvfb xauth imagemagick
   # the Debian package: dpkg-shlibdeps for cpack -G DEB
