@@ -70,7 +70,7 @@ public:
       asio::post(m_io, [this, &closed] {
         asio::error_code ignored;
         m_acceptor.close(ignored);
-        if (m_client) closeClient(*m_client, "the bridge stops");
+        if (const auto client = m_client) closeClient(*client, "the bridge stops");
         closed.set_value();
       });
       closed.get_future().wait();
@@ -98,7 +98,7 @@ public:
 
   void dropClient() {
     asio::post(m_io, [this] {
-      if (m_client) closeClient(*m_client, "dropped on request");
+      if (const auto client = m_client) closeClient(*client, "dropped on request");
     });
   }
 
