@@ -11,6 +11,7 @@
 #include <map>
 #include <mutex>
 #include <thread>
+#include <variant>
 
 namespace infosearch::hardware {
 
@@ -119,8 +120,16 @@ private:
     bool ready = false;  // the handshake is done
   };
 
+  // Why a request got no reply. Passed as a value, not as an exception_ptr: the caller throws its own LinkError, so
+  // no exception object is shared between threads (libstdc++'s reference-counted exception strings are invisible to
+  // TSan).
+  struct Failure {
+    LinkError::Kind kind;
+    std::string why;
+  };
+  using Reply = std::variant<protocol::Message, Failure>;
   struct Pending {
-    std::promise<protocol::Message> promise;
+    std::promise<Reply> promise;
   };
 
   // --- requests -----------------------------------------------------------------------------------------------
@@ -140,7 +149,7 @@ private:
     std::visit([id](auto& m) { m.id = id; }, message);
     const std::string type(protocol::typeName(message));
     const std::string line = protocol::encode(message);  // throws ProtocolError on e.g. a NaN parameter
-    std::future<protocol::Message> reply;
+    std::future<Reply> reply;
     std::shared_ptr<Connection> connection;
     {
       std::lock_guard lock(m_mutex);
@@ -165,7 +174,9 @@ private:
       close(connection, why);
       throw LinkError(LinkError::Kind::Timeout, why);
     }
-    protocol::Message answer = reply.get();  // throws the LinkError it was failed with
+    Reply got = reply.get();
+    if (const auto* failure = std::get_if<Failure>(&got)) throw LinkError(failure->kind, failure->why);
+    protocol::Message answer = std::move(std::get<protocol::Message>(got));
     if (const auto* error = std::get_if<protocol::Error>(&answer)) {
       throw LinkError(LinkError::Kind::Refused,
                       "the robot answered " + type + " with error " + error->code + ": " + error->message);
@@ -292,7 +303,7 @@ private:
   // m_mutex held.
   void failPending(LinkError::Kind kind, const std::string& why) {
     for (auto& [id, pending] : m_pending) {
-      pending->promise.set_exception(std::make_exception_ptr(LinkError(kind, why)));
+      pending->promise.set_value(Failure{kind, why});
     }
     m_pending.clear();
   }
@@ -367,7 +378,7 @@ private:
     std::lock_guard lock(m_mutex);
     const auto it = m_pending.find(*id);
     if (it == m_pending.end()) return;  // a reply to a request already given up (timed out, e-stopped)
-    it->second->promise.set_value(std::move(message));
+    it->second->promise.set_value(Reply{std::move(message)});
     m_pending.erase(it);
   }
 

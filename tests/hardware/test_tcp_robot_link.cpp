@@ -69,8 +69,9 @@ private slots:
 
     bench.link.reset();  // closes; the server logs the close
     bench.server->stop();
-    QCOMPARE(test::loggedTypes(bench.log),
-             (std::vector<std::string>{"hello", "get_state", "execute", "get_frame", "reset"}));
+    std::vector<std::string> types = test::loggedTypes(bench.log);
+    types.erase(std::remove(types.begin(), types.end(), "ping"), types.end());  // heartbeats, as many as time allowed
+    QCOMPARE(types, (std::vector<std::string>{"hello", "get_state", "execute", "get_frame", "reset"}));
   }
 
   void heartbeatPingsWhileIdle() {
