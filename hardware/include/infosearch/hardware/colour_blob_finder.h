@@ -1,33 +1,37 @@
-// Finds the largest blob of one colour in an image (the puck, blue; the target, green — docs/method.md "The robot")
-// and returns its centroid in pixels. The tracker of the robot environment is built on this.
+// Finds the blobs of one colour in an image (docs/robot-vision.md "Tracker"): HSV segmentation, a morphological
+// opening (drops sensor-noise specks) and closing (fills glare holes), then one Blob per outer contour with its
+// centroid from the moments of the filled region. Choosing among the blobs is BlobTracker's job.
 #pragma once
+
+#include "infosearch/hardware/blob.h"
+#include "infosearch/hardware/hsv_range.h"
 
 #include <opencv2/core.hpp>
 
 #include <optional>
+#include <vector>
 
 namespace infosearch::hardware {
 
-struct HsvRange {
-  cv::Scalar lower;  // OpenCV HSV: H in [0, 180), S and V in [0, 255]
-  cv::Scalar upper;
-};
-
-struct Blob {
-  cv::Point2d centre;  // pixels, sub-pixel accurate
-  double area = 0.0;   // pixels
-};
-
 class ColourBlobFinder {
 public:
-  explicit ColourBlobFinder(HsvRange range, double minArea = 10.0);
+  // `morphologyRadius` is the radius in pixels of the elliptic structuring element (0: no morphology).
+  explicit ColourBlobFinder(HsvRange range, double minArea = 10.0, int morphologyRadius = 1);
 
-  // `bgr` is an 8-bit 3-channel image. Returns nothing when no blob of at least minArea pixels exists.
+  // Every blob of at least minArea pixels, largest first. `bgr` is an 8-bit 3-channel image (else
+  // std::invalid_argument).
+  std::vector<Blob> findAll(const cv::Mat& bgr) const;
+  // The largest blob, or nothing.
   std::optional<Blob> find(const cv::Mat& bgr) const;
+  // The binary mask after segmentation and morphology (255 = the colour), for debugging and `track --mask`.
+  cv::Mat mask(const cv::Mat& bgr) const;
+
+  const HsvRange& range() const { return m_range; }
 
 private:
   HsvRange m_range;
   double m_minArea;
+  int m_morphologyRadius;
 };
 
 }  // namespace infosearch::hardware
