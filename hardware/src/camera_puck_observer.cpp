@@ -1,6 +1,7 @@
 #include "infosearch/hardware/camera_puck_observer.h"
 
 #include "infosearch/hardware/calibration_error.h"
+#include "infosearch/hardware/puck_silhouette.h"
 
 #include <cmath>
 #include <sstream>
@@ -37,7 +38,14 @@ Sighting CameraPuckObserver::locatePuck(const cv::Mat& frame, std::optional<cv::
   sighting.detail = track.detail;
   if (!track.blob) return sighting;
   sighting.blob = track.blob;
-  sighting.floor = c.toFloor(track.blob->centre, m_config.puckSize.height);
+  const double h = m_config.puckSize.height;
+  if (c.camera() && m_config.correctPuckSide) {
+    sighting.floor = PuckSilhouette(c, m_config.puckSize).floorFromCentroid(track.blob->centre);
+    sighting.pixel = c.toImage(sighting.floor, h);
+  } else {
+    sighting.floor = c.toFloor(track.blob->centre, h);
+    sighting.pixel = track.blob->centre;
+  }
   sighting.polar = c.toPolar(sighting.floor);
   return sighting;
 }
@@ -49,6 +57,7 @@ Sighting CameraPuckObserver::locateTarget(const cv::Mat& frame) const {
   sighting.detail = track.detail;
   if (!track.blob) return sighting;
   sighting.blob = track.blob;
+  sighting.pixel = track.blob->centre;
   if (std::abs(c.planeHeight()) < 1e-12 || c.camera()) {
     sighting.floor = c.toFloor(track.blob->centre, 0.0);
   } else {

@@ -68,11 +68,12 @@ public:
     return cv::Scalar(v[0], v[1], v[2]);
   }
 
-  void tracker(const json& object, const std::string& name, BlobTrackerOptions& o, PuckSize* size) const {
+  void tracker(const json& object, const std::string& name, BlobTrackerOptions& o, PuckSize* size,
+               bool* sideCorrection = nullptr) const {
     if (!object.is_object()) fail(name, "an object", object);
     std::set<std::string> allowed = {"hsv_lower",     "hsv_upper",       "min_area_px",    "max_area_px",
                                      "min_circularity", "size_tolerance", "morphology_radius_px", "max_jump_px"};
-    if (size != nullptr) allowed.insert({"radius_m", "height_m"});
+    if (size != nullptr) allowed.insert({"radius_m", "height_m", "side_correction"});
     onlyFields(object, name + ".", allowed);
     const std::string p = name + ".";
     if (const json* v = optional(object, "hsv_lower")) o.colour.lower = hsv(*v, p + "hsv_lower");
@@ -98,6 +99,10 @@ public:
     if (size != nullptr) {
       if (const json* v = optional(object, "radius_m")) size->radius = positive(*v, p + "radius_m", false);
       if (const json* v = optional(object, "height_m")) size->height = positive(*v, p + "height_m", true);
+      if (const json* v = optional(object, "side_correction")) {
+        if (!v->is_boolean()) fail(p + "side_correction", "true or false", *v);
+        *sideCorrection = v->get<bool>();
+      }
     }
   }
 
@@ -188,7 +193,7 @@ VisionConfig parseVisionConfig(const json& document, const std::string& source) 
   }
   calibration->setPoints(std::move(points));
   VisionConfig config(*calibration);
-  if (const json* v = r.optional(document, "puck")) r.tracker(*v, "puck", config.puck, &config.puckSize);
+  if (const json* v = r.optional(document, "puck")) r.tracker(*v, "puck", config.puck, &config.puckSize, &config.correctPuckSide);
   if (const json* v = r.optional(document, "target")) r.tracker(*v, "target", config.target, nullptr);
   if (const json* v = r.optional(document, "not_moved_threshold_m")) {
     config.notMovedThreshold = r.positive(*v, "not_moved_threshold_m", false);
@@ -236,6 +241,7 @@ json visionConfigToJson(const VisionConfig& config) {
   json puck = trackerToJson(config.puck);
   puck["radius_m"] = config.puckSize.radius;
   puck["height_m"] = config.puckSize.height;
+  puck["side_correction"] = config.correctPuckSide;
   doc["puck"] = puck;
   doc["target"] = trackerToJson(config.target);
   doc["not_moved_threshold_m"] = config.notMovedThreshold;

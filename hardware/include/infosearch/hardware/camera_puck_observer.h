@@ -1,7 +1,7 @@
 // The PuckObserver of a real camera (docs/robot-vision.md "From frames to an outcome"): the puck is tracked in the
 // frames before and after the swing (BlobTracker, blue by default, expected size from the calibration), its
-// centroid is taken as the centre of the puck's top face and mapped to the floor at the puck's height
-// (FloorCalibration), then to (θ, L) in the calibration's polar frame. It "did not move" when the two floor
+// centroid is turned into the centre of the puck's top face (PuckSilhouette, when the camera position is known;
+// else the centroid is taken as that centre) and mapped to the floor at the puck's height (FloorCalibration), then to (θ, L) in the calibration's polar frame. It "did not move" when the two floor
 // positions are closer than the threshold; it is "not seen" when either frame has no acceptable puck.
 #pragma once
 
@@ -18,6 +18,7 @@ namespace infosearch::hardware {
 
 struct Sighting {
   std::optional<Blob> blob;  // nothing: not seen (see detail)
+  cv::Point2d pixel;         // the object's centre in the image (the puck: its top face's, see PuckSilhouette)
   cv::Point2d floor;         // metres, floor frame
   core::Target polar;        // degrees, cm
   std::string detail;

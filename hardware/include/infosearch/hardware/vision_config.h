@@ -23,6 +23,8 @@ struct VisionConfig {
   BlobTrackerOptions puck;  // colour HsvRange::bluePuck()
   BlobTrackerOptions target = targetDefaults();
   PuckSize puckSize;
+  // Take the visible side off the centroid (PuckSilhouette); only possible with the camera's position.
+  bool correctPuckSide = true;
   double notMovedThreshold = 0.01;  // m: the puck "did not move" when its floor positions differ by less
 
   static BlobTrackerOptions targetDefaults() {
