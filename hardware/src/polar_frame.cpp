@@ -1,6 +1,7 @@
 #include "infosearch/hardware/polar_frame.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace infosearch::hardware {
@@ -15,7 +16,8 @@ PolarFrame::PolarFrame(cv::Point2d origin, cv::Point2d axis) : m_origin(origin) 
   if (!std::isfinite(length) || length < 1e-12) {
     throw std::invalid_argument("polar frame: the zero-angle axis must be a non-zero finite direction");
   }
-  m_axis = axis / length;
+  // An axis already of unit length (as read back from a saved file) is kept bit for bit.
+  m_axis = std::abs(length - 1.0) < 4 * std::numeric_limits<double>::epsilon() ? axis : axis / length;
 }
 
 core::Target PolarFrame::toPolar(const cv::Point2d& floor) const {

@@ -55,7 +55,7 @@ private slots:
     QVERIFY(b.camera().has_value());
     QCOMPARE(*b.camera(), *a.camera());
     QCOMPARE(b.polar().origin(), a.polar().origin());
-    QVERIFY(cv::norm(b.polar().axis() - a.polar().axis()) < 1e-15);  // normalised again on reading
+    QCOMPARE(b.polar().axis(), a.polar().axis());
     QCOMPARE(b.points().size(), std::size_t(9));
     QCOMPARE(b.points()[4].pixel, a.points()[4].pixel);
     QCOMPARE(b.error().rmsMetres, a.error().rmsMetres);
