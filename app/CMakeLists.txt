@@ -3,7 +3,7 @@
 file(GLOB INFOSEARCH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 infosearch_executable(infosearch-cli
   SOURCES ${INFOSEARCH_CLI_SOURCES}
-  LIBS infosearch::core infosearch::sim infosearch::studio Qt6::Core Qt6::Gui Qt6::Widgets)
+  LIBS infosearch::core infosearch::sim infosearch::hardware infosearch::studio Qt6::Core Qt6::Gui Qt6::Widgets)
 target_compile_definitions(infosearch-cli PRIVATE
   INFOSEARCH_VERSION="${PROJECT_VERSION}"
   INFOSEARCH_RESOURCE_DIR="${INFOSEARCH_RESOURCE_DIR}")

@@ -22,5 +22,7 @@ int runSweep(const QStringList& args);
 int runSweepRun(const QStringList& args);
 int runSweepSummary(const QStringList& args);
 int runReport(const QStringList& args);
+int runCalibrate(const QStringList& args);
+int runTrack(const QStringList& args);
 
 }  // namespace infosearch::app

@@ -33,7 +33,9 @@ const char* kUsage =
     "  sweep                              a grid of runs (strategies, kernels, ..., seeds), resumable\n"
     "  sweep-run DIR                      run or resume one run of a sweep\n"
     "  sweep-summary DIR                  (re)write a sweep's summary.csv\n"
-    "  report DIR                         a sweep's figures, results table and chosen settings\n";
+    "  report DIR                         a sweep's figures, results table and chosen settings\n"
+    "  calibrate                          a camera's floor calibration from image <-> floor points\n"
+    "  track                              the puck and target in a camera image, on the floor, in (theta, L)\n";
 
 // `export` and `report` draw widgets (heat-map panels, charts) into PNG/SVG, which needs a QApplication; they run on
 // the offscreen platform unless QT_QPA_PLATFORM says otherwise. Every other verb keeps the cheap QCoreApplication
@@ -68,7 +70,7 @@ int main(int argc, char** argv) {
       {"test-target", runTestTarget}, {"transfer", runTransfer}, {"export", runExport},
       {"render", runRender},     {"run-trial", runRunTrial},     {"tabulate", runTabulate},
       {"sweep", runSweep},       {"sweep-run", runSweepRun},     {"sweep-summary", runSweepSummary},
-      {"report", runReport},
+      {"report", runReport},     {"calibrate", runCalibrate},   {"track", runTrack},
   };
   QTextStream err(stderr);
   if (verb == "--help" || verb == "-h" || verb == "help") {

@@ -30,3 +30,9 @@ infosearch_add_qtest(app_test_cli_report SOURCES test_cli_report.cpp
   LIBS infosearch::widgets Qt6::Gui Qt6::Widgets GUI LABELS app TIMEOUT 900)
 target_compile_definitions(app_test_cli_report PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>")
 add_dependencies(app_test_cli_report infosearch-cli)
+
+# infosearch-cli calibrate / track on synthetic camera images drawn with OpenCV (the hardware tests' scene).
+infosearch_add_qtest(app_test_cli_vision SOURCES test_cli_vision.cpp LIBS infosearch::hardware nlohmann_json::nlohmann_json
+  LABELS app)
+target_compile_definitions(app_test_cli_vision PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>")
+add_dependencies(app_test_cli_vision infosearch-cli)
