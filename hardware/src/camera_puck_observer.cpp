@@ -72,6 +72,11 @@ Sighting CameraPuckObserver::locateTarget(const cv::Mat& frame) const {
 
 PuckObservation CameraPuckObserver::observe(const cv::Mat& before, const cv::Mat& after) const {
   PuckObservation observation;
+  if (before.empty() || after.empty()) {
+    observation.kind = PuckObservation::Kind::NotSeen;
+    observation.detail = std::string("no image ") + (before.empty() ? "before" : "after") + " the swing";
+    return observation;
+  }
   const Sighting start = locatePuck(before);
   if (!start.blob) {
     observation.kind = PuckObservation::Kind::NotSeen;

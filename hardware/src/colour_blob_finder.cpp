@@ -13,12 +13,17 @@ ColourBlobFinder::ColourBlobFinder(HsvRange range, double minArea, int morpholog
 }
 
 cv::Mat ColourBlobFinder::mask(const cv::Mat& bgr) const {
-  if (bgr.empty() || bgr.type() != CV_8UC3) {
+  if (bgr.empty() || (bgr.type() != CV_8UC3 && bgr.type() != CV_8UC4)) {
     throw std::invalid_argument("ColourBlobFinder: expected a non-empty 8-bit BGR image");
   }
   cv::Mat hsv;
   cv::Mat out;
-  cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
+  if (bgr.type() == CV_8UC4) {  // a PNG with an alpha channel: the alpha says nothing about colour
+    cv::cvtColor(bgr, hsv, cv::COLOR_BGRA2BGR);
+    cv::cvtColor(hsv, hsv, cv::COLOR_BGR2HSV);
+  } else {
+    cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
+  }
   if (m_range.wrapsHue()) {
     cv::Mat high;
     cv::inRange(hsv, m_range.lower, cv::Scalar(180, m_range.upper[1], m_range.upper[2]), out);

@@ -40,6 +40,9 @@ bool isReason(const std::string& word) {
   });
 }
 
+// An echoed word is shortened, so the error stays one short line whatever was pasted.
+std::string shown(const std::string& word) { return word.size() > 20 ? word.substr(0, 20) + "..." : word; }
+
 ParsedOperatorAnswer error(const std::string& why) {
   ParsedOperatorAnswer out;
   out.error = why;
@@ -56,6 +59,7 @@ ParsedOperatorAnswer parseOperatorAnswer(std::string_view line) {
   OperatorAnswer answer;
   answer.text = std::string(line);
   while (!answer.text.empty() && (answer.text.back() == '\r' || answer.text.back() == '\n')) answer.text.pop_back();
+  if (answer.text.size() > 200) answer.text = answer.text.substr(0, 200) + "...";  // logged with the trial
   ParsedOperatorAnswer out;
   if (verb == "?" || verb == "h" || verb == "help") {
     out.help = true;
@@ -66,16 +70,16 @@ ParsedOperatorAnswer parseOperatorAnswer(std::string_view line) {
     const auto angle = number(w[1]);
     const auto distance = number(w[2]);
     if (!angle || *angle < -180 || *angle > 180) {
-      return error("success: THETA must be a number of degrees in [-180, 180], got '" + w[1] + "'");
+      return error("success: THETA must be a number of degrees in [-180, 180], got '" + shown(w[1]) + "'");
     }
-    if (!distance || *distance < 0) return error("success: L must be a number of cm >= 0, got '" + w[2] + "'");
+    if (!distance || *distance < 0) return error("success: L must be a number of cm >= 0, got '" + shown(w[2]) + "'");
     answer.kind = OperatorAnswer::Kind::Success;
     answer.angle = *angle;
     answer.distance = *distance;
   } else if (verb == "f" || verb == "failure" || verb == "fail") {
     if (w.size() != 2) return error("failure needs one reason word: f REASON, e.g. f no_contact");
     if (!isReason(w[1])) {
-      return error("failure: REASON must be one lower-case word (letters, digits, _), got '" + w[1] + "'");
+      return error("failure: REASON must be one lower-case word (letters, digits, _), got '" + shown(w[1]) + "'");
     }
     answer.kind = OperatorAnswer::Kind::Failure;
     answer.reason = w[1];
@@ -86,8 +90,7 @@ ParsedOperatorAnswer parseOperatorAnswer(std::string_view line) {
     if (w.size() != 1) return error("abort takes nothing after it: a");
     answer.kind = OperatorAnswer::Kind::Abort;
   } else {
-    std::string shown = w[0].size() > 20 ? w[0].substr(0, 20) + "..." : w[0];
-    return error("'" + shown + "' is not an answer; type s THETA L, f REASON, r or a (? for help)");
+    return error("'" + shown(w[0]) + "' is not an answer; type s THETA L, f REASON, r or a (? for help)");
   }
   out.answer = answer;
   return out;

@@ -20,7 +20,8 @@ public:
   explicit Reader(std::string source) : m_source(std::move(source)) {}
 
   [[noreturn]] void fail(const std::string& field, const std::string& expected, const json& got) const {
-    std::string shown = got.dump();
+    // Invalid UTF-8 is replaced, so that an error message never becomes a second error.
+    std::string shown = got.dump(-1, ' ', false, json::error_handler_t::replace);
     if (shown.size() > 60) shown = shown.substr(0, 60) + "...";
     throw CalibrationError(m_source + ": field '" + field + "': expected " + expected + ", got " + shown);
   }
@@ -206,12 +207,26 @@ VisionConfig loadVisionConfig(const std::string& path) {
   if (!in) throw CalibrationError(path + ": cannot open the calibration file");
   std::stringstream text;
   text << in.rdbuf();
+  // A calibration file is a few levels deep; refusing deeper nesting keeps a hostile file from exhausting the stack.
+  constexpr int kMaxDepth = 16;
+  const json::parser_callback_t limitDepth = [&](int depth, json::parse_event_t event, json&) {
+    if (depth >= kMaxDepth && (event == json::parse_event_t::object_start || event == json::parse_event_t::array_start)) {
+      throw CalibrationError(path + ": not a calibration file: nested deeper than " + std::to_string(kMaxDepth) +
+                             " levels");
+    }
+    return true;
+  };
   json document;
   try {
-    document = json::parse(text.str());
-  } catch (const json::parse_error& error) {
-    // nlohmann's message carries the byte position; keep it, on one line.
-    throw CalibrationError(path + ": not JSON: " + error.what());
+    document = json::parse(text.str(), limitDepth);
+  } catch (const json::exception& error) {  // parse_error, or out_of_range for a number like 1e400
+    // nlohmann's message carries the byte position; it may quote a long token: keep it short, on one line.
+    std::string what = error.what();
+    if (what.size() > 200) what = what.substr(0, 200) + "...";
+    for (char& c : what) {
+      if (c == '\n' || c == '\r') c = ' ';
+    }
+    throw CalibrationError(path + ": not JSON: " + what);
   }
   return parseVisionConfig(document, path);
 }

@@ -138,6 +138,16 @@ private slots:
     const cv::Mat empty(camera.height, camera.width, CV_8UC3, cv::Scalar(105, 110, 115));
     o = observer.observe(frameWithPuck(camera, kStart), empty);
     QCOMPARE(o.detail, std::string("no puck in the frame after the swing: no blob of the colour"));
+    // No image at all (a frame that could not be decoded).
+    o = observer.observe(cv::Mat(), frameWithPuck(camera, kStart));
+    QCOMPARE(o.kind, PuckObservation::Kind::NotSeen);
+    QCOMPARE(o.detail, std::string("no image before the swing"));
+    // A PNG with an alpha channel is read as its colour.
+    cv::Mat bgra;
+    cv::cvtColor(frameWithPuck(camera, cv::Point2d(1.45, -0.35)), bgra, cv::COLOR_BGR2BGRA);
+    o = observer.observe(frameWithPuck(camera, kStart), bgra);
+    QCOMPARE(o.kind, PuckObservation::Kind::Moved);
+    QVERIFY(cv::norm(o.floor - cv::Point2d(1.45, -0.35)) < 0.01);
   }
 
   void aBlueBlobOfTheWrongSizeForItsPlaceIsNotThePuck() {

@@ -18,7 +18,7 @@ public:
   // `morphologyRadius` is the radius in pixels of the elliptic structuring element (0: no morphology).
   explicit ColourBlobFinder(HsvRange range, double minArea = 10.0, int morphologyRadius = 1);
 
-  // Every blob of at least minArea pixels, largest first. `bgr` is an 8-bit 3-channel image (else
+  // Every blob of at least minArea pixels, largest first. `bgr` is an 8-bit BGR (or BGRA) image (else
   // std::invalid_argument).
   std::vector<Blob> findAll(const cv::Mat& bgr) const;
   // The largest blob, or nothing.
