@@ -42,3 +42,9 @@ infosearch_add_qtest(app_test_cli_trial_outputs SOURCES test_cli_trial_outputs.c
   LABELS app TIMEOUT 600)
 target_compile_definitions(app_test_cli_trial_outputs PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>")
 add_dependencies(app_test_cli_trial_outputs infosearch-cli)
+
+# infosearch-cli calibrate / track on synthetic camera images drawn with OpenCV (the hardware tests' scene).
+infosearch_add_qtest(app_test_cli_vision SOURCES test_cli_vision.cpp LIBS infosearch::hardware nlohmann_json::nlohmann_json
+  LABELS app)
+target_compile_definitions(app_test_cli_vision PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>")
+add_dependencies(app_test_cli_vision infosearch-cli)
