@@ -24,3 +24,15 @@ target_compile_definitions(infosearch_studio PUBLIC INFOSEARCH_VERSION="${PROJEC
 
 infosearch_executable(infosearch SOURCES gui/main.cpp LIBS infosearch::studio)
 install(TARGETS infosearch RUNTIME DESTINATION bin)
+
+# infosearch-robot-sim: the simulated bimanual robot served over the robot protocol (docs/robot-sim.md). No Qt, so the
+# head camera renders with OSMesa. Its classes are a static library so tests/sim can serve the scene in-process.
+file(GLOB INFOSEARCH_ROBOT_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/robot_sim/*.cpp)
+list(FILTER INFOSEARCH_ROBOT_SIM_SOURCES EXCLUDE REGEX ".*/robot_sim/main\\.cpp$")
+add_library(infosearch_robot_sim STATIC ${INFOSEARCH_ROBOT_SIM_SOURCES})
+target_include_directories(infosearch_robot_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/robot_sim)
+target_link_libraries(infosearch_robot_sim PUBLIC infosearch::sim infosearch::hardware)
+infosearch_set_warnings(infosearch_robot_sim)
+infosearch_set_sanitizers(infosearch_robot_sim)
+infosearch_executable(infosearch-robot-sim SOURCES robot_sim/main.cpp LIBS infosearch_robot_sim)
+install(TARGETS infosearch-robot-sim RUNTIME DESTINATION bin)
