@@ -3,7 +3,8 @@ set(CMAKE_AUTOMOC ON)
 # the label "threaded" (infosearch_add_qtest), and the CI's TSan stage builds infosearch_threaded_tests and runs
 # `ctest -L threaded`.
 set(INFOSEARCH_THREADED_TESTS core_test_evaluation core_test_training_loop app_test_gui_main_window
-  hardware_test_bridge_server hardware_test_tcp_robot_link hardware_test_robot_environment)
+  hardware_test_bridge_server hardware_test_tcp_robot_link hardware_test_robot_environment
+  sim_test_robot_sim_bridge)
 add_custom_target(infosearch_threaded_tests)
 add_subdirectory(smoke)
 foreach(area core sim app widgets hardware slurm fuzz crash)

@@ -9,3 +9,10 @@ endforeach()
 infosearch_add_qtest(sim_test_striker_render_gui GUI SOURCES test_striker_render.cpp
   LIBS infosearch::sim Qt6::Gui LABELS sim TIMEOUT 600)
 target_compile_definitions(sim_test_striker_render_gui PRIVATE INFOSEARCH_TEST_WITH_QT_GUI)
+# The robot bridge test serves the bimanual scene through infosearch-robot-sim's classes and starts the executable.
+if(TARGET sim_test_robot_sim_bridge)
+  target_link_libraries(sim_test_robot_sim_bridge PRIVATE infosearch_robot_sim)
+  target_compile_definitions(sim_test_robot_sim_bridge PRIVATE
+    INFOSEARCH_ROBOT_SIM_EXE="$<TARGET_FILE:infosearch-robot-sim>")
+  add_dependencies(sim_test_robot_sim_bridge infosearch-robot-sim)
+endif()
