@@ -2,6 +2,7 @@
 // head camera renders with OSMesa. Prints the port on stdout's first line; SIGINT/SIGTERM stop it cleanly.
 #include "robot_sim_options.h"
 #include "sim_robot_backend.h"
+#include "calibration_markers_json.h"
 
 #include "infosearch/hardware/bridge_server.h"
 #include "infosearch/sim/environment_factory.h"
@@ -37,6 +38,11 @@ int main(int argc, char** argv) {
     const auto model =
         options.model.empty() ? sim::EnvironmentFactory::modelDirectory() / "robot-bimanual.xml" : options.model;
     auto scene = sim::BimanualScene::fromFile(model, options.physics);
+    if (options.markersPlane) {
+      std::cout << robot_sim::markersJson(*scene, options.frameWidth, options.frameHeight, *options.markersPlane).dump(2)
+                << "\n";
+      return 0;
+    }
     if (options.target) scene->showTarget(scene->floorPoint(*options.target));
     robot_sim::SimRobotBackend backend(*scene, {options.frameWidth, options.frameHeight});
     hardware::BridgeServerOptions serverOptions;

@@ -47,6 +47,7 @@ const char* RobotSimOptions::usage() {
          "  --drop-at N            fault: drop the connection during the N-th execute\n"
          "  --delay-ms D           fault: delay every reply but pongs by D ms\n"
          "  --garbage-at K         fault: send a line that is not JSON before the K-th reply\n"
+         "  --markers Z            print the head camera's model and 20 floor markers at height Z m (JSON) and exit\n"
          "  --help                 this text\n";
 }
 
@@ -86,6 +87,8 @@ RobotSimOptions RobotSimOptions::parse(const std::vector<std::string>& arguments
       const double big = std::numeric_limits<double>::max();
       o.target = core::Target{number(option, value.substr(0, comma), -360.0, 360.0, "THETA,L (degrees, cm)"),
                               number(option, value.substr(comma + 1), 0.0, big, "THETA,L (degrees, cm >= 0)")};
+    } else if (option == "--markers") {
+      o.markersPlane = number(option, value, 0.0, 1.0, "a height in m, 0..1");
     } else if (option == "--puck-mass") {
       o.physics.puckMass = number(option, value, 1e-3, 100.0, "a mass in kg, 0.001..100");
     } else if (option == "--floor-friction") {

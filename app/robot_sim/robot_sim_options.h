@@ -29,6 +29,7 @@ struct RobotSimOptions {
   int frameWidth = 1280;
   int frameHeight = 960;
   std::optional<core::Target> target;      // a green target disc shown on the floor (θ°, L cm)
+  std::optional<double> markersPlane;     // --markers Z: print the calibration markers at height Z and exit
   bool help = false;
 
   static RobotSimOptions parse(const std::vector<std::string>& arguments);

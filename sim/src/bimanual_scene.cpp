@@ -64,6 +64,21 @@ double BimanualCamera::focalPixels(int height) const {
   return 0.5 * height / std::tan(0.5 * fovyDegrees * std::numbers::pi / 180.0);
 }
 
+std::array<double, 9> BimanualCamera::intrinsicsOpenCv(int width, int height) const {
+  const double f = focalPixels(height);
+  return {f, 0.0, 0.5 * (width - 1), 0.0, f, 0.5 * (height - 1), 0.0, 0.0, 1.0};
+}
+
+std::array<double, 9> BimanualCamera::worldToCameraOpenCv() const {
+  // MuJoCo's camera axes are the columns of `rotation` (x right, y up, z backwards); OpenCV's rows are x, −y, −z.
+  std::array<double, 9> r{};
+  const double sign[3] = {1.0, -1.0, -1.0};
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 3; ++col)
+      r[static_cast<size_t>(3 * row + col)] = sign[row] * rotation[static_cast<size_t>(3 * col + row)];
+  return r;
+}
+
 std::unique_ptr<BimanualScene> BimanualScene::fromFile(const std::filesystem::path& path, BimanualPhysics physics) {
   MujocoModel model = MujocoModel::loadXml(path);
   mjModel* m = model.mutableModel();
@@ -215,6 +230,20 @@ Vec2 BimanualScene::floorPoint(const core::Target& t) const {
 
 TablePlaneMapping BimanualScene::cameraMapping(int width, int height, double planeZ) const {
   return TablePlaneMapping(m_camera.position, m_camera.rotation, m_camera.fovyDegrees, width, height, planeZ);
+}
+
+std::vector<CalibrationMarker> BimanualScene::calibrationMarkers(int width, int height, double planeZ) const {
+  const TablePlaneMapping mapping = cameraMapping(width, height, planeZ);
+  std::vector<CalibrationMarker> markers;
+  for (const double x : {0.6, 1.5, 2.4, 3.3, 4.2}) {
+    for (const double y : {-1.0, -0.35, 0.3, 1.0}) {
+      const auto pixel = mapping.worldToPixel(x, y);
+      if (!pixel) continue;
+      // TablePlaneMapping puts pixel centres at +0.5; OpenCV at integers.
+      markers.push_back({{x, y}, pixel->u - 0.5, pixel->v - 0.5});
+    }
+  }
+  return markers;
 }
 
 BimanualTrial BimanualScene::execute(const BimanualSwing& swing) {

@@ -92,6 +92,35 @@ private slots:
     m_scene->showTarget(std::nullopt);
   }
 
+  void markersMatchOpenCvsPinholeModel() {
+    const auto markers = m_scene->calibrationMarkers(kWidth, kHeight, 0.01);
+    QCOMPARE(int(markers.size()), 20);
+    const auto& cam = m_scene->camera();
+    const auto k = cam.intrinsicsOpenCv(kWidth, kHeight);
+    const auto r = cam.worldToCameraOpenCv();
+    QCOMPARE(k[2], 319.5);
+    QCOMPARE(k[5], 239.5);
+    for (const auto& marker : markers) {
+      // x_cam = R · (X − C), pixel = K · x_cam / z_cam: OpenCV's projection, by hand.
+      const double d[3] = {marker.floor[0] - cam.position[0], marker.floor[1] - cam.position[1], 0.01 - cam.position[2]};
+      double c[3];
+      for (int i = 0; i < 3; ++i) c[i] = r[3 * i] * d[0] + r[3 * i + 1] * d[1] + r[3 * i + 2] * d[2];
+      QVERIFY(c[2] > 0);
+      const double u = k[0] * c[0] / c[2] + k[2], v = k[4] * c[1] / c[2] + k[5];
+      QVERIFY2(std::abs(u - marker.u) < 1e-9 && std::abs(v - marker.v) < 1e-9,
+               qPrintable(QString("(%1, %2) vs (%3, %4)").arg(u).arg(v).arg(marker.u).arg(marker.v)));
+      QVERIFY(marker.u > 0 && marker.u < kWidth - 1 && marker.v > 0 && marker.v < kHeight - 1);
+    }
+    // A disc on the floor at a marker (top face at 2 mm) is drawn at the marker's pixel (+0.5: continuous coordinates).
+    const auto floorMarker = m_scene->calibrationMarkers(kWidth, kHeight, 0.002)[5];
+    m_scene->showTarget(floorMarker.floor);
+    const auto image = m_renderer->render(m_scene->data(), cam.id, kWidth, kHeight);
+    const auto blob = findBlob(image, floorMarker.u + 0.5, floorMarker.v + 0.5, 30, isTargetGreen);
+    QVERIFY2(blob.count >= 10 && std::abs(blob.u - 0.5 - floorMarker.u) < 1.0 && std::abs(blob.v - 0.5 - floorMarker.v) < 1.0,
+             qPrintable(offBy("marker disc", blob.u - 0.5, blob.v - 0.5, floorMarker.u, floorMarker.v, blob.count)));
+    m_scene->showTarget(std::nullopt);
+  }
+
   void cleanupTestCase() {
     m_renderer.reset();
     m_scene.reset();

@@ -172,6 +172,21 @@ private slots:
     QVERIFY(file.readAll().contains("\"type\":\"execute\""));
   }
 
+  void markersArePrintedForACalibration() {
+    QProcess bridge;
+    bridge.start(INFOSEARCH_ROBOT_SIM_EXE, {"--markers", "0.01", "--frame", "800x600"});
+    QVERIFY(bridge.waitForFinished(20000));
+    QCOMPARE(bridge.exitCode(), 0);
+    const auto doc = nlohmann::json::parse(bridge.readAllStandardOutput().toStdString());
+    auto scene = infosearch::sim::BimanualScene::fromFile(kModel);
+    const auto markers = scene->calibrationMarkers(800, 600, 0.01);
+    QCOMPARE(doc.at("points").size(), markers.size());
+    QCOMPARE(doc.at("points")[3].at("pixel")[0].get<double>(), markers[3].u);
+    QCOMPARE(doc.at("points")[3].at("floor")[1].get<double>(), markers[3].floor[1]);
+    QCOMPARE(doc.at("camera_position_m")[2].get<double>(), 1.65);
+    QCOMPARE(doc.at("intrinsics")[2].get<double>(), 399.5);
+  }
+
   void badOptionsGiveOneLineAndStatusTwo() {
     const QStringList cases[] = {{"--port", "70000"}, {"--puck-mass", "-1"}, {"--frame", "12x"}, {"--what", "1"},
                                  {"--log"}};

@@ -24,6 +24,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 struct mjData_;
 typedef struct mjData_ mjData;
@@ -56,6 +57,17 @@ struct BimanualCamera {
   double fovyDegrees = 0.0;
   // Focal length in pixels for an image `height` pixels high.
   double focalPixels(int height) const;
+  // OpenCV's pinhole model of the same camera (pixel centres at integer coordinates, so the principal point is
+  // ((w − 1)/2, (h − 1)/2)): K, row-major, and the world → camera rotation (camera x right, y down, z forward).
+  std::array<double, 9> intrinsicsOpenCv(int width, int height) const;
+  std::array<double, 9> worldToCameraOpenCv() const;
+};
+
+// A known floor point and where the head camera sees it, in OpenCV pixel coordinates (centres at integers): what a
+// lab measures with markers on the floor to fit its floor homography.
+struct CalibrationMarker {
+  Vec2 floor{};  // m, floor frame
+  double u = 0.0, v = 0.0;
 };
 
 class BimanualScene {
@@ -92,6 +104,10 @@ public:
   const BimanualCamera& camera() const { return m_camera; }
   // Floor point (at height planeZ) ↔ pixel of the head camera at width×height (u from the left, v from the top).
   TablePlaneMapping cameraMapping(int width, int height, double planeZ = 0.0) const;
+
+  // Twenty markers spread over the rink (x 0.6 … 4.2 m, y −1 … 1 m) at height planeZ (0: on the floor; 0.01: the
+  // puck's mid-height, where the tracked blob centre lies), seen at width×height.
+  std::vector<CalibrationMarker> calibrationMarkers(int width, int height, double planeZ = 0.0) const;
 
   const mjModel* model() const { return m_model.get(); }
   const BimanualKinematics& kinematics() const { return m_kin; }
