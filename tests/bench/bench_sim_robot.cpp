@@ -4,6 +4,7 @@
 // default 7, 1 = the whole grid) [CSV] (every trial: parameters, result, θ, L, peak force).
 #include "infosearch/core/test_set.h"
 #include "infosearch/sim/bimanual_scene.h"
+#include "infosearch/sim/offscreen_renderer.h"
 
 #include <algorithm>
 #include <chrono>
@@ -89,5 +90,13 @@ int main(int argc, char** argv) {
   }
   std::printf("  robot test set: %d of 28 targets have a success within 10 cm, %d within 20 cm\n", within10, within20);
   std::printf("bench: robot_sim trial_cpu = %.2f ms\n", 1000.0 * seconds / trials);
+  // The head camera's frame as the bridge renders it (before PNG encoding).
+  infosearch::sim::OffscreenRenderer renderer(scene->model(), 1280, 960);
+  renderer.render(scene->data(), scene->camera().id, 1280, 960);  // the first frame sets up GL
+  const auto r0 = std::chrono::steady_clock::now();
+  constexpr int kFrames = 10;
+  for (int i = 0; i < kFrames; ++i) renderer.render(scene->data(), scene->camera().id, 1280, 960);
+  const double frameSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count() / kFrames;
+  std::printf("bench: robot_sim frame_1280x960 = %.1f ms\n", 1000.0 * frameSeconds);
   return 0;
 }
