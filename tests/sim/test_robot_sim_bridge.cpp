@@ -10,6 +10,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <QElapsedTimer>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -170,6 +171,33 @@ private slots:
     QFile file(log);
     QVERIFY(file.open(QIODevice::ReadOnly));
     QVERIFY(file.readAll().contains("\"type\":\"execute\""));
+  }
+
+  void faultOptionsReachTheServer() {
+    QProcess bridge;
+    bridge.start(INFOSEARCH_ROBOT_SIM_EXE, {"--port", "0", "--frame", "64x48", "--drop-at", "1", "--delay-ms", "300"});
+    QVERIFY(bridge.waitForStarted(10000));
+    QVERIFY(bridge.waitForReadyRead(20000));
+    const int port = QString::fromUtf8(bridge.readLine()).trimmed().toInt();
+    QVERIFY(port > 0);
+    infosearch::hardware::TcpRobotLink link(linkOptions(static_cast<std::uint16_t>(port)));
+    QElapsedTimer timer;
+    timer.start();
+    link.state();  // --delay-ms: no reply sooner than 300 ms after the request
+    QVERIFY(timer.elapsed() >= 300);
+    // --drop-at 1: the connection is closed during the first execute, no result comes.
+    try {
+      link.execute(kPass);
+      QFAIL("the first execute returned a result");
+    } catch (const infosearch::hardware::LinkError& e) {
+      QVERIFY2(e.kind() == infosearch::hardware::LinkError::Kind::Lost, e.what());
+    }
+    // The link reconnects; the next execute is served (the puck lies where the dropped swing left it).
+    QVERIFY(link.execute(kPass).status == SwingResult::Status::Done);
+    link.disconnect();
+    bridge.terminate();
+    QVERIFY(bridge.waitForFinished(10000));
+    QCOMPARE(bridge.exitCode(), 0);
   }
 
   void markersArePrintedForACalibration() {
