@@ -57,7 +57,9 @@ BimanualKinematics BimanualKinematics::fromModel(const mjModel* m, const std::st
     if (!(k.m_reachMin >= 0.0 && k.m_reachMax > k.m_reachMin)) problems.push_back("arm_reach must be 0 <= min < max");
     if (!(k.m_handSpeed > 0.0 && k.m_handAcceleration > 0.0)) problems.push_back("hand_speed values must be positive");
     const double span = norm2(k.m_rightStart[0] - k.m_leftStart[0], k.m_rightStart[1] - k.m_leftStart[1]);
-    if (!(span > 1e-6 && span < k.maxSpan())) problems.push_back("the start hands' distance must be in (0, max span)");
+    if (!(span >= kMinSpan && span < k.maxSpan())) {
+      problems.push_back("the start hands' distance must be between 0.1 m and the stick's span");
+    }
   }
   if (!problems.empty()) {
     std::string message = source + ": not a bimanual robot scene:";
@@ -74,7 +76,7 @@ std::optional<StickPose> BimanualKinematics::pose(const Vec2& left, const Vec2& 
   const double rx = right[0] - left[0];
   const double ry = right[1] - left[1];
   const double span = norm2(rx, ry);
-  if (!(span <= maxSpan()) || span < 1e-9) return std::nullopt;
+  if (!(span <= maxSpan()) || span < kMinSpan) return std::nullopt;
   // The shaft from the left fixture through the right one: its horizontal part is (rx, ry), its drop √(D² − h²).
   const double drop = std::sqrt(m_fixture * m_fixture - span * span);
   const double lever = m_extension / m_fixture;

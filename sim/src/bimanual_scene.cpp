@@ -5,8 +5,10 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -20,6 +22,12 @@ constexpr double kMaxTargetDx = 1.0;
 constexpr double kMaxTargetDy = 0.7;
 // Points on the hands' paths where reach and stick span are checked before moving.
 constexpr int kPathChecks = 40;
+
+std::string shortNumber(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
 
 int requireId(const mjModel* m, int type, const char* name, const char* what, std::vector<std::string>& problems) {
   const int id = mj_name2id(m, type, name);
@@ -91,7 +99,7 @@ std::unique_ptr<BimanualScene> BimanualScene::fromFile(const std::filesystem::pa
   if (physics.puckMass) {
     const double mass = *physics.puckMass;
     if (!(std::isfinite(mass) && mass > 0.0 && mass <= 100.0)) {
-      throw std::invalid_argument("puck mass " + std::to_string(mass) + " kg: expected a number in (0, 100]");
+      throw std::invalid_argument("puck mass " + shortNumber(mass) + " kg: expected a number in (0, 100]");
     }
     const double scale = mass / m->body_mass[puckBody];
     m->body_mass[puckBody] = mass;
@@ -100,7 +108,7 @@ std::unique_ptr<BimanualScene> BimanualScene::fromFile(const std::filesystem::pa
   if (physics.floorFriction) {
     const double mu = *physics.floorFriction;
     if (!(std::isfinite(mu) && mu > 0.0 && mu <= 5.0)) {
-      throw std::invalid_argument("floor friction " + std::to_string(mu) + ": expected a number in (0, 5]");
+      throw std::invalid_argument("floor friction " + shortNumber(mu) + ": expected a number in (0, 5]");
     }
     m->geom_friction[3 * floorGeom] = mu;
   }
@@ -253,7 +261,7 @@ BimanualTrial BimanualScene::execute(const BimanualSwing& swing) {
     if (!std::isfinite(values[i])) throw std::invalid_argument(std::string("parameter ") + names[i] + " is not finite");
   }
   if (!(swing.s > 0.0 && swing.s <= 1.0)) {
-    throw std::invalid_argument("parameter s = " + std::to_string(swing.s) + ": expected a speed coefficient in (0, 1]");
+    throw std::invalid_argument("parameter s = " + shortNumber(swing.s) + ": expected a speed coefficient in (0, 1]");
   }
   BimanualTrial trial;
   trial.puck = m_puck;
@@ -280,15 +288,24 @@ BimanualTrial BimanualScene::execute(const BimanualSwing& swing) {
   auto poseAt = [&](double tau) {
     return m_kin.pose({l0[0] + tau * dl[0], l0[1] + tau * dl[1]}, {r0[0] + tau * dr[0], r0[1] + tau * dr[1]}, swing.w);
   };
-  for (int i = 0; i <= kPathChecks; ++i) {
-    const double tau = static_cast<double>(i) / kPathChecks;
-    const auto pose = poseAt(tau);
-    if (!pose) {
-      const double span = std::hypot(r0[0] + tau * dr[0] - l0[0] - tau * dl[0], r0[1] + tau * dr[1] - l0[1] - tau * dl[1]);
-      return fail("constraint", {{"rule", "stick_span"}, {"span", span}, {"max_span", m_kin.maxSpan()}, {"at", tau}});
+  // The hands' horizontal distance |a + τ·b| along the path is convex in τ: largest at an end, smallest at τ*.
+  const Vec2 a{r0[0] - l0[0], r0[1] - l0[1]}, b{dr[0] - dl[0], dr[1] - dl[1]};
+  const double bb = b[0] * b[0] + b[1] * b[1];
+  const double closest = bb > 0.0 ? std::clamp(-(a[0] * b[0] + a[1] * b[1]) / bb, 0.0, 1.0) : 0.0;
+  for (const double tau : {0.0, 1.0, closest}) {
+    const double span = std::hypot(a[0] + tau * b[0], a[1] + tau * b[1]);
+    if (span > m_kin.maxSpan() || span < BimanualKinematics::kMinSpan) {
+      return fail("constraint", {{"rule", "stick_span"}, {"span", span}, {"min_span", BimanualKinematics::kMinSpan},
+                                 {"max_span", m_kin.maxSpan()}, {"at", tau}});
     }
+  }
+  std::vector<double> checks;
+  for (int i = 0; i <= kPathChecks; ++i) checks.push_back(static_cast<double>(i) / kPathChecks);
+  checks.push_back(closest);
+  for (const double tau : checks) {
+    const StickPose pose = poseAt(tau).value();
     for (const bool left : {true, false}) {
-      const Vec3& hand = left ? pose->left : pose->right;
+      const Vec3& hand = left ? pose.left : pose.right;
       if (!m_kin.reaches(left, hand)) {
         return fail("no_ik", {{"hand", left ? "left" : "right"}, {"distance", m_kin.shoulderDistance(left, hand)},
                               {"reach", {m_kin.reachMin(), m_kin.reachMax()}}, {"at", tau},
@@ -300,7 +317,7 @@ BimanualTrial BimanualScene::execute(const BimanualSwing& swing) {
   const SwingProfile profile(std::max(std::hypot(dl[0], dl[1]), std::hypot(dr[0], dr[1])),
                              swing.s * m_kin.handSpeed(), m_kin.handAcceleration());
   trial.swingTime = profile.duration();
-  const StickPose start = *poseAt(0.0), end = *poseAt(1.0);
+  const StickPose start = poseAt(0.0).value(), end = poseAt(1.0).value();
   // The blade point moves linearly with the hands, so its velocity is (end − start)·dτ/dt.
   const Vec2 bladeDelta{end.blade[0] - start.blade[0], end.blade[1] - start.blade[1]};
   const mjModel* m = m_model.get();
@@ -336,7 +353,7 @@ BimanualTrial BimanualScene::execute(const BimanualSwing& swing) {
       ref = hold;
     } else {
       const auto p = profile.at(d->time);
-      const auto pose = *poseAt(p.tau);
+      const StickPose pose = poseAt(p.tau).value();  // the path was checked above
       ref = {pose.blade[0] - bladeHome[0], pose.blade[1] - bladeHome[1], pose.bladeYaw};
       vel = {bladeDelta[0] * p.rate, bladeDelta[1] * p.rate, 0.0};
       acc = {bladeDelta[0] * p.acceleration, bladeDelta[1] * p.acceleration, 0.0};

@@ -69,8 +69,10 @@ private slots:
     QVERIFY(turned.has_value());
     QVERIFY(std::abs(turned->bladeYaw - (std::atan2(0.1, 0.4) + 0.5 * 0.5)) < 1e-12);
     QVERIFY(std::abs(turned->blade[0] - (0.31 + 0.6 / 0.7 * 0.1)) < 1e-9);
-    // Hands 0.69 m apart: beyond 0.97 · 0.7 = 0.679 the stick cannot be held.
+    // Hands 0.69 m apart: beyond 0.97 · 0.7 = 0.679 the stick cannot be held; 0.09 m apart the hands touch.
     QVERIFY(!k.pose({0.0, 0.345}, {0.0, -0.345}, 0.0).has_value());
+    QVERIFY(!k.pose({0.0, 0.045}, {0.0, -0.045}, 0.0).has_value());
+    QVERIFY(k.pose({0.0, 0.335}, {0.0, -0.335}, 0.0).has_value());
   }
 
   void swingProfileMatchesHandComputation() {
@@ -116,6 +118,12 @@ private slots:
     const auto wide = scene->execute(kTooWide);
     QVERIFY2(wide.status == BimanualTrial::Status::Failure && wide.reason == "constraint", qPrintable(describe(wide)));
     QCOMPARE(QString::fromStdString(wide.details.at("rule").get<std::string>()), QString("stick_span"));
+    // The right hand passes the left one: 0.6 m closer in y with no x offset, they meet two thirds of the way.
+    const auto crossing = scene->execute({0.0, -0.1, 0.0, 0.5, 0.0, 1.0});
+    QVERIFY2(crossing.status == BimanualTrial::Status::Failure && crossing.reason == "constraint",
+             qPrintable(describe(crossing)));
+    QVERIFY(std::abs(crossing.details.at("at").get<double>() - 2.0 / 3.0) < 1e-9);
+    QVERIFY(crossing.details.at("span").get<double>() < 1e-9);
     // Targets 0.4 + 0.3 + 0.1 = 0.8 m apart in y: the authors' rule (max 0.7 m), the same as the client's guard.
     const auto targets = scene->execute({0.0, 0.3, 0.0, -0.1, 0.0, 1.0});
     QVERIFY2(targets.status == BimanualTrial::Status::Failure && targets.reason == "constraint",
@@ -205,7 +213,7 @@ private slots:
       load({-1.0, std::nullopt});
       QFAIL("negative mass accepted");
     } catch (const std::invalid_argument& e) {
-      QVERIFY2(QString(e.what()).startsWith("puck mass -1"), e.what());
+      QCOMPARE(QString(e.what()), QString("puck mass -1 kg: expected a number in (0, 100]"));
     }
   }
 

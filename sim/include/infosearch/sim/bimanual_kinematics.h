@@ -40,7 +40,7 @@ public:
   // Reads the scene constants; throws std::invalid_argument naming `source` and every missing/malformed field.
   static BimanualKinematics fromModel(const mjModel* model, const std::string& source);
 
-  // nullopt when the hands are too far apart for the stick (span > stick_max_span · D).
+  // nullopt when the hands are too far apart for the stick (span > stick_max_span · D) or closer than kMinSpan.
   std::optional<StickPose> pose(const Vec2& left, const Vec2& right, double wrist) const;
 
   // Distance of a hand from its shoulder, and whether the arm reaches it.
@@ -53,6 +53,8 @@ public:
   const Vec3& rightShoulder() const { return m_rightShoulder; }
   double fixtureDistance() const { return m_fixture; }
   double maxSpan() const { return m_maxSpanShare * m_fixture; }
+  // The hands cannot come closer than this horizontally (they would touch; the shaft would stand upright).
+  static constexpr double kMinSpan = 0.1;
   double reachMin() const { return m_reachMin; }
   double reachMax() const { return m_reachMax; }
   double handSpeed() const { return m_handSpeed; }            // m/s at s = 1
