@@ -6,6 +6,7 @@
 #include "interrupt_guard.h"
 #include "outcome_tables.h"
 #include "session_access.h"
+#include "session_environments.h"
 #include "training_run.h"
 #include "verb_parser.h"
 
@@ -123,6 +124,13 @@ int trainOn(core::Session& session, core::Learner& learner, const VerbParser& ve
                       .arg(QString::fromStdString(outcome.describe()))
                       .arg(outcome.counted).arg(outcome.successes).arg(outcome.failures)
                       .arg(QString::fromStdString(session.directory().string())));
+  if (outcome.end == core::TrainingResult::End::NoAnswers) {
+    QTextStream(stderr) << "infosearch-cli: the environment gave no outcome in " << outcome.unknownsInARow
+                        << " trials in a row (" << QString::fromStdString(outcome.lastUnknownReason)
+                        << "); every trial is in the log, the last one will be repeated — continue with "
+                        << "`infosearch-cli resume " << QString::fromStdString(session.directory().string()) << "`\n";
+    return kExitRuntime;
+  }
   if (interrupts.interrupted()) {
     QTextStream(stderr) << "infosearch-cli: interrupted; every finished trial is in the log — continue with "
                         << "`infosearch-cli resume " << QString::fromStdString(session.directory().string()) << "`\n";
@@ -137,6 +145,7 @@ int runTrain(const QStringList& args) {
   VerbParser verb("train", "Create a session and learn by trial and error until a stopping rule fires.");
   verb.addValue("env", "Environment name (see `envs`).", "NAME");
   verb.addValue("env-file", "A user's MuJoCo striker model instead of --env (docs/environments.md).", "FILE.xml");
+  addRobotFlags(verb);
   verb.addValue("preset", "Hyperparameter preset (see `presets`); later flags override it.", "NAME");
   addLearnerFlags(verb);
   verb.addValue("set", "Any learner option by its key (docs/sessions.md), e.g. --set inverse.epsilon=0.2; "
@@ -151,7 +160,8 @@ int runTrain(const QStringList& args) {
                 "Keep per-target rows only for the evaluations after these counted trials (and the final one); "
                 "default: every evaluation keeps them.",
                 "K1,K2,...");
-  verb.addValue("test-set", "Test set for evaluation: sim-paper (default) | robot-paper.", "NAME");
+  verb.addValue("test-set", "Test set for evaluation: sim-paper (default; robot-paper for robot and operator).",
+                "NAME");
   verb.addValue("out", "Session directory to create.", "DIR");
   verb.addFlag("force", "Replace an existing session in --out.");
   verb.addValue("outcome-table", "Answer trials from this outcome table (built there first if missing; same "
@@ -164,8 +174,6 @@ int runTrain(const QStringList& args) {
   try {
     if (verb.isSet("preset")) preset = core::presetByName(verb.value("preset").toStdString());
     config.learner = learnerConfigFrom(verb, preset);
-    config.testSet = verb.isSet("test-set") ? verb.value("test-set").toStdString() : std::string("sim-paper");
-    (void)core::TestSet::preset(config.testSet);  // validate the name now, not after training
   } catch (const std::invalid_argument& error) {
     throw UsageError(error.what());
   }
@@ -175,16 +183,31 @@ int runTrain(const QStringList& args) {
   EnvironmentChoice choice =
       environmentChoiceFromFlags(verb.value("env").toStdString(), verb.value("env-file").toStdString(),
                                  preset ? preset->environment : std::string());
-  if (verb.isSet("resolution")) {
+  const bool robot = isRobotEnvironmentName(choice.name);
+  if (robot) {
+    if (verb.isSet("resolution")) {
+      throw UsageError("--resolution: the " + choice.name + "'s values per dimension are set in environment_options "
+                       "\"space\" (docs/robot.md \"Parameters\")");
+    }
+    choice = withRobotFlags(verb, std::move(choice));
+  } else if (verb.isSet("resolution")) {
     choice = withResolutionFlag(verb, std::move(choice));
   } else if (preset) {
     choice.options["resolution"] = nlohmann::json::array({preset->resolution});
   }
+  try {
+    config.testSet = verb.isSet("test-set") ? verb.value("test-set").toStdString()
+                                            : std::string(robot ? "robot-paper" : "sim-paper");
+    (void)core::TestSet::preset(config.testSet);  // validate the name now, not after training
+  } catch (const std::invalid_argument& error) {
+    throw UsageError(error.what());
+  }
   const QString out = verb.requiredValue("out");
   const int threads = threadsOption(verb);
 
-  auto environment = createEnvironment(choice);
+  auto environment = createSessionEnvironment(choice);
   if (verb.isSet("outcome-table")) {
+    if (robot) throw UsageError("--outcome-table: a " + choice.name + " has no outcome table (only simulations do)");
     const std::filesystem::path table = verb.value("outcome-table").toStdString();
     (void)ensureOutcomeTable(choice, table, threads, false, verb.isSet("quiet"));
     choice.options[kOutcomeTableOption] = outcomeTableOptionValue(table, out.toStdString());

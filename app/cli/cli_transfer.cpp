@@ -3,6 +3,7 @@
 #include "cli_verbs.h"
 #include "environment_flags.h"
 #include "session_access.h"
+#include "session_environments.h"
 #include "verb_parser.h"
 
 #include "infosearch/core/transfer.h"
@@ -19,18 +20,23 @@ int runTransfer(const QStringList& args) {
                   "SRC");
   verb.addValue("env", "Target environment name (see `envs`).", "NAME");
   verb.addValue("env-file", "A user's MuJoCo striker model instead of --env.", "FILE.xml");
+  addRobotFlags(verb);
   verb.addValue("out", "New session directory.", "DIR");
   verb.addFlag("force", "Replace an existing session in --out.");
   verb.addFlag("quiet", "Print only the summary.");
   if (!verb.parse(args)) return kExitOk;
   core::Session source = openSession(verb.singlePositional("source session directory"));
   EnvironmentChoice choice = environmentChoiceFromFlags(verb.value("env").toStdString(), verb.value("env-file").toStdString());
-  // Same parameter space as the source: same resolution.
-  if (source.config().environmentOptions.contains("resolution")) {
+  if (isRobotEnvironmentName(choice.name)) {
+    // Into another robot (or the same one changed): the source's robot options, as the flags amend them.
+    if (isRobotEnvironmentName(source.config().environment)) choice.options = source.config().environmentOptions;
+    choice = withRobotFlags(verb, std::move(choice));
+  } else if (source.config().environmentOptions.contains("resolution")) {
+    // Same parameter space as the source: same resolution.
     choice.options["resolution"] = source.config().environmentOptions["resolution"];
   }
   const QString out = verb.requiredValue("out");
-  auto environment = createEnvironment(choice);
+  auto environment = createSessionEnvironment(choice);
   if (!(environment->space() == source.config().space)) {
     throw UsageError("environment '" + choice.name + "' has a different parameter space than " +
                      source.directory().string());

@@ -1,5 +1,7 @@
 #include "outcome_tables.h"
 
+#include "session_environments.h"
+
 #include "cli_error.h"
 
 #include "infosearch/core/tabulated_environment.h"
@@ -60,9 +62,9 @@ std::string outcomeTableOptionValue(const std::filesystem::path& table, const st
 
 std::unique_ptr<core::Environment> createTrialEnvironment(const core::SessionConfig& config,
                                                           const std::filesystem::path& sessionDirectory) {
-  core::SessionConfig simulated = config;
-  simulated.environmentOptions.erase(kOutcomeTableOption);
-  std::unique_ptr<core::Environment> live = createEnvironment(simulated, sessionDirectory);
+  std::unique_ptr<core::Environment> live =
+      createSessionEnvironment(withoutTable(EnvironmentChoice{config.environment, config.environmentOptions}),
+                               (sessionDirectory / "config.json").string() + ": ");
   const auto found = config.environmentOptions.find(kOutcomeTableOption);
   if (found == config.environmentOptions.end() || !found->is_string()) return live;
   const std::filesystem::path file = sessionDirectory / found->get<std::string>();

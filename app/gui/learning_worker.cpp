@@ -265,6 +265,12 @@ void LearningWorker::afterTrial(const core::TrainingResult& result) {
       publishIfNew();
       setState(State::Idle, "stopped: the trial in flight is logged as unknown and will be repeated");
       return;
+    case core::TrainingResult::End::NoAnswers:
+      m_running = false;
+      publishIfNew();
+      setState(State::Idle, QString::fromStdString("stopped: " + result.describe() +
+                                                   "; every trial is logged, start again to repeat the last one"));
+      return;
     case core::TrainingResult::End::Paused:
     case core::TrainingResult::End::StepLimit:
       break;

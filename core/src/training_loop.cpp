@@ -38,6 +38,8 @@ std::string TrainingResult::describe() const {
       return "step limit";
     case End::Aborted:
       return "aborted";
+    case End::NoAnswers:
+      return "no outcome in " + std::to_string(unknownsInARow) + " trials in a row (" + lastUnknownReason + ")";
   }
   return "stopped";
 }
@@ -104,6 +106,7 @@ TrainingResult TrainingLoop::run(const TrainingOptions& options, TrainingObserve
   } else if (!m_madeUp) {
     result.end = TrainingResult::End::Paused;
   }
+  std::size_t unknownsInARow = 0;
   while (result.end == TrainingResult::End::StopRule && !m_learner.stopReason()) {
     if (stop != nullptr && stop->pauseRequested()) {
       result.end = TrainingResult::End::Paused;
@@ -119,6 +122,13 @@ TrainingResult TrainingLoop::run(const TrainingOptions& options, TrainingObserve
     if (observer != nullptr) observer->trialRecorded(record, m_learner);
     if (record.outcome.isUnknown() && record.outcome.reason == unknown::kAborted) {
       result.end = TrainingResult::End::Aborted;
+      break;
+    }
+    unknownsInARow = record.outcome.isUnknown() ? unknownsInARow + 1 : 0;
+    if (unknownsInARow >= options.maxConsecutiveUnknowns) {
+      result.end = TrainingResult::End::NoAnswers;
+      result.unknownsInARow = unknownsInARow;
+      result.lastUnknownReason = record.outcome.reason;
       break;
     }
     const std::size_t counted = m_learner.countedTrials();

@@ -48,3 +48,10 @@ infosearch_add_qtest(app_test_cli_vision SOURCES test_cli_vision.cpp LIBS infose
   LABELS app)
 target_compile_definitions(app_test_cli_vision PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>")
 add_dependencies(app_test_cli_vision infosearch-cli)
+
+# The robot end to end: infosearch-cli against infosearch-robot-sim over loopback (link, guard, tracker, faults).
+infosearch_add_qtest(app_test_cli_robot SOURCES test_cli_robot.cpp LIBS nlohmann_json::nlohmann_json LABELS app
+  TIMEOUT 900)
+target_compile_definitions(app_test_cli_robot PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>"
+  INFOSEARCH_ROBOT_SIM="$<TARGET_FILE:infosearch-robot-sim>")
+add_dependencies(app_test_cli_robot infosearch-cli infosearch-robot-sim)

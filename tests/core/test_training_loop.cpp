@@ -249,6 +249,25 @@ private slots:
   }
 
   // An abort during an evaluation: the cut-short evaluation is not logged.
+  // An environment that stops answering (a robot link down for good) ends the run after maxConsecutiveUnknowns
+  // unknown outcomes in a row, each logged; a gap shorter than that does not.
+  void unknownOutcomesInARowEndTheRun() {
+    QTemporaryDir tmp;
+    const fs::path dir = fs::path(tmp.path().toStdString()) / "s";
+    FlakyStriker environment({3, 5, 6, 7, 8, 9, 10, 11, 12}, 0);
+    Session session = Session::create(dir, makeConfig(environment, 0));
+    Learner learner(session.config().space, session.config().learner);
+    TrainingOptions options;
+    options.maxConsecutiveUnknowns = 4;
+    const TrainingResult result = TrainingLoop(session, learner, environment).run(options);
+    QVERIFY(result.end == TrainingResult::End::NoAnswers);
+    QCOMPARE(result.steps, std::size_t{8});  // 1, 2, 3 (unknown), 4, then 5..8 unknown
+    QCOMPARE(result.counted, std::size_t{3});
+    QCOMPARE(result.unknownsInARow, std::size_t{4});
+    QCOMPARE(result.describe(), std::string("no outcome in 4 trials in a row (link_lost)"));
+    QCOMPARE(Session::open(dir).loggedTrials().size(), std::size_t{8});
+  }
+
   void abortDuringEvaluationLogsNoEvaluation() {
     QTemporaryDir tmp;
     const fs::path dir = fs::path(tmp.path().toStdString()) / "s";

@@ -10,7 +10,8 @@
 //
 // It returns between trials when the StopToken asks for a pause, when `maxSteps` trials have run (a GUI's single
 // step), or when the environment was aborted (the aborted trial is logged as unknown, so resuming repeats it; an
-// evaluation cut short by an abort is not logged). A crash loses at most the trial in flight.
+// evaluation cut short by an abort is not logged), or after TrainingOptions::maxConsecutiveUnknowns unknown outcomes
+// in a row. A crash loses at most the trial in flight.
 //
 // Thread rule: run() is called on one thread (the learner's); the StopToken and Environment::abort() may be
 // used from any other thread while it runs.
@@ -34,10 +35,13 @@ namespace infosearch::core {
 struct TrainingOptions {
   int threads = 1;                       // for test-set evaluation
   std::optional<std::size_t> maxSteps;   // return after this many trials (unknown ones included)
+  // Return after this many unknown outcomes in a row (e.g. the robot link is down and stays down): every one is
+  // logged and resuming repeats the trial, but a run does not spin against an environment that answers nothing.
+  std::size_t maxConsecutiveUnknowns = 5;
 };
 
 struct TrainingResult {
-  enum class End { StopRule, Paused, StepLimit, Aborted };
+  enum class End { StopRule, Paused, StepLimit, Aborted, NoAnswers };
   End end = End::StopRule;
   std::optional<StopReason> stopReason;  // the learner's, when a rule has fired
   std::size_t steps = 0;                 // trials run by this call
@@ -45,6 +49,9 @@ struct TrainingResult {
   std::size_t successes = 0;             // over the learner's whole trial list
   std::size_t failures = 0;
   std::size_t degenerateSelections = 0;  // in this call (docs/method.md, degenerate selection)
+
+  std::size_t unknownsInARow = 0;        // End::NoAnswers: how many, and the last one's reason (e.g. "link_lost")
+  std::string lastUnknownReason;
 
   // "trial budget reached", "paused", "step limit", "aborted", ...
   std::string describe() const;
