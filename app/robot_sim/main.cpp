@@ -1,18 +1,18 @@
 // infosearch-robot-sim: the simulated bimanual robot served over the robot protocol (docs/robot-sim.md). No Qt: the
 // head camera renders with OSMesa. Prints the port on stdout's first line; SIGINT/SIGTERM stop it cleanly.
+#include "calibration_markers_json.h"
 #include "robot_sim_options.h"
 #include "sim_robot_backend.h"
-#include "calibration_markers_json.h"
 
 #include "infosearch/hardware/bridge_server.h"
 #include "infosearch/sim/environment_factory.h"
 #include "infosearch/sim/mujoco_error.h"
 
+#include <pthread.h>
 #include <csignal>
 #include <cstdio>
 #include <exception>
 #include <iostream>
-#include <pthread.h>
 
 int main(int argc, char** argv) {
   using namespace infosearch;
@@ -39,8 +39,9 @@ int main(int argc, char** argv) {
         options.model.empty() ? sim::EnvironmentFactory::modelDirectory() / "robot-bimanual.xml" : options.model;
     auto scene = sim::BimanualScene::fromFile(model, options.physics);
     if (options.markersPlane) {
-      std::cout << robot_sim::markersJson(*scene, options.frameWidth, options.frameHeight, *options.markersPlane).dump(2)
-                << "\n";
+      std::cout
+          << robot_sim::markersJson(*scene, options.frameWidth, options.frameHeight, *options.markersPlane).dump(2)
+          << "\n";
       return 0;
     }
     if (options.target) scene->showTarget(scene->floorPoint(*options.target));

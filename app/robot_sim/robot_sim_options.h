@@ -21,15 +21,15 @@ public:
 
 struct RobotSimOptions {
   std::string host = "127.0.0.1";
-  std::uint16_t port = 0;                  // 0: a free port, printed on stdout's first line
-  std::filesystem::path log;               // every command received, NDJSON; empty: none
-  std::filesystem::path model;             // empty: robot-bimanual.xml in the model directory
+  std::uint16_t port = 0;       // 0: a free port, printed on stdout's first line
+  std::filesystem::path log;    // every command received, NDJSON; empty: none
+  std::filesystem::path model;  // empty: robot-bimanual.xml in the model directory
   hardware::BridgeFaults faults;
   sim::BimanualPhysics physics;
   int frameWidth = 1280;
   int frameHeight = 960;
-  std::optional<core::Target> target;      // a green target disc shown on the floor (θ°, L cm)
-  std::optional<double> markersPlane;     // --markers Z: print the calibration markers at height Z and exit
+  std::optional<core::Target> target;  // a green target disc shown on the floor (θ°, L cm)
+  std::optional<double> markersPlane;  // --markers Z: print the calibration markers at height Z and exit
   bool help = false;
 
   static RobotSimOptions parse(const std::vector<std::string>& arguments);

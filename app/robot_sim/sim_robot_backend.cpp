@@ -18,12 +18,9 @@ const std::vector<std::string> kParameterNames = {"l_x", "l_y", "r_x", "r_y", "w
 
 nlohmann::json debugOf(const sim::BimanualScene& scene, const sim::BimanualTrial& trial) {
   const auto polar = scene.polar(trial.puck);
-  return {{"puck", {trial.puck[0], trial.puck[1]}},
-          {"puck_moved", trial.puckMoved},
-          {"polar", {polar.angle, polar.distance}},
-          {"peak_force", trial.peakForce},
-          {"swing_time", trial.swingTime},
-          {"details", trial.details}};
+  return {{"puck", {trial.puck[0], trial.puck[1]}}, {"puck_moved", trial.puckMoved},
+          {"polar", {polar.angle, polar.distance}}, {"peak_force", trial.peakForce},
+          {"swing_time", trial.swingTime},          {"details", trial.details}};
 }
 
 }  // namespace
@@ -66,7 +63,8 @@ sim::BimanualSwing SimRobotBackend::swingFrom(const hardware::SwingParameters& p
   for (const auto& [name, value] : parameters) {
     bool known = false;
     for (const auto& k : kParameterNames) known = known || k == name;
-    if (!known) throw std::invalid_argument("execute: unknown parameter '" + name + "' (expected l_x, l_y, r_x, r_y, w, s)");
+    if (!known)
+      throw std::invalid_argument("execute: unknown parameter '" + name + "' (expected l_x, l_y, r_x, r_y, w, s)");
     if (!std::isfinite(value)) throw std::invalid_argument("execute: parameter '" + name + "' is not finite");
   }
   double v[6];
@@ -84,9 +82,12 @@ hardware::SwingResult SimRobotBackend::execute(const hardware::SwingParameters& 
   m_scene.clearStop();
   const sim::BimanualTrial trial = m_scene.execute(swing);
   switch (trial.status) {
-    case sim::BimanualTrial::Status::Done: return hardware::SwingResult::done(debugOf(m_scene, trial));
-    case sim::BimanualTrial::Status::Failure: return hardware::SwingResult::failure(trial.reason, debugOf(m_scene, trial));
-    case sim::BimanualTrial::Status::Aborted: break;
+    case sim::BimanualTrial::Status::Done:
+      return hardware::SwingResult::done(debugOf(m_scene, trial));
+    case sim::BimanualTrial::Status::Failure:
+      return hardware::SwingResult::failure(trial.reason, debugOf(m_scene, trial));
+    case sim::BimanualTrial::Status::Aborted:
+      break;
   }
   return hardware::SwingResult::unknown("aborted", debugOf(m_scene, trial));
 }
@@ -106,8 +107,12 @@ hardware::EncodedFrame SimRobotBackend::capture() {
   return {"png", image.width, image.height, std::string(png.begin(), png.end())};
 }
 
-void SimRobotBackend::reset() { m_scene.reset(); }
+void SimRobotBackend::reset() {
+  m_scene.reset();
+}
 
-void SimRobotBackend::emergencyStop() { m_scene.requestStop(); }
+void SimRobotBackend::emergencyStop() {
+  m_scene.requestStop();
+}
 
 }  // namespace infosearch::robot_sim

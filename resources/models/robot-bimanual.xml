@@ -2,12 +2,11 @@
      fixture points; the stick's pose follows from the hands (sim::BimanualScene computes it, docs/robot-sim.md
      "Stick"), its blade is a dynamic body servoed along that pose, and it passes a puck across a floor with
      friction. Floor frame: x forward, y to the robot's left, z up, origin on the floor below the torso centre.
-     Contact bits (contype = what a geom is, conaffinity = what it hits): 1 floor, 2 blade; the puck is 3, so it
-     touches both; the blade never touches the floor; everything else is visual only (0). -->
+     Contact bits (contype = what a geom is, conaffinity = what it hits): 1 floor and boards, 2 blade; the puck is 3,
+     so it touches both; the blade never touches the floor; everything else is visual only (0). -->
 <mujoco model="robot-bimanual">
   <compiler angle="radian" inertiafromgeom="true"/>
   <option timestep="0.001" integrator="Euler" gravity="0 0 -9.81" cone="elliptic"/>
-  <size nuser_body="0"/>
   <visual>
     <global offwidth="1280" offheight="960"/>
     <!-- Flat, bright light without highlights, so the puck and the targets keep recognisable colours. -->
@@ -19,7 +18,7 @@
     <joint damping="0" armature="0"/>
   </default>
   <custom>
-    <!-- Read by sim::BimanualScene (docs/robot-sim.md "Scene constants"); lengths in m, angles in rad. -->
+    <!-- Read by sim::BimanualScene (docs/robot-sim.md "Scene"); lengths in m, angles in rad. -->
     <numeric name="left_shoulder" data="-0.05 0.22 1.2"/>
     <numeric name="right_shoulder" data="-0.05 -0.22 1.2"/>
     <!-- Each arm reaches a hand target between these distances from its shoulder, else "no_ik". -->

@@ -25,7 +25,9 @@ void readNumeric(const mjModel* m, const char* name, int size, double* out, std:
   for (int i = 0; i < size; ++i) out[i] = m->numeric_data[m->numeric_adr[id] + i];
 }
 
-double norm2(double x, double y) { return std::hypot(x, y); }
+double norm2(double x, double y) {
+  return std::hypot(x, y);
+}
 
 }  // namespace
 

@@ -52,8 +52,10 @@ void setMocap(mjData* d, int mocap, const Vec3& pos, const std::array<double, 4>
 void placeCapsule(mjData* d, int mocap, const Vec3& end, const Vec3& towards, double half) {
   Vec3 u{towards[0] - end[0], towards[1] - end[1], towards[2] - end[2]};
   const double n = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-  if (n < 1e-9) u = {0.0, 0.0, 1.0};
-  else for (double& c : u) c /= n;
+  if (n < 1e-9)
+    u = {0.0, 0.0, 1.0};
+  else
+    for (double& c : u) c /= n;
   setMocap(d, mocap, {end[0] + half * u[0], end[1] + half * u[1], end[2] + half * u[2]}, quatFromZ(u));
 }
 
@@ -186,7 +188,9 @@ BimanualScene::BimanualScene(MujocoModel model, BimanualKinematics kinematics)
   m_camera.fovyDegrees = m->cam_fovy[m_camera.id];
 }
 
-BimanualScene::~BimanualScene() { mj_deleteData(m_data); }
+BimanualScene::~BimanualScene() {
+  mj_deleteData(m_data);
+}
 
 void BimanualScene::poseRobot(mjData* d, const StickPose& pose) const {
   const std::array<double, 4> identity{1.0, 0.0, 0.0, 0.0};
@@ -213,7 +217,9 @@ void BimanualScene::poseAtRest(mjData* d) const {
   mj_forward(m, d);
 }
 
-StickPose BimanualScene::handPose() const { return *m_kin.pose(m_kin.leftStart(), m_kin.rightStart(), 0.0); }
+StickPose BimanualScene::handPose() const {
+  return *m_kin.pose(m_kin.leftStart(), m_kin.rightStart(), 0.0);
+}
 
 void BimanualScene::reset() {
   m_puck = m_puckStart;
@@ -282,8 +288,9 @@ BimanualTrial BimanualScene::execute(const BimanualSwing& swing) {
   const Vec2 l1{l0[0] + dl[0], l0[1] + dl[1]}, r1{r0[0] + dr[0], r0[1] + dr[1]};
   const double targetDx = std::abs(l1[0] - r1[0]), targetDy = std::abs(l1[1] - r1[1]);
   if (targetDx > kMaxTargetDx || targetDy > kMaxTargetDy) {
-    return fail("constraint", {{"rule", "targets"}, {"dx", targetDx}, {"dy", targetDy},
-                               {"max_dx", kMaxTargetDx}, {"max_dy", kMaxTargetDy}});
+    return fail(
+        "constraint",
+        {{"rule", "targets"}, {"dx", targetDx}, {"dy", targetDy}, {"max_dx", kMaxTargetDx}, {"max_dy", kMaxTargetDy}});
   }
   auto poseAt = [&](double tau) {
     return m_kin.pose({l0[0] + tau * dl[0], l0[1] + tau * dl[1]}, {r0[0] + tau * dr[0], r0[1] + tau * dr[1]}, swing.w);
@@ -295,8 +302,11 @@ BimanualTrial BimanualScene::execute(const BimanualSwing& swing) {
   for (const double tau : {0.0, 1.0, closest}) {
     const double span = std::hypot(a[0] + tau * b[0], a[1] + tau * b[1]);
     if (span > m_kin.maxSpan() || span < BimanualKinematics::kMinSpan) {
-      return fail("constraint", {{"rule", "stick_span"}, {"span", span}, {"min_span", BimanualKinematics::kMinSpan},
-                                 {"max_span", m_kin.maxSpan()}, {"at", tau}});
+      return fail("constraint", {{"rule", "stick_span"},
+                                 {"span", span},
+                                 {"min_span", BimanualKinematics::kMinSpan},
+                                 {"max_span", m_kin.maxSpan()},
+                                 {"at", tau}});
     }
   }
   std::vector<double> checks;
@@ -307,15 +317,17 @@ BimanualTrial BimanualScene::execute(const BimanualSwing& swing) {
     for (const bool left : {true, false}) {
       const Vec3& hand = left ? pose.left : pose.right;
       if (!m_kin.reaches(left, hand)) {
-        return fail("no_ik", {{"hand", left ? "left" : "right"}, {"distance", m_kin.shoulderDistance(left, hand)},
-                              {"reach", {m_kin.reachMin(), m_kin.reachMax()}}, {"at", tau},
+        return fail("no_ik", {{"hand", left ? "left" : "right"},
+                              {"distance", m_kin.shoulderDistance(left, hand)},
+                              {"reach", {m_kin.reachMin(), m_kin.reachMax()}},
+                              {"at", tau},
                               {"position", hand}});
       }
     }
   }
 
-  const SwingProfile profile(std::max(std::hypot(dl[0], dl[1]), std::hypot(dr[0], dr[1])),
-                             swing.s * m_kin.handSpeed(), m_kin.handAcceleration());
+  const SwingProfile profile(std::max(std::hypot(dl[0], dl[1]), std::hypot(dr[0], dr[1])), swing.s * m_kin.handSpeed(),
+                             m_kin.handAcceleration());
   trial.swingTime = profile.duration();
   const StickPose start = poseAt(0.0).value(), end = poseAt(1.0).value();
   // The blade point moves linearly with the hands, so its velocity is (end − start)·dτ/dt.

@@ -19,9 +19,12 @@
 int main(int argc, char** argv) {
   const int stride = argc > 1 ? std::max(1, std::atoi(argv[1])) : 7;
   auto scene = infosearch::sim::BimanualScene::fromFile(INFOSEARCH_RESOURCE_DIR "/models/robot-bimanual.xml");
-  const std::vector<std::vector<double>> axes = {
-      {-0.30, -0.20, -0.10, 0.00, 0.10}, {-0.10, -0.05, 0.00, 0.05, 0.10}, {0.0, 0.0425, 0.085, 0.1275, 0.17},
-      {-0.10, 0.05, 0.20, 0.35, 0.50},   {-0.97, -0.696, -0.422, -0.148, 0.126, 0.40}, {0.5, 0.625, 0.75, 0.875, 1.0}};
+  const std::vector<std::vector<double>> axes = {{-0.30, -0.20, -0.10, 0.00, 0.10},
+                                                 {-0.10, -0.05, 0.00, 0.05, 0.10},
+                                                 {0.0, 0.0425, 0.085, 0.1275, 0.17},
+                                                 {-0.10, 0.05, 0.20, 0.35, 0.50},
+                                                 {-0.97, -0.696, -0.422, -0.148, 0.126, 0.40},
+                                                 {0.5, 0.625, 0.75, 0.875, 1.0}};
   const int cells = 5 * 5 * 5 * 5 * 6 * 5;
   std::map<std::string, int> counts;
   std::vector<infosearch::core::Target> successes;
@@ -47,9 +50,10 @@ int main(int argc, char** argv) {
       key = trial.reason;
       if (trial.details.contains("hand")) key += "_" + trial.details["hand"].get<std::string>();
       if (trial.details.contains("rule")) key += "_" + trial.details["rule"].get<std::string>();
-    }
-    else if (!trial.puckMoved) key = "no_contact";
-    else key = "success";
+    } else if (!trial.puckMoved)
+      key = "no_contact";
+    else
+      key = "success";
     ++counts[key];
     if (csv != nullptr) {
       const auto polar = scene->polar(trial.puck);

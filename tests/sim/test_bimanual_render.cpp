@@ -24,7 +24,12 @@ constexpr int kHeight = 480;
 
 QString offBy(const char* what, double u, double v, double eu, double ev, int count) {
   return QString("%1: %2 pixels centred at (%3, %4), the camera model projects it to (%5, %6)")
-      .arg(what).arg(count).arg(u).arg(v).arg(eu).arg(ev);
+      .arg(what)
+      .arg(count)
+      .arg(u)
+      .arg(v)
+      .arg(eu)
+      .arg(ev);
 }
 
 }  // namespace
@@ -102,7 +107,8 @@ private slots:
     QCOMPARE(k[5], 239.5);
     for (const auto& marker : markers) {
       // x_cam = R · (X − C), pixel = K · x_cam / z_cam: OpenCV's projection, by hand.
-      const double d[3] = {marker.floor[0] - cam.position[0], marker.floor[1] - cam.position[1], 0.01 - cam.position[2]};
+      const double d[3] = {marker.floor[0] - cam.position[0], marker.floor[1] - cam.position[1],
+                           0.01 - cam.position[2]};
       double c[3];
       for (int i = 0; i < 3; ++i) c[i] = r[3 * i] * d[0] + r[3 * i + 1] * d[1] + r[3 * i + 2] * d[2];
       QVERIFY(c[2] > 0);
@@ -116,7 +122,8 @@ private slots:
     m_scene->showTarget(floorMarker.floor);
     const auto image = m_renderer->render(m_scene->data(), cam.id, kWidth, kHeight);
     const auto blob = findBlob(image, floorMarker.u + 0.5, floorMarker.v + 0.5, 30, isTargetGreen);
-    QVERIFY2(blob.count >= 10 && std::abs(blob.u - 0.5 - floorMarker.u) < 1.0 && std::abs(blob.v - 0.5 - floorMarker.v) < 1.0,
+    QVERIFY2(blob.count >= 10 && std::abs(blob.u - 0.5 - floorMarker.u) < 1.0 &&
+                 std::abs(blob.v - 0.5 - floorMarker.v) < 1.0,
              qPrintable(offBy("marker disc", blob.u - 0.5, blob.v - 0.5, floorMarker.u, floorMarker.v, blob.count)));
     m_scene->showTarget(std::nullopt);
   }

@@ -22,7 +22,9 @@ namespace {
 
 const std::filesystem::path kModel = std::filesystem::path(INFOSEARCH_RESOURCE_DIR) / "models" / "robot-bimanual.xml";
 
-std::unique_ptr<BimanualScene> load(BimanualPhysics physics = {}) { return BimanualScene::fromFile(kModel, physics); }
+std::unique_ptr<BimanualScene> load(BimanualPhysics physics = {}) {
+  return BimanualScene::fromFile(kModel, physics);
+}
 
 // A forward pass: the right hand pushes 17 cm forward, the blade sweeps through the puck.
 const BimanualSwing kPass{0.0, 0.0, 0.17, 0.05, -0.285, 0.8};

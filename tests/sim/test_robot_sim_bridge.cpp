@@ -66,7 +66,11 @@ QString puckSeenAt(const infosearch::sim::BimanualScene& scene, const infosearch
   const auto blob = infosearch::test::findBlob(image, expected.u, expected.v, 30, infosearch::test::isPuckBlue);
   if (blob.count < 6 || std::abs(blob.u - expected.u) > 1.5 || std::abs(blob.v - expected.v) > 1.5) {
     return QString("puck: %1 blue pixels at (%2, %3), expected at (%4, %5)")
-        .arg(blob.count).arg(blob.u).arg(blob.v).arg(expected.u).arg(expected.v);
+        .arg(blob.count)
+        .arg(blob.u)
+        .arg(blob.v)
+        .arg(expected.u)
+        .arg(expected.v);
   }
   return {};
 }
@@ -103,7 +107,8 @@ private slots:
     QCOMPARE(puck[0].get<double>(), scene->puckPosition()[0]);
     QVERIFY(pass.debug.at("puck_moved").get<bool>());
     const double theta = pass.debug.at("polar")[0].get<double>(), distance = pass.debug.at("polar")[1].get<double>();
-    QVERIFY2(theta > 0 && theta < 20 && distance > 100 && distance < 300, qPrintable(QString::fromStdString(pass.debug.dump())));
+    QVERIFY2(theta > 0 && theta < 20 && distance > 100 && distance < 300,
+             qPrintable(QString::fromStdString(pass.debug.dump())));
     seen = puckSeenAt(*scene, link.capture(), puck[0].get<double>(), puck[1].get<double>());
     QVERIFY2(seen.isEmpty(), qPrintable(seen));
 
@@ -143,8 +148,8 @@ private slots:
     QTemporaryDir dir;
     const QString log = dir.filePath("commands.jsonl");
     QProcess bridge;
-    bridge.start(INFOSEARCH_ROBOT_SIM_EXE, {"--port", "0", "--log", log, "--frame", "320x240", "--floor-friction", "0.24",
-                                            "--target", "10,150"});
+    bridge.start(INFOSEARCH_ROBOT_SIM_EXE,
+                 {"--port", "0", "--log", log, "--frame", "320x240", "--floor-friction", "0.24", "--target", "10,150"});
     QVERIFY(bridge.waitForStarted(10000));
     QVERIFY(bridge.waitForReadyRead(20000));
     bool ok = false;
@@ -216,8 +221,8 @@ private slots:
   }
 
   void badOptionsGiveOneLineAndStatusTwo() {
-    const QStringList cases[] = {{"--port", "70000"}, {"--puck-mass", "-1"}, {"--frame", "12x"}, {"--what", "1"},
-                                 {"--log"}};
+    const QStringList cases[] = {
+        {"--port", "70000"}, {"--puck-mass", "-1"}, {"--frame", "12x"}, {"--what", "1"}, {"--log"}};
     const char* expected[] = {"--port '70000': expected a port 0..65535",
                               "--puck-mass '-1': expected a mass in kg, 0.001..100",
                               "--frame '12x': expected WxH with 16..4096 pixels each way, e.g. 1280x960",
@@ -227,7 +232,8 @@ private slots:
       bridge.start(INFOSEARCH_ROBOT_SIM_EXE, cases[i]);
       QVERIFY(bridge.waitForFinished(10000));
       QCOMPARE(bridge.exitCode(), 2);
-      QCOMPARE(QString::fromUtf8(bridge.readAllStandardError()), QString("infosearch-robot-sim: ") + expected[i] + "\n");
+      QCOMPARE(QString::fromUtf8(bridge.readAllStandardError()),
+               QString("infosearch-robot-sim: ") + expected[i] + "\n");
       QVERIFY(bridge.readAllStandardOutput().isEmpty());
     }
   }

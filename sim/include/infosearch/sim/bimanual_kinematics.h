@@ -57,7 +57,7 @@ public:
   static constexpr double kMinSpan = 0.1;
   double reachMin() const { return m_reachMin; }
   double reachMax() const { return m_reachMax; }
-  double handSpeed() const { return m_handSpeed; }            // m/s at s = 1
+  double handSpeed() const { return m_handSpeed; }                // m/s at s = 1
   double handAcceleration() const { return m_handAcceleration; }  // m/s²
   // Height of the shaft's lower end (on the blade).
   static constexpr double kShaftEndZ = 0.05;

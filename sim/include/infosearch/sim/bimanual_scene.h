@@ -40,19 +40,19 @@ struct BimanualPhysics {
 struct BimanualTrial {
   enum class Status { Done, Failure, Aborted };
   Status status = Status::Done;
-  std::string reason;          // failure: no_ik, constraint, fuse; aborted: "aborted"
-  Vec2 puck{};                 // where the puck rests afterwards, floor frame, m (ground truth)
-  bool puckMoved = false;      // it moved more than kMovedDistance
-  double peakForce = 0.0;      // largest blade–puck normal force, N
-  double swingTime = 0.0;      // s, the planned duration of the hands' move
-  double simulatedTime = 0.0;  // s
+  std::string reason;                                 // failure: no_ik, constraint, fuse; aborted: "aborted"
+  Vec2 puck{};                                        // where the puck rests afterwards, floor frame, m (ground truth)
+  bool puckMoved = false;                             // it moved more than kMovedDistance
+  double peakForce = 0.0;                             // largest blade–puck normal force, N
+  double swingTime = 0.0;                             // s, the planned duration of the hands' move
+  double simulatedTime = 0.0;                         // s
   nlohmann::json details = nlohmann::json::object();  // why a failure happened (hand, distance, limit, ...)
 };
 
 // The head camera: pinhole, square pixels, principal point at the image centre (how MuJoCo renders).
 struct BimanualCamera {
   int id = -1;
-  Vec3 position{};                  // m, floor frame
+  Vec3 position{};                   // m, floor frame
   std::array<double, 9> rotation{};  // row-major; columns = camera x (right), y (up), z (backwards)
   double fovyDegrees = 0.0;
   // Focal length in pixels for an image `height` pixels high.

@@ -23,9 +23,9 @@ public:
 
 private:
   double m_distance;
-  double m_speed;         // the cruise speed actually reached
+  double m_speed;  // the cruise speed actually reached
   double m_acceleration;
-  double m_rampTime;      // time to reach m_speed
+  double m_rampTime;  // time to reach m_speed
   double m_duration;
 };
 
