@@ -1,8 +1,17 @@
 # Robot side: OpenCV tracking and calibration, robot-link transports, the safety guard. No Qt, no MuJoCo.
-# The robot protocol's network code uses standalone Asio (libasio-dev, header-only), only in src/.
 find_package(Threads REQUIRED)
+
+# Standalone Asio (libasio-dev, header-only) for the robot protocol's network code, in src/ and in the tests' raw
+# socket robots. Under TSan GCC warns that Asio's std::atomic_thread_fence is not instrumented (-Wtsan); Asio's
+# handler queue is mutex-protected, which TSan does see, so the warning is silenced rather than failing -Werror.
+add_library(infosearch_asio INTERFACE)
+target_compile_definitions(infosearch_asio INTERFACE ASIO_STANDALONE ASIO_NO_DEPRECATED)
+if(INFOSEARCH_SANITIZE STREQUAL "thread")
+  target_compile_options(infosearch_asio INTERFACE -Wno-tsan)
+endif()
+
 file(GLOB INFOSEARCH_HARDWARE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 infosearch_library(hardware
   SOURCES ${INFOSEARCH_HARDWARE_SOURCES}
-  PUBLIC_LIBS infosearch::core OpenCV::core OpenCV::imgproc OpenCV::calib3d OpenCV::imgcodecs Threads::Threads)
-target_compile_definitions(infosearch_hardware PRIVATE ASIO_STANDALONE ASIO_NO_DEPRECATED)
+  PUBLIC_LIBS infosearch::core OpenCV::core OpenCV::imgproc OpenCV::calib3d OpenCV::imgcodecs Threads::Threads
+  PRIVATE_LIBS infosearch_asio)

@@ -2,6 +2,8 @@
 
 #include "infosearch/hardware/protocol_codec.h"
 
+#include "reply_slot.h"
+
 #include <asio.hpp>
 
 #include <chrono>
@@ -66,14 +68,14 @@ public:
       m_stopped = true;
     }
     if (m_ioThread.joinable()) {
-      std::promise<void> closed;
-      asio::post(m_io, [this, &closed] {
+      auto closed = std::make_shared<detail::ReplySlot<bool>>();
+      asio::post(m_io, [this, closed] {
         asio::error_code ignored;
         m_acceptor.close(ignored);
         if (const auto client = m_client) closeClient(*client, "the bridge stops");
-        closed.set_value();
+        closed->set(true);
       });
-      closed.get_future().wait();
+      closed->wait();
     }
     {
       std::lock_guard lock(m_jobsMutex);

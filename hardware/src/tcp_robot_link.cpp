@@ -2,12 +2,13 @@
 
 #include "infosearch/hardware/protocol_codec.h"
 
+#include "reply_slot.h"
+
 #include <asio.hpp>
 
 #include <algorithm>
 #include <atomic>
 #include <deque>
-#include <future>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -26,7 +27,7 @@ std::string millis(std::chrono::milliseconds ms) {
 
 }  // namespace
 
-// The socket, its buffers and the heartbeat live on the link's io thread. Callers wait on a promise per request,
+// The socket, its buffers and the heartbeat live on the link's io thread. Callers wait on a reply slot per request,
 // filled by the read loop when the reply with the request's id arrives, or failed with a LinkError when the
 // connection is lost, times out or an e-stop aborts the request (docs/robot-protocol.md "Timeouts and reconnecting").
 class TcpRobotLink::Impl {
@@ -128,9 +129,7 @@ private:
     std::string why;
   };
   using Reply = std::variant<protocol::Message, Failure>;
-  struct Pending {
-    std::promise<Reply> promise;
-  };
+  using Pending = detail::ReplySlot<Reply>;
 
   // --- requests -----------------------------------------------------------------------------------------------
 
@@ -149,7 +148,7 @@ private:
     std::visit([id](auto& m) { m.id = id; }, message);
     const std::string type(protocol::typeName(message));
     const std::string line = protocol::encode(message);  // throws ProtocolError on e.g. a NaN parameter
-    std::future<Reply> reply;
+    std::shared_ptr<Pending> reply;
     std::shared_ptr<Connection> connection;
     {
       std::lock_guard lock(m_mutex);
@@ -158,12 +157,12 @@ private:
       if (!connection || !connection->open) {
         throw LinkError(LinkError::Kind::Lost, "not connected to " + address() + ": " + m_lastError);
       }
-      auto pending = std::make_shared<Pending>();
-      reply = pending->promise.get_future();
-      m_pending[id] = std::move(pending);
+      reply = std::make_shared<Pending>();
+      m_pending[id] = reply;
     }
     send(connection, line);
-    if (reply.wait_for(timeout) == std::future_status::timeout) {
+    std::optional<Reply> got = reply->waitFor(timeout);
+    if (!got) {
       {
         std::lock_guard lock(m_mutex);
         m_pending.erase(id);
@@ -174,9 +173,8 @@ private:
       close(connection, why);
       throw LinkError(LinkError::Kind::Timeout, why);
     }
-    Reply got = reply.get();
-    if (const auto* failure = std::get_if<Failure>(&got)) throw LinkError(failure->kind, failure->why);
-    protocol::Message answer = std::move(std::get<protocol::Message>(got));
+    if (const auto* failure = std::get_if<Failure>(&*got)) throw LinkError(failure->kind, failure->why);
+    protocol::Message answer = std::move(std::get<protocol::Message>(*got));
     if (const auto* error = std::get_if<protocol::Error>(&answer)) {
       throw LinkError(LinkError::Kind::Refused,
                       "the robot answered " + type + " with error " + error->code + ": " + error->message);
@@ -224,28 +222,24 @@ private:
   void connectOnce(std::uint64_t estops) {
     disconnect("reconnecting");
     auto connection = std::make_shared<Connection>(m_io, m_options.maxLineBytes);
-    std::promise<asio::error_code> connected;
-    auto result = connected.get_future();
+    auto connected = std::make_shared<detail::ReplySlot<asio::error_code>>();
     tcp::resolver resolver(m_io);
     asio::error_code ec;
     const auto endpoints = resolver.resolve(m_options.host, std::to_string(m_options.port), ec);
     if (ec) throw fail("cannot resolve " + m_options.host + ": " + ec.message());
-    asio::post(m_io, [connection, endpoints, &connected] {
-      asio::async_connect(
-          connection->socket, endpoints,
-          [&connected](const asio::error_code& error, const tcp::endpoint&) { connected.set_value(error); });
+    asio::post(m_io, [connection, endpoints, connected] {
+      asio::async_connect(connection->socket, endpoints,
+                          [connected](const asio::error_code& error, const tcp::endpoint&) { connected->set(error); });
     });
-    if (result.wait_for(m_options.connectTimeout) == std::future_status::timeout) {
+    const std::optional<asio::error_code> result = connected->waitFor(m_options.connectTimeout);
+    if (!result) {
       asio::post(m_io, [connection] {
         asio::error_code ignored;
         connection->socket.close(ignored);
       });
-      result.wait();  // the handler runs (with operation_aborted) before `connected` goes out of scope
       throw fail("connecting to " + address() + " timed out after " + millis(m_options.connectTimeout));
     }
-    if (const asio::error_code error = result.get()) {
-      throw fail("cannot connect to " + address() + ": " + error.message());
-    }
+    if (*result) throw fail("cannot connect to " + address() + ": " + result->message());
     {
       std::lock_guard lock(m_mutex);
       m_connection = connection;
@@ -303,7 +297,7 @@ private:
   // m_mutex held.
   void failPending(LinkError::Kind kind, const std::string& why) {
     for (auto& [id, pending] : m_pending) {
-      pending->promise.set_value(Failure{kind, why});
+      pending->set(Failure{kind, why});
     }
     m_pending.clear();
   }
@@ -378,7 +372,7 @@ private:
     std::lock_guard lock(m_mutex);
     const auto it = m_pending.find(*id);
     if (it == m_pending.end()) return;  // a reply to a request already given up (timed out, e-stopped)
-    it->second->promise.set_value(Reply{std::move(message)});
+    it->second->set(Reply{std::move(message)});
     m_pending.erase(it);
   }
 

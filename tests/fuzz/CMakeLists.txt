@@ -19,9 +19,9 @@ infosearch_add_qtest(fuzz_test_fuzz_model SOURCES test_fuzz_model.cpp LIBS infos
 target_include_directories(fuzz_test_fuzz_model PRIVATE ${fuzz_support_dir})
 
 # The robot protocol's codec, and a BridgeServer fed mutated lines over loopback.
-infosearch_add_qtest(fuzz_test_fuzz_protocol SOURCES test_fuzz_protocol.cpp LIBS infosearch::hardware LABELS fuzz TIMEOUT 600)
+infosearch_add_qtest(fuzz_test_fuzz_protocol SOURCES test_fuzz_protocol.cpp LIBS infosearch::hardware infosearch_asio
+  LABELS fuzz TIMEOUT 600)
 target_include_directories(fuzz_test_fuzz_protocol PRIVATE ${fuzz_support_dir})
-target_compile_definitions(fuzz_test_fuzz_protocol PRIVATE ASIO_STANDALONE ASIO_NO_DEPRECATED)
 
 # Real libFuzzer targets, only with -DINFOSEARCH_FUZZ=ON and clang++ (docs in README "Tests").
 if(INFOSEARCH_FUZZ)

@@ -12,7 +12,7 @@ foreach(source ${hardware_tests})
   infosearch_add_qtest(hardware_${name} SOURCES ${source} LIBS infosearch::hardware LABELS hardware TIMEOUT 300)
   target_include_directories(hardware_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # The link tests run small raw-socket robots of their own (link_fixture.h).
-  target_compile_definitions(hardware_${name} PRIVATE ASIO_STANDALONE ASIO_NO_DEPRECATED)
+  target_link_libraries(hardware_${name} PRIVATE infosearch_asio)
 endforeach()
 if(TARGET hardware_test_protocol_document_client)
   target_compile_definitions(hardware_test_protocol_document_client PRIVATE
