@@ -117,6 +117,13 @@ private slots:
     QCOMPARE(counted(trials), std::size_t{20});
     int successes = 0;
     for (const auto& t : trials) {
+      // The camera's verdict against the bridge's: a swing the bridge says moved the puck is a success, one that
+      // did not is a miss ("no_contact"), whatever the tracker made of the frames.
+      const auto& bridge = t["extras"]["bridge"];
+      if (!bridge.is_null() && bridge.contains("puck_moved") && t["status"] != "constraint" &&
+          t["status"] != "no_ik" && t["status"] != "fuse") {
+        QCOMPARE(t["status"].get<std::string>(), std::string(bridge["puck_moved"].get<bool>() ? "success" : "no_contact"));
+      }
       if (t["status"] != "success") continue;
       ++successes;
       // The tracked floor position against the bridge's ground truth.
@@ -130,14 +137,11 @@ private slots:
       const auto& polar = t["extras"]["bridge"]["polar"];
       QVERIFY(std::abs(t["distance"].get<double>() - polar[1].get<double>()) < 2.0);
     }
-    QVERIFY2(successes >= 3, qPrintable(QString("only %1 successes in 20 trials").arg(successes)));
+    // Early informed search on this grid mostly tries its corners (constraint, no_ik, misses): docs/robot-sim.md.
+    QVERIFY2(successes >= 1, "no success in 20 trials: nothing tracked to compare");
 
-    const Run evaluate = cli({"evaluate", session});
-    QVERIFY2(evaluate.status == 0, qPrintable(evaluate.err));
-    QVERIFY2(evaluate.out.contains("on robot-paper (28 targets): mean error"), qPrintable(evaluate.out));
-
-    // The bridge got exactly one execute per trial the safety guard let through, with that trial's parameters, and
-    // none for a trial refused as "constraint".
+    // Before the test set runs: the bridge got exactly one execute per trial the safety guard let through, with
+    // that trial's parameters, and none for a trial the guard refused.
     std::multiset<std::vector<double>> sent, allowed;
     const std::vector<std::string> names{"l_x", "l_y", "r_x", "r_y", "w", "s"};
     for (const auto& line : jsonLines(log)) {
@@ -147,9 +151,15 @@ private slots:
       sent.insert(values);
     }
     for (const auto& t : trials) {
-      if (t["status"] != "constraint") allowed.insert(t["params"].get<std::vector<double>>());
+      // The guard's refusals carry "safety_violation"; the scene's own constraint failures did reach it.
+      if (!t["extras"].contains("safety_violation")) allowed.insert(t["params"].get<std::vector<double>>());
     }
-    QVERIFY(sent == allowed);
+    QVERIFY2(sent == allowed, qPrintable(QString("%1 executes reached the bridge, %2 trials were let through")
+                                             .arg(sent.size()).arg(allowed.size())));
+
+    const Run evaluate = cli({"evaluate", session});
+    QVERIFY2(evaluate.status == 0, qPrintable(evaluate.err));
+    QVERIFY2(evaluate.out.contains("on robot-paper (28 targets): mean error"), qPrintable(evaluate.out));
   }
 
   void faultsCostOnlyUnknownTrials() {
