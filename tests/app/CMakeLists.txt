@@ -42,3 +42,16 @@ infosearch_add_qtest(app_test_cli_trial_outputs SOURCES test_cli_trial_outputs.c
   LABELS app TIMEOUT 600)
 target_compile_definitions(app_test_cli_trial_outputs PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>")
 add_dependencies(app_test_cli_trial_outputs infosearch-cli)
+
+# infosearch-cli calibrate / track on synthetic camera images drawn with OpenCV (the hardware tests' scene).
+infosearch_add_qtest(app_test_cli_vision SOURCES test_cli_vision.cpp LIBS infosearch::hardware nlohmann_json::nlohmann_json
+  LABELS app)
+target_compile_definitions(app_test_cli_vision PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>")
+add_dependencies(app_test_cli_vision infosearch-cli)
+
+# The robot end to end: infosearch-cli against infosearch-robot-sim over loopback (link, guard, tracker, faults).
+infosearch_add_qtest(app_test_cli_robot SOURCES test_cli_robot.cpp LIBS nlohmann_json::nlohmann_json LABELS app
+  TIMEOUT 900)
+target_compile_definitions(app_test_cli_robot PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>"
+  INFOSEARCH_ROBOT_SIM="$<TARGET_FILE:infosearch-robot-sim>")
+add_dependencies(app_test_cli_robot infosearch-cli infosearch-robot-sim)
