@@ -195,6 +195,27 @@ private slots:
     QVERIFY(noCountedRepeats(resumed));
   }
 
+  // No link at all: the operator is shown each trial's parameters and types its outcome (docs/robot-vision.md
+  // "Operator environment"); "r" repeats the trial, end of input stops the run resumably.
+  void operatorTypesTheOutcomes() {
+    const QString session = m_dir.filePath("operator");
+    const Run train = cli({"train", "--env", "operator", "--trials", "3", "--seed", "2", "--out", session},
+                          "s 10 120\nf no_ik\nr\ns -5 95.5\n");
+    QVERIFY2(train.status == 0, qPrintable(train.err + train.out));
+    QVERIFY2(train.out.contains("l_x"), qPrintable(train.out));  // the parameters were shown by name
+    const auto trials = jsonLines(session + "/trials.jsonl");
+    QCOMPARE(trials.size(), 4);
+    QCOMPARE(trials[0]["status"].get<std::string>(), std::string("success"));
+    QCOMPARE(trials[0]["angle"].get<double>(), 10.0);
+    QCOMPARE(trials[0]["distance"].get<double>(), 120.0);
+    QCOMPARE(trials[1]["status"].get<std::string>(), std::string("no_ik"));
+    QCOMPARE(trials[2]["status"].get<std::string>(), std::string("unknown"));
+    QCOMPARE(trials[3]["index"], trials[2]["index"]);  // the repeated trial is the same cell
+    QCOMPARE(trials[3]["distance"].get<double>(), 95.5);
+    const auto config = nlohmann::json::parse(infosearch::test::readAll(session + "/config.json").toStdString());
+    QCOMPARE(config["test_set"].get<std::string>(), std::string("robot-paper"));
+  }
+
 private:
   QTemporaryDir m_dir;
   QString m_calibration;
