@@ -426,9 +426,11 @@ void LearningWorker::runTrial(qulonglong index) {
     outcome.extras[core::Session::kManualTrialExtra] = true;
     const core::TrialRecord record = m_learner->record(index, outcome);
     m_session->appendTrial(record);
-    afterTrial(core::TrainingResult{m_learner->stopReason() ? core::TrainingResult::End::StopRule
-                                                            : core::TrainingResult::End::StepLimit,
-                                    m_learner->stopReason(), 1});
+    core::TrainingResult result;
+    result.end = m_learner->stopReason() ? core::TrainingResult::End::StopRule : core::TrainingResult::End::StepLimit;
+    result.stopReason = m_learner->stopReason();
+    result.steps = 1;
+    afterTrial(result);
   } catch (const std::exception& error) {
     emit failed(QString("run trial: %1").arg(error.what()));
   }
