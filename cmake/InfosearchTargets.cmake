@@ -20,13 +20,15 @@ endif()
 
 # Every test (and every process it starts: QProcess inherits the environment) reads the suppression files of
 # tests/sanitizers/, which list only other projects' leaks and races, each with a reason.
+# die_after_fork=0: tests start the executables under test with QProcess from a process that has threads; the
+# child only execs.
 set(INFOSEARCH_SANITIZER_DIR ${CMAKE_CURRENT_LIST_DIR}/../tests/sanitizers)
 if(INFOSEARCH_SANITIZE_FLAGS)
   set(INFOSEARCH_SANITIZER_TEST_ENV
     "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0"
     "LSAN_OPTIONS=suppressions=${INFOSEARCH_SANITIZER_DIR}/lsan.supp:print_suppressions=0"
     "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:suppressions=${INFOSEARCH_SANITIZER_DIR}/ubsan.supp"
-    "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=${INFOSEARCH_SANITIZER_DIR}/tsan.supp")
+    "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:die_after_fork=0:suppressions=${INFOSEARCH_SANITIZER_DIR}/tsan.supp")
 endif()
 
 # INFOSEARCH_FUZZ (clang only): every target gets libFuzzer's coverage instrumentation and ASan, so the fuzz targets
