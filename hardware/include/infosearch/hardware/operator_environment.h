@@ -1,4 +1,4 @@
-// core::Environment for rigs without a link (issue #9 item 7, docs/robot-vision.md "Operator environment"): each
+// core::Environment for rigs without a link (docs/robot-vision.md "Operator environment"): each
 // trial's parameters are shown to an operator through an OperatorPrompt, who executes it by hand (or on their own
 // robot) and enters the outcome. Success → Outcome::success(θ, L); a failure reason → Outcome::failure; "repeat" →
 // unknown("repeat") (the trial is repeated); "abort", end of input or abort() → unknown("aborted"). What was typed

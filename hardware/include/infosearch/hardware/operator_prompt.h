@@ -1,4 +1,4 @@
-// What an operator environment asks a person (docs/robot-vision.md "Operator environment"; issue #9 item 7): the
+// What an operator environment asks a person (docs/robot-vision.md "Operator environment"): the
 // next trial's parameter vector (and the target, when testing), answered with the outcome they saw — success with
 // (θ°, L cm), a failure reason, "repeat" (the trial could not be judged), or "abort" (stop the run). The CLI's
 // StreamOperatorPrompt and the GUI's dialog implement it.
