@@ -1,6 +1,8 @@
 // libFuzzer target: config.json text through nlohmann's parser and sessionConfigFromJson (docs/sessions.md). Anything
 // but a parse error or std::invalid_argument (the documented refusals) is a finding; so is a crash or a leak.
-#include "fuzz_assert.h"
+// assert() reports a broken property to libFuzzer (abort → a finding with its input); never compiled out here.
+#undef NDEBUG
+#include <cassert>
 
 #include "infosearch/core/session_config.h"
 
@@ -21,10 +23,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto config = infosearch::core::sessionConfigFromJson(json);
     // Accepted: it must write and read back unchanged.
     const nlohmann::json written = infosearch::core::toJson(config);
-    infosearch::test::fuzzAssert(infosearch::core::toJson(infosearch::core::sessionConfigFromJson(written)) == written,
-                                 "an accepted config.json writes and reads back unchanged");
+    assert(infosearch::core::toJson(infosearch::core::sessionConfigFromJson(written)) == written &&
+           "an accepted config.json writes and reads back unchanged");
   } catch (const std::invalid_argument& e) {
-    infosearch::test::fuzzAssert(!std::string(e.what()).empty(), "a refused config.json says why");
+    assert(!std::string(e.what()).empty() && "a refused config.json says why");
   }
   return 0;
 }

@@ -1,6 +1,8 @@
 // libFuzzer target: the input is trials.jsonl of a session directory with a valid config and evaluations.jsonl is a
 // copy of it; Session::open must accept it or throw SessionError, and never change a byte (docs/sessions.md).
-#include "fuzz_assert.h"
+// assert() reports a broken property to libFuzzer (abort → a finding with its input); never compiled out here.
+#undef NDEBUG
+#include <cassert>
 
 #include "infosearch/core/session.h"
 
@@ -51,9 +53,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const Session session = Session::open(dir);
     (void)session.loggedTrials().size();
   } catch (const SessionError& e) {
-    infosearch::test::fuzzAssert(!std::string(e.what()).empty(), "a refused log says why");
+    assert(!std::string(e.what()).empty() && "a refused log says why");
   }
-  infosearch::test::fuzzAssert(read(dir / "trials.jsonl") == log && read(dir / "evaluations.jsonl") == log,
-                               "opening a session never changes its logs");
+  assert(read(dir / "trials.jsonl") == log && read(dir / "evaluations.jsonl") == log &&
+         "opening a session never changes its logs");
   return 0;
 }
