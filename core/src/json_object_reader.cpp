@@ -39,22 +39,6 @@ std::string describeJsonValue(const nlohmann::json& value) {
   return text;
 }
 
-std::string parseErrorMessage(const nlohmann::json::exception& error) {
-  std::string text = error.what();
-  const auto end = text.find("] ");
-  if (text.starts_with('[') && end != std::string::npos) text = text.substr(end + 2);
-  // nlohmann quotes everything it read of the bad token ("last read: '...'", or "number overflow parsing '...'"),
-  // which may be a 10 MB line: keep its end, where the error is.
-  constexpr std::size_t kKept = 60;
-  for (const std::string_view quote : {std::string_view("last read: '"), std::string_view("parsing '")}) {
-    const auto at = text.find(quote);
-    if (at == std::string::npos) continue;
-    const std::size_t from = at + quote.size();
-    const std::size_t close = text.rfind('\'') > from ? text.rfind('\'') : text.size();
-    if (close - from > kKept) text = text.substr(0, from) + "..." + text.substr(close - kKept);
-  }
-  return text;
-}
 
 nlohmann::json parseJsonDocument(const std::string& text) {
   const nlohmann::json::parser_callback_t limitDepth = [](int depth, nlohmann::json::parse_event_t event,
@@ -220,3 +204,24 @@ void JsonObjectReader::rejectUnknownKeys() const {
 }
 
 }  // namespace infosearch::core::detail
+
+namespace infosearch::core {
+
+std::string parseErrorMessage(const nlohmann::json::exception& error) {
+  std::string text = error.what();
+  const auto end = text.find("] ");
+  if (text.starts_with('[') && end != std::string::npos) text = text.substr(end + 2);
+  // nlohmann quotes everything it read of the bad token ("last read: '...'", or "number overflow parsing '...'"),
+  // which may be a 10 MB line: keep its end, where the error is.
+  constexpr std::size_t kKept = 60;
+  for (const std::string_view quote : {std::string_view("last read: '"), std::string_view("parsing '")}) {
+    const auto at = text.find(quote);
+    if (at == std::string::npos) continue;
+    const std::size_t from = at + quote.size();
+    const std::size_t close = text.rfind('\'') > from ? text.rfind('\'') : text.size();
+    if (close - from > kKept) text = text.substr(0, from) + "..." + text.substr(close - kKept);
+  }
+  return text;
+}
+
+}  // namespace infosearch::core

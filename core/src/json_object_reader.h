@@ -4,6 +4,8 @@
 // It remembers which keys were read so that a misspelt key is reported instead of silently taking a default.
 #pragma once
 
+#include "infosearch/core/json_parse_error.h"
+
 #include <nlohmann/json.hpp>
 
 #include <array>
@@ -66,9 +68,7 @@ private:
 
 // The shortest useful rendering of a JSON value for an error message (long values are cut).
 std::string describeJsonValue(const nlohmann::json& value);
-// A parse error's message (a syntax error, or a number too large for a double: nlohmann reports out_of_range.406)
-// without nlohmann's "[json.exception.parse_error.101] " id, which means nothing to a user.
-std::string parseErrorMessage(const nlohmann::json::exception& error);
+using core::parseErrorMessage;  // json_parse_error.h
 
 // Parses one JSON document read from outside (config.json, a log line). Nesting deeper than kMaxJsonDepth is refused
 // like a syntax error: nlohmann copies and prints values recursively, so a 100 000-deep array would overflow the stack

@@ -2,6 +2,8 @@
 
 #include "base64.h"
 
+#include "infosearch/core/json_parse_error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -247,21 +249,6 @@ std::string knownTypes() {
   return out;
 }
 
-std::string parseErrorText(const json::exception& error) {
-  std::string text = error.what();
-  const auto end = text.find("] ");
-  if (text.starts_with('[') && end != std::string::npos) text = text.substr(end + 2);
-  // nlohmann quotes what it read of the bad token, which may be megabytes: keep its end, where the error is.
-  constexpr std::size_t kKept = 60;
-  for (const std::string_view quote : {std::string_view("last read: '"), std::string_view("parsing '")}) {
-    const auto at = text.find(quote);
-    if (at == std::string::npos) continue;
-    const std::size_t from = at + quote.size();
-    const std::size_t close = text.rfind('\'') > from ? text.rfind('\'') : text.size();
-    if (close - from > kKept) text = text.substr(0, from) + "..." + text.substr(close - kKept);
-  }
-  return shortened(text, 300);
-}
 
 json parseLine(std::string_view line) {
   const json::parser_callback_t limitDepth = [](int depth, json::parse_event_t event, json&) {
@@ -274,7 +261,7 @@ json parseLine(std::string_view line) {
   try {
     return json::parse(line.begin(), line.end(), limitDepth);
   } catch (const json::exception& e) {  // a syntax error, invalid UTF-8, or a number like 1e400
-    throw ProtocolError("not JSON: " + parseErrorText(e));
+    throw ProtocolError("not JSON: " + shortened(core::parseErrorMessage(e), 300));
   }
 }
 
