@@ -13,6 +13,14 @@
 
 namespace infosearch::test {
 
+// BGR colours of the synthetic scenes: the puck's top face and its darker side, the target, a distractor.
+namespace scene_colours {
+inline const cv::Scalar kPuckTop(200, 60, 20);
+inline const cv::Scalar kPuckSide(150, 45, 15);
+inline const cv::Scalar kGreen(40, 170, 40);
+inline const cv::Scalar kRed(30, 30, 200);
+}  // namespace scene_colours
+
 struct SceneCamera {
   int width = 800;
   int height = 600;

@@ -12,15 +12,7 @@
 using namespace infosearch::hardware;
 using infosearch::test::SceneCamera;
 using infosearch::test::SceneDrawer;
-
-namespace {
-
-const cv::Scalar kPuckTop(200, 60, 20);
-const cv::Scalar kPuckSide(150, 45, 15);
-const cv::Scalar kGreen(40, 170, 40);
-const cv::Scalar kRed(30, 30, 200);
-
-}  // namespace
+using namespace infosearch::test::scene_colours;
 
 class TestBlobTracker : public QObject {
   Q_OBJECT

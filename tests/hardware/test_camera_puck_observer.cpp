@@ -11,13 +11,9 @@
 using namespace infosearch::hardware;
 using infosearch::test::SceneCamera;
 using infosearch::test::SceneDrawer;
+using namespace infosearch::test::scene_colours;
 
 namespace {
-
-const cv::Scalar kPuckTop(200, 60, 20);
-const cv::Scalar kPuckSide(150, 45, 15);
-const cv::Scalar kGreen(40, 170, 40);
-const cv::Scalar kRed(30, 30, 200);
 
 std::vector<Correspondence> projected(const SceneCamera& camera, double z) {
   std::vector<Correspondence> points;
