@@ -1,9 +1,17 @@
+# Every environment a session can name (simulations, the robot, the operator), made alike for the CLI and the GUI.
+add_library(infosearch_session_environments STATIC environments/session_environment_factory.cpp)
+add_library(infosearch::session_environments ALIAS infosearch_session_environments)
+target_include_directories(infosearch_session_environments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/environments)
+target_link_libraries(infosearch_session_environments PUBLIC infosearch::core infosearch::sim infosearch::hardware)
+infosearch_set_warnings(infosearch_session_environments)
+infosearch_set_sanitizers(infosearch_session_environments)
+
 # infosearch-cli: `render` draws with MuJoCo on EGL surfaceless; `export` draws the GUI's panels (the studio library's
 # PanelContent in a widgets::HeatmapView / LearningCurveChart) on Qt's offscreen platform.
 file(GLOB INFOSEARCH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 infosearch_executable(infosearch-cli
   SOURCES ${INFOSEARCH_CLI_SOURCES}
-  LIBS infosearch::core infosearch::sim infosearch::hardware infosearch::studio Qt6::Core Qt6::Gui Qt6::Widgets)
+  LIBS infosearch::core infosearch::sim infosearch::hardware infosearch::session_environments infosearch::studio Qt6::Core Qt6::Gui Qt6::Widgets)
 target_compile_definitions(infosearch-cli PRIVATE
   INFOSEARCH_VERSION="${PROJECT_VERSION}"
   INFOSEARCH_RESOURCE_DIR="${INFOSEARCH_RESOURCE_DIR}")
@@ -15,7 +23,7 @@ list(FILTER INFOSEARCH_STUDIO_SOURCES EXCLUDE REGEX ".*/gui/main\\.cpp$")
 add_library(infosearch_studio STATIC ${INFOSEARCH_STUDIO_SOURCES})
 add_library(infosearch::studio ALIAS infosearch_studio)
 target_include_directories(infosearch_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gui)
-target_link_libraries(infosearch_studio PUBLIC infosearch::core infosearch::sim infosearch::widgets
+target_link_libraries(infosearch_studio PUBLIC infosearch::core infosearch::sim infosearch::session_environments infosearch::widgets
   Qt6::Widgets Qt6::Charts Qt6::Svg Qt6::Concurrent)
 set_target_properties(infosearch_studio PROPERTIES AUTOMOC ON)
 infosearch_set_warnings(infosearch_studio)

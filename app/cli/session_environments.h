@@ -6,6 +6,7 @@
 #pragma once
 
 #include "environment_flags.h"
+#include "session_environment_names.h"
 
 #include "infosearch/core/environment.h"
 #include "infosearch/core/session_config.h"
@@ -16,23 +17,14 @@
 
 namespace infosearch::app {
 
-inline constexpr const char* kRobotEnvironment = "robot";
-inline constexpr const char* kOperatorEnvironment = "operator";
-// environment_options key of the robot's camera calibration file (docs/robot-vision.md "Calibration file").
-inline constexpr const char* kCalibrationOption = "calibration";
-
 // --host, --port, --calibration (docs/robot.md "Configuration").
 void addRobotFlags(VerbParser& verb);
 // `choice` with those flags written into its environment_options (the calibration as an absolute path, so the
 // session finds it from anywhere); a robot must end up with a calibration. Other environments: unchanged.
 EnvironmentChoice withRobotFlags(const VerbParser& verb, EnvironmentChoice choice);
 
-// True for "robot" and "operator": parameters in the robot's space, the robot test set by default.
-bool isRobotEnvironmentName(const std::string& name);
-
-// A robot or operator environment, or the simulation the choice names. A robot needs environment_options "port"
-// and "calibration"; it does not connect until its first trial. The operator is asked on stdin/stdout. Throws
-// UsageError naming the option (prefixed with `where`, e.g. "DIR/config.json: ", when given).
+// makeSessionEnvironment (session_environment_factory.h) with the operator asked on stdin/stdout. Throws UsageError
+// naming the option (prefixed with `where`, e.g. "DIR/config.json: ", when given).
 std::unique_ptr<core::Environment> createSessionEnvironment(const EnvironmentChoice& choice,
                                                             const std::string& where = {});
 

@@ -1,7 +1,10 @@
 #include "learning_worker.h"
 
+#include "session_environment_factory.h"
+
 #include "infosearch/core/test_set.h"
 #include "infosearch/core/transfer.h"
+#include "infosearch/hardware/robot_environment.h"
 #include "infosearch/sim/environment_factory.h"
 #include "infosearch/sim/offscreen_renderer.h"
 #include "infosearch/sim/rollout.h"
@@ -41,7 +44,7 @@ public:
   void trialRecorded(const core::TrialRecord& record, const core::Learner& learner) override {
     (void)record;
     (void)learner;
-    m_worker.m_environment->setRolloutObserver({});
+    if (m_worker.m_striker) m_worker.m_striker->setRolloutObserver({});
   }
   void evaluationRecorded(const core::EvaluationSummary& summary) override { emit m_worker.evaluationReady(summary); }
   void message(const std::string& line) override {
@@ -72,7 +75,31 @@ void LearningWorker::requestSnapshot() {
 void LearningWorker::requestFrame() { m_frameWanted.store(true); }
 
 void LearningWorker::abortTrial() {
-  if (sim::StrikerEnvironment* environment = m_abortTarget.load()) environment->abort();
+  if (core::Environment* environment = m_abortTarget.load()) environment->abort();
+}
+
+std::optional<LearningWorker::LinkStatus> LearningWorker::linkStatus() const {
+  const std::lock_guard lock(m_linkMutex);
+  if (!m_link) return std::nullopt;
+  return LinkStatus{QString::fromStdString(m_link->describe()), m_link->connected()};
+}
+
+void LearningWorker::setOperatorPrompt(std::shared_ptr<hardware::OperatorPrompt> prompt) {
+  m_operatorPrompt = std::move(prompt);
+}
+
+std::unique_ptr<core::Environment> LearningWorker::makeEnvironment(const core::SessionConfig& config) const {
+  return makeSessionEnvironment({config.environment, config.environmentOptions}, m_operatorPrompt);
+}
+
+void LearningWorker::showCameraFrame(const hardware::EncodedFrame& frame, bool afterSwing) {
+  ArenaFrame shown;
+  shown.image = QImage::fromData(reinterpret_cast<const uchar*>(frame.bytes.data()),
+                                 static_cast<int>(frame.bytes.size()));
+  if (shown.image.isNull()) return;  // the environment reports the bad frame with the trial
+  const std::size_t trial = m_learner ? m_learner->trials().size() + 1 : 0;
+  shown.caption = QString("robot camera · trial %1 · %2").arg(trial).arg(afterSwing ? "after the swing" : "before the swing");
+  emit framesReady({shown});
 }
 
 void LearningWorker::setState(State state, const QString& message) {
@@ -87,17 +114,25 @@ bool LearningWorker::requireSession() {
 }
 
 void LearningWorker::adopt(core::Session session, std::unique_ptr<core::Learner> learner,
-                           std::unique_ptr<sim::StrikerEnvironment> environment) {
+                           std::unique_ptr<core::Environment> environment) {
   closeSession();
   m_session.emplace(std::move(session));
   m_learner = std::move(learner);
   m_environment = std::move(environment);
+  m_striker = dynamic_cast<sim::StrikerEnvironment*>(m_environment.get());
+  m_robot = dynamic_cast<hardware::RobotEnvironment*>(m_environment.get());
   m_abortTarget.store(m_environment.get());
   m_loop = std::make_unique<core::TrainingLoop>(*m_session, *m_learner, *m_environment);
   m_geometry.reset();
-  if (m_environment->spec().topCamera() >= 0) {
-    m_geometry = std::make_shared<const ArenaGeometry>(m_environment->tableMapping(kArenaWidth, kArenaHeight),
-                                                      m_environment->spec());
+  if (m_striker && m_striker->spec().topCamera() >= 0) {
+    m_geometry = std::make_shared<const ArenaGeometry>(m_striker->tableMapping(kArenaWidth, kArenaHeight),
+                                                      m_striker->spec());
+  }
+  if (m_robot) {
+    m_robot->setFrameObserver(
+        [this](const hardware::EncodedFrame& frame, bool afterSwing) { showCameraFrame(frame, afterSwing); });
+    const std::lock_guard lock(m_linkMutex);
+    m_link = m_robot->sharedLink();
   }
   SessionInfo info;
   info.directory = QString::fromStdString(m_session->directory().string());
@@ -111,7 +146,7 @@ void LearningWorker::adopt(core::Session session, std::unique_ptr<core::Learner>
   // The arena shows the scene at rest until a trial runs.
   if (m_geometry) {
     sim::Rollout still;
-    still.frames.push_back(m_environment->initialState());
+    still.frames.push_back(m_striker->initialState());
     emit framesReady(framesOf(still, std::nullopt, QString("%1 · %2 trials logged")
                                                        .arg(QString::fromStdString(m_environment->name()))
                                                        .arg(info.loggedTrials),
@@ -124,7 +159,7 @@ void LearningWorker::adopt(core::Session session, std::unique_ptr<core::Learner>
 void LearningWorker::openSession(const QString& directory) {
   try {
     core::Session session = core::Session::open(directory.toStdString());
-    auto environment = sim::EnvironmentFactory::create(session.config());
+    auto environment = makeEnvironment(session.config());
     auto learner = session.replay();
     adopt(std::move(session), std::move(learner), std::move(environment));
   } catch (const std::exception& error) {
@@ -135,7 +170,7 @@ void LearningWorker::openSession(const QString& directory) {
 void LearningWorker::createSession(const QString& directory, const core::SessionConfig& requested) {
   try {
     core::SessionConfig config = requested;
-    auto environment = sim::EnvironmentFactory::create(config);
+    auto environment = makeEnvironment(config);
     config.space = environment->space();
     auto learner = std::make_unique<core::Learner>(config.space, config.learner);  // validates every option
     (void)core::TestSet::preset(config.testSet);
@@ -149,7 +184,14 @@ void LearningWorker::createSession(const QString& directory, const core::Session
 void LearningWorker::closeSession() {
   m_running = false;
   m_publishedTrials = static_cast<std::size_t>(-1);
-  if (m_environment) m_environment->setRolloutObserver({});
+  if (m_striker) m_striker->setRolloutObserver({});
+  if (m_robot) m_robot->setFrameObserver({});
+  {
+    const std::lock_guard lock(m_linkMutex);
+    m_link.reset();
+  }
+  m_striker = nullptr;
+  m_robot = nullptr;
   m_abortTarget.store(nullptr);
   m_loop.reset();
   m_learner.reset();
@@ -229,7 +271,7 @@ void LearningWorker::runOneTrial() {
     installRolloutObserver();  // removed again once the trial is recorded (Observer::trialRecorded)
     afterTrial(m_loop->run(options, m_observer.get(), &m_stop));
   } catch (const std::exception& error) {
-    m_environment->setRolloutObserver({});
+    if (m_striker) m_striker->setRolloutObserver({});
     const bool wasRunning = m_running;
     m_running = false;
     emit failed(QString("trial failed: %1").arg(error.what()));
@@ -299,11 +341,12 @@ void LearningWorker::publishSnapshot() {
 }
 
 int LearningWorker::frameStride() const {
-  return std::max(1, m_environment->spec().controlSteps() / kFramesPerTrial);
+  return m_striker ? std::max(1, m_striker->spec().controlSteps() / kFramesPerTrial) : 1;
 }
 
 void LearningWorker::installRolloutObserver() {
-  m_environment->setRolloutObserver(
+  if (!m_striker) return;
+  m_striker->setRolloutObserver(
       [this](const sim::Rollout& rollout) {
         const std::lock_guard lock(m_rolloutMutex);
         m_lastRollout = std::make_unique<sim::Rollout>(rollout);
@@ -313,7 +356,7 @@ void LearningWorker::installRolloutObserver() {
 
 sim::OffscreenRenderer& LearningWorker::renderer() {
   if (!m_renderer) {
-    m_renderer = std::make_unique<sim::OffscreenRenderer>(m_environment->model(), kArenaWidth, kArenaHeight);
+    m_renderer = std::make_unique<sim::OffscreenRenderer>(m_striker->model(), kArenaWidth, kArenaHeight);
   }
   return *m_renderer;
 }
@@ -321,8 +364,8 @@ sim::OffscreenRenderer& LearningWorker::renderer() {
 QVector<ArenaFrame> LearningWorker::framesOf(const sim::Rollout& rollout, std::optional<core::Target> target,
                                              QString caption, bool animate) {
   QVector<ArenaFrame> frames;
-  if (rollout.frames.empty() || !m_geometry) return frames;
-  const auto& spec = m_environment->spec();
+  if (rollout.frames.empty() || !m_geometry || !m_striker) return frames;
+  const auto& spec = m_striker->spec();
   const auto start = spec.puckStart();
   QVector<QPointF> path;
   for (const sim::SimState& state : rollout.frames) {
@@ -393,15 +436,18 @@ void LearningWorker::testTarget(double angleDeg, double distanceCm) {
     sim::Rollout rollout;
     if (report.choice.reachable) {
       report.parameters = snapshot->space->values(report.choice.index);
-      rollout = m_environment->rollout(report.parameters, report.target,
-                                       frameStride());
-      report.outcome = rollout.outcome;
+      if (m_striker) {
+        rollout = m_striker->rollout(report.parameters, report.target, frameStride());
+        report.outcome = rollout.outcome;
+      } else {
+        report.outcome = m_environment->execute(report.parameters, report.target);  // a robot shows its camera
+      }
       if (report.outcome.isSuccess()) {
         report.error = core::polarDistance(angleDeg, distanceCm, report.outcome.angle, report.outcome.distance);
       }
     } else {
       report.outcome = core::Outcome::failure("unreachable");
-      rollout.frames.push_back(m_environment->initialState(report.target));
+      if (m_striker) rollout.frames.push_back(m_striker->initialState(report.target));
     }
     emit testDone(report);
     if (m_geometry) emit framesReady(framesOf(rollout, report.target, report.describe(), m_speed == Speed::RealTime));
@@ -422,7 +468,7 @@ void LearningWorker::runTrial(qulonglong index) {
     }
     installRolloutObserver();
     core::Outcome outcome = m_environment->execute(m_learner->space().values(index));
-    m_environment->setRolloutObserver({});
+    if (m_striker) m_striker->setRolloutObserver({});
     outcome.extras[core::Session::kManualTrialExtra] = true;
     const core::TrialRecord record = m_learner->record(index, outcome);
     m_session->appendTrial(record);
@@ -452,8 +498,7 @@ void LearningWorker::showTrial(int trial) {
   const auto& trials = m_learner->trials();
   if (trial < 1 || trial > static_cast<int>(trials.size())) return;
   const core::TrialRecord& record = trials[static_cast<std::size_t>(trial - 1)];
-  const sim::Rollout rollout = m_environment->rollout(record.params, std::nullopt,
-                                                      frameStride());
+  const sim::Rollout rollout = m_striker->rollout(record.params, std::nullopt, frameStride());
   emit framesReady(framesOf(rollout, std::nullopt, captionOf(record), m_speed == Speed::RealTime));
 }
 

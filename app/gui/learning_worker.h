@@ -8,8 +8,13 @@
 // unknown, repeated on resume). Snapshots are produced only when asked for (requestSnapshot, latest wins), so a
 // 1000×1000 session is not copied after every trial; the same for arena frames in "fast" mode.
 //
-// Thread rule: requestSnapshot(), requestFrame() and abortTrial() may be called from any thread; every other
-// member runs on the worker's thread (call the slots queued).
+// The environment is whatever the session names (session_environment_factory.h). A MuJoCo scene also gives the
+// arena its rendered frames and click-to-test geometry; a robot gives its camera's frames (before and after each
+// swing) and a link status; the operator environment asks through the prompt set with setOperatorPrompt().
+//
+// Thread rule: requestSnapshot(), requestFrame(), abortTrial() and linkStatus() may be called from any thread;
+// setOperatorPrompt() before the worker's thread starts; every other member runs on the worker's thread (call the
+// slots queued).
 #pragma once
 
 #include "arena_frame.h"
@@ -29,6 +34,13 @@
 #include <mutex>
 #include <optional>
 #include <vector>
+
+namespace infosearch::hardware {
+class OperatorPrompt;
+class RobotEnvironment;
+class RobotLink;
+struct EncodedFrame;
+}  // namespace infosearch::hardware
 
 namespace infosearch::sim {
 class OffscreenRenderer;
@@ -67,8 +79,20 @@ public:
   void requestSnapshot();
   // Thread-safe. In fast mode, the next trial's last frame is rendered and sent (real-time mode sends every frame).
   void requestFrame();
-  // Thread-safe: cuts the trial in flight short (it is logged as unknown and repeated on resume).
+  // Thread-safe: cuts the trial in flight short (it is logged as unknown and repeated on resume). On a robot this
+  // is the emergency stop: the link sends estop at once, whatever the worker is doing.
   void abortTrial();
+
+  // The robot link of the open session, for a status display; nullopt when the session has no robot. Thread-safe
+  // (it answers while a swing is running).
+  struct LinkStatus {
+    QString text;  // e.g. "127.0.0.1:5555 connected (infosearch-robot-sim)"
+    bool connected = false;
+  };
+  std::optional<LinkStatus> linkStatus() const;
+
+  // How the operator environment asks its questions (the application's dialog). Call before the thread starts.
+  void setOperatorPrompt(std::shared_ptr<hardware::OperatorPrompt> prompt);
 
 public slots:
   void openSession(const QString& directory);
@@ -113,7 +137,9 @@ private:
   void publishPending();
   void publishIfNew();  // when the GUI has not yet been sent the latest trial
   void adopt(core::Session session, std::unique_ptr<core::Learner> learner,
-             std::unique_ptr<sim::StrikerEnvironment> environment);
+             std::unique_ptr<core::Environment> environment);
+  std::unique_ptr<core::Environment> makeEnvironment(const core::SessionConfig& config) const;
+  void showCameraFrame(const hardware::EncodedFrame& frame, bool afterSwing);
   sim::OffscreenRenderer& renderer();
   int frameStride() const;
   void installRolloutObserver();
@@ -124,7 +150,10 @@ private:
 
   std::optional<core::Session> m_session;
   std::unique_ptr<core::Learner> m_learner;
-  std::unique_ptr<sim::StrikerEnvironment> m_environment;
+  std::unique_ptr<core::Environment> m_environment;
+  sim::StrikerEnvironment* m_striker = nullptr;  // m_environment when it is a MuJoCo scene
+  hardware::RobotEnvironment* m_robot = nullptr;  // m_environment when it is a robot
+  std::shared_ptr<hardware::OperatorPrompt> m_operatorPrompt;
   std::unique_ptr<core::TrainingLoop> m_loop;
   std::unique_ptr<Observer> m_observer;
   std::unique_ptr<sim::OffscreenRenderer> m_renderer;
@@ -139,7 +168,9 @@ private:
   std::atomic<bool> m_frameWanted{false};
   std::mutex m_rolloutMutex;
   std::unique_ptr<sim::Rollout> m_lastRollout;  // the environment's last execute(), from its rollout observer
-  std::atomic<sim::StrikerEnvironment*> m_abortTarget{nullptr};
+  std::atomic<core::Environment*> m_abortTarget{nullptr};
+  mutable std::mutex m_linkMutex;
+  std::shared_ptr<hardware::RobotLink> m_link;  // the robot's, for linkStatus()
 };
 
 }  // namespace infosearch::app

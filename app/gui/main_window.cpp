@@ -1,7 +1,9 @@
 #include "main_window.h"
 
+#include "dialog_operator_prompt.h"
 #include "heatmap_panel.h"
 #include "new_session_dialog.h"
+#include "session_environment_names.h"
 
 #include "infosearch/core/test_set.h"
 #include "infosearch/sim/environment_catalog.h"
@@ -66,6 +68,9 @@ widgets::ArenaView::Frame toViewFrame(const ArenaFrame& frame) {
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle("Informed Search Studio");
   m_worker = new LearningWorker;
+  m_operatorPrompt = new DialogOperatorPrompt(this);
+  // Not owned by the worker: the window outlives it (shutdownWorker joins its thread).
+  m_worker->setOperatorPrompt(std::shared_ptr<hardware::OperatorPrompt>(m_operatorPrompt, [](auto*) {}));
   m_worker->moveToThread(&m_thread);
   connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
   connect(m_worker, &LearningWorker::sessionOpened, this, &MainWindow::onSessionOpened);
@@ -95,6 +100,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   m_scrubTimer.setSingleShot(true);
   m_scrubTimer.setInterval(30);
   connect(&m_scrubTimer, &QTimer::timeout, this, [this] { scrubTo(m_scrubber->value()); });
+  m_linkTimer.setInterval(500);
+  connect(&m_linkTimer, &QTimer::timeout, this, &MainWindow::updateLinkStatus);
 
   buildLayout();
   buildActions();
@@ -106,6 +113,9 @@ MainWindow::~MainWindow() { shutdownWorker(); }
 
 void MainWindow::shutdownWorker() {
   if (!m_thread.isRunning()) return;
+  m_linkTimer.stop();
+  // An operator's open question is withdrawn (the trial is logged as unknown), or the thread could not be joined.
+  m_operatorPrompt->shutdown();
   // Stop between trials: the trial in flight finishes and is logged; then the session closes (its lock released).
   QMetaObject::invokeMethod(m_worker, &LearningWorker::pause, Qt::QueuedConnection);
   QMetaObject::invokeMethod(m_worker, &LearningWorker::closeSession, Qt::QueuedConnection);
@@ -251,6 +261,10 @@ void MainWindow::buildLayout() {
 
   m_statusLabel = new QLabel(this);
   statusBar()->addPermanentWidget(m_statusLabel);
+  m_linkLabel = new QLabel(this);
+  m_linkLabel->setToolTip("The robot link: updated twice a second, also while a swing runs");
+  m_linkLabel->hide();
+  statusBar()->addPermanentWidget(m_linkLabel);
 }
 
 void MainWindow::buildActions() {
@@ -325,6 +339,29 @@ void MainWindow::buildActions() {
   m_testModeAction->setToolTip("Click on the arena to test the learned model on that target");
   m_testSetAction = bar->addAction("Run test set", this, queued("runTestSet"));
   m_testSetAction->setToolTip("Evaluate the current model on the whole test set (fills the θ×L error map)");
+  bar->addSeparator();
+  m_estopAction = bar->addAction("E-STOP", this, &MainWindow::emergencyStop);
+  m_estopAction->setShortcut(Qt::Key_Escape);
+  m_estopAction->setToolTip("Emergency stop (Esc): the robot stops at once; the trial in flight is logged as unknown");
+  if (auto* button = bar->widgetForAction(m_estopAction)) {
+    button->setObjectName("estop");
+    button->setStyleSheet("QToolButton#estop { background: #c62828; color: white; font-weight: bold; padding: 4px 10px; }");
+  }
+  m_estopAction->setVisible(false);
+}
+
+void MainWindow::emergencyStop() {
+  m_worker->abortTrial();  // thread-safe and immediate: a robot's link sends estop now, even mid-swing
+  QMetaObject::invokeMethod(m_worker, "stop", Qt::QueuedConnection);
+  statusBar()->showMessage("Emergency stop sent; the run is stopped. Start again when the robot is safe.", 15000);
+}
+
+void MainWindow::updateLinkStatus() {
+  const auto status = m_worker->linkStatus();
+  m_linkLabel->setVisible(status.has_value());
+  if (!status) return;
+  m_linkLabel->setText("robot link: " + status->text);
+  m_linkLabel->setStyleSheet(status->connected ? "color: #1b5e20" : "color: #b00020");
 }
 
 void MainWindow::setSpeed(LearningWorker::Speed speed) {
@@ -371,6 +408,14 @@ void MainWindow::onSessionOpened(const SessionInfo& info) {
   if (!m_evaluations.empty()) showTestErrorMap(m_evaluations.back());
   else m_testMap->clear();
   setWindowTitle(QString("%1 — Informed Search Studio").arg(info.directory));
+  const bool robot = isRobotEnvironmentName(info.config.environment);
+  m_estopAction->setVisible(robot);
+  if (info.config.environment == kRobotEnvironment) {
+    m_linkTimer.start();
+  } else {
+    m_linkTimer.stop();
+  }
+  updateLinkStatus();
   addRecent(info.directory);
   for (const QString& warning : info.warnings) statusBar()->showMessage(warning, 15000);
   updateStatus();

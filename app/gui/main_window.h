@@ -1,5 +1,7 @@
-// The application's main window: the arena (rendered scene, click-to-test), three parameter-space panels sharing
-// one slice, a trial scrubber, learning curves, the θ×L test-error map and the trial table. It owns the learning
+// The application's main window: the arena (rendered scene, click-to-test; a robot's camera), three parameter-space
+// panels sharing one slice, a trial scrubber, learning curves, the θ×L test-error map and the trial table. For a
+// robot session the status bar shows the link and the toolbar an E-stop; the operator environment asks through a
+// dialog (dialog_operator_prompt.h). It owns the learning
 // worker's thread and talks to the worker only through queued calls and signals (learning_worker.h); every view
 // draws immutable snapshots it is sent. GUI thread only.
 #pragma once
@@ -45,6 +47,7 @@ class TrialTableModel;
 
 namespace infosearch::app {
 
+class DialogOperatorPrompt;
 class HeatmapPanel;
 
 class MainWindow : public QMainWindow {
@@ -80,6 +83,9 @@ public:
   const std::optional<TestReport>& lastTest() const { return m_lastTest; }
   const std::shared_ptr<const ArenaGeometry>& geometry() const { return m_geometry; }
   const std::vector<core::EvaluationSummary>& evaluations() const { return m_evaluations; }
+  QAction* emergencyStopAction() const { return m_estopAction; }
+  QLabel* linkStatusLabel() const { return m_linkLabel; }
+  DialogOperatorPrompt* operatorPrompt() const { return m_operatorPrompt; }
   // Queues a test of the target under arena image pixel `pixel` (what a click in test mode does).
   void testAtPixel(QPointF pixel);
 
@@ -119,9 +125,12 @@ private:
   void compareRun();
   void exportWidget(QWidget* widget, const QString& name);
   void testTypedTarget();
+  void emergencyStop();
+  void updateLinkStatus();
 
   QThread m_thread;
   LearningWorker* m_worker = nullptr;  // lives in m_thread; deleted when the thread finishes
+  DialogOperatorPrompt* m_operatorPrompt = nullptr;  // a child; outlives the worker
   LearningWorker::State m_state = LearningWorker::State::NoSession;
 
   std::optional<SessionInfo> m_info;
@@ -138,6 +147,7 @@ private:
   std::optional<TestReport> m_lastTest;
   QTimer m_scrubTimer;  // debounces the scrubber
   QTimer m_listTimer;   // coalesces trial-table and outcome-chart updates
+  QTimer m_linkTimer;   // polls the robot link's status
 
   std::array<HeatmapPanel*, 3> m_panels{};
   widgets::SliceControls* m_sliceControls = nullptr;
@@ -158,6 +168,7 @@ private:
   QDoubleSpinBox* m_angleInput = nullptr;
   QDoubleSpinBox* m_distanceInput = nullptr;
   QLabel* m_statusLabel = nullptr;
+  QLabel* m_linkLabel = nullptr;
   QComboBox* m_speedCombo = nullptr;
   QSpinBox* m_budget = nullptr;
   QMenu* m_recentMenu = nullptr;
@@ -168,6 +179,7 @@ private:
   QAction* m_resetAction = nullptr;
   QAction* m_testModeAction = nullptr;
   QAction* m_testSetAction = nullptr;
+  QAction* m_estopAction = nullptr;
 };
 
 }  // namespace infosearch::app

@@ -1,7 +1,10 @@
 #include "new_session_dialog.h"
 
+#include "session_environment_names.h"
+
 #include "infosearch/core/preset.h"
 #include "infosearch/core/test_set.h"
+#include "infosearch/hardware/vision_config_file.h"
 #include "infosearch/sim/environment_catalog.h"
 #include "infosearch/widgets/learner_options_form.h"
 
@@ -32,7 +35,39 @@ NewSessionDialog::NewSessionDialog(QWidget* parent) : QDialog(parent) {
     m_environment->addItem(QString::fromStdString(entry.name), QString::fromStdString(entry.name));
     m_environment->setItemData(m_environment->count() - 1, QString::fromStdString(entry.description), Qt::ToolTipRole);
   }
+  m_environment->addItem("robot", QString(kRobotEnvironment));
+  m_environment->setItemData(m_environment->count() - 1,
+                             "A robot behind the robot protocol: the simulated bimanual robot (infosearch-robot-sim) or "
+                             "your own (docs/robot.md)",
+                             Qt::ToolTipRole);
+  m_environment->addItem("operator", QString(kOperatorEnvironment));
+  m_environment->setItemData(m_environment->count() - 1,
+                             "No link: you run each trial on your rig and enter its outcome in a dialog",
+                             Qt::ToolTipRole);
   form->addRow("Environment", m_environment);
+  m_host = new QLineEdit("127.0.0.1", this);
+  m_host->setToolTip("The robot bridge's host name or address");
+  form->addRow("Robot host", m_host);
+  m_port = new QSpinBox(this);
+  m_port->setRange(1, 65535);
+  m_port->setValue(5555);
+  m_port->setToolTip("The robot bridge's TCP port");
+  form->addRow("Robot port", m_port);
+  auto* calibrationBox = new QWidget(this);
+  auto* calibrationRow = new QHBoxLayout(calibrationBox);
+  calibrationRow->setContentsMargins(0, 0, 0, 0);
+  m_calibration = new QLineEdit(calibrationBox);
+  m_calibration->setPlaceholderText("the camera's calibration file (infosearch-cli calibrate)");
+  auto* browseCalibration = new QPushButton("…", calibrationBox);
+  calibrationRow->addWidget(m_calibration, 1);
+  calibrationRow->addWidget(browseCalibration);
+  form->addRow("Camera calibration", calibrationBox);
+  connect(browseCalibration, &QPushButton::clicked, this, [this] {
+    const QString chosen = QFileDialog::getOpenFileName(this, "Camera calibration", m_calibration->text(),
+                                                        "Calibration (*.json);;All files (*)");
+    if (!chosen.isEmpty()) m_calibration->setText(chosen);
+  });
+  m_fields = form;
   m_preset = new QComboBox(this);
   m_preset->addItem("(none: the fields below)", QString());
   for (const core::Preset& preset : core::presets()) {
@@ -80,7 +115,26 @@ NewSessionDialog::NewSessionDialog(QWidget* parent) : QDialog(parent) {
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
   layout->addWidget(buttons);
   connect(m_preset, &QComboBox::currentIndexChanged, this, &NewSessionDialog::applyPreset);
+  connect(m_environment, &QComboBox::currentIndexChanged, this, &NewSessionDialog::environmentChanged);
+  environmentChanged();
   resize(620, 760);
+}
+
+bool NewSessionDialog::robotChosen() const {
+  return m_environment->currentData().toString() == kRobotEnvironment;
+}
+
+void NewSessionDialog::environmentChanged() {
+  const bool robot = robotChosen();
+  for (QWidget* field : {static_cast<QWidget*>(m_host), static_cast<QWidget*>(m_port),
+                         m_calibration->parentWidget()}) {
+    m_fields->setRowVisible(field, robot);
+  }
+  // The robot's grid is its parameter space (docs/robot.md); the tests are the robot's.
+  const bool robotSpace = isRobotEnvironmentName(m_environment->currentData().toString().toStdString());
+  m_resolution->setEnabled(!robotSpace);
+  if (robotSpace) m_resolution->clear();
+  m_testSet->setCurrentText(robotSpace ? "robot-paper" : "sim-paper");
 }
 
 QString NewSessionDialog::directory() const { return m_directory->text().trimmed(); }
@@ -95,7 +149,7 @@ void NewSessionDialog::applyPreset() {
   preset.applyTo(config);
   m_form->setConfig(config);
   m_environment->setCurrentIndex(m_environment->findData(QString::fromStdString(preset.environment)));
-  m_resolution->setText(QString::number(preset.resolution));
+  if (!isRobotEnvironmentName(preset.environment)) m_resolution->setText(QString::number(preset.resolution));
 }
 
 std::optional<core::SessionConfig> NewSessionDialog::validated(QString* error) const {
@@ -108,6 +162,27 @@ std::optional<core::SessionConfig> NewSessionDialog::validated(QString* error) c
     return std::nullopt;
   }
   config.learner = *learner;
+  if (robotChosen()) {
+    config.environmentOptions["host"] = m_host->text().trimmed().toStdString();
+    config.environmentOptions["port"] = m_port->value();
+    const QString calibration = m_calibration->text().trimmed();
+    if (calibration.isEmpty()) {
+      *error = "Camera calibration: choose the robot camera's calibration file (made by infosearch-cli calibrate)";
+      return std::nullopt;
+    }
+    try {
+      (void)hardware::loadVisionConfig(calibration.toStdString());
+    } catch (const std::exception& e) {
+      *error = QString("Camera calibration: %1").arg(e.what());
+      return std::nullopt;
+    }
+    // Absolute, so the session finds it from wherever it is opened (as the CLI stores it).
+    config.environmentOptions[kCalibrationOption] = std::filesystem::absolute(calibration.toStdString()).string();
+    if (m_host->text().trimmed().isEmpty()) {
+      *error = "Robot host: enter the robot bridge's host name or address";
+      return std::nullopt;
+    }
+  }
   const QString resolution = m_resolution->text().trimmed();
   if (!resolution.isEmpty()) {
     nlohmann::json counts = nlohmann::json::array();

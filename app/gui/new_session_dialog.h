@@ -1,6 +1,8 @@
 // File ▸ New: environment, preset or hyperparameters (the learner options form, built from the one options
 // table), resolution, evaluation schedule, test set and the session directory. Validates everything before it
-// accepts, with a message naming the field. GUI thread only.
+// accepts, with a message naming the field. Besides the MuJoCo scenes it offers "robot" (host, port and the camera's
+// calibration file; docs/robot.md "Configuration") and "operator" (docs/robot-vision.md "Operator environment"),
+// which take the robot's parameter space and the robot test set. GUI thread only.
 #pragma once
 
 #include "infosearch/core/session_config.h"
@@ -8,6 +10,7 @@
 #include <QDialog>
 
 class QComboBox;
+class QFormLayout;
 class QLabel;
 class QLineEdit;
 class QSpinBox;
@@ -35,11 +38,17 @@ public:
   widgets::LearnerOptionsForm* optionsForm() const { return m_form; }
   QLineEdit* resolutionEdit() const { return m_resolution; }
   QLineEdit* directoryEdit() const { return m_directory; }
+  QLineEdit* hostEdit() const { return m_host; }
+  QSpinBox* portInput() const { return m_port; }
+  QLineEdit* calibrationEdit() const { return m_calibration; }
+  QComboBox* testSetCombo() const { return m_testSet; }
 
   void accept() override;
 
 private:
   void applyPreset();
+  void environmentChanged();
+  bool robotChosen() const;
 
   QComboBox* m_environment = nullptr;
   QComboBox* m_preset = nullptr;
@@ -47,6 +56,10 @@ private:
   QSpinBox* m_evalEvery = nullptr;
   QComboBox* m_testSet = nullptr;
   QLineEdit* m_directory = nullptr;
+  QLineEdit* m_host = nullptr;
+  QSpinBox* m_port = nullptr;
+  QLineEdit* m_calibration = nullptr;
+  QFormLayout* m_fields = nullptr;
   QLabel* m_error = nullptr;
   widgets::LearnerOptionsForm* m_form = nullptr;
   core::SessionConfig m_config;

@@ -63,6 +63,12 @@ void RobotEnvironment::abort() {
   m_link->emergencyStop();
 }
 
+EncodedFrame RobotEnvironment::capture(bool afterSwing) {
+  EncodedFrame frame = m_link->capture();
+  if (m_frameObserver) m_frameObserver(frame, afterSwing);
+  return frame;
+}
+
 Outcome RobotEnvironment::execute(std::span<const double> parameters, std::optional<core::Target> target) {
   (void)target;  // a robot has no scene to show it in
   if (parameters.size() != m_space.dimensions()) {
@@ -86,7 +92,7 @@ Outcome RobotEnvironment::execute(std::span<const double> parameters, std::optio
       return Outcome::failure(core::failure::kConstraint, std::move(extras));
     }
     step = "frame_before";
-    const cv::Mat before = decodeFrame(m_link->capture(), "before");
+    const cv::Mat before = decodeFrame(capture(false), "before");
     if (abortRequested()) return Outcome::unknown(core::unknown::kAborted, {{"step", step}});
     step = "execute";
     const SwingResult result = m_link->execute(swing);
@@ -94,7 +100,7 @@ Outcome RobotEnvironment::execute(std::span<const double> parameters, std::optio
     if (result.status == SwingResult::Status::Failure) return Outcome::failure(result.reason, std::move(extras));
     if (result.status == SwingResult::Status::Unknown) return Outcome::unknown(result.reason, std::move(extras));
     step = "frame_after";
-    const cv::Mat after = decodeFrame(m_link->capture(), "after");
+    const cv::Mat after = decodeFrame(capture(true), "after");
     const PuckObservation seen = m_observer->observe(before, after);
     switch (seen.kind) {
       case PuckObservation::Kind::Moved:

@@ -55,3 +55,15 @@ infosearch_add_qtest(app_test_cli_robot SOURCES test_cli_robot.cpp LIBS nlohmann
 target_compile_definitions(app_test_cli_robot PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>"
   INFOSEARCH_ROBOT_SIM="$<TARGET_FILE:infosearch-robot-sim>")
 add_dependencies(app_test_cli_robot infosearch-cli infosearch-robot-sim)
+
+# The robot's parts of the desktop application (new-session fields, link status, E-stop, the operator's dialog)
+# against infosearch-robot-sim, calibrated with infosearch-cli calibrate.
+target_compile_definitions(app_test_gui_robot PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>"
+  INFOSEARCH_ROBOT_SIM="$<TARGET_FILE:infosearch-robot-sim>")
+target_link_libraries(app_test_gui_robot PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(app_test_gui_robot infosearch-cli infosearch-robot-sim)
+
+# The learning worker on its own thread without the window, its thread-safe members called throughout (threaded:
+# the TSan stage runs it).
+infosearch_add_qtest(app_test_learning_worker GUI SOURCES test_learning_worker.cpp LIBS infosearch::studio
+  LABELS app TIMEOUT 600)

@@ -10,6 +10,7 @@
 #include "infosearch/hardware/robot_link.h"
 #include "infosearch/hardware/safety_guard.h"
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -37,7 +38,14 @@ public:
   // The same as abort(), by the name the GUI's e-stop button and the CLI's Ctrl-C use.
   void emergencyStop() { abort(); }
 
+  // Called on the thread running execute() with each camera frame a trial takes, before the swing and after it (the
+  // application shows them). Set it between trials, from that thread; an empty function removes it.
+  using FrameObserver = std::function<void(const EncodedFrame& frame, bool afterSwing)>;
+  void setFrameObserver(FrameObserver observer) { m_frameObserver = std::move(observer); }
+
   RobotLink& link() { return *m_link; }
+  // The link itself, for a status display that outlives a trial (describe() and connected() are thread-safe).
+  std::shared_ptr<RobotLink> sharedLink() const { return m_link; }
   const SafetyGuard& guard() const { return m_guard; }
 
 private:
@@ -46,6 +54,9 @@ private:
   SafetyGuard m_guard;
   core::ParameterSpace m_space;
   RobotEnvironmentOptions m_options;
+  FrameObserver m_frameObserver;
+
+  EncodedFrame capture(bool afterSwing);
 };
 
 }  // namespace infosearch::hardware

@@ -1,0 +1,279 @@
+// The robot's parts of the desktop application, headless, against the real simulated robot over loopback
+// (docs/robot.md, docs/robot-sim.md): File ▸ New makes a robot session from its host / port / calibration fields
+// and refuses bad ones by name; the status bar shows the link; the E-stop button reaches the bridge mid-swing (its
+// command log holds the estop) and the trial in flight is logged as unknown; the arena shows the robot's camera; the
+// operator's dialog records what is typed into it, trial by trial, and its Abort / the E-stop withdraw the question.
+#include "robot_bridge_support.h"
+
+#include "dialog_operator_prompt.h"
+#include "main_window.h"
+#include "new_session_dialog.h"
+#include "operator_dialog.h"
+
+#include "infosearch/widgets/arena_view.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QSpinBox>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <algorithm>
+#include <filesystem>
+
+using namespace infosearch;
+using app::LearningWorker;
+using app::MainWindow;
+using test::jsonLines;
+
+namespace {
+
+constexpr int kTimeout = 120000;
+
+// Lines of the bridge's command log that received a message of `type`.
+int received(const QString& log, const std::string& type) {
+  int n = 0;
+  for (const auto& line : jsonLines(log)) {
+    n += line.contains("received") && line["received"].value("type", "") == type;
+  }
+  return n;
+}
+
+// The config File ▸ New makes for a robot on `port`.
+core::SessionConfig robotConfig(int port, const QString& calibration, const QString& directory) {
+  app::NewSessionDialog dialog;
+  dialog.environmentCombo()->setCurrentIndex(dialog.environmentCombo()->findData("robot"));
+  dialog.portInput()->setValue(port);
+  dialog.calibrationEdit()->setText(calibration);
+  dialog.directoryEdit()->setText(directory);
+  QString error;
+  auto config = dialog.validated(&error);
+  if (!config) qFatal("the robot config was refused: %s", qPrintable(error));
+  config->learner.seed = 1;
+  config->learner.stopping.maxTrials = 20;
+  config->evalSchedule = core::EvalSchedule::every(0);
+  return *config;
+}
+
+void invoke(MainWindow& window, const char* slot) {
+  QMetaObject::invokeMethod(window.worker(), slot, Qt::QueuedConnection);
+}
+
+}  // namespace
+
+class TestGuiRobot : public QObject {
+  Q_OBJECT
+private slots:
+  void initTestCase() {
+    QVERIFY(m_dir.isValid());
+    QString error;
+    m_calibration = test::makeRobotCalibration(m_dir.path(), &error);
+    QVERIFY2(!m_calibration.isEmpty(), qPrintable(error));
+  }
+
+  void newSessionDialogMakesARobotConfig() {
+    app::NewSessionDialog dialog;
+    dialog.show();
+    auto* environment = dialog.environmentCombo();
+    environment->setCurrentIndex(environment->findData("robot"));
+    QVERIFY(dialog.hostEdit()->isVisible());
+    QVERIFY(dialog.calibrationEdit()->isVisible());
+    QVERIFY(!dialog.resolutionEdit()->isEnabled());
+    QCOMPARE(dialog.testSetCombo()->currentText(), QString("robot-paper"));
+    dialog.directoryEdit()->setText(m_dir.filePath("dialog-session"));
+
+    QString error;
+    QVERIFY(!dialog.validated(&error));
+    QCOMPARE(error, QString("Camera calibration: choose the robot camera's calibration file (made by "
+                            "infosearch-cli calibrate)"));
+    const QString notJson = m_dir.filePath("not-a-calibration.json");
+    QFile bad(notJson);
+    QVERIFY(bad.open(QIODevice::WriteOnly));
+    bad.write("{\"homography\": 3");
+    bad.close();
+    dialog.calibrationEdit()->setText(notJson);
+    QVERIFY(!dialog.validated(&error));
+    QVERIFY2(error.startsWith("Camera calibration: ") && error.contains(notJson), qPrintable(error));
+    dialog.hostEdit()->setText("  ");
+    dialog.calibrationEdit()->setText(m_calibration);
+    QVERIFY(!dialog.validated(&error));
+    QCOMPARE(error, QString("Robot host: enter the robot bridge's host name or address"));
+
+    dialog.hostEdit()->setText("robot.lab");
+    dialog.portInput()->setValue(6001);
+    const auto config = dialog.validated(&error);
+    QVERIFY2(config, qPrintable(error));
+    QCOMPARE(config->environment, std::string("robot"));
+    QCOMPARE(config->environmentOptions["host"].get<std::string>(), std::string("robot.lab"));
+    QCOMPARE(config->environmentOptions["port"].get<int>(), 6001);
+    QCOMPARE(config->environmentOptions["calibration"].get<std::string>(),
+             std::filesystem::absolute(m_calibration.toStdString()).string());
+    QVERIFY(!config->environmentOptions.contains("resolution"));
+    QCOMPARE(config->testSet, std::string("robot-paper"));
+
+    // Back to a simulation: the robot's fields go, the simulation's test set comes back.
+    environment->setCurrentIndex(environment->findData("reacher2"));
+    QVERIFY(!dialog.hostEdit()->isVisible());
+    QVERIFY(dialog.resolutionEdit()->isEnabled());
+    QCOMPARE(dialog.testSetCombo()->currentText(), QString("sim-paper"));
+    QVERIFY(!dialog.validated(&error)->environmentOptions.contains("port"));
+  }
+
+  void linkStatusCameraAndEmergencyStop() {
+    // Every reply but pongs comes 1.5 s late: the swing is still "running" when the E-stop is pressed.
+    const QString log = m_dir.filePath("estop-bridge.jsonl");
+    test::RobotBridge bridge(log, {"--delay-ms", "1500"});
+    QVERIFY(bridge.port() > 0);
+    const QString directory = m_dir.filePath("estop");
+    MainWindow window;
+    window.resize(1400, 900);
+    window.show();
+    QSignalSpy shown(&window, &MainWindow::sessionShown);
+    window.createSession(directory, robotConfig(bridge.port(), m_calibration, directory));
+    QVERIFY(shown.wait(kTimeout));
+    QVERIFY(window.emergencyStopAction()->isVisible());
+    QTRY_VERIFY_WITH_TIMEOUT(window.linkStatusLabel()->isVisible(), 5000);
+    QVERIFY2(window.linkStatusLabel()->text().contains(QString("127.0.0.1:%1 not connected").arg(bridge.port())),
+             qPrintable(window.linkStatusLabel()->text()));
+
+    invoke(window, "start");
+    QTRY_VERIFY_WITH_TIMEOUT(received(log, "execute") == 1, kTimeout);
+    // The label follows while the worker's thread waits for the swing.
+    QTRY_VERIFY_WITH_TIMEOUT(window.linkStatusLabel()->text().contains(
+                                 QString("127.0.0.1:%1 connected (infosearch-robot-sim)").arg(bridge.port())),
+                             5000);
+    // The camera's frame before the swing is on the arena.
+    QTRY_VERIFY_WITH_TIMEOUT(!window.arena()->image().isNull(), 5000);
+    QCOMPARE(window.arena()->image().size(), QSize(1280, 960));
+    window.emergencyStopAction()->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(received(log, "estop") >= 1, 10000);
+    QTRY_COMPARE_WITH_TIMEOUT(window.workerState(), LearningWorker::State::Idle, kTimeout);
+    // The estop came after the execute, and the run stopped: no further swing was sent.
+    int executeLine = -1, estopLine = -1, k = 0;
+    for (const auto& line : jsonLines(log)) {
+      const std::string type = line.contains("received") ? line["received"].value("type", "") : "";
+      if (type == "execute" && executeLine < 0) executeLine = k;
+      if (type == "estop" && estopLine < 0) estopLine = k;
+      ++k;
+    }
+    QVERIFY2(executeLine >= 0 && estopLine > executeLine, "the estop did not follow the swing");
+    QTest::qWait(2000);
+    QCOMPARE(received(log, "execute"), 1);
+    const auto trials = jsonLines(directory + "/trials.jsonl");
+    QCOMPARE(trials.size(), qsizetype{1});
+    QCOMPARE(trials[0]["status"].get<std::string>(), std::string("unknown"));
+    QCOMPARE(trials[0]["reason"].get<std::string>(), std::string("aborted"));
+  }
+
+  void operatorDialogRecordsWhatIsTyped() {
+    const QString directory = m_dir.filePath("operator");
+    MainWindow window;
+    window.show();
+    QSignalSpy shown(&window, &MainWindow::sessionShown);
+    app::NewSessionDialog dialog;
+    dialog.environmentCombo()->setCurrentIndex(dialog.environmentCombo()->findData("operator"));
+    QVERIFY(!dialog.hostEdit()->isVisibleTo(&dialog));
+    dialog.directoryEdit()->setText(directory);
+    QString error;
+    auto config = dialog.validated(&error);
+    QVERIFY2(config, qPrintable(error));
+    config->learner.seed = 2;
+    config->evalSchedule = core::EvalSchedule::every(0);
+    window.createSession(directory, *config);
+    QVERIFY(shown.wait(kTimeout));
+    QVERIFY(window.emergencyStopAction()->isVisible());
+    QVERIFY(!window.linkStatusLabel()->isVisible());  // no link to show
+    app::DialogOperatorPrompt* prompt = window.operatorPrompt();
+    QSignalSpy opened(prompt, &app::DialogOperatorPrompt::dialogOpened);
+
+    // Each answer as the operator enters it, and what the log must then hold.
+    struct Step {
+      const char* kind;
+      double angle, distance;
+      const char* reason;
+      const char* status;
+      const char* input;
+    };
+    const Step steps[] = {{"success", 12.5, 80.0, "", "success", "s 12.5 80"},
+                          {"failure", 0, 0, "fuse", "fuse", "f fuse"},
+                          {"repeat", 0, 0, "", "unknown", "r"},
+                          {"abort", 0, 0, "", "unknown", "abort (dialog)"},
+                          {"estop", 0, 0, "", "unknown", "abort (stopped)"}};
+    int logged = 0;
+    for (const Step& step : steps) {
+      invoke(window, "step");
+      QVERIFY(opened.wait(kTimeout));
+      app::OperatorDialog* asked = prompt->dialog();
+      QVERIFY(asked != nullptr && asked->isVisible());
+      const QString kind = step.kind;
+      if (kind == "success") {
+        asked->successButton()->setChecked(true);
+        asked->angleInput()->setValue(step.angle);
+        asked->distanceInput()->setValue(step.distance);
+        QTest::mouseClick(asked->recordButton(), Qt::LeftButton);
+      } else if (kind == "failure") {
+        asked->failureButton()->setChecked(true);
+        QVERIFY(!asked->angleInput()->isEnabled());
+        asked->reasonInput()->setCurrentText(step.reason);
+        QTest::mouseClick(asked->recordButton(), Qt::LeftButton);
+      } else if (kind == "repeat") {
+        asked->repeatButton()->setChecked(true);
+        QTest::mouseClick(asked->recordButton(), Qt::LeftButton);
+      } else if (kind == "abort") {
+        QTest::mouseClick(asked->abortButton(), Qt::LeftButton);
+      } else {
+        window.emergencyStopAction()->trigger();
+      }
+      ++logged;
+      QTRY_COMPARE_WITH_TIMEOUT(jsonLines(directory + "/trials.jsonl").size(), qsizetype{logged}, kTimeout);
+      QTRY_VERIFY_WITH_TIMEOUT(prompt->dialog() == nullptr, 5000);
+      const auto trial = jsonLines(directory + "/trials.jsonl").back();
+      QCOMPARE(trial["status"].get<std::string>(), std::string(step.status));
+      QCOMPARE(trial["extras"]["operator_input"].get<std::string>(), std::string(step.input));
+      if (kind == "success") {
+        QCOMPARE(trial["angle"].get<double>(), step.angle);
+        QCOMPARE(trial["distance"].get<double>(), step.distance);
+      }
+      if (kind == "repeat") QCOMPARE(trial["reason"].get<std::string>(), std::string("repeat"));
+      if (kind == "abort" || kind == "estop") QCOMPARE(trial["reason"].get<std::string>(), std::string("aborted"));
+      QTRY_VERIFY_WITH_TIMEOUT(window.workerState() != LearningWorker::State::Running, kTimeout);
+    }
+    // The dialog shows the parameters that are then logged with the answer.
+    invoke(window, "step");
+    QVERIFY(opened.wait(kTimeout));
+    QStringList shownTexts;
+    for (const QLabel* label : prompt->dialog()->findChildren<QLabel*>()) shownTexts << label->text();
+    prompt->dialog()->failureButton()->setChecked(true);
+    QTest::mouseClick(prompt->dialog()->recordButton(), Qt::LeftButton);
+    ++logged;
+    QTRY_COMPARE_WITH_TIMEOUT(jsonLines(directory + "/trials.jsonl").size(), qsizetype{logged}, kTimeout);
+    const auto params = jsonLines(directory + "/trials.jsonl").back()["params"].get<std::vector<double>>();
+    QCOMPARE(params.size(), std::size_t{6});
+    for (double value : params) {
+      const QString text = QString::number(value, 'f', 4) + " ";
+      QVERIFY2(std::any_of(shownTexts.begin(), shownTexts.end(), [&](const QString& t) { return t.startsWith(text); }),
+               qPrintable(text + "is not shown: " + shownTexts.join(" | ")));
+    }
+    // Closing the window with a question open withdraws it (logged as unknown); the worker's thread is joined.
+    QTRY_VERIFY_WITH_TIMEOUT(window.workerState() != LearningWorker::State::Running, kTimeout);
+    invoke(window, "step");
+    QVERIFY(opened.wait(kTimeout));
+    window.close();
+    const auto last = jsonLines(directory + "/trials.jsonl");
+    QCOMPARE(last.size(), qsizetype{logged + 1});
+    QCOMPARE(last.back()["reason"].get<std::string>(), std::string("aborted"));
+    QCOMPARE(last.back()["extras"]["operator_input"].get<std::string>(), std::string("abort (the window closed)"));
+  }
+
+private:
+  QTemporaryDir m_dir;
+  QString m_calibration;
+};
+
+QTEST_MAIN(TestGuiRobot)
+#include "test_gui_robot.moc"
