@@ -1,10 +1,12 @@
 #include "learning_worker.h"
 
+#include "camera_arena_geometry.h"
 #include "session_environment_factory.h"
 
 #include "infosearch/core/test_set.h"
 #include "infosearch/core/transfer.h"
 #include "infosearch/hardware/robot_environment.h"
+#include "infosearch/hardware/vision_config_file.h"
 #include "infosearch/sim/environment_factory.h"
 #include "infosearch/sim/offscreen_renderer.h"
 #include "infosearch/sim/rollout.h"
@@ -98,7 +100,16 @@ void LearningWorker::showCameraFrame(const hardware::EncodedFrame& frame, bool a
                                  static_cast<int>(frame.bytes.size()));
   if (shown.image.isNull()) return;  // the environment reports the bad frame with the trial
   const std::size_t trial = m_learner ? m_learner->trials().size() + 1 : 0;
-  shown.caption = QString("robot camera · trial %1 · %2").arg(trial).arg(afterSwing ? "after the swing" : "before the swing");
+  const QString when = afterSwing ? "after the swing" : "before the swing";
+  if (m_cameraTarget) {
+    if (m_geometry) shown.target = m_geometry->pixelOf(*m_cameraTarget);
+    shown.caption = QString("robot camera · test θ %1°, L %2 cm · %3")
+                        .arg(m_cameraTarget->angle, 0, 'f', 1)
+                        .arg(m_cameraTarget->distance, 0, 'f', 1)
+                        .arg(when);
+  } else {
+    shown.caption = QString("robot camera · trial %1 · %2").arg(trial).arg(when);
+  }
   emit framesReady({shown});
 }
 
@@ -124,9 +135,17 @@ void LearningWorker::adopt(core::Session session, std::unique_ptr<core::Learner>
   m_abortTarget.store(m_environment.get());
   m_loop = std::make_unique<core::TrainingLoop>(*m_session, *m_learner, *m_environment);
   m_geometry.reset();
+  m_scene.reset();
   if (m_striker && m_striker->spec().topCamera() >= 0) {
-    m_geometry = std::make_shared<const ArenaGeometry>(m_striker->tableMapping(kArenaWidth, kArenaHeight),
-                                                      m_striker->spec());
+    m_scene = std::make_shared<const SceneArenaGeometry>(m_striker->tableMapping(kArenaWidth, kArenaHeight),
+                                                        m_striker->spec());
+    m_geometry = m_scene;
+  }
+  if (m_robot) {
+    // The file was read when the environment was made; a click on the camera image maps through it.
+    const auto& calibration = m_session->config().environmentOptions.at(kCalibrationOption);
+    m_geometry = std::make_shared<const CameraArenaGeometry>(
+        hardware::loadVisionConfig(calibration.get<std::string>()).calibration);
   }
   if (m_robot) {
     m_robot->setFrameObserver(
@@ -144,7 +163,7 @@ void LearningWorker::adopt(core::Session session, std::unique_ptr<core::Learner>
   emit sessionOpened(info);
   publishSnapshot();
   // The arena shows the scene at rest until a trial runs.
-  if (m_geometry) {
+  if (m_scene) {
     sim::Rollout still;
     still.frames.push_back(m_striker->initialState());
     emit framesReady(framesOf(still, std::nullopt, QString("%1 · %2 trials logged")
@@ -288,7 +307,7 @@ void LearningWorker::afterTrial(const core::TrainingResult& result) {
       rollout = std::move(m_lastRollout);
     }
     const bool animate = m_speed == Speed::RealTime;
-    if (rollout && m_geometry && (animate || m_frameWanted.exchange(false))) {
+    if (rollout && m_scene && (animate || m_frameWanted.exchange(false))) {
       QVector<ArenaFrame> frames = framesOf(*rollout, std::nullopt, captionOf(m_learner->trials().back()), animate);
       for (const auto& frame : frames) animationMs += frame.intervalMs;
       emit framesReady(frames);
@@ -364,17 +383,17 @@ sim::OffscreenRenderer& LearningWorker::renderer() {
 QVector<ArenaFrame> LearningWorker::framesOf(const sim::Rollout& rollout, std::optional<core::Target> target,
                                              QString caption, bool animate) {
   QVector<ArenaFrame> frames;
-  if (rollout.frames.empty() || !m_geometry || !m_striker) return frames;
+  if (rollout.frames.empty() || !m_scene || !m_striker) return frames;
   const auto& spec = m_striker->spec();
   const auto start = spec.puckStart();
   QVector<QPointF> path;
   for (const sim::SimState& state : rollout.frames) {
     const double x = start[0] + state.qpos.at(spec.puckXQpos());
     const double y = start[1] + state.qpos.at(spec.puckYQpos());
-    if (auto pixel = m_geometry->pixelOfWorld(x, y)) path.push_back(*pixel);
+    if (auto pixel = m_scene->pixelOfWorld(x, y)) path.push_back(*pixel);
   }
   std::optional<QPointF> targetPixel;
-  if (target) targetPixel = m_geometry->pixelOf(*target);
+  if (target) targetPixel = m_scene->pixelOf(*target);
   const int interval = static_cast<int>(rollout.controlInterval * rollout.frameStride * 1000.0 + 0.5);
   const std::size_t first = animate ? 0 : rollout.frames.size() - 1;
   for (std::size_t k = first; k < rollout.frames.size(); ++k) {
@@ -440,7 +459,9 @@ void LearningWorker::testTarget(double angleDeg, double distanceCm) {
         rollout = m_striker->rollout(report.parameters, report.target, frameStride());
         report.outcome = rollout.outcome;
       } else {
-        report.outcome = m_environment->execute(report.parameters, report.target);  // a robot shows its camera
+        m_cameraTarget = report.target;  // a robot shows its camera's frames with the target marked
+        report.outcome = m_environment->execute(report.parameters, report.target);
+        m_cameraTarget.reset();
       }
       if (report.outcome.isSuccess()) {
         report.error = core::polarDistance(angleDeg, distanceCm, report.outcome.angle, report.outcome.distance);
@@ -450,8 +471,9 @@ void LearningWorker::testTarget(double angleDeg, double distanceCm) {
       if (m_striker) rollout.frames.push_back(m_striker->initialState(report.target));
     }
     emit testDone(report);
-    if (m_geometry) emit framesReady(framesOf(rollout, report.target, report.describe(), m_speed == Speed::RealTime));
+    if (m_scene) emit framesReady(framesOf(rollout, report.target, report.describe(), m_speed == Speed::RealTime));
   } catch (const std::exception& error) {
+    m_cameraTarget.reset();
     emit failed(QString("test target: %1").arg(error.what()));
   }
 }
@@ -494,7 +516,7 @@ void LearningWorker::scrubTo(int trial) {
 }
 
 void LearningWorker::showTrial(int trial) {
-  if (!requireSession() || !m_geometry) return;
+  if (!requireSession() || !m_scene) return;
   const auto& trials = m_learner->trials();
   if (trial < 1 || trial > static_cast<int>(trials.size())) return;
   const core::TrialRecord& record = trials[static_cast<std::size_t>(trial - 1)];

@@ -19,6 +19,7 @@
 
 #include "arena_frame.h"
 #include "arena_geometry.h"
+#include "scene_arena_geometry.h"
 #include "test_report.h"
 
 #include "infosearch/core/evaluation.h"
@@ -56,7 +57,7 @@ struct SessionInfo {
   core::SessionConfig config;
   std::vector<core::EvaluationSummary> evaluations;  // as logged
   std::size_t loggedTrials = 0;
-  std::shared_ptr<const ArenaGeometry> geometry;      // null when the scene has no top camera
+  std::shared_ptr<const ArenaGeometry> geometry;      // null when neither a top camera nor a calibrated camera
   QStringList warnings;                               // e.g. a torn last line skipped
 };
 
@@ -157,7 +158,9 @@ private:
   std::unique_ptr<core::TrainingLoop> m_loop;
   std::unique_ptr<Observer> m_observer;
   std::unique_ptr<sim::OffscreenRenderer> m_renderer;
-  std::shared_ptr<const ArenaGeometry> m_geometry;
+  std::shared_ptr<const ArenaGeometry> m_geometry;        // the arena's: m_scene, or a robot camera's
+  std::shared_ptr<const SceneArenaGeometry> m_scene;      // a MuJoCo scene's top camera
+  std::optional<core::Target> m_cameraTarget;             // shown on the robot camera's frames during a test
   core::StopToken m_stop;
   bool m_running = false;
   Speed m_speed = Speed::Fast;

@@ -136,7 +136,8 @@ void MainWindow::buildLayout() {
   auto* leftLayout = new QVBoxLayout(left);
   m_arena = new widgets::ArenaView(left);
   m_arena->setMinimumSize(320, 240);
-  m_arena->setToolTip("The scene, rendered offscreen. In test mode, click where the puck should go.");
+  m_arena->setToolTip("The scene, rendered offscreen, or the robot's camera. In test mode, click where the puck "
+                      "should go.");
   leftLayout->addWidget(m_arena, 1);
   auto* testBox = new QGroupBox("Test a target", left);
   auto* testLayout = new QHBoxLayout(testBox);
@@ -477,7 +478,7 @@ void MainWindow::refreshPanels() {
 
 bool MainWindow::settled() const {
   if (!m_displayed || m_scrubPending >= 0) return false;
-  if (m_geometry && m_arena->image().isNull()) return false;
+  if (m_geometry && m_geometry->rendered() && m_arena->image().isNull()) return false;
   for (const HeatmapPanel* panel : m_panels) {
     if (panel->busy() || panel->shownSnapshot() != m_displayed || !(panel->shownSpec() == m_spec)) return false;
   }

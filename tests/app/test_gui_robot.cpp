@@ -10,6 +10,7 @@
 #include "new_session_dialog.h"
 #include "operator_dialog.h"
 
+#include "infosearch/hardware/vision_config_file.h"
 #include "infosearch/widgets/arena_view.h"
 
 #include <QAction>
@@ -24,6 +25,7 @@
 #include <QtTest>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 using namespace infosearch;
@@ -168,6 +170,56 @@ private slots:
     QCOMPARE(trials.size(), qsizetype{1});
     QCOMPARE(trials[0]["status"].get<std::string>(), std::string("unknown"));
     QCOMPARE(trials[0]["reason"].get<std::string>(), std::string("aborted"));
+  }
+
+  // A click on the camera image tests the floor point under it: a floor marker's pixel (the simulator's own camera
+  // model) is the target at that marker's floor position, and the robot swings for it.
+  void clickOnTheCameraTestsThatTarget() {
+    QProcess markers;
+    markers.start(INFOSEARCH_ROBOT_SIM, {"--markers", "0"});
+    QVERIFY(markers.waitForFinished(60000));
+    const auto model = nlohmann::json::parse(markers.readAllStandardOutput().toStdString());
+    const hardware::VisionConfig vision = hardware::loadVisionConfig(m_calibration.toStdString());
+    const auto& marker = model["points"][7];
+    const QPointF pixel(marker["pixel"][0].get<double>(), marker["pixel"][1].get<double>());
+    const core::Target expected =
+        vision.calibration.toPolar({marker["floor"][0].get<double>(), marker["floor"][1].get<double>()});
+
+    const QString log = m_dir.filePath("click-bridge.jsonl");
+    test::RobotBridge bridge(log);
+    const QString directory = m_dir.filePath("click");
+    MainWindow window;
+    window.show();
+    QSignalSpy shown(&window, &MainWindow::sessionShown);
+    core::SessionConfig config = robotConfig(bridge.port(), m_calibration, directory);
+    config.learner.stopping.maxTrials = 12;  // some successes for the models to invert
+    window.createSession(directory, config);
+    QVERIFY(shown.wait(kTimeout));
+    invoke(window, "start");
+    QTRY_COMPARE_WITH_TIMEOUT(window.workerState(), LearningWorker::State::Finished, kTimeout);
+    QVERIFY(window.liveSnapshot()->successes > 0);
+    QVERIFY(window.geometry() != nullptr && !window.geometry()->rendered());
+    QVERIFY(!window.geometry()->targetAt(QPointF(640, -2000)));  // above the horizon: no floor there
+    const auto back = window.geometry()->pixelOf(expected);
+    QVERIFY(back && std::hypot(back->x() - pixel.x(), back->y() - pixel.y()) < 0.5);
+
+    QSignalSpy tested(&window, &MainWindow::testShown);
+    window.testAtPixel(pixel);
+    QVERIFY(tested.wait(kTimeout));
+    const auto& report = *window.lastTest();
+    QVERIFY2(std::abs(report.target.angle - expected.angle) < 0.05 &&
+                 std::abs(report.target.distance - expected.distance) < 0.05,
+             qPrintable(QString("tested θ %1, L %2; the marker is at θ %3, L %4")
+                            .arg(report.target.angle).arg(report.target.distance)
+                            .arg(expected.angle).arg(expected.distance)));
+    // The models inverted to a grid point; the robot swung for it (one execute more than the training's) and the
+    // arena shows the camera with the target marked.
+    QVERIFY(report.choice.reachable);
+    const int trained = static_cast<int>(window.liveSnapshot()->trials.size());
+    QTRY_COMPARE_WITH_TIMEOUT(received(log, "execute"), trained + 1, 10000);
+    QVERIFY(report.outcome.isSuccess() || report.outcome.isFailure());
+    QTRY_VERIFY_WITH_TIMEOUT(window.arena()->currentFrame().caption.contains("test θ"), 10000);
+    QVERIFY(window.arena()->currentFrame().target.has_value());
   }
 
   void operatorDialogRecordsWhatIsTyped() {
