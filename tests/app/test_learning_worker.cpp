@@ -1,7 +1,8 @@
-// The learning worker on its own thread without the window: while it trains, the main thread keeps calling its thread-safe members (requestSnapshot, requestFrame, linkStatus) and
-// hears it only through queued signals. The run must equal the same config trained in one go by core's
-// TrainingLoop, trial for trial; an abort from the main thread stops it with a log that replays, and a second worker
-// resumes it to the same trials as an uninterrupted run.
+// The learning worker on its own thread without the window: while it trains, the main thread keeps calling its
+// thread-safe members (requestSnapshot, requestFrame, linkStatus) and hears it only through queued signals. The run
+// must equal the same config trained in one go by core's TrainingLoop, trial for trial; an abort from the main
+// thread stops it with a log that replays, and a second worker resumes it to the same trials as an uninterrupted
+// run.
 #include "gui_test_support.h"
 #include "learning_worker.h"
 
