@@ -146,8 +146,6 @@ void LearningWorker::adopt(core::Session session, std::unique_ptr<core::Learner>
     const auto& calibration = m_session->config().environmentOptions.at(kCalibrationOption);
     m_geometry = std::make_shared<const CameraArenaGeometry>(
         hardware::loadVisionConfig(calibration.get<std::string>()).calibration);
-  }
-  if (m_robot) {
     m_robot->setFrameObserver(
         [this](const hardware::EncodedFrame& frame, bool afterSwing) { showCameraFrame(frame, afterSwing); });
     const std::lock_guard lock(m_linkMutex);

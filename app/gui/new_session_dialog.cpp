@@ -163,6 +163,10 @@ std::optional<core::SessionConfig> NewSessionDialog::validated(QString* error) c
   }
   config.learner = *learner;
   if (robotChosen()) {
+    if (m_host->text().trimmed().isEmpty()) {
+      *error = "Robot host: enter the robot bridge's host name or address";
+      return std::nullopt;
+    }
     config.environmentOptions["host"] = m_host->text().trimmed().toStdString();
     config.environmentOptions["port"] = m_port->value();
     const QString calibration = m_calibration->text().trimmed();
@@ -178,10 +182,6 @@ std::optional<core::SessionConfig> NewSessionDialog::validated(QString* error) c
     }
     // Absolute, so the session finds it from wherever it is opened (as the CLI stores it).
     config.environmentOptions[kCalibrationOption] = std::filesystem::absolute(calibration.toStdString()).string();
-    if (m_host->text().trimmed().isEmpty()) {
-      *error = "Robot host: enter the robot bridge's host name or address";
-      return std::nullopt;
-    }
   }
   const QString resolution = m_resolution->text().trimmed();
   if (!resolution.isEmpty()) {
