@@ -3,7 +3,8 @@
 // every tracked outcome lies within 2 cm of the bridge's ground truth (its debug field, which the learner never
 // reads); the robot test set runs and reports; a constraint-violating swing never reaches the bridge; a bridge
 // that drops the link, answers late, sends garbage or dies mid-run costs only unknown trials, which are repeated,
-// and leaves a session that resumes with nothing recorded twice.
+// and leaves a session that resumes with nothing recorded twice; Ctrl-C (SIGINT) to the CLI reaches the bridge as
+// an e-stop and leaves the interrupted trial unknown (aborted), to be repeated on resume.
 #include "cli_test_support.h"
 
 #include <nlohmann/json.hpp>
@@ -12,7 +13,10 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <QElapsedTimer>
+
 #include <cmath>
+#include <csignal>
 #include <memory>
 #include <set>
 
@@ -70,6 +74,32 @@ bool noCountedRepeats(const QList<nlohmann::json>& trials) {
     if (!seen.insert(t["index"].get<int>()).second) return false;
   }
   return true;
+}
+
+// Position of the first command-log line whose received message has this type, or -1.
+int firstReceived(const QList<nlohmann::json>& log, const std::string& type, int from = 0) {
+  for (int i = from; i < log.size(); ++i) {
+    if (log[i].contains("received") && log[i]["received"].value("type", "") == type) return i;
+  }
+  return -1;
+}
+
+// The session's config.json with `edit` applied to its environment_options (the way a lab changes a session's link
+// timeouts or the bridge's port before `resume`: docs/robot.md "Configuration").
+template <class Edit>
+bool editEnvironmentOptions(const QString& session, Edit edit) {
+  const QString path = session + "/config.json";
+  auto config = nlohmann::json::parse(infosearch::test::readAll(path).toStdString());
+  edit(config["environment_options"]);
+  QFile file(path);
+  if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate)) return false;
+  file.write(QByteArray::fromStdString(config.dump(2) + "\n"));
+  return true;
+}
+
+int sessionPort(const QString& session) {
+  return nlohmann::json::parse(infosearch::test::readAll(session + "/config.json").toStdString())
+      ["environment_options"]["port"];
 }
 
 }  // namespace
@@ -192,6 +222,141 @@ private slots:
     const auto resumed = jsonLines(session + "/trials.jsonl");
     QCOMPARE(counted(resumed), std::size_t{8});
     for (int i = 0; i < afterLoss.size(); ++i) QCOMPARE(resumed[i], afterLoss[i]);
+    QVERIFY(noCountedRepeats(resumed));
+  }
+
+  // Ctrl-C during a swing (docs/robot.md "E-stop"): the CLI's signal handler only wakes the interrupt guard's
+  // watcher thread, which aborts the environment; the link sends estop at once. The bridge answers every request
+  // 1.2 s late (within the handshake's 2 s), so the signal lands while the trial waits on the robot.
+  void ctrlCReachesTheRobotAsAnEStop() {
+    const QString session = m_dir.filePath("interrupted");
+    const QString log = m_dir.filePath("interrupt1.jsonl");
+    auto slow = std::make_unique<Bridge>(log, QStringList{"--delay-ms", "1200"});
+    QVERIFY(slow->port() > 0);
+    QProcess train;
+    train.setProgram(INFOSEARCH_CLI);
+    train.setArguments(trainArgs(session, slow->port(), m_calibration, "random", 6));
+    train.start();
+    QVERIFY(train.waitForStarted(30000));
+    // Poll the bridge's command log for the first execute (at most 5 minutes on a loaded machine).
+    QElapsedTimer waited;
+    waited.start();
+    int execute = -1;
+    while (execute < 0 && waited.elapsed() < 300000 && train.state() == QProcess::Running) {
+      train.waitForFinished(50);
+      execute = firstReceived(jsonLines(log), "execute");
+    }
+    QVERIFY2(execute >= 0, qPrintable("no execute reached the bridge: " + train.readAllStandardError()));
+    QCOMPARE(train.state(), QProcess::Running);
+    QCOMPARE(::kill(static_cast<pid_t>(train.processId()), SIGINT), 0);
+    QVERIFY(train.waitForFinished(120000));
+    const QString err = QString::fromUtf8(train.readAllStandardError());
+    QCOMPARE(train.exitStatus(), QProcess::NormalExit);  // handled, not killed by the signal
+    QCOMPARE(train.exitCode(), 1);
+    QVERIFY2(err.contains("infosearch-cli: interrupted; every finished trial is in the log — continue with "
+                          "`infosearch-cli resume " + session + "`"),
+             qPrintable(err));
+    // The e-stop reached the robot after the swing was sent.
+    QVERIFY2(firstReceived(jsonLines(log), "estop", execute + 1) > execute, "no estop after the execute");
+
+    // The log is whole (every line JSON, numbered in order) and ends with the interrupted trial, unknown (aborted).
+    const auto trials = jsonLines(session + "/trials.jsonl");
+    QVERIFY(!trials.isEmpty());
+    for (int i = 0; i < trials.size(); ++i) QCOMPARE(trials[i]["trial"].get<int>(), i + 1);
+    const auto& aborted = trials.last();
+    qInfo("interrupted trial %d at step %s", aborted["trial"].get<int>(), aborted["extras"].value("step", "-").c_str());
+    QCOMPARE(aborted["status"].get<std::string>(), std::string("unknown"));
+    QCOMPARE(aborted["reason"].get<std::string>(), std::string("aborted"));
+    QVERIFY(counted(trials) < 6);
+    QVERIFY(noCountedRepeats(trials));
+
+    // A prompt bridge on the session's port: resume repeats the aborted trial first and records nothing twice.
+    const int port = sessionPort(session);
+    slow.reset();
+    Bridge prompt(m_dir.filePath("interrupt2.jsonl"), {}, port);
+    QCOMPARE(prompt.port(), port);
+    const Run resume = cli({"resume", session, "--quiet"});
+    QVERIFY2(resume.status == 0, qPrintable(resume.err));
+    const auto resumed = jsonLines(session + "/trials.jsonl");
+    QCOMPARE(counted(resumed), std::size_t{6});
+    for (int i = 0; i < trials.size(); ++i) QCOMPARE(resumed[i], trials[i]);
+    // The aborted trial did not count and its cell was left untried: resume made the trial up (the budget of 6 is
+    // reached with each cell counted once), starting right after it.
+    for (const auto& t : trials) QVERIFY(t["status"] == "unknown" || t["index"] != aborted["index"]);
+    QCOMPARE(resumed[trials.size()]["trial"].get<int>(), aborted["trial"].get<int>() + 1);
+    QVERIFY(noCountedRepeats(resumed));
+  }
+
+  // A reply after the link's execute timeout (docs/robot.md "Timeouts"): the trial is unknown (link_lost, kind
+  // timeout) and repeated; the late reply is never taken as the answer to a later request (the link drops the
+  // connection on a timeout); a resume against a prompt bridge records each trial once.
+  void lateReplyCostsOnlyUnknownTrials() {
+    const QString session = m_dir.filePath("late");
+    {
+      Bridge prompt(m_dir.filePath("late1.jsonl"));
+      QVERIFY(prompt.port() > 0);
+      const Run train = cli(trainArgs(session, prompt.port(), m_calibration, "random", 1));
+      QVERIFY2(train.status == 0, qPrintable(train.err + train.out));
+    }
+    const auto before = jsonLines(session + "/trials.jsonl");
+    QCOMPARE(counted(before), std::size_t{1});
+    // Every reply 800 ms late, the execute timeout 300 ms (the other requests keep their seconds-long defaults).
+    QVERIFY(editEnvironmentOptions(session, [](nlohmann::json& options) {
+      options["link"] = {{"execute_timeout_ms", 300}};
+    }));
+    const int port = sessionPort(session);
+    const QString lateLog = m_dir.filePath("late2.jsonl");
+    {
+      Bridge late(lateLog, {"--delay-ms", "800"}, port);
+      QCOMPARE(late.port(), port);
+      const Run run = cli({"resume", session, "--trials", "4"});
+      // Five timeouts in a row end the run (unless the random picks reach the budget through the safety guard's
+      // refusals first, which need no reply).
+      if (run.status == 1) {
+        QVERIFY2(run.err.contains("no outcome in 5 trials in a row (link_lost)"), qPrintable(run.err));
+      } else {
+        QVERIFY2(run.status == 0, qPrintable(run.err));
+      }
+    }
+    const auto afterLate = jsonLines(session + "/trials.jsonl");
+    for (int i = 0; i < before.size(); ++i) QCOMPARE(afterLate[i], before[i]);
+    int timeouts = 0;
+    nlohmann::json lastUnknown;
+    const QString expected = QString("no reply to execute from 127.0.0.1:%1 within 300 ms").arg(port);
+    for (int i = before.size(); i < afterLate.size(); ++i) {
+      const auto& t = afterLate[i];
+      if (t["status"] == "unknown") {
+        QCOMPARE(t["reason"].get<std::string>(), std::string("link_lost"));
+        QCOMPARE(t["extras"]["link_error_kind"].get<std::string>(), std::string("timeout"));
+        QCOMPARE(t["extras"]["step"].get<std::string>(), std::string("execute"));
+        QVERIFY2(QString::fromStdString(t["extras"]["link_error"].get<std::string>()).contains(expected),
+                 t["extras"]["link_error"].dump().c_str());
+        ++timeouts;
+        lastUnknown = t;
+      } else {
+        // Every execute timed out, so a counted trial can only be one the guard refused before sending anything:
+        // a late result taken as some later request's answer would show up here.
+        QVERIFY2(t["extras"].contains("safety_violation"), t.dump().c_str());
+      }
+    }
+    QVERIFY2(timeouts >= 1, "no execute timed out");
+    qInfo("%d executes timed out in %d trials", timeouts, static_cast<int>(afterLate.size() - before.size()));
+    // Each timed-out swing did reach the bridge, and the next request went out on a new connection.
+    const auto commands = jsonLines(lateLog);
+    int executes = 0;
+    for (const auto& line : commands) executes += line.contains("received") && line["received"]["type"] == "execute";
+    QCOMPARE(executes, timeouts);
+
+    // Back to a prompt bridge and the default timeouts: the timed-out trial comes first, each trial is recorded once.
+    QVERIFY(editEnvironmentOptions(session, [](nlohmann::json& options) { options.erase("link"); }));
+    Bridge prompt(m_dir.filePath("late3.jsonl"), {}, port);
+    QCOMPARE(prompt.port(), port);
+    const Run resume = cli({"resume", session, "--trials", "4", "--quiet"});
+    QVERIFY2(resume.status == 0, qPrintable(resume.err));
+    const auto resumed = jsonLines(session + "/trials.jsonl");
+    QCOMPARE(counted(resumed), std::size_t{4});
+    for (int i = 0; i < afterLate.size(); ++i) QCOMPARE(resumed[i], afterLate[i]);
+    QCOMPARE(resumed[afterLate.size()]["trial"].get<int>(), afterLate.last()["trial"].get<int>() + 1);
     QVERIFY(noCountedRepeats(resumed));
   }
 
