@@ -8,6 +8,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <pthread.h>
 #include <unistd.h>
 
 namespace infosearch::app {
@@ -60,12 +61,23 @@ InterruptGuard::InterruptGuard(core::Environment& environment) {
   std::call_once(g_pipeMade, makePipe);
   drainPipe();
   g_interrupted.store(false);
+  // The watcher starts with both signals blocked (a new thread inherits the mask), so they go to the other threads:
+  // a blocking read on the main thread — the operator's prompt on stdin — must see EINTR to end.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  sigset_t previousMask;
+  pthread_sigmask(SIG_BLOCK, &signals, &previousMask);
   m_watcher = std::thread([&environment] { watch(environment); });
+  pthread_sigmask(SIG_SETMASK, &previousMask, nullptr);
   g_armed.store(true);
   struct sigaction action {};
   action.sa_handler = onInterrupt;
   sigemptyset(&action.sa_mask);
-  action.sa_flags = SA_RESTART;  // the loop's blocking calls go on; abort(), from the watcher, ends the trial
+  // No SA_RESTART: a read blocked in the interrupted thread fails with EINTR, which is how the CLI's operator prompt
+  // (StreamOperatorPrompt, whose cancel() cannot unblock std::getline) ends on Ctrl-C.
+  action.sa_flags = 0;
   sigaction(SIGINT, &action, &g_previousInt);
   sigaction(SIGTERM, &action, &g_previousTerm);
 }

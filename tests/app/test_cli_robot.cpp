@@ -381,6 +381,51 @@ private slots:
     QCOMPARE(config["test_set"].get<std::string>(), std::string("robot-paper"));
   }
 
+  // Ctrl-C at the operator's prompt (docs/robot-vision.md "Operator environment"): the blocked read ends, the trial
+  // is unknown (aborted), the CLI exits with its interrupted message, and resume asks that trial again.
+  void ctrlCAtTheOperatorPromptStopsTheRun() {
+    const QString session = m_dir.filePath("operator-interrupted");
+    QProcess train;
+    train.setProgram(INFOSEARCH_CLI);
+    train.setArguments({"train", "--env", "operator", "--trials", "2", "--seed", "2", "--out", session});
+    train.start();
+    QVERIFY(train.waitForStarted(30000));
+    QByteArray out;
+    QElapsedTimer waited;
+    waited.start();
+    while (!out.contains("outcome> ") && waited.elapsed() < 120000 && train.state() == QProcess::Running) {
+      train.waitForReadyRead(100);
+      out += train.readAllStandardOutput();
+    }
+    QVERIFY2(out.contains("outcome> "), out.constData());
+    // The prompt ends when the signal interrupts its read. One that lands after "outcome> " is printed but before
+    // the read blocks only sets the abort, so Ctrl-C is pressed again until the run ends (a second Ctrl-C is fine).
+    waited.restart();
+    int presses = 0;
+    while (train.state() == QProcess::Running && waited.elapsed() < 60000) {
+      QCOMPARE(::kill(static_cast<pid_t>(train.processId()), SIGINT), 0);
+      ++presses;
+      train.waitForFinished(1000);
+    }
+    QCOMPARE(train.state(), QProcess::NotRunning);
+    if (presses > 1) qInfo("%d Ctrl-C needed", presses);
+    QCOMPARE(train.exitStatus(), QProcess::NormalExit);
+    QCOMPARE(train.exitCode(), 1);
+    const QString err = QString::fromUtf8(train.readAllStandardError());
+    QVERIFY2(err.contains("infosearch-cli: interrupted;"), qPrintable(err));
+    const auto trials = jsonLines(session + "/trials.jsonl");
+    QCOMPARE(trials.size(), 1);
+    QCOMPARE(trials[0]["status"].get<std::string>(), std::string("unknown"));
+    QCOMPARE(trials[0]["reason"].get<std::string>(), std::string("aborted"));
+    const Run resume = cli({"resume", session, "--quiet"}, "s 10 120\ns -5 95.5\n");
+    QVERIFY2(resume.status == 0, qPrintable(resume.err));
+    const auto resumed = jsonLines(session + "/trials.jsonl");
+    QCOMPARE(resumed.size(), 3);
+    QCOMPARE(resumed[0], trials[0]);
+    QCOMPARE(counted(resumed), std::size_t{2});
+    QVERIFY(noCountedRepeats(resumed));
+  }
+
 private:
   QTemporaryDir m_dir;
   QString m_calibration;
