@@ -3,6 +3,8 @@
 #include <atomic>
 #include <cerrno>
 #include <csignal>
+#include <exception>
+#include <iostream>
 #include <mutex>
 #include <system_error>
 
@@ -99,12 +101,16 @@ bool InterruptGuard::interrupted() const { return g_interrupted.load(); }
 void InterruptGuard::watch(core::Environment& environment) {
   for (;;) {
     pollfd readable{g_pipe[0], POLLIN, 0};
-    if (::poll(&readable, 1, -1) < 0 && errno != EINTR) return;
+    if (::poll(&readable, 1, -1) < 0) continue;  // only EINTR / ENOMEM: the destructor's byte is still to come
     char bytes[64];
     const ssize_t got = ::read(g_pipe[0], bytes, sizeof bytes);
     for (ssize_t i = 0; i < got; ++i) {
       if (bytes[i] == kQuit) return;
-      environment.abort();
+      try {
+        environment.abort();
+      } catch (const std::exception& error) {  // not std::terminate on Ctrl-C; the abort flag is set regardless
+        std::cerr << "infosearch-cli: aborting the environment failed: " << error.what() << '\n';
+      }
     }
   }
 }

@@ -227,11 +227,11 @@ private slots:
 
   // Ctrl-C during a swing (docs/robot.md "E-stop"): the CLI's signal handler only wakes the interrupt guard's
   // watcher thread, which aborts the environment; the link sends estop at once. The bridge answers every request
-  // 1.2 s late (within the handshake's 2 s), so the signal lands while the trial waits on the robot.
+  // 1 s late (within the handshake's 2 s), so the signal lands while the trial waits on the robot.
   void ctrlCReachesTheRobotAsAnEStop() {
     const QString session = m_dir.filePath("interrupted");
     const QString log = m_dir.filePath("interrupt1.jsonl");
-    auto slow = std::make_unique<Bridge>(log, QStringList{"--delay-ms", "1200"});
+    auto slow = std::make_unique<Bridge>(log, QStringList{"--delay-ms", "1000"});
     QVERIFY(slow->port() > 0);
     QProcess train;
     train.setProgram(INFOSEARCH_CLI);
@@ -342,10 +342,15 @@ private slots:
     QVERIFY2(timeouts >= 1, "no execute timed out");
     qInfo("%d executes timed out in %d trials", timeouts, static_cast<int>(afterLate.size() - before.size()));
     // Each timed-out swing did reach the bridge, and the next request went out on a new connection.
-    const auto commands = jsonLines(lateLog);
+    std::set<int> connections;
     int executes = 0;
-    for (const auto& line : commands) executes += line.contains("received") && line["received"]["type"] == "execute";
+    for (const auto& line : jsonLines(lateLog)) {
+      if (!line.contains("received") || line["received"]["type"] != "execute") continue;
+      ++executes;
+      connections.insert(line["connection"].get<int>());
+    }
     QCOMPARE(executes, timeouts);
+    QCOMPARE(connections.size(), std::size_t(timeouts));  // the link dropped each connection whose execute timed out
 
     // Back to a prompt bridge and the default timeouts: the timed-out trial comes first, each trial is recorded once.
     QVERIFY(editEnvironmentOptions(session, [](nlohmann::json& options) { options.erase("link"); }));
