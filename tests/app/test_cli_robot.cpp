@@ -5,7 +5,7 @@
 // that drops the link, answers late, sends garbage or dies mid-run costs only unknown trials, which are repeated,
 // and leaves a session that resumes with nothing recorded twice; Ctrl-C (SIGINT) to the CLI reaches the bridge as
 // an e-stop and leaves the interrupted trial unknown (aborted), to be repeated on resume.
-#include "cli_test_support.h"
+#include "robot_bridge_support.h"
 
 #include <nlohmann/json.hpp>
 
@@ -26,32 +26,7 @@ using infosearch::test::cli;
 using infosearch::test::jsonLines;
 using Run = infosearch::test::CliRun;
 
-// One infosearch-robot-sim process on a free port; killed (SIGKILL) when destroyed unless stopped first.
-class Bridge {
-public:
-  Bridge(const QString& log, const QStringList& extra = {}, int port = 0) {
-    m_process.setProgram(INFOSEARCH_ROBOT_SIM);
-    m_process.setArguments(QStringList{"--port", QString::number(port), "--log", log} + extra);
-    m_process.setProcessChannelMode(QProcess::SeparateChannels);
-    m_process.start();
-    if (m_process.waitForStarted(10000)) {
-      while (!m_process.canReadLine() && m_process.waitForReadyRead(30000)) {
-      }
-      m_port = m_process.readLine().trimmed().toInt();
-    }
-  }
-  ~Bridge() { kill(); }
-  int port() const { return m_port; }
-  void kill() {
-    if (m_process.state() == QProcess::NotRunning) return;
-    m_process.kill();
-    m_process.waitForFinished(10000);
-  }
-
-private:
-  QProcess m_process;
-  int m_port = 0;
-};
+using Bridge = infosearch::test::RobotBridge;
 
 QStringList trainArgs(const QString& session, int port, const QString& calibration, const QString& strategy,
                       int trials) {
@@ -110,30 +85,9 @@ private slots:
   // A calibration the way a lab makes one: the markers' pixels (here the simulator's own camera model) → calibrate.
   void initTestCase() {
     QVERIFY(m_dir.isValid());
-    QProcess markers;
-    markers.start(INFOSEARCH_ROBOT_SIM, {"--markers", "0"});
-    QVERIFY(markers.waitForFinished(60000));
-    QCOMPARE(markers.exitCode(), 0);
-    const auto model = nlohmann::json::parse(markers.readAllStandardOutput().toStdString());
-    QString csv;
-    for (const auto& point : model["points"]) {
-      csv += QString("%1,%2,%3,%4\n").arg(point["pixel"][0].get<double>(), 0, 'g', 12)
-                 .arg(point["pixel"][1].get<double>(), 0, 'g', 12).arg(point["floor"][0].get<double>(), 0, 'g', 12)
-                 .arg(point["floor"][1].get<double>(), 0, 'g', 12);
-    }
-    const QString points = m_dir.filePath("markers.csv");
-    QFile file(points);
-    QVERIFY(file.open(QIODevice::WriteOnly));
-    file.write(csv.toUtf8());
-    file.close();
-    const auto& camera = model["camera_position_m"];
-    const auto& start = model["puck_start_m"];
-    m_calibration = m_dir.filePath("calibration.json");
-    const Run calibrate = cli({"calibrate", "--points", points, "--out", m_calibration, "--origin",
-                               QString("%1,%2").arg(start[0].get<double>()).arg(start[1].get<double>()), "--camera",
-                               QString("%1,%2,%3").arg(camera[0].get<double>()).arg(camera[1].get<double>())
-                                   .arg(camera[2].get<double>())});
-    QVERIFY2(calibrate.status == 0, qPrintable(calibrate.err));
+    QString error;
+    m_calibration = infosearch::test::makeRobotCalibration(m_dir.path(), &error);
+    QVERIFY2(!m_calibration.isEmpty(), qPrintable(error));
   }
 
   void trainsOnTrackedFramesAndRunsTheRobotTestSet() {
