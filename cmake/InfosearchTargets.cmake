@@ -21,10 +21,13 @@ endif()
 # Every test (and every process it starts: QProcess inherits the environment) reads the suppression files of
 # tests/sanitizers/, which list only other projects' leaks and races, each with a reason.
 # die_after_fork=0: tests start the executables under test with QProcess from a process that has threads; the
-# child only execs.
+# child only execs. INFOSEARCH_UNDER_SANITIZER=1 lets the few tests whose references are slow at -O1 with
+# instrumentation do less there (core_test_grid_gp solves its dense reference after fewer of the additions); the
+# Release stage never sets it.
 set(INFOSEARCH_SANITIZER_DIR ${CMAKE_CURRENT_LIST_DIR}/../tests/sanitizers)
 if(INFOSEARCH_SANITIZE_FLAGS)
   set(INFOSEARCH_SANITIZER_TEST_ENV
+    "INFOSEARCH_UNDER_SANITIZER=1"
     "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0"
     "LSAN_OPTIONS=suppressions=${INFOSEARCH_SANITIZER_DIR}/lsan.supp:print_suppressions=0"
     "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:suppressions=${INFOSEARCH_SANITIZER_DIR}/ubsan.supp"

@@ -39,6 +39,16 @@ std::vector<double> outputsAt(const ParameterSpace& space, std::size_t index) {
 
 enum GridCase { Grid2d, Grid5d, Grid2dCluster };
 
+// Whether the dense reference is solved after `additions` of `total`. Always in the Release build. Under the
+// sanitizers (-O1, instrumented Eigen) 200 dense solves over 6^5 cells outlast QTest's 5-minute function timeout, so
+// there (INFOSEARCH_UNDER_SANITIZER, set only in the sanitizer stages' test environment by
+// cmake/InfosearchTargets.cmake) every addition still goes through GridGp, but the dense solve runs after the first
+// 10, every 25th and the last.
+bool checkDenseAfter(std::size_t additions, std::size_t total) {
+  static const bool sampled = qEnvironmentVariableIsSet("INFOSEARCH_UNDER_SANITIZER");
+  return !sampled || additions <= 10 || additions % 25 == 0 || additions == total;
+}
+
 }  // namespace
 
 class TestGridGp : public QObject {
@@ -158,7 +168,8 @@ private slots:
   }
 
   // After each of 200 additions in seeded random order (the cluster case: random order within a 12×12 block of
-  // adjacent cells, 144 additions), the whole-grid posterior equals a from-scratch dense Cholesky solve.
+  // adjacent cells, 144 additions), the whole-grid posterior equals a from-scratch dense Cholesky solve (under the
+  // sanitizers after the additions checkDenseAfter picks).
   void matchesDenseAfterEveryAddition() {
     QFETCH(int, grid);
     QFETCH(int, kernel);
@@ -192,6 +203,7 @@ private slots:
         targets[o].push_back(y[o]);
         maxAbsY = std::max(maxAbsY, std::abs(y[o]));
       }
+      if (!checkDenseAfter(step + 1, order.size())) continue;
       const DensePosterior dense = densePosterior(space, k, trained, targets);
       double dv = 0.0;
       double dm = 0.0;

@@ -13,7 +13,9 @@ namespace infosearch::widgets {
 
 TrialChartView::TrialChartView(const QString& title, const QString& leftTitle, const QString& rightTitle,
                                QWidget* parent)
-    : QChartView(parent), m_chart(new QChart()) {
+    // The chart is handed to QChartView's constructor: QChartView(parent) would make a default chart that a later
+    // setChart() only detaches from the scene, never deletes (ASan's leak check found one per view).
+    : QChartView(new QChart(), parent), m_chart(chart()) {
   m_chart->setTitle(title);
   QFont titleFont = m_chart->titleFont();
   titleFont.setPointSizeF(titleFont.pointSizeF() * 1.25);
@@ -31,7 +33,6 @@ TrialChartView::TrialChartView(const QString& title, const QString& leftTitle, c
   m_chart->addAxis(m_axisTrial, Qt::AlignBottom);
   m_chart->addAxis(m_axisLeft, Qt::AlignLeft);
   m_chart->addAxis(m_axisRight, Qt::AlignRight);
-  setChart(m_chart);
   setRenderHint(QPainter::Antialiasing);
 }
 
