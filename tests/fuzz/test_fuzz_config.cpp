@@ -19,7 +19,7 @@ namespace test = infosearch::test;
 
 namespace {
 
-constexpr std::size_t kCases = 10000;
+const std::size_t kCases = infosearch::test::fuzzCases(10000);
 
 std::vector<std::string> validConfigs() {
   AnalyticStriker environment(12, 12);

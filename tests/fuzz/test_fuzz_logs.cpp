@@ -17,7 +17,7 @@ namespace test = infosearch::test;
 
 namespace {
 
-constexpr std::size_t kCases = 10000;
+const std::size_t kCases = infosearch::test::fuzzCases(10000);
 
 std::string joinLines(const std::vector<std::string>& lines, bool lastNewline) {
   std::string out;

@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr std::size_t kCases = 2000;
+const std::size_t kCases = infosearch::test::fuzzCases(2000);
 
 std::string readText(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
