@@ -8,8 +8,9 @@ function(infosearch_set_warnings target)
 endfunction()
 
 # INFOSEARCH_SANITIZE: "address" = ASan + UBSan, undefined behaviour fatal (-fno-sanitize-recover=all) so a test
-# that hits it fails; "thread" = TSan. -O1 -g keeps stacks readable and the suite fast enough for CI. ON is taken as
-# "address" (the option used to be a boolean).
+# that hits it fails; "thread" = TSan. -O1 keeps the suite fast enough for CI; -g1 (line tables only) still gives
+# stacks with file:line at a fraction of full debug info's compile time. ON is taken as "address" (the option used
+# to be a boolean).
 if(INFOSEARCH_SANITIZE STREQUAL "address" OR INFOSEARCH_SANITIZE STREQUAL "ON")
   set(INFOSEARCH_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all)
 elseif(INFOSEARCH_SANITIZE STREQUAL "thread")
@@ -48,7 +49,7 @@ endif()
 
 function(infosearch_set_sanitizers target)
   if(INFOSEARCH_SANITIZE_FLAGS)
-    target_compile_options(${target} PRIVATE ${INFOSEARCH_SANITIZE_FLAGS} -O1 -g -fno-omit-frame-pointer)
+    target_compile_options(${target} PRIVATE ${INFOSEARCH_SANITIZE_FLAGS} -O1 -g1 -fno-omit-frame-pointer)
     target_link_options(${target} PRIVATE ${INFOSEARCH_SANITIZE_FLAGS})
   endif()
 endfunction()

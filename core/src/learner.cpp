@@ -116,6 +116,22 @@ struct Learner::State {
   std::vector<double> scores;  // selectNext()'s buffer for the selection function, reused every trial
   bool lastDegenerate = false;
   std::size_t degenerateCount = 0;
+  // What the latest selectNext() drew from, until its trial is recorded: an unknown outcome (or a failed execute)
+  // puts it back.
+  struct Draw {
+    Rng rng;
+    std::size_t degenerateCount = 0;
+    bool lastDegenerate = false;
+    std::size_t picked = 0;
+  };
+  std::optional<Draw> pendingDraw;
+  bool rewindOnUnknown = true;
+  void undoDraw() {
+    rng = pendingDraw->rng;
+    degenerateCount = pendingDraw->degenerateCount;
+    lastDegenerate = pendingDraw->lastDegenerate;
+    pendingDraw.reset();
+  }
   std::optional<StopReason> stopReason;
   std::function<void(const TrialRecord&)> observer;
   std::function<void(const std::string&)> log;
@@ -212,17 +228,12 @@ TrialRecord Learner::step(Environment& environment) {
   }
   // If execute() throws, undo what selecting drew, so that a retry selects as a replay of the log would.
   State& s = *m_state;
-  const auto rng = s.rng;
-  const auto degenerateCount = s.degenerateCount;
-  const bool lastDegenerate = s.lastDegenerate;
   const std::size_t index = selectNext();
   Outcome outcome;
   try {
     outcome = environment.execute(s.space.values(index));
   } catch (...) {
-    s.rng = rng;
-    s.degenerateCount = degenerateCount;
-    s.lastDegenerate = lastDegenerate;
+    s.undoDraw();
     throw;
   }
   return record(index, outcome);
@@ -231,6 +242,7 @@ TrialRecord Learner::step(Environment& environment) {
 std::size_t Learner::selectNext() {
   State& s = *m_state;
   if (s.counted >= s.space.size()) throw std::logic_error("learner: every grid point has been tried");
+  State::Draw draw{s.rng, s.degenerateCount, s.lastDegenerate, 0};
   const SelectionContext context = s.context();
   s.strategy->fillScores(context, s.scores);
   s.lastDegenerate = !hasUntriedMass(s.scores, s.tried);
@@ -241,8 +253,12 @@ std::size_t Learner::selectNext() {
             ": falling back to the highest uncertainty among untried points");
     }
   }
-  return s.choose(context, s.scores, s.lastDegenerate, s.rng);
+  draw.picked = s.choose(context, s.scores, s.lastDegenerate, s.rng);
+  s.pendingDraw = draw;
+  return draw.picked;
 }
+
+void Learner::setRewindOnUnknown(bool rewind) { m_state->rewindOnUnknown = rewind; }
 
 const TrialRecord& Learner::record(std::size_t index, const Outcome& outcome) {
   State& s = *m_state;
@@ -258,6 +274,8 @@ const TrialRecord& Learner::record(std::size_t index, const Outcome& outcome) {
                                 std::to_string(index) + ")");
   }
   s.trials.push_back(TrialRecord{s.trials.size() + 1, index, s.space.values(index), outcome});
+  if (outcome.isUnknown() && s.rewindOnUnknown && s.pendingDraw && s.pendingDraw->picked == index) s.undoDraw();
+  s.pendingDraw.reset();
   if (!outcome.isUnknown()) {
     const double before = s.meanUncertainty;
     s.tried[index] = 1;

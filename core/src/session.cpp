@@ -118,7 +118,11 @@ Session Session::create(const std::filesystem::path& directory, const SessionCon
   state->directory = directory;
   // Round-trip through JSON before writing anything: an invalid value is refused with its field named, and the
   // in-memory config is exactly what open() will read back.
-  const nlohmann::json json = toJson(config);
+  // A new session is always of this build's format, whatever config it was copied from (its learner rewinds
+  // unknown trials' draws).
+  SessionConfig current = config;
+  current.formatVersion = SessionConfig::kFormatVersion;
+  const nlohmann::json json = toJson(current);
   try {
     state->config = sessionConfigFromJson(json);
   } catch (const std::invalid_argument& e) {
@@ -181,6 +185,7 @@ std::unique_ptr<Learner> Session::replay(std::optional<std::size_t> upToTrial) c
   } catch (const std::invalid_argument& e) {
     throw SessionError((m_state->directory / kConfigFile).string() + ": " + e.what());
   }
+  learner->setRewindOnUnknown(config.formatVersion >= 2);
   const std::vector<TrialRecord>& trials = m_state->trials;
   const std::size_t count = upToTrial ? std::min(*upToTrial, trials.size()) : trials.size();
   // A transferred session starts with trials replayed from its source rather than selected (docs/method.md

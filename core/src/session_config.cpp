@@ -1,5 +1,5 @@
 // config.json of a session (session_config.h):
-//   {"format_version": 1, "environment": "...", "environment_options": {...},
+//   {"format_version": 2, "environment": "...", "environment_options": {...},
 //    "parameter_space": {"dimensions": [{"name", "unit", "lo", "hi", "count"}, ...]},
 //    "learner": {... learner_config_json.cpp ...}, "eval_every": k | "eval_schedule": "1:20,10",
 //    "eval_rows_at": [30, 50, ...] (optional), "test_set": "sim-paper",
@@ -128,12 +128,14 @@ SessionConfig sessionConfigFromJson(const nlohmann::json& json) {
   // The version decides how everything else is read, so it is checked before any other field.
   const nlohmann::json* version = reader.raw("format_version");
   if (version == nullptr || !version->is_number_integer()) reader.fail("format_version", "an integer");
-  if (version->get<long long>() != SessionConfig::kFormatVersion) {
+  const long long number = version->get<long long>();
+  if (number < SessionConfig::kOldestFormatVersion || number > SessionConfig::kFormatVersion) {
     throw std::invalid_argument("field \"format_version\": version " + detail::describeJsonValue(*version) +
-                                " is not supported (this build reads version " +
+                                " is not supported (this build reads versions " +
+                                std::to_string(SessionConfig::kOldestFormatVersion) + " to " +
                                 std::to_string(SessionConfig::kFormatVersion) + ")");
   }
-  out.formatVersion = SessionConfig::kFormatVersion;
+  out.formatVersion = static_cast<int>(number);
   out.environment = reader.requiredString("environment", false);
   if (const nlohmann::json* options = reader.raw("environment_options")) {
     if (!options->is_object()) reader.fail("environment_options", "a JSON object");

@@ -218,7 +218,7 @@ private slots:
     row("space missing", "/parameter_space", "-", "parameter_space");
     row("eval every", "/eval_every", "-1", "eval_every");
     row("test set", "/test_set", "\"\"", "test_set");
-    row("format version 2", "/format_version", "2", "field \"format_version\": version 2 is not supported");
+    row("format version 3", "/format_version", "3", "field \"format_version\": version 3 is not supported");
     row("format version text", "/format_version", "\"1\"", "format_version");
     row("format version missing", "/format_version", "-", "format_version");
     row("transfer successes", "/transfer/source_successes", "\"x\"", "transfer.source_successes");

@@ -439,6 +439,47 @@ private slots:
     QCOMPARE(live->tried[unknown.index] != 0, triedLater);
   }
 
+  // An unknown trial is repeated with the draws of the attempt it repeats: the same point, and every trial after it
+  // as in a run that never had it (random search draws at every pick, so a fresh draw would show). A log of format 1,
+  // written when the repeat drew afresh, still replays.
+  void anUnknownTrialChangesNothingThatFollows() {
+    QTemporaryDir tmp;
+    FlakyStriker flaky;
+    AnalyticStriker steady{20, 20};
+    SessionConfig config = makeConfig(flaky, 25);
+    config.learner.strategy = StrategyKind::Random;
+    Learner withUnknowns(config.space, config.learner);
+    while (!withUnknowns.stopReason()) withUnknowns.step(flaky);
+    Learner without(config.space, config.learner);
+    while (!without.stopReason()) without.step(steady);
+    std::vector<std::size_t> counted;
+    const auto& trials = withUnknowns.trials();
+    for (std::size_t k = 0; k < trials.size(); ++k) {
+      if (!trials[k].outcome.isUnknown()) counted.push_back(trials[k].index);
+      if (trials[k].outcome.isUnknown()) QCOMPARE(trials[k + 1].index, trials[k].index);
+    }
+    std::vector<std::size_t> expected;
+    for (const TrialRecord& t : without.trials()) expected.push_back(t.index);
+    QVERIFY(trials.size() > counted.size());
+    QCOMPARE(counted, expected);
+
+    // The same run logged under format 1 (fresh draws for the repeat): replays only as format 1.
+    const fs::path dir = pathOf(tmp);
+    {
+      Session session = Session::create(dir, config);
+      FlakyStriker again;
+      Learner old(config.space, config.learner);
+      old.setRewindOnUnknown(false);
+      while (!old.stopReason()) session.appendTrial(old.step(again));
+    }
+    json file = json::parse(readBytes(dir / "config.json"));
+    QCOMPARE(file.at("format_version").get<int>(), 2);
+    QVERIFY_THROWS_EXCEPTION(SessionError, (void)Session::open(dir).replay());
+    file["format_version"] = 1;
+    writeBytes(dir / "config.json", file.dump(2));
+    QCOMPARE(Session::open(dir).replay()->countedTrials(), std::size_t{25});
+  }
+
   void aLogThatDoesNotMatchTheSelectionDiverges() {
     QTemporaryDir tmp;
     const fs::path dir = pathOf(tmp);

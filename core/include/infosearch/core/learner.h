@@ -39,8 +39,13 @@ public:
   // The two halves of step(), for replay and transfer. selectNext() advances the RNG exactly as step() does.
   std::size_t selectNext();
   // Records the outcome of a trial at grid point `index` and updates every model. Unknown outcomes are only
-  // appended to the trial list. Throws std::invalid_argument if `index` was already tried (counted).
+  // appended to the trial list; when `index` is the one selectNext() just picked, what that selection drew (the
+  // RNG, the degenerate count) is also undone, so the repeat picks the same point with the same draws and a run
+  // with an unknown trial goes on exactly as one without it (docs/method.md "The problem"). Throws
+  // std::invalid_argument if `index` was already tried (counted).
   const TrialRecord& record(std::size_t index, const Outcome& outcome);
+  // Sessions of format 1 were logged without that undo (their repeat drew afresh): replaying one turns it off.
+  void setRewindOnUnknown(bool rewind);
 
   std::optional<StopReason> stopReason() const;
   // Replaces the stopping rules (e.g. a larger budget when resuming); nothing else changes.

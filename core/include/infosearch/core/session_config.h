@@ -29,7 +29,10 @@ struct TransferOrigin {
 };
 
 struct SessionConfig {
-  static constexpr int kFormatVersion = 1;
+  // 2: an unknown trial's repeat picks with the draws of the attempt it repeats (Learner::record); 1 (still read):
+  // the repeat drew afresh.
+  static constexpr int kFormatVersion = 2;
+  static constexpr int kOldestFormatVersion = 1;
 
   int formatVersion = kFormatVersion;
   std::string environment;                                  // e.g. "reacher2"
