@@ -18,8 +18,8 @@
 
 namespace infosearch::test {
 
-// The case count of the slow fuzz loops: `full` (at least 10 000 for each parser, README "Tests") in the Release stage; a
-// fifth of it in the sanitizer stages, whose test environment sets INFOSEARCH_UNDER_SANITIZER
+// The case count of the slow fuzz loops: `full` (at least 10 000 for each parser, README "Tests") in the Release
+// stage; a fifth of it in the sanitizer stages, whose test environment sets INFOSEARCH_UNDER_SANITIZER
 // (cmake/InfosearchTargets.cmake): there each case costs 5 to 10 times as much, and ASan only needs the mutation
 // kinds reached, not the count.
 inline std::size_t fuzzCases(std::size_t full) {
