@@ -127,7 +127,8 @@ private slots:
   }
 
   void linkStatusCameraAndEmergencyStop() {
-    // Every reply but pongs comes 1.5 s late: the swing is still "running" when the E-stop is pressed.
+    // Every reply but pongs comes 1.5 s late: the swing is still "running" when the E-stop is pressed. The welcome
+    // too, so the handshake gets more than the link's default 2 s (a loaded machine adds its own delay).
     const QString log = m_dir.filePath("estop-bridge.jsonl");
     test::RobotBridge bridge(log, {"--delay-ms", "1500"});
     QVERIFY(bridge.port() > 0);
@@ -136,24 +137,27 @@ private slots:
     window.resize(1400, 900);
     window.show();
     QSignalSpy shown(&window, &MainWindow::sessionShown);
-    window.createSession(directory, robotConfig(bridge.port(), m_calibration, directory));
+    core::SessionConfig config = robotConfig(bridge.port(), m_calibration, directory);
+    config.environmentOptions["link"] = {{"connect_timeout_ms", 20000}};
+    window.createSession(directory, config);
     QVERIFY(shown.wait(kTimeout));
     QVERIFY(window.emergencyStopAction()->isVisible());
-    QTRY_VERIFY_WITH_TIMEOUT(window.linkStatusLabel()->isVisible(), 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(window.linkStatusLabel()->isVisible(), kTimeout);
     QVERIFY2(window.linkStatusLabel()->text().contains(QString("127.0.0.1:%1 not connected").arg(bridge.port())),
              qPrintable(window.linkStatusLabel()->text()));
 
     invoke(window, "start");
-    QTRY_VERIFY_WITH_TIMEOUT(received(log, "execute") == 1, kTimeout);
-    // The label follows while the worker's thread waits for the swing.
+    // Before the swing is sent: the link is up (the label follows while the worker's thread waits for replies) and
+    // the camera's frame before the swing is on the arena.
     QTRY_VERIFY_WITH_TIMEOUT(window.linkStatusLabel()->text().contains(
                                  QString("127.0.0.1:%1 connected (infosearch-robot-sim)").arg(bridge.port())),
-                             5000);
-    // The camera's frame before the swing is on the arena.
-    QTRY_VERIFY_WITH_TIMEOUT(!window.arena()->image().isNull(), 5000);
+                             kTimeout);
+    QTRY_VERIFY_WITH_TIMEOUT(!window.arena()->image().isNull(), kTimeout);
     QCOMPARE(window.arena()->image().size(), QSize(1280, 960));
+    // Then the E-stop while the swing's reply is held back.
+    QTRY_VERIFY_WITH_TIMEOUT(received(log, "execute") == 1, kTimeout);
     window.emergencyStopAction()->trigger();
-    QTRY_VERIFY_WITH_TIMEOUT(received(log, "estop") >= 1, 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(received(log, "estop") >= 1, kTimeout);
     QTRY_COMPARE_WITH_TIMEOUT(window.workerState(), LearningWorker::State::Idle, kTimeout);
     // The estop came after the execute, and the run stopped: no further swing was sent.
     int executeLine = -1, estopLine = -1, k = 0;
@@ -216,9 +220,9 @@ private slots:
     // arena shows the camera with the target marked.
     QVERIFY(report.choice.reachable);
     const int trained = static_cast<int>(window.liveSnapshot()->trials.size());
-    QTRY_COMPARE_WITH_TIMEOUT(received(log, "execute"), trained + 1, 10000);
+    QTRY_COMPARE_WITH_TIMEOUT(received(log, "execute"), trained + 1, kTimeout);
     QVERIFY(report.outcome.isSuccess() || report.outcome.isFailure());
-    QTRY_VERIFY_WITH_TIMEOUT(window.arena()->currentFrame().caption.contains("test θ"), 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(window.arena()->currentFrame().caption.contains("test θ"), kTimeout);
     QVERIFY(window.arena()->currentFrame().target.has_value());
   }
 
@@ -257,12 +261,23 @@ private slots:
                           {"abort", 0, 0, "", "unknown", "abort (dialog)"},
                           {"estop", 0, 0, "", "unknown", "abort (stopped)"}};
     int logged = 0;
+    std::vector<double> previous;  // the last logged trial's parameters
     for (const Step& step : steps) {
       invoke(window, "step");
       QVERIFY(opened.wait(kTimeout));
       app::OperatorDialog* asked = prompt->dialog();
       QVERIFY(asked != nullptr && asked->isVisible());
       const QString kind = step.kind;
+      // After an unknown answer (repeat, abort) the same point is asked again (docs/method.md "The problem").
+      if (kind == "abort" || kind == "estop") {
+        QStringList texts;
+        for (const QLabel* label : asked->findChildren<QLabel*>()) texts << label->text();
+        for (double value : previous) {
+          const QString shown = QString::number(value, 'f', 4) + " ";
+          QVERIFY2(std::any_of(texts.begin(), texts.end(), [&](const QString& t) { return t.startsWith(shown); }),
+                   qPrintable(shown + "is not asked again: " + texts.join(" | ")));
+        }
+      }
       if (kind == "success") {
         asked->successButton()->setChecked(true);
         asked->angleInput()->setValue(step.angle);
@@ -283,7 +298,7 @@ private slots:
       }
       ++logged;
       QTRY_COMPARE_WITH_TIMEOUT(jsonLines(directory + "/trials.jsonl").size(), qsizetype{logged}, kTimeout);
-      QTRY_VERIFY_WITH_TIMEOUT(prompt->dialog() == nullptr, 5000);
+      QTRY_VERIFY_WITH_TIMEOUT(prompt->dialog() == nullptr, kTimeout);
       const auto trial = jsonLines(directory + "/trials.jsonl").back();
       QCOMPARE(trial["status"].get<std::string>(), std::string(step.status));
       QCOMPARE(trial["extras"]["operator_input"].get<std::string>(), std::string(step.input));
@@ -291,6 +306,7 @@ private slots:
         QCOMPARE(trial["angle"].get<double>(), step.angle);
         QCOMPARE(trial["distance"].get<double>(), step.distance);
       }
+      previous = trial["params"].get<std::vector<double>>();
       if (kind == "repeat") QCOMPARE(trial["reason"].get<std::string>(), std::string("repeat"));
       if (kind == "abort" || kind == "estop") QCOMPARE(trial["reason"].get<std::string>(), std::string("aborted"));
       QTRY_VERIFY_WITH_TIMEOUT(window.workerState() != LearningWorker::State::Running, kTimeout);
