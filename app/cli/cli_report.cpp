@@ -4,7 +4,7 @@
 #include "cli_error.h"
 #include "cli_verbs.h"
 #include "report_aggregate.h"
-#include "report_error_map.h"
+#include "error_map.h"
 #include "report_figures.h"
 #include "report_floor.h"
 #include "report_markdown.h"

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "report_aggregate.h"
-#include "report_error_map.h"
+#include "error_map.h"
 
 #include "infosearch/core/snapshot.h"
 

@@ -1,11 +1,12 @@
 #include "main_window.h"
 
 #include "dialog_operator_prompt.h"
+#include "error_map.h"
 #include "heatmap_panel.h"
 #include "new_session_dialog.h"
+#include "recent_sessions_menu.h"
 #include "session_environment_names.h"
 
-#include "infosearch/core/test_set.h"
 #include "infosearch/sim/environment_catalog.h"
 #include "infosearch/widgets/arena_view.h"
 #include "infosearch/widgets/heatmap_view.h"
@@ -20,7 +21,6 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
-#include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -29,7 +29,6 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
-#include <QSettings>
 #include <QSlider>
 #include <QSortFilterProxyModel>
 #include <QSpinBox>
@@ -40,14 +39,12 @@
 #include <QToolBar>
 #include <QVBoxLayout>
 
-#include <cmath>
+#include <algorithm>
 #include <filesystem>
 
 namespace infosearch::app {
 
 namespace {
-
-constexpr int kMaxRecent = 8;
 
 QString runLabel(const core::SessionConfig& config) {
   const core::LearnerConfig& l = config.learner;
@@ -57,6 +54,18 @@ QString runLabel(const core::SessionConfig& config) {
       .arg(l.kernel.lengthscaleSq)
       .arg(l.penalisation.cov)
       .arg(l.seed);
+}
+
+// "l_x = -0.100 m, l_y = …": a grid point's values with their dimensions' names and units.
+QString describeParameters(const core::ParameterSpace& space, const std::vector<double>& values) {
+  QStringList parts;
+  for (std::size_t d = 0; d < values.size(); ++d) {
+    parts << QString("%1 = %2 %3")
+                 .arg(QString::fromStdString(space.dimension(d).name))
+                 .arg(values[d], 0, 'f', 3)
+                 .arg(QString::fromStdString(space.dimension(d).unit));
+  }
+  return parts.join(", ");
 }
 
 widgets::ArenaView::Frame toViewFrame(const ArenaFrame& frame) {
@@ -272,8 +281,8 @@ void MainWindow::buildActions() {
   QMenu* file = menuBar()->addMenu("&File");
   file->addAction("&New session…", QKeySequence::New, this, &MainWindow::newSession);
   file->addAction("&Open session…", QKeySequence::Open, this, &MainWindow::openSessionDialog);
-  m_recentMenu = file->addMenu("Open &recent");
-  rebuildRecentMenu();
+  m_recent = std::make_unique<RecentSessionsMenu>(file->addMenu("Open &recent"),
+                                                  [this](const QString& directory) { openSession(directory); });
   file->addAction("Save session &as…", QKeySequence::SaveAs, this, &MainWindow::saveSessionAs);
   file->addAction("&Transfer to another environment…", this, &MainWindow::transferSession);
   file->addSeparator();
@@ -417,7 +426,7 @@ void MainWindow::onSessionOpened(const SessionInfo& info) {
     m_linkTimer.stop();
   }
   updateLinkStatus();
-  addRecent(info.directory);
+  m_recent->add(info.directory);
   for (const QString& warning : info.warnings) statusBar()->showMessage(warning, 15000);
   updateStatus();
   emit sessionShown();
@@ -513,20 +522,15 @@ void MainWindow::onEvaluation(const core::EvaluationSummary& summary) {
 }
 
 void MainWindow::showTestErrorMap(const core::EvaluationSummary& summary) {
-  if (!m_info) return;
-  const core::TestSet tests = core::TestSet::preset(m_info->config.testSet);
-  const int columns = static_cast<int>(tests.angles.size());
-  const int rows = static_cast<int>(tests.distances.size());
-  std::vector<double> values(static_cast<std::size_t>(columns * rows), std::numeric_limits<double>::quiet_NaN());
-  for (std::size_t k = 0; k < summary.rows.size() && k < tests.targets.size(); ++k) {
-    // Targets are angle-major: k = angle index · |L| + distance index.
-    const int column = static_cast<int>(k / tests.distances.size());
-    const int row = static_cast<int>(k % tests.distances.size());
-    if (!summary.rows[k].failed) values[static_cast<std::size_t>(row * columns + column)] = summary.rows[k].error;
+  // The targets are the rows' own, so an evaluation on another test set than the session's draws right too.
+  const ErrorMap map = ErrorMap::average({&summary});
+  if (map.angles.empty() || map.distances.empty()) {
+    m_testMap->clear();
+    return;
   }
-  widgets::HeatmapAxis x{"θ", "deg", tests.angles.front(), tests.angles.back(), columns};
-  widgets::HeatmapAxis y{"L", "cm", tests.distances.front(), tests.distances.back(), rows};
-  m_testMap->setData(columns, rows, std::move(values), x, y,
+  widgets::HeatmapAxis x{"θ", "deg", map.angles.front(), map.angles.back(), map.columns()};
+  widgets::HeatmapAxis y{"L", "cm", map.distances.front(), map.distances.back(), map.rowCount()};
+  m_testMap->setData(map.columns(), map.rowCount(), map.values, x, y,
                      QString("test error after %1 trials · mean %2 cm · %3 failed (grey)")
                          .arg(summary.trial)
                          .arg(summary.meanError, 0, 'f', 2)
@@ -557,16 +561,8 @@ void MainWindow::onTest(const TestReport& report) {
   m_lastTest = report;
   QString text = report.describe();
   if (report.choice.reachable) {
-    QStringList values;
-    const auto& space = m_info->config.space;
-    for (std::size_t d = 0; d < report.parameters.size(); ++d) {
-      values << QString("%1 = %2 %3")
-                    .arg(QString::fromStdString(space.dimension(d).name))
-                    .arg(report.parameters[d], 0, 'f', 3)
-                    .arg(QString::fromStdString(space.dimension(d).unit));
-    }
     text += QString("\nparameters: %1 (grid point %2, model predicted θ %3°, L %4 cm, ε %5)")
-                .arg(values.join(", "))
+                .arg(describeParameters(m_info->config.space, report.parameters))
                 .arg(report.choice.index)
                 .arg(report.choice.predictedAngle, 0, 'f', 1)
                 .arg(report.choice.predictedDistance, 0, 'f', 1)
@@ -581,18 +577,11 @@ void MainWindow::onTest(const TestReport& report) {
 void MainWindow::selectIndex(std::size_t index) {
   if (!m_info || index >= m_info->config.space.size()) return;
   m_selected = index;
-  const auto& space = m_info->config.space;
-  const std::vector<double> values = space.values(index);
-  QStringList parts;
-  for (std::size_t d = 0; d < values.size(); ++d) {
-    parts << QString("%1 = %2 %3")
-                 .arg(QString::fromStdString(space.dimension(d).name))
-                 .arg(values[d], 0, 'f', 3)
-                 .arg(QString::fromStdString(space.dimension(d).unit));
-  }
   const bool tried = m_live && m_live->tried[index];
-  m_selectionLabel->setText(QString("selected grid point %1: %2%3").arg(index).arg(parts.join(", "),
-                                                                                   tried ? " (tried)" : ""));
+  m_selectionLabel->setText(QString("selected grid point %1: %2%3")
+                                .arg(index)
+                                .arg(describeParameters(m_info->config.space, m_info->config.space.values(index)),
+                                     tried ? " (tried)" : ""));
   m_runSelected->setEnabled(!tried);
   refreshPanels();
 }
@@ -627,26 +616,6 @@ void MainWindow::updateStatus() {
                              .arg(m_live->successes)
                              .arg(m_live->failures)
                              .arg(m_live->meanUncertainty, 0, 'g', 4));
-}
-
-void MainWindow::addRecent(const QString& directory) {
-  QSettings settings;
-  QStringList recent = settings.value("recentSessions").toStringList();
-  recent.removeAll(directory);
-  recent.prepend(directory);
-  while (recent.size() > kMaxRecent) recent.removeLast();
-  settings.setValue("recentSessions", recent);
-  rebuildRecentMenu();
-}
-
-void MainWindow::rebuildRecentMenu() {
-  if (m_recentMenu == nullptr) return;
-  m_recentMenu->clear();
-  const QStringList recent = QSettings().value("recentSessions").toStringList();
-  for (const QString& directory : recent) {
-    m_recentMenu->addAction(directory, this, [this, directory] { openSession(directory); });
-  }
-  m_recentMenu->setEnabled(!recent.isEmpty());
 }
 
 void MainWindow::newSession() {

@@ -49,6 +49,7 @@ namespace infosearch::app {
 
 class DialogOperatorPrompt;
 class HeatmapPanel;
+class RecentSessionsMenu;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -114,8 +115,6 @@ private:
   void showTestErrorMap(const core::EvaluationSummary& summary);
   void selectIndex(std::size_t index);
   void updateStatus();
-  void addRecent(const QString& directory);
-  void rebuildRecentMenu();
   void shutdownWorker();
 
   void newSession();
@@ -171,7 +170,7 @@ private:
   QLabel* m_linkLabel = nullptr;
   QComboBox* m_speedCombo = nullptr;
   QSpinBox* m_budget = nullptr;
-  QMenu* m_recentMenu = nullptr;
+  std::unique_ptr<RecentSessionsMenu> m_recent;
   QAction* m_startAction = nullptr;
   QAction* m_pauseAction = nullptr;
   QAction* m_stepAction = nullptr;

@@ -6,6 +6,7 @@
 
 #include "infosearch/core/evaluation.h"
 #include "infosearch/core/session.h"
+#include "infosearch/core/test_set.h"
 #include "infosearch/core/training_loop.h"
 #include "infosearch/sim/environment_factory.h"
 #include "infosearch/widgets/arena_view.h"
@@ -20,6 +21,8 @@
 #include <QTemporaryDir>
 #include <QXmlStreamReader>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 
@@ -172,6 +175,25 @@ private slots:
     start(window);
     QTRY_VERIFY_WITH_TIMEOUT(window.workerState() == LearningWorker::State::Finished && window.settled(), kTimeout);
     QTRY_VERIFY_WITH_TIMEOUT(window.evaluations().size() == 2, kTimeout);
+    // The θ×L tab holds the last evaluation's errors, each at its target's angle column and distance row.
+    const core::TestSet tests = core::TestSet::preset("sim-paper");
+    const widgets::HeatmapView& errors = *window.testErrorMap();
+    QCOMPARE(errors.columns(), static_cast<int>(tests.angles.size()));
+    QCOMPARE(errors.rows(), static_cast<int>(tests.distances.size()));
+    int compared = 0;
+    for (const core::TestRow& row : window.evaluations().back().rows) {
+      const auto column = std::find(tests.angles.begin(), tests.angles.end(), row.target.angle) - tests.angles.begin();
+      const auto r = std::find(tests.distances.begin(), tests.distances.end(), row.target.distance) -
+                     tests.distances.begin();
+      const double shown = errors.valueAt(static_cast<int>(column), static_cast<int>(r));
+      if (row.failed) {
+        QVERIFY(std::isnan(shown));
+      } else {
+        QCOMPARE(shown, row.error);
+        ++compared;
+      }
+    }
+    QVERIFY(compared > 0);
     widgets::HeatmapView& view = *window.panel(2)->view();
     for (double scale : {1.0, 2.0, 4.0}) {
       const QString file = tmp.filePath(QString("panel%1.png").arg(scale));

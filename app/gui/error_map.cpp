@@ -1,4 +1,4 @@
-#include "report_error_map.h"
+#include "error_map.h"
 
 #include <algorithm>
 #include <cmath>

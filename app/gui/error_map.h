@@ -1,6 +1,7 @@
-// The θ×L test-error map of `infosearch-cli report`: per target, the mean over runs of its error at one trial, from
-// the per-target rows the runs kept (evaluations.jsonl). Columns are the distinct target angles, rows the distinct
-// distances, both ascending; a cell no target sits on, or whose target failed in every run, has no value (NaN).
+// The θ×L test-error map of `infosearch-cli report` and of the window's "Test error θ×L" tab: per target, the mean
+// over runs of its error at one trial, from the per-target rows the runs kept (evaluations.jsonl). Columns are the
+// distinct target angles, rows the distinct distances, both ascending; a cell no target sits on, or whose target
+// failed in every run, has no value (NaN).
 #pragma once
 
 #include "infosearch/core/evaluation.h"
