@@ -2,7 +2,7 @@ set(CMAKE_AUTOMOC ON)
 # The tests that run threads of ours (test-set evaluation, the training loop, the GUI worker, the robot link): they get
 # the label "threaded" (infosearch_add_qtest), and the CI's TSan stage builds infosearch_threaded_tests and runs
 # `ctest -L threaded`.
-set(INFOSEARCH_THREADED_TESTS core_test_evaluation core_test_training_loop app_test_gui_main_window
+set(INFOSEARCH_THREADED_TESTS core_test_evaluation core_test_training_loop app_test_gui_main_window app_test_learning_worker
   hardware_test_bridge_server hardware_test_tcp_robot_link hardware_test_robot_environment
   hardware_test_protocol_document_client
   sim_test_robot_sim_bridge)

@@ -63,8 +63,7 @@ target_compile_definitions(app_test_gui_robot PRIVATE INFOSEARCH_CLI="$<TARGET_F
 target_link_libraries(app_test_gui_robot PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(app_test_gui_robot infosearch-cli infosearch-robot-sim)
 
-# The learning worker on its own thread without the window, its thread-safe members called throughout. Not in the
-# TSan stage: every queued call crosses Qt's event queue, whose futex-based QMutex an uninstrumented Qt hides from
-# TSan, so each argument handed over is reported as a race (README "Tests").
-infosearch_add_qtest(app_test_learning_worker GUI SOURCES test_learning_worker.cpp LIBS infosearch::studio
-  LABELS app TIMEOUT 600)
+# The learning worker on its own thread without the window, its thread-safe members called throughout; in the
+# TSan stage too, its queued calls made through post_order_application (README "Tests").
+infosearch_add_qtest(app_test_learning_worker GUI SOURCES test_learning_worker.cpp post_order_application.cpp
+  LIBS infosearch::studio LABELS app TIMEOUT 600)
