@@ -7,6 +7,8 @@
 // error among the candidates below it (ties: the lowest index).
 #include "infosearch/core/inverse_model.h"
 
+#include "infosearch/core/evaluation.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -93,14 +95,21 @@ InverseResult invertModel(const InverseInputs& in, const Target& target, const I
 
   const double wAngle = 1.0 - config.delta;
   const double wDistance = config.delta;
+  const bool euclidean = config.criterion == InverseCriterion::Euclidean;
   double bestSquared = std::numeric_limits<double>::infinity();
   std::optional<std::size_t> best;
   for (std::size_t i = 0; i < m; ++i) {
     if (constrained && !exempt(i) && !(in.penalty[i] < level)) continue;
     if (!candidate(i)) continue;
-    const double da = in.angle[i] - target.angle;
-    const double dl = in.distance[i] - target.distance;
-    const double squared = wAngle * da * da + wDistance * dl * dl;
+    double squared;
+    if (euclidean) {
+      const double d = polarDistance(in.angle[i], in.distance[i], target.angle, target.distance);
+      squared = d * d;
+    } else {
+      const double da = in.angle[i] - target.angle;
+      const double dl = in.distance[i] - target.distance;
+      squared = wAngle * da * da + wDistance * dl * dl;
+    }
     if (!best || squared < bestSquared) {
       bestSquared = squared;
       best = i;

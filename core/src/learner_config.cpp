@@ -75,6 +75,10 @@ constexpr std::array<std::pair<TaskPriorMean, const char*>, 2> kTaskPriorMeans{{
     {TaskPriorMean::Zero, "zero"},
     {TaskPriorMean::Successes, "successes"},
 }};
+constexpr std::array<std::pair<InverseCriterion, const char*>, 2> kInverseCriteria{{
+    {InverseCriterion::Weighted, "weighted"},
+    {InverseCriterion::Euclidean, "euclidean"},
+}};
 constexpr std::array<std::pair<DegenerateFallback, const char*>, 3> kDegenerateFallbacks{{
     {DegenerateFallback::Uncertainty, "uncertainty"},
     {DegenerateFallback::Random, "random"},
@@ -99,13 +103,14 @@ LearnerConfig LearnerConfig::forProfile(Profile profile) {
   }
   if (profile == Profile::Studio) {
     // The reference's learning loop with the penalisation's width per dimension as a fraction of the range
-    // (σ_d = 5% of range_d), a broader kernel, and an inversion that trusts tried successes and admits only cells
-    // the models know well (docs/RESULTS.md has the study behind each choice).
+    // (σ_d = 5% of range_d), a broader kernel, and an inversion that trusts tried successes, admits only cells the
+    // models know well and minimises the test error itself (docs/RESULTS.md has the study behind each choice).
     config.penalisation.covUnit = CovUnit::Range;
     config.penalisation.cov = 0.0025;
     config.kernel.lengthscaleSq = 0.01;
     config.inverse.trustSuccesses = true;
-    config.inverse.maxVarianceRatio = 0.05;
+    config.inverse.maxVarianceRatio = 0.02;
+    config.inverse.criterion = InverseCriterion::Euclidean;
   }
   return config;
 }
@@ -118,6 +123,10 @@ std::string toString(DegenerateFallback value) {
 }
 std::string toString(TaskPriorMean value) {
   return nameOf(kTaskPriorMeans, value);
+}
+
+std::string toString(InverseCriterion value) {
+  return nameOf(kInverseCriteria, value);
 }
 std::string toString(Profile value) {
   return nameOf(kProfiles, value);

@@ -29,6 +29,7 @@ constexpr std::array kCovUnits{CovUnit::Raw, CovUnit::Range, CovUnit::Cells};
 constexpr std::array kDegenerateFallbacks{DegenerateFallback::Uncertainty, DegenerateFallback::Random,
                                           DegenerateFallback::LeastPenalised};
 constexpr std::array kTaskPriorMeans{TaskPriorMean::Zero, TaskPriorMean::Successes};
+constexpr std::array kInverseCriteria{InverseCriterion::Weighted, InverseCriterion::Euclidean};
 
 // The descriptive part of an entry; the helpers below add the kind, range and accessors.
 struct Meta {
@@ -275,6 +276,13 @@ std::vector<LearnerOption> buildTable() {
        .help = "A cell tried and succeeded qualifies whatever its penalty.",
        .advanced = true},
       [](auto& c) -> auto& { return c.inverse.trustSuccesses; }));
+  t.push_back(enumeration(
+      {.path = {"inverse", "criterion"},
+       .label = "Inverse criterion",
+       .help = "What the inverse model minimises: the weighted angle and distance error (delta), or the distance "
+               "between the predicted and the target puck position (the test error).",
+       .advanced = true},
+      kInverseCriteria, [](auto& c) -> auto& { return c.inverse.criterion; }));
   t.push_back(unsignedInteger(
       {.path = {"stopping", "max_trials"},
        .flag = "trials",

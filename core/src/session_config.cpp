@@ -1,5 +1,5 @@
 // config.json of a session (session_config.h):
-//   {"format_version": 2, "environment": "...", "environment_options": {...},
+//   {"format_version": 3, "environment": "...", "environment_options": {...},
 //    "parameter_space": {"dimensions": [{"name", "unit", "lo", "hi", "count"}, ...]},
 //    "learner": {... learner_config_json.cpp ...}, "eval_every": k | "eval_schedule": "1:20,10",
 //    "eval_rows_at": [30, 50, ...] (optional), "test_set": "sim-paper",
@@ -146,6 +146,9 @@ SessionConfig sessionConfigFromJson(const nlohmann::json& json) {
   out.space = readSpace(*space, kSpaceRoot);
   const nlohmann::json* learner = reader.raw("learner");
   out.learner = learnerConfigFromJson(learner != nullptr ? *learner : nlohmann::json::object());
+  const bool namesCriterion = learner != nullptr && learner->is_object() && learner->contains("inverse") &&
+                              learner->at("inverse").is_object() && learner->at("inverse").contains("criterion");
+  if (out.formatVersion < 3 && !namesCriterion) out.learner.inverse.criterion = InverseCriterion::Weighted;
   out.evalSchedule = readSchedule(reader);
   if (reader.has("eval_rows_at")) out.evalRowsAt = readRowsAt(reader);
   out.testSet = reader.string("test_set", out.testSet, false);

@@ -39,6 +39,10 @@ void compareLearner(const LearnerConfig& a, const LearnerConfig& b) {
   QCOMPARE(a.inverse.epsilon, b.inverse.epsilon);
   QCOMPARE(a.inverse.epsilonStep, b.inverse.epsilonStep);
   QCOMPARE(a.inverse.epsilonMax, b.inverse.epsilonMax);
+  QCOMPARE(a.inverse.maxVarianceRatio, b.inverse.maxVarianceRatio);
+  QCOMPARE(a.inverse.excludeFailed, b.inverse.excludeFailed);
+  QCOMPARE(a.inverse.trustSuccesses, b.inverse.trustSuccesses);
+  COMPARE_NAMES(a.inverse.criterion, b.inverse.criterion);
   QCOMPARE(a.stopping.maxTrials, b.stopping.maxTrials);
   QCOMPARE(a.stopping.meanUncertaintyBelow, b.stopping.meanUncertaintyBelow);
   QCOMPARE(a.seed, b.seed);
@@ -62,6 +66,7 @@ LearnerConfig everyOptionChanged(Profile profile) {
   c.boReading = BoReading::Reference;
   c.boUndecidedBand = 0.23;
   c.inverse = {0.31, 0.07, 0.011, 0.9};
+  c.inverse.criterion = InverseCriterion::Euclidean;
   c.stopping.maxTrials = 321;
   c.stopping.meanUncertaintyBelow = 0.0042;
   c.seed = 18'446'744'073'709'551'557ULL;  // largest 64-bit prime: needs the full unsigned range
@@ -145,6 +150,25 @@ private slots:
                    expected);
   }
 
+  // Format 3 added inverse.criterion (the studio profile's is euclidean); a file of format 1 or 2 that has none
+  // was evaluated with the weighted criterion and keeps it, whatever its profile.
+  void anOlderFormatWithoutACriterionKeepsTheWeightedOne() {
+    SessionConfig config = sampleSession(Profile::Reference);
+    config.learner = LearnerConfig::forProfile(Profile::Studio);
+    QVERIFY(config.learner.inverse.criterion == InverseCriterion::Euclidean);
+    json file = toJson(config);
+    QCOMPARE(file.at("format_version").get<int>(), 3);
+    file["learner"]["inverse"].erase("criterion");
+    QVERIFY(sessionConfigFromJson(file).learner.inverse.criterion == InverseCriterion::Euclidean);
+    for (int version : {1, 2}) {
+      file["format_version"] = version;
+      QVERIFY(sessionConfigFromJson(file).learner.inverse.criterion == InverseCriterion::Weighted);
+      file["learner"]["inverse"]["criterion"] = "euclidean";
+      QVERIFY(sessionConfigFromJson(file).learner.inverse.criterion == InverseCriterion::Euclidean);
+      file["learner"]["inverse"].erase("criterion");
+    }
+  }
+
   void sessionRoundTripsEveryField_data() {
     QTest::addColumn<int>("profile");
     QTest::newRow("reference") << 0;
@@ -218,7 +242,7 @@ private slots:
     row("space missing", "/parameter_space", "-", "parameter_space");
     row("eval every", "/eval_every", "-1", "eval_every");
     row("test set", "/test_set", "\"\"", "test_set");
-    row("format version 3", "/format_version", "3", "field \"format_version\": version 3 is not supported");
+    row("format version 4", "/format_version", "4", "field \"format_version\": version 4 is not supported");
     row("format version text", "/format_version", "\"1\"", "format_version");
     row("format version missing", "/format_version", "-", "format_version");
     row("transfer successes", "/transfer/source_successes", "\"x\"", "transfer.source_successes");

@@ -1,6 +1,6 @@
 // Inverse model (docs/method.md "Inverting the model"): a hand-built case with a known answer, δ weighting, threshold
 // relaxation, epsilonMax semantics, unreachable targets, and the candidate rules: never a cell whose prediction is
-// the prior (task-model variance), never a cell already tried and failed.
+// the prior (task-model variance), never a cell already tried and failed; the euclidean criterion.
 #include "infosearch/core/inverse_model.h"
 
 #include <QtTest>
@@ -72,6 +72,29 @@ private slots:
     const InverseResult r = invertModel(inputs, Target{10.0, 20.0}, config);
     QCOMPARE(r.index, std::size_t{0});
     QCOMPARE(r.epsilonUsed, 0.1);  // the trusted cell counts as penalty 0: no relaxation
+  }
+
+  void euclideanCriterionMinimisesThePuckPositionError() {
+    // Target (0°, 100 cm). Cell 0 is 10° off: weighted sqrt(0.5·10²) = 7.07, but its puck lands 2·100·sin 5° =
+    // 17.43 cm away; cell 1 is 12 cm long: weighted sqrt(0.5·12²) = 8.49, puck 12 cm away. Weighted picks cell 0,
+    // the test error (euclidean) cell 1.
+    const std::vector<double> angle{10.0, 0.0};
+    const std::vector<double> distance{100.0, 112.0};
+    const InverseInputs inputs{angle, distance, {}, {}, 1.0, {}, {}};
+    InverseConfig config;
+    InverseResult r = invertModel(inputs, Target{0.0, 100.0}, config);
+    QCOMPARE(r.index, std::size_t{0});
+    QVERIFY(std::abs(r.modelError - std::sqrt(50.0)) < 1e-12);
+    config.criterion = InverseCriterion::Euclidean;
+    r = invertModel(inputs, Target{0.0, 100.0}, config);
+    QCOMPARE(r.index, std::size_t{1});
+    QVERIFY(std::abs(r.modelError - 12.0) < 1e-9);
+    // 10° at 30 cm is 2·30·sin 5° = 5.23 cm, closer than 12 cm: then cell 0 is the euclidean answer too.
+    const std::vector<double> nearAngle{10.0, 0.0};
+    const std::vector<double> nearDistance{30.0, 42.0};
+    r = invertModel(InverseInputs{nearAngle, nearDistance, {}, {}, 1.0, {}, {}}, Target{0.0, 30.0}, config);
+    QCOMPARE(r.index, std::size_t{0});
+    QVERIFY(std::abs(r.modelError - 60.0 * std::sin(5.0 * M_PI / 180.0)) < 1e-9);
   }
 
   void noCandidateIsUnreachable() {

@@ -37,6 +37,7 @@ LearnerConfig everyOptionChanged() {
   c.inverse = {0.31, 0.07, 0.011, 0.9, 0.37, false};
   c.penalisation.covUnit = CovUnit::Cells;
   c.inverse.trustSuccesses = true;
+  c.inverse.criterion = InverseCriterion::Euclidean;
   c.degenerateFallback = DegenerateFallback::LeastPenalised;
   c.taskPriorMean = TaskPriorMean::Successes;
   c.stopping.maxTrials = 321;
@@ -175,7 +176,8 @@ private slots:
                                          "penalisation.cov",
                                          "penalisation.cov_unit",
                                          "inverse.trust_successes",
-                                         "inverse.max_variance_ratio"};
+                                         "inverse.max_variance_ratio",
+                                         "inverse.criterion"};
     QVERIFY(dependent == expected);
     QCOMPARE(learnerOption("penalisation.cov").defaultText(),
              std::string("10 (reference), 10 (paper), 0.0025 (studio)"));

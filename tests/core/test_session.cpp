@@ -473,7 +473,7 @@ private slots:
       while (!old.stopReason()) session.appendTrial(old.step(again));
     }
     json file = json::parse(readBytes(dir / "config.json"));
-    QCOMPARE(file.at("format_version").get<int>(), 2);
+    QCOMPARE(file.at("format_version").get<int>(), SessionConfig::kFormatVersion);
     QVERIFY_THROWS_EXCEPTION(SessionError, (void)Session::open(dir).replay());
     file["format_version"] = 1;
     writeBytes(dir / "config.json", file.dump(2));

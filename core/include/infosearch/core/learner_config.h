@@ -56,6 +56,10 @@ enum class DegenerateFallback { Uncertainty, Random, LeastPenalised };
 // The task models' prior mean (docs/method.md "Task model"): 0 (the reference), or the mean of the successful
 // outcomes so far, which keeps predictions between sparse successes from shrinking towards 0°, 0 cm.
 enum class TaskPriorMean { Zero, Successes };
+// What the inverse model minimises between a cell's predicted outcome and the target (docs/method.md "Inverting the
+// model"): the paper's weighted sqrt((1 − δ)Δθ² + δΔL²) of degrees and cm, or the distance in cm between the
+// predicted and the target puck position — the test error itself.
+enum class InverseCriterion { Weighted, Euclidean };
 
 struct PenalisationConfig {
   double cov = 10.0;                   // the PIDF covariance coefficient, in covUnit
@@ -77,6 +81,7 @@ struct InverseConfig {
   // A cell tried and succeeded qualifies whatever its penalty: the log says it works, and failure bumps around it
   // must not hide it. Off: the penalty threshold applies to it as to any cell (the reference's reading).
   bool trustSuccesses = false;
+  InverseCriterion criterion = InverseCriterion::Weighted;
 };
 
 struct StoppingConfig {
@@ -120,6 +125,7 @@ std::string toString(BoReading value);
 std::string toString(CovUnit value);
 std::string toString(DegenerateFallback value);
 std::string toString(TaskPriorMean value);
+std::string toString(InverseCriterion value);
 Profile profileFromString(std::string_view name);
 StrategyKind strategyFromString(std::string_view name);
 
