@@ -236,7 +236,7 @@ std::vector<LearnerOption> buildTable() {
   t.push_back(real(
       {.path = {"inverse", "delta"},
        .label = "Inverse δ",
-       .help = "Weight of distance against angle in the inverse model's error.",
+       .help = "Weight of distance against angle in the inverse model's error (the weighted criterion only).",
        .advanced = true},
       RealRule::UnitInterval, [](auto& c) -> auto& { return c.inverse.delta; }));
   t.push_back(real(
