@@ -15,6 +15,9 @@ infosearch_executable(infosearch-cli
 target_compile_definitions(infosearch-cli PRIVATE
   INFOSEARCH_VERSION="${PROJECT_VERSION}"
   INFOSEARCH_RESOURCE_DIR="${INFOSEARCH_RESOURCE_DIR}")
+# What most of the CLI's sources parse (json through core's headers, Qt's text streams), once (docs/ARCHITECTURE.md
+# "Build helpers").
+target_precompile_headers(infosearch-cli PRIVATE <nlohmann/json.hpp> <QString> <QTextStream>)
 install(TARGETS infosearch-cli RUNTIME DESTINATION bin)
 
 # The desktop application: its classes in a static library (the GUI tests link it), a thin main().
@@ -26,6 +29,7 @@ target_include_directories(infosearch_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_link_libraries(infosearch_studio PUBLIC infosearch::core infosearch::sim infosearch::session_environments infosearch::widgets
   Qt6::Widgets Qt6::Charts Qt6::Svg Qt6::Concurrent)
 set_target_properties(infosearch_studio PROPERTIES AUTOMOC ON)
+target_precompile_headers(infosearch_studio PRIVATE <nlohmann/json.hpp> <QWidget> <QPainter>)
 infosearch_set_warnings(infosearch_studio)
 infosearch_set_sanitizers(infosearch_studio)
 target_compile_definitions(infosearch_studio PUBLIC INFOSEARCH_VERSION="${PROJECT_VERSION}")

@@ -78,6 +78,73 @@ function(infosearch_executable name)
   infosearch_set_sanitizers(${name})
 endfunction()
 
+# The tests' precompiled QtTest. Every test includes <QtTest>, whose module header is all of QtCore (and with
+# QT_GUI_LIB or QT_WIDGETS_LIB, which it tests for, QtGui's and QtWidgets' test parts): parsing it was most of each
+# test's compile time. It is compiled once per flavour (core, gui, widgets: which of Qt6::Gui and Qt6::Widgets a test
+# links) by a small donor target, and every test of that flavour reuses it (REUSE_FROM). GCC takes a precompiled
+# header only if each macro it tests is defined as when it was compiled, and -Winvalid-pch (CMake's default) says when
+# it is not, which INFOSEARCH_WERROR makes an error. Qt6::Test defines QT_TESTCASE_BUILDDIR and QT_TESTCASE_SOURCEDIR
+# per directory, for QFINDTESTDATA only, which no test uses: undefined for every test (QtTest then uses its own
+# defaults), one header serves all directories. -DCMAKE_DISABLE_PRECOMPILE_HEADERS=ON builds without, so that each
+# test's own includes are checked.
+function(_infosearch_test_pch_macros target)
+  target_compile_options(${target} PRIVATE -UQT_TESTCASE_BUILDDIR -UQT_TESTCASE_SOURCEDIR)
+endfunction()
+
+# Sets <out> to core, gui or widgets: the Qt modules among <libs> and what they link, transitively.
+function(_infosearch_qt_flavour out)
+  set(todo ${ARGN})
+  set(seen "")
+  set(flavour core)
+  while(todo)
+    list(POP_FRONT todo lib)
+    string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" lib "${lib}")
+    if(NOT TARGET "${lib}" OR lib IN_LIST seen)
+      continue()
+    endif()
+    list(APPEND seen ${lib})
+    get_target_property(aliased ${lib} ALIASED_TARGET)
+    if(aliased)
+      list(APPEND todo ${aliased})
+      continue()
+    endif()
+    if(lib STREQUAL "Qt6::Widgets")
+      set(flavour widgets)
+    elseif(lib STREQUAL "Qt6::Gui" AND flavour STREQUAL "core")
+      set(flavour gui)
+    endif()
+    get_target_property(deps ${lib} INTERFACE_LINK_LIBRARIES)
+    if(deps)
+      list(APPEND todo ${deps})
+    endif()
+  endwhile()
+  set(${out} ${flavour} PARENT_SCOPE)
+endfunction()
+
+# Sets <out> to the donor target holding the precompiled QtTest of <flavour>, made the first time it is asked for.
+function(_infosearch_test_pch_donor flavour out)
+  set(donor infosearch_test_pch_${flavour})
+  if(NOT TARGET ${donor})
+    set(source ${CMAKE_BINARY_DIR}/infosearch_test_pch.cpp)
+    file(CONFIGURE OUTPUT ${source} CONTENT "// The tests' precompiled QtTest is compiled with this (cmake/InfosearchTargets.cmake).\n")
+    add_library(${donor} OBJECT ${source})
+    set(modules Qt6::Test)
+    if(flavour STREQUAL "gui")
+      list(APPEND modules Qt6::Gui)
+    elseif(flavour STREQUAL "widgets")
+      list(APPEND modules Qt6::Widgets)
+    endif()
+    target_link_libraries(${donor} PRIVATE ${modules})
+    set_target_properties(${donor} PROPERTIES AUTOMOC OFF)
+    infosearch_set_warnings(${donor})
+    infosearch_set_sanitizers(${donor})
+    _infosearch_test_pch_macros(${donor})
+    target_precompile_headers(${donor} PRIVATE <QtTest/QtTest> <nlohmann/json.hpp>)
+    target_link_libraries(${donor} PRIVATE nlohmann_json::nlohmann_json)
+  endif()
+  set(${out} ${donor} PARENT_SCOPE)
+endfunction()
+
 # infosearch_add_qtest(<name> SOURCES ... LIBS ... [GUI] [LABELS ...] [TIMEOUT s])
 # One QTest executable registered with CTest. GUI tests run on the offscreen platform; every test knows
 # where resources/ is through INFOSEARCH_RESOURCE_DIR.
@@ -90,6 +157,15 @@ function(infosearch_add_qtest name)
     INFOSEARCH_BINARY_DIR="${CMAKE_BINARY_DIR}")
   infosearch_set_warnings(${name})
   infosearch_set_sanitizers(${name})
+  _infosearch_test_pch_macros(${name})
+  if(NOT CMAKE_DISABLE_PRECOMPILE_HEADERS)
+    _infosearch_qt_flavour(flavour Qt6::Test ${ARG_LIBS})
+    _infosearch_test_pch_donor(${flavour} donor)
+    target_precompile_headers(${name} REUSE_FROM ${donor})
+    # AUTOMOC's mocs_compilation.cpp is empty when the test includes its own .moc: loading the header would cost more.
+    set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/${name}_autogen/mocs_compilation.cpp
+      PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+  endif()
   add_test(NAME ${name} COMMAND ${name})
   set(env "INFOSEARCH_RESOURCE_DIR=${INFOSEARCH_RESOURCE_DIR}" ${INFOSEARCH_SANITIZER_TEST_ENV})
   if(ARG_GUI)

@@ -5,3 +5,6 @@ infosearch_library(core
   PUBLIC_LIBS Eigen3::Eigen nlohmann_json::nlohmann_json)
 find_package(Threads REQUIRED)
 target_link_libraries(infosearch_core PUBLIC Threads::Threads)
+# nlohmann/json is parsed by most sources through the public headers: once, precompiled (docs/ARCHITECTURE.md "Build
+# helpers").
+target_precompile_headers(infosearch_core PRIVATE <nlohmann/json.hpp>)

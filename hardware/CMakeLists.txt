@@ -15,3 +15,5 @@ infosearch_library(hardware
   SOURCES ${INFOSEARCH_HARDWARE_SOURCES}
   PUBLIC_LIBS infosearch::core OpenCV::core OpenCV::imgproc OpenCV::calib3d OpenCV::imgcodecs Threads::Threads
   PRIVATE_LIBS infosearch_asio)
+# What most sources parse through the public headers, once (docs/ARCHITECTURE.md "Build helpers").
+target_precompile_headers(infosearch_hardware PRIVATE <nlohmann/json.hpp> <opencv2/core.hpp>)
