@@ -15,9 +15,9 @@ infosearch_executable(infosearch-cli
 target_compile_definitions(infosearch-cli PRIVATE
   INFOSEARCH_VERSION="${PROJECT_VERSION}"
   INFOSEARCH_RESOURCE_DIR="${INFOSEARCH_RESOURCE_DIR}")
-# What most of the CLI's sources parse (json through core's headers, Qt's text streams), once (docs/ARCHITECTURE.md
-# "Build helpers").
-target_precompile_headers(infosearch-cli PRIVATE <nlohmann/json.hpp> <QString> <QTextStream>)
+# json, which most of the CLI's sources parse through core's headers, once (docs/ARCHITECTURE.md "Build helpers"). No
+# Qt header: it would define Qt's keywords (signals, slots, emit) in the sources that use none of Qt.
+target_precompile_headers(infosearch-cli PRIVATE <nlohmann/json.hpp>)
 install(TARGETS infosearch-cli RUNTIME DESTINATION bin)
 
 # The desktop application: its classes in a static library (the GUI tests link it), a thin main().
