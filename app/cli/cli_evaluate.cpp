@@ -47,7 +47,8 @@ int runEvaluate(const QStringList& args) {
   verb.addValue("targets", "A custom test set: a CSV file of 'angle,distance' lines (degrees, cm).", "FILE.csv");
   verb.addValue("threads", "Threads for executing the tests (default 2).", "N", "2");
   verb.addFlag("rows", "Print one line per target.");
-  verb.addFlag("save", "Append the result to the session's evaluations.jsonl.");
+  verb.addFlag("save", "Append the result to the session's evaluations.jsonl, with its test set's name (one on "
+                       "another set stays out of the session's curves and summaries).");
   if (!verb.parse(args)) return kExitOk;
   core::Session session = openSession(verb.singlePositional("session directory"));
   std::optional<std::size_t> upTo;

@@ -57,6 +57,7 @@ double polarDistance(double angleA, double distanceA, double angleB, double dist
 EvaluationSummary evaluate(const Learner& learner, Environment& environment, const TestSet& tests, int threads) {
   EvaluationSummary summary;
   summary.trial = learner.countedTrials();
+  summary.testSet = tests.name;
   summary.rows.resize(tests.targets.size());
 
   // Each row depends only on its own target (the environment is deterministic and the learner is read-only
@@ -128,6 +129,7 @@ nlohmann::json toJson(const EvaluationSummary& summary, bool withRows) {
                         {"mean_error", number(summary.meanError)},
                         {"std_error", number(summary.stdError)},
                         {"failed", summary.failed}};
+  if (!summary.testSet.empty()) out["test_set"] = summary.testSet;
   if (!withRows) return out;
   nlohmann::json rows = nlohmann::json::array();
   for (const TestRow& row : summary.rows) {

@@ -120,6 +120,7 @@ EvaluationSummary evaluationFromJson(const nlohmann::json& json) {
   summary.meanError = nanIfNull(reader, "mean_error");
   summary.stdError = nanIfNull(reader, "std_error");
   summary.failed = static_cast<std::size_t>(reader.unsignedInteger("failed", 0, 0));
+  summary.testSet = reader.string("test_set", "", false);
   const nlohmann::json* rows = reader.raw("rows");
   if (rows != nullptr && !rows->is_array()) reader.fail("rows", "an array");
   if (rows != nullptr) {

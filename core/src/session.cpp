@@ -91,8 +91,14 @@ struct Session::State {
   std::filesystem::path directory;
   SessionConfig config;
   std::vector<TrialRecord> trials;
-  std::vector<EvaluationSummary> evaluations;
+  std::vector<EvaluationSummary> evaluations;       // on config.testSet
+  std::vector<EvaluationSummary> otherEvaluations;  // on another test set
   std::vector<std::string> warnings;
+
+  void keep(EvaluationSummary summary) {
+    const bool own = summary.testSet.empty() || summary.testSet == config.testSet;
+    (own ? evaluations : otherEvaluations).push_back(std::move(summary));
+  }
   LogFile trialsLog;
   LogFile evaluationsLog;
 };
@@ -159,7 +165,7 @@ Session Session::open(const std::filesystem::path& directory) {
   state->evaluationsLog.read();
   for (const auto& line : state->evaluationsLog.log.records()) {
     try {
-      state->evaluations.push_back(detail::evaluationFromJson(line.value));
+      state->keep(detail::evaluationFromJson(line.value));
     } catch (const std::invalid_argument& e) {
       throw SessionError(state->evaluationsLog.path.string() + " line " + std::to_string(line.number) + ": " +
                          e.what());
@@ -175,6 +181,7 @@ const std::filesystem::path& Session::directory() const { return m_state->direct
 const SessionConfig& Session::config() const { return m_state->config; }
 const std::vector<TrialRecord>& Session::loggedTrials() const { return m_state->trials; }
 const std::vector<EvaluationSummary>& Session::loggedEvaluations() const { return m_state->evaluations; }
+const std::vector<EvaluationSummary>& Session::otherEvaluations() const { return m_state->otherEvaluations; }
 const std::vector<std::string>& Session::warnings() const { return m_state->warnings; }
 
 std::unique_ptr<Learner> Session::replay(std::optional<std::size_t> upToTrial) const {
@@ -254,7 +261,7 @@ void Session::appendTrial(const TrialRecord& record) {
 void Session::appendEvaluation(const EvaluationSummary& summary, bool withRows) {
   const nlohmann::json line = toJson(summary, withRows);
   m_state->evaluationsLog.append(line);
-  m_state->evaluations.push_back(detail::evaluationFromJson(line));
+  m_state->keep(detail::evaluationFromJson(line));
 }
 
 }  // namespace infosearch::core

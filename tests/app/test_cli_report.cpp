@@ -422,10 +422,16 @@ private slots:
       for (const char* file : {"config.json", "trials.jsonl", "evaluations.jsonl"}) {
         QVERIFY(QFile::copy(m_sweep + "/runs/" + id + "/" + file, copy + "/" + file));
       }
+      const std::size_t own = core::Session::open(copy.toStdString()).loggedEvaluations().size();
       const Run evaluate = cli({"evaluate", copy, "--targets", targets, "--save"});
       QVERIFY2(evaluate.status == 0, qPrintable(evaluate.err));
+      // Saved under the custom set's name, and kept out of the session's own curves and summaries.
+      const QStringList logged = lines(readAll(copy + "/evaluations.jsonl").trimmed());
+      QVERIFY2(logged.last().contains("\"test_set\":\"targets.csv\""), qPrintable(logged.last().left(200)));
       const core::Session session = core::Session::open(copy.toStdString());
-      means.push_back(session.loggedEvaluations().back().meanError);
+      QCOMPARE(session.loggedEvaluations().size(), own);
+      QCOMPARE(session.otherEvaluations().size(), std::size_t{1});
+      means.push_back(session.otherEvaluations().back().meanError);
     }
     const double mean = (means[0] + means[1]) / 2.0;
     const double stdev = std::abs(means[0] - means[1]) / 2.0;

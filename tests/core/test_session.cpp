@@ -371,6 +371,43 @@ private slots:
     QCOMPARE(back.rows[1].target.angle, 30.0);
   }
 
+
+  // An evaluation on another test set (`evaluate --targets FILE --save`) is kept apart: curves, summaries and
+  // the evaluation schedule read only the session's own set. A line without "test_set" is on the own set.
+  void evaluationsOnAnotherTestSetAreKeptApart() {
+    QTemporaryDir tmp;
+    const fs::path dir = pathOf(tmp);
+    AnalyticStriker striker(20, 20);
+    writeSession(dir, striker, 2);
+    const auto summaryOn = [](std::size_t trial, double error, std::string testSet) {
+      EvaluationSummary summary;
+      summary.trial = trial;
+      summary.meanError = error;
+      summary.testSet = std::move(testSet);
+      return summary;
+    };
+    {
+      Session session = Session::open(dir);
+      QCOMPARE(session.config().testSet, std::string("sim-paper"));
+      session.appendEvaluation(summaryOn(1, 3.0, "sim-paper"));
+      session.appendEvaluation(summaryOn(2, 7.0, "targets.csv"));
+      QCOMPARE(session.loggedEvaluations().size(), std::size_t{1});
+      QCOMPARE(session.otherEvaluations().size(), std::size_t{1});
+    }
+    {
+      std::ofstream old(dir / "evaluations.jsonl", std::ios::app);
+      old << R"({"trial": 2, "mean_error": 5.0, "std_error": 0.0, "failed": 0})" << '\n';
+    }
+    const Session session = Session::open(dir);
+    QCOMPARE(session.loggedEvaluations().size(), std::size_t{2});
+    QCOMPARE(session.loggedEvaluations()[0].meanError, 3.0);
+    QCOMPARE(session.loggedEvaluations()[1].meanError, 5.0);
+    QCOMPARE(session.loggedEvaluations()[1].testSet, std::string());
+    QCOMPARE(session.otherEvaluations().size(), std::size_t{1});
+    QCOMPARE(session.otherEvaluations()[0].trial, std::size_t{2});
+    QCOMPARE(session.otherEvaluations()[0].meanError, 7.0);
+    QCOMPARE(session.otherEvaluations()[0].testSet, std::string("targets.csv"));
+  }
   void aTornEvaluationLineIsSkippedAndMarked() {
     QTemporaryDir tmp;
     const fs::path dir = pathOf(tmp);

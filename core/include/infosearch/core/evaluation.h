@@ -33,6 +33,9 @@ struct EvaluationSummary {
   double stdError = 0.0;        // population std over non-failed tests; NaN if every test failed
   std::size_t failed = 0;
   std::vector<TestRow> rows;
+  // The test set's name (TestSet::name). Empty in logs written before it was recorded: those are all on the
+  // session's own test set.
+  std::string testSet;
 };
 
 // Euclidean distance (cm) between two polar positions (θ degrees, L cm) in the outcome frame of docs/environments.md.

@@ -4,7 +4,8 @@
 // trials.jsonl line: {"trial": k, "index": i, "params": [...], "status": "success"|reason|"unknown",
 //                     "angle": θ, "distance": L (successes only), "reason": why (unknowns only), "extras": {...}}
 // evaluations.jsonl line: core::toJson(EvaluationSummary) — {"trial": k, "mean_error", "std_error", "failed",
-//                     "rows": [...]}
+//                     "test_set": name, "rows": [...]}; a line without "test_set" (older logs) is on the
+//                     session's own test set.
 //
 // Errors (SessionError) name the file and, for logs, the 1-based line. A truncated last line (a crash
 // mid-write) is reported in warnings() and skipped; nothing already written is ever rewritten or truncated:
@@ -58,7 +59,11 @@ public:
   const std::filesystem::path& directory() const;
   const SessionConfig& config() const;
   const std::vector<TrialRecord>& loggedTrials() const;
+  // The evaluations on the session's own test set (config().testSet), in log order: what learning curves,
+  // summaries and the evaluation schedule read.
   const std::vector<EvaluationSummary>& loggedEvaluations() const;
+  // The evaluations saved on any other test set (`evaluate --targets FILE --save`), in log order.
+  const std::vector<EvaluationSummary>& otherEvaluations() const;
   const std::vector<std::string>& warnings() const;  // e.g. "trials.jsonl line 41: truncated last line skipped"
 
   // Rebuilds a learner by replaying the log (at most `upToTrial` logged trials if given). Throws SessionError
