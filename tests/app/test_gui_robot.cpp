@@ -128,7 +128,8 @@ private slots:
 
   void linkStatusCameraAndEmergencyStop() {
     // Every reply but pongs comes 1.5 s late: the swing is still "running" when the E-stop is pressed. The welcome
-    // too, so the handshake gets more than the link's default 2 s (a loaded machine adds its own delay).
+    // and the camera frames too, so the handshake and the requests get far more than the link's defaults (2 s and
+    // 5 s): on a loaded machine a late frame otherwise cost an unknown `link_lost` trial before the swing.
     const QString log = m_dir.filePath("estop-bridge.jsonl");
     test::RobotBridge bridge(log, {"--delay-ms", "1500"});
     QVERIFY(bridge.port() > 0);
@@ -138,7 +139,8 @@ private slots:
     window.show();
     QSignalSpy shown(&window, &MainWindow::sessionShown);
     core::SessionConfig config = robotConfig(bridge.port(), m_calibration, directory);
-    config.environmentOptions["link"] = {{"connect_timeout_ms", 20000}};
+    config.environmentOptions["link"] = {
+        {"connect_timeout_ms", 20000}, {"request_timeout_ms", 30000}, {"heartbeat_timeout_ms", 20000}};
     window.createSession(directory, config);
     QVERIFY(shown.wait(kTimeout));
     QVERIFY(window.emergencyStopAction()->isVisible());
