@@ -105,6 +105,9 @@ LearnerConfig LearnerConfig::forProfile(Profile profile) {
     // The reference's learning loop with the penalisation's width per dimension as a fraction of the range
     // (σ_d = 5% of range_d), a broader kernel, and an inversion that trusts tried successes, admits only cells the
     // models know well and minimises the test error itself (docs/RESULTS.md has the study behind each choice).
+    // An untried point starts nearly as penalised as a failure, so a success's bump makes its neighbourhood the
+    // first place to look (successes cluster), while failure bumps still steer the search before any success.
+    config.penalisation.initialPenalty = 0.99;
     config.penalisation.covUnit = CovUnit::Range;
     config.penalisation.cov = 0.0025;
     config.kernel.lengthscaleSq = 0.01;

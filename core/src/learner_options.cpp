@@ -175,6 +175,13 @@ std::vector<LearnerOption> buildTable() {
        .label = "Success cov scale",
        .help = "Success bumps use this times cov as their covariance."},
       RealRule::Positive, [](auto& c) -> auto& { return c.penalisation.successCovScale; }));
+  t.push_back(real(
+      {.path = {"penalisation", "initial_penalty"},
+       .label = "Initial penalty",
+       .help = "Penalty an untried point starts with (at least 1/M): 0 as good as any, near 1 failing until a "
+               "success's bump lowers it.",
+       .advanced = true},
+      RealRule::UnitInterval, [](auto& c) -> auto& { return c.penalisation.initialPenalty; }));
   t.push_back(enumeration(
       {.path = {"penalisation", "failure_shape"},
        .label = "Failure shape",

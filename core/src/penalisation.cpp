@@ -15,12 +15,16 @@ void Penalisation::validate(const PenalisationConfig& config) {
     throw std::invalid_argument("learner.penalisation.success_cov_scale: must be > 0, got " +
                                 std::to_string(config.successCovScale));
   }
+  if (!(config.initialPenalty >= 0.0 && config.initialPenalty <= 1.0)) {
+    throw std::invalid_argument("learner.penalisation.initial_penalty: must be in [0, 1], got " +
+                                std::to_string(config.initialPenalty));
+  }
 }
 
 Penalisation::Penalisation(const ParameterSpace& space, PenalisationConfig config)
     : m_space(space), m_config(config), m_floor(1.0 / static_cast<double>(space.size())) {
   validate(m_config);
-  m_penalty.assign(space.size(), m_floor);
+  m_penalty.assign(space.size(), std::max(m_floor, m_config.initialPenalty));
   m_counters.resize(space.dimensions());
   m_strides.assign(space.dimensions(), 1);
   m_first.resize(space.dimensions());

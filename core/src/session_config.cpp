@@ -1,5 +1,5 @@
 // config.json of a session (session_config.h):
-//   {"format_version": 3, "environment": "...", "environment_options": {...},
+//   {"format_version": 4, "environment": "...", "environment_options": {...},
 //    "parameter_space": {"dimensions": [{"name", "unit", "lo", "hi", "count"}, ...]},
 //    "learner": {... learner_config_json.cpp ...}, "eval_every": k | "eval_schedule": "1:20,10",
 //    "eval_rows_at": [30, 50, ...] (optional), "test_set": "sim-paper",
@@ -146,9 +146,14 @@ SessionConfig sessionConfigFromJson(const nlohmann::json& json) {
   out.space = readSpace(*space, kSpaceRoot);
   const nlohmann::json* learner = reader.raw("learner");
   out.learner = learnerConfigFromJson(learner != nullptr ? *learner : nlohmann::json::object());
-  const bool namesCriterion = learner != nullptr && learner->is_object() && learner->contains("inverse") &&
-                              learner->at("inverse").is_object() && learner->at("inverse").contains("criterion");
-  if (out.formatVersion < 3 && !namesCriterion) out.learner.inverse.criterion = InverseCriterion::Weighted;
+  // Options added after a format keep, in that format's files that do not name them, the value every profile
+  // had then, so an older session replays and re-evaluates as it was written.
+  const auto names = [learner](const char* section, const char* key) {
+    return learner != nullptr && learner->is_object() && learner->contains(section) &&
+           learner->at(section).is_object() && learner->at(section).contains(key);
+  };
+  if (out.formatVersion < 3 && !names("inverse", "criterion")) out.learner.inverse.criterion = InverseCriterion::Weighted;
+  if (out.formatVersion < 4 && !names("penalisation", "initial_penalty")) out.learner.penalisation.initialPenalty = 0.0;
   out.evalSchedule = readSchedule(reader);
   if (reader.has("eval_rows_at")) out.evalRowsAt = readRowsAt(reader);
   out.testSet = reader.string("test_set", out.testSet, false);

@@ -157,7 +157,7 @@ private slots:
     config.learner = LearnerConfig::forProfile(Profile::Studio);
     QVERIFY(config.learner.inverse.criterion == InverseCriterion::Euclidean);
     json file = toJson(config);
-    QCOMPARE(file.at("format_version").get<int>(), 3);
+    QCOMPARE(file.at("format_version").get<int>(), 4);
     file["learner"]["inverse"].erase("criterion");
     QVERIFY(sessionConfigFromJson(file).learner.inverse.criterion == InverseCriterion::Euclidean);
     for (int version : {1, 2}) {
@@ -166,6 +166,25 @@ private slots:
       file["learner"]["inverse"]["criterion"] = "euclidean";
       QVERIFY(sessionConfigFromJson(file).learner.inverse.criterion == InverseCriterion::Euclidean);
       file["learner"]["inverse"].erase("criterion");
+    }
+  }
+
+  // initial_penalty came with format 4: an older studio file without it keeps 0 (what it was learned with), a
+  // format-4 one takes the profile's, and a named value is kept in any format.
+  void anOlderFormatWithoutAnInitialPenaltyKeepsZero() {
+    SessionConfig config = sampleSession(Profile::Reference);
+    config.learner = LearnerConfig::forProfile(Profile::Studio);
+    QCOMPARE(config.learner.penalisation.initialPenalty, 0.99);
+    json file = toJson(config);
+    QCOMPARE(file.at("learner").at("penalisation").at("initial_penalty").get<double>(), 0.99);
+    file["learner"]["penalisation"].erase("initial_penalty");
+    QCOMPARE(sessionConfigFromJson(file).learner.penalisation.initialPenalty, 0.99);
+    for (int version : {1, 2, 3}) {
+      file["format_version"] = version;
+      QCOMPARE(sessionConfigFromJson(file).learner.penalisation.initialPenalty, 0.0);
+      file["learner"]["penalisation"]["initial_penalty"] = 0.5;
+      QCOMPARE(sessionConfigFromJson(file).learner.penalisation.initialPenalty, 0.5);
+      file["learner"]["penalisation"].erase("initial_penalty");
     }
   }
 
@@ -242,7 +261,7 @@ private slots:
     row("space missing", "/parameter_space", "-", "parameter_space");
     row("eval every", "/eval_every", "-1", "eval_every");
     row("test set", "/test_set", "\"\"", "test_set");
-    row("format version 4", "/format_version", "4", "field \"format_version\": version 4 is not supported");
+    row("format version 5", "/format_version", "5", "field \"format_version\": version 5 is not supported");
     row("format version text", "/format_version", "\"1\"", "format_version");
     row("format version missing", "/format_version", "-", "format_version");
     row("transfer successes", "/transfer/source_successes", "\"x\"", "transfer.source_successes");

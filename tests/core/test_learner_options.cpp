@@ -27,6 +27,7 @@ LearnerConfig everyOptionChanged() {
   c.kernel = {KernelType::RationalQuadratic, 1.7, 0.0123456789012345, 3.3e-7};
   c.penalisation.cov = 0.1 + 0.2;
   c.penalisation.successCovScale = 0.75;
+  c.penalisation.initialPenalty = 0.7 + 0.1;
   c.penalisation.failureShape = FailureShape::Reference;
   c.penalisation.counterRule = CounterRule::FailuresOnly;
   c.uncertaintyInputs = UncertaintyInputs::SuccessesOnly;
@@ -54,7 +55,7 @@ std::vector<LearnerConfig> sampleConfigs() {
   other.strategy = StrategyKind::Uncertainty;
   other.selection = SelectionRule::Sample;
   other.kernel = {KernelType::Matern52, 2.5, 0.0004, 0.0};
-  other.penalisation = {12.5, 0.33, FailureShape::Paper, CounterRule::DecrementOnSuccess, CovUnit::Range};
+  other.penalisation = {12.5, 0.33, FailureShape::Paper, CounterRule::DecrementOnSuccess, CovUnit::Range, 0.15};
   other.degenerateFallback = DegenerateFallback::Random;
   other.uncertaintyInputs = UncertaintyInputs::AllTrials;
   other.uncertaintyMeasure = UncertaintyMeasure::Variance;
@@ -175,6 +176,7 @@ private slots:
                                          "kernel.lengthscale_sq",
                                          "penalisation.cov",
                                          "penalisation.cov_unit",
+                                         "penalisation.initial_penalty",
                                          "inverse.trust_successes",
                                          "inverse.max_variance_ratio",
                                          "inverse.criterion"};

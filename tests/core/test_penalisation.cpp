@@ -64,6 +64,27 @@ private slots:
     QCOMPARE(s, (std::vector<double>{1.0, 1.0}));  // no failures yet: s_d = 1
   }
 
+  // initial_penalty: P starts there (never below 1/M); a success's bump then opens its neighbourhood, literal
+  // values; a failure cannot push an untried point above 1.
+  void initialPenaltyIsWhereEveryPointStarts() {
+    PenalisationConfig config;
+    config.cov = 1.0;
+    config.initialPenalty = 0.01;  // below 1/25: the floor wins
+    QCOMPARE(Penalisation(grid5(), config).penalty(3), 1.0 / 25.0);
+    config.initialPenalty = 1.0;
+    Penalisation pen(grid5(), config);
+    for (double v : pen.penalty()) QCOMPARE(v, 1.0);
+    pen.addSuccess(at(2, 2));  // success variance 0.5·1 along both dimensions
+    QCOMPARE(pen.penalty(at(2, 2)), 1.0 / 25.0);                                 // 1 − 1, clipped to the floor
+    QVERIFY(std::abs(pen.penalty(at(3, 2)) - (1.0 - std::exp(-1.0))) < 1e-15);   // Δ = (1, 0): ½·1/0.5
+    QVERIFY(std::abs(pen.penalty(at(2, 3)) - (1.0 - std::exp(-0.25))) < 1e-15);  // Δ = (0, 0.5)
+    pen.addFailure(at(0, 0));
+    QCOMPARE(pen.penalty(at(0, 0)), 1.0);
+    QVERIFY(std::abs(pen.penalty(at(3, 2)) - (1.0 - std::exp(-1.0) + std::exp(-0.5 * (9.0 + 1.0)))) < 1e-15);
+    config.initialPenalty = 1.5;
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, Penalisation(grid5(), config));
+  }
+
   void singleFailureLiteralValues() {
     PenalisationConfig config;
     config.cov = 1.0;

@@ -67,6 +67,10 @@ struct PenalisationConfig {
   FailureShape failureShape = FailureShape::Reference;
   CounterRule counterRule = CounterRule::FailuresOnly;
   CovUnit covUnit = CovUnit::Raw;
+  // Where P starts: max(1/M, initialPenalty). 0 is the reference's 1/M (every untried point as good as any);
+  // near 1 an untried point counts as failing until a success's bump says otherwise (docs/method.md
+  // "Penalisation").
+  double initialPenalty = 0.0;
 };
 
 struct InverseConfig {

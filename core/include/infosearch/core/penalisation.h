@@ -1,7 +1,8 @@
 // The penalisation function (PIDF, docs/method.md "Penalisation"), kept as the reference keeps it: a penalty P over
 // the grid.
 //
-//   P starts at 1/M everywhere (M = grid size). The goodness the selection function uses is 1 − P.
+//   P starts at max(1/M, initialPenalty) everywhere (M = grid size; initialPenalty 0 in the reference). The
+//   goodness the selection function uses is 1 − P.
 //   A failed trial at c adds       b_F(x) = exp(−½ Σ_d (x_d − c_d)² / (cov·s_d))      (peak 1),
 //   a successful trial at c subtracts b_S(x) = exp(−½ |x − c|² / (successCovScale·cov)) (peak 1),
 //   and after every trial P is clipped to [1/M, 1]. Distances are in raw parameter units.

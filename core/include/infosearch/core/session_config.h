@@ -29,11 +29,13 @@ struct TransferOrigin {
 };
 
 struct SessionConfig {
+  // 4: the learner may name penalisation.initial_penalty; in versions 1 to 3, which predate it, an absent one
+  // means 0 whatever the profile (so a studio session of those versions replays as it was learned).
   // 3: the learner may name inverse.criterion; in versions 1 and 2 (still read), which predate it, an absent one
   // means "weighted" whatever the profile (the criterion every evaluation of those files used).
   // 2: an unknown trial's repeat picks with the draws of the attempt it repeats (Learner::record); 1 (still read):
   // the repeat drew afresh.
-  static constexpr int kFormatVersion = 3;
+  static constexpr int kFormatVersion = 4;
   static constexpr int kOldestFormatVersion = 1;
 
   int formatVersion = kFormatVersion;
