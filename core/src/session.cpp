@@ -94,13 +94,13 @@ struct Session::State {
   std::vector<EvaluationSummary> evaluations;       // on config.testSet
   std::vector<EvaluationSummary> otherEvaluations;  // on another test set
   std::vector<std::string> warnings;
+  LogFile trialsLog;
+  LogFile evaluationsLog;
 
   void keep(EvaluationSummary summary) {
     const bool own = summary.testSet.empty() || summary.testSet == config.testSet;
     (own ? evaluations : otherEvaluations).push_back(std::move(summary));
   }
-  LogFile trialsLog;
-  LogFile evaluationsLog;
 };
 
 Session::Session(std::unique_ptr<State> state) : m_state(std::move(state)) {}

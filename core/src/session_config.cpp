@@ -152,8 +152,12 @@ SessionConfig sessionConfigFromJson(const nlohmann::json& json) {
     return learner != nullptr && learner->is_object() && learner->contains(section) &&
            learner->at(section).is_object() && learner->at(section).contains(key);
   };
-  if (out.formatVersion < 3 && !names("inverse", "criterion")) out.learner.inverse.criterion = InverseCriterion::Weighted;
-  if (out.formatVersion < 4 && !names("penalisation", "initial_penalty")) out.learner.penalisation.initialPenalty = 0.0;
+  if (out.formatVersion < 3 && !names("inverse", "criterion")) {
+    out.learner.inverse.criterion = InverseCriterion::Weighted;
+  }
+  if (out.formatVersion < 4 && !names("penalisation", "initial_penalty")) {
+    out.learner.penalisation.initialPenalty = 0.0;
+  }
   out.evalSchedule = readSchedule(reader);
   if (reader.has("eval_rows_at")) out.evalRowsAt = readRowsAt(reader);
   out.testSet = reader.string("test_set", out.testSet, false);
