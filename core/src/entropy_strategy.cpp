@@ -32,7 +32,7 @@ void EntropyStrategy::fillScores(const SelectionContext& context, std::span<doub
 
 std::size_t EntropyStrategy::pick(const SelectionContext& context, std::span<const double> scores, Rng& rng) const {
   if (context.rule == SelectionRule::Sample) return sampleUntried(scores, context.tried, rng);
-  return argMaxUntried(context.uncertainty, context.tried, rng);
+  return argMaxUntried(context.uncertainty, context.tried, rng, context.tieTolerance);
 }
 
 }  // namespace infosearch::core

@@ -60,7 +60,19 @@ LearnerConfig validated(LearnerConfig config) {
   if (!(inv.epsilon > 0.0)) throw std::invalid_argument("learner.inverse.epsilon: must be > 0");
   if (!(inv.epsilonStep > 0.0)) throw std::invalid_argument("learner.inverse.epsilon_step: must be > 0");
   if (!(inv.epsilonMax >= inv.epsilon)) throw std::invalid_argument("learner.inverse.epsilon_max: must be >= epsilon");
+  if (config.uncertaintyLengthscaleSq && config.uncertaintyInputs != UncertaintyInputs::AllTrials) {
+    throw std::invalid_argument(
+        "learner.uncertainty.lengthscale_sq: only an uncertainty trained on all trials has its own kernel "
+        "(uncertainty.inputs is " + toString(config.uncertaintyInputs) + ")");
+  }
   return config;
+}
+
+// The all-trials uncertainty GP's kernel: the task kernel, with its own σ_l² if one is set.
+Kernel uncertaintyKernel(const LearnerConfig& config, std::size_t dimensions) {
+  KernelConfig k = config.kernel;
+  if (config.uncertaintyLengthscaleSq) k.lengthscaleSq = *config.uncertaintyLengthscaleSq;
+  return Kernel(k, dimensions);
 }
 
 }  // namespace
@@ -76,7 +88,7 @@ struct Learner::State {
         tried(space.size(), 0),
         failed(space.size(), 0),
         succeeded(space.size(), 0) {
-    if (config.uncertaintyInputs == UncertaintyInputs::AllTrials) uncertaintyModel.emplace(space, kernel, 0);
+    if (config.uncertaintyInputs == UncertaintyInputs::AllTrials) uncertaintyModel.emplace(space, uncertaintyKernel(config, space.dimensions()), 0);
     if (strategy->usesPenalisation() || config.constrainBaselines) {
       penalisation.emplace(space, config.penalisation);
     } else {
@@ -198,12 +210,17 @@ struct Learner::State {
         if (penalisation) return leastPenalisedUntried(penalisation->penalty(), uncertainty.values(), tried, random);
         break;
     }
-    return argMaxUntried(uncertainty.values(), tried, random);
+    return argMaxUntried(uncertainty.values(), tried, random, config.tieTolerance);
   }
 
   SelectionContext context() const {
-    return SelectionContext{space,          config.selection,      tried,
-                            uncertainty.values(), uncertaintyVariance(), penalisation ? &*penalisation : nullptr};
+    return SelectionContext{space,
+                            config.selection,
+                            tried,
+                            uncertainty.values(),
+                            uncertaintyVariance(),
+                            penalisation ? &*penalisation : nullptr,
+                            config.tieTolerance};
   }
 
   void updateStopReason() {

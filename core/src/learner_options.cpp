@@ -135,6 +135,13 @@ std::vector<LearnerOption> buildTable() {
                "trial from it.",
        .flagSets = "sample"},
       kSelectionRules, [](auto& c) -> auto& { return c.selection; }));
+  t.push_back(real(
+      {.path = {"tie_tolerance"},
+       .label = "Tie tolerance",
+       .help = "Arg-max picks: untried points within this fraction of the maximum score count as tied and one "
+               "is drawn uniformly (0: the exact arg-max).",
+       .advanced = true},
+      RealRule::UnitInterval, [](auto& c) -> auto& { return c.tieTolerance; }));
   t.push_back(enumeration(
       {.path = {"kernel", "type"},
        .flag = "kernel",
@@ -205,6 +212,13 @@ std::vector<LearnerOption> buildTable() {
        .label = "Uncertainty measure",
        .help = "Posterior standard deviation (reference) or variance (paper) as the uncertainty."},
       kUncertaintyMeasures, [](auto& c) -> auto& { return c.uncertaintyMeasure; }));
+  t.push_back(optionalReal(
+      {.path = {"uncertainty", "lengthscale_sq"},
+       .label = "Uncertainty σ_l²",
+       .help = "The uncertainty model's own squared lengthscale when it learns from all trials (none: the "
+               "kernel's).",
+       .advanced = true},
+      RealRule::Positive, [](auto& c) -> auto& { return c.uncertaintyLengthscaleSq; }));
   t.push_back(boolean(
       {.path = {"constrain_baselines"},
        .flag = "constrain-baselines",

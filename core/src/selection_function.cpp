@@ -49,7 +49,26 @@ std::vector<double> normaliseOverUntried(std::span<const double> scores, std::sp
   return out;
 }
 
-std::size_t argMaxUntried(std::span<const double> values, std::span<const unsigned char> tried, Rng& rng) {
+namespace {
+
+// One uniform draw over the untried points with a value >= threshold, in index order.
+std::size_t drawAtLeast(std::span<const double> values, std::span<const unsigned char> tried, double threshold,
+                        Rng& rng) {
+  std::size_t count = 0;
+  for (std::size_t j = 0; j < values.size(); ++j) count += (!tried[j] && values[j] >= threshold) ? 1 : 0;
+  std::size_t k = uniformIndex(rng, count);
+  for (std::size_t j = 0; j < values.size(); ++j) {
+    if (tried[j] || !(values[j] >= threshold)) continue;
+    if (k == 0) return j;
+    --k;
+  }
+  throw std::logic_error("argMaxUntried: tolerance count mismatch");
+}
+
+}  // namespace
+
+std::size_t argMaxUntried(std::span<const double> values, std::span<const unsigned char> tried, Rng& rng,
+                          double tolerance) {
   // Pass 1: the maximum over untried non-NaN values, how often it occurs, and where first. Four interleaved
   // lanes (i mod 4) each keep their own (max, count, first index) so the loop is branch-free and not one long
   // dependency chain; merging them gives exactly the sequential answer, since counting equal values and taking
@@ -90,6 +109,9 @@ std::size_t argMaxUntried(std::span<const double> values, std::span<const unsign
   if (allNaN) {
     for (std::size_t j = 0; j < n; ++j) ties += tried[j] ? 0 : 1;
     if (ties == 0) throw std::logic_error("argMaxUntried: every grid point has been tried");
+  }
+  if (tolerance > 0.0 && !allNaN && top > 0.0 && std::isfinite(top)) {
+    return drawAtLeast(values, tried, top * (1.0 - tolerance), rng);
   }
   // ONE draw over the tied set in index order; the first tie is known already, the k-th needs pass 2.
   std::size_t k = uniformIndex(rng, ties);

@@ -12,7 +12,7 @@ std::vector<double> Strategy::scores(const SelectionContext& context) const {
 
 std::size_t Strategy::pick(const SelectionContext& context, std::span<const double> scores, Rng& rng) const {
   if (context.rule == SelectionRule::Sample) return sampleUntried(scores, context.tried, rng);
-  return argMaxUntried(scores, context.tried, rng);
+  return argMaxUntried(scores, context.tried, rng, context.tieTolerance);
 }
 
 }  // namespace infosearch::core

@@ -180,6 +180,39 @@ private slots:
     QVERIFY(s2->failures > 0);
   }
 
+  void uncertaintyHasItsOwnLengthscale() {
+    // uncertainty.lengthscale_sq: the all-trials uncertainty is the dense GP's posterior std with that σ_l², over
+    // every trial, while the task model keeps the kernel's.
+    test::AnalyticStriker environment;
+    LearnerConfig config = strikerConfig(6, 25);
+    config.uncertaintyLengthscaleSq = 0.3;
+    Learner learner(environment.space(), config);
+    while (!learner.stopReason()) learner.step(environment);
+    const SnapshotPtr snap = learner.snapshot();
+    std::vector<std::size_t> all;
+    std::vector<std::size_t> successes;
+    for (const TrialRecord& t : snap->trials) {
+      all.push_back(t.index);
+      if (!t.outcome.isFailure()) successes.push_back(t.index);
+    }
+    QVERIFY(snap->failures > 0 && !successes.empty());
+    KernelConfig own = config.kernel;
+    own.lengthscaleSq = 0.3;
+    const DensePosterior dense = densePosterior(environment.space(), Kernel(own, 2), all, {});
+    const DensePosterior task = densePosterior(environment.space(), Kernel(config.kernel, 2), successes, {});
+    double worst = 0.0;
+    double worstTask = 0.0;
+    for (std::size_t i = 0; i < dense.variance.size(); ++i) {
+      worst = std::max(worst, std::abs(snap->uncertainty[i] - std::sqrt(dense.variance[i])));
+      worstTask = std::max(worstTask, std::abs(snap->modelVariance[i] - task.variance[i]));
+    }
+    QVERIFY2(worst < 1e-9, qPrintable(QString::number(worst)));
+    QVERIFY2(worstTask < 1e-9, qPrintable(QString::number(worstTask)));
+    // Only an uncertainty of its own (all trials) can have its own lengthscale.
+    config.uncertaintyInputs = UncertaintyInputs::SuccessesOnly;
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, Learner(environment.space(), config));
+  }
+
   void invertUsesPenalisation() {
     test::AnalyticStriker environment;
     Learner learner(environment.space(), strikerConfig(5, 40));

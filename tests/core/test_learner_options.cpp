@@ -24,6 +24,7 @@ LearnerConfig everyOptionChanged() {
   LearnerConfig c = LearnerConfig::forProfile(Profile::Paper);
   c.strategy = StrategyKind::Entropy;
   c.selection = SelectionRule::ArgMax;
+  c.tieTolerance = 0.001 + 0.0002;
   c.kernel = {KernelType::RationalQuadratic, 1.7, 0.0123456789012345, 3.3e-7};
   c.penalisation.cov = 0.1 + 0.2;
   c.penalisation.successCovScale = 0.75;
@@ -59,6 +60,8 @@ std::vector<LearnerConfig> sampleConfigs() {
   other.degenerateFallback = DegenerateFallback::Random;
   other.uncertaintyInputs = UncertaintyInputs::AllTrials;
   other.uncertaintyMeasure = UncertaintyMeasure::Variance;
+  other.uncertaintyLengthscaleSq = 0.1 + 0.2;
+  other.tieTolerance = 0.05;
   other.constrainBaselines = false;
   other.boReading = BoReading::Standard;
   other.boUndecidedBand = 0.6;

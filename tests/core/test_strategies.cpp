@@ -105,6 +105,25 @@ private slots:
     }
   }
 
+  void argMaxTieToleranceDrawsOverTheNearMaxima() {
+    // Within 0.1% of the maximum 2.0 (>= 1.998): indices 0, 3 and 5 (index 1 is tried, 4 is 0.2% below).
+    const std::vector<double> values{1.9985, 2.0, 1.0, 1.999, 1.996, 2.0};
+    const std::vector<unsigned char> tried{0, 1, 0, 0, 0, 0};
+    for (std::uint64_t seed = 1; seed < 20; ++seed) {
+      Rng rng(seed), mirror(seed);
+      const std::size_t pick = argMaxUntried(values, tried, rng, 1e-3);
+      QCOMPARE(pick, (std::vector<std::size_t>{0, 3, 5}[uniformIndex(mirror, 3)]));
+      QCOMPARE(rng(), mirror());  // one draw, as without a tolerance
+      Rng exact(seed);
+      QCOMPARE(argMaxUntried(values, tried, exact, 0.0), std::size_t{5});  // the only untried exact maximum
+    }
+    // A non-positive maximum has no relative tolerance: the exact tie-break.
+    const std::vector<double> negative{-1.0, -1.0005, -3.0};
+    const std::vector<unsigned char> none(3, 0);
+    Rng rng(3);
+    QCOMPARE(argMaxUntried(negative, none, rng, 1e-3), std::size_t{0});
+  }
+
   void argMaxOverAllMinusInfinityStaysInRange() {
     // Found in review: untried values all −inf once returned index n.
     const double inf = std::numeric_limits<double>::infinity();

@@ -97,10 +97,17 @@ struct LearnerConfig {
   Profile profile = Profile::Reference;
   StrategyKind strategy = StrategyKind::Informed;
   SelectionRule selection = SelectionRule::ArgMax;
+  // Arg-max picks: untried points within this fraction of the maximum count as tied (one seeded uniform draw).
+  // 0 is the exact arg-max. A flat uncertainty differs in its last digits, and those favour the grid's corners
+  // (docs/method.md "Selection").
+  double tieTolerance = 0.0;
   KernelConfig kernel;
   PenalisationConfig penalisation;
   UncertaintyInputs uncertaintyInputs = UncertaintyInputs::AllTrials;
   UncertaintyMeasure uncertaintyMeasure = UncertaintyMeasure::StandardDeviation;
+  // The all-trials uncertainty GP's own σ_l² (unset: the task kernel's), so the uncertainty can reach across
+  // grid cells while the task models stay local (docs/method.md "Model uncertainty").
+  std::optional<double> uncertaintyLengthscaleSq;
   bool constrainBaselines = false;   // keep a penalisation for baselines too (test-time constraint only)
   BoReading boReading = BoReading::Standard;
   DegenerateFallback degenerateFallback = DegenerateFallback::Uncertainty;

@@ -27,8 +27,11 @@ std::vector<double> normaliseOverUntried(std::span<const double> scores, std::sp
 // The untried point with the largest value. Ties (exact ==) are broken uniformly with ONE uniformIndex draw
 // over the tied set in index order, so two score vectors with the same arg-max set give the same pick and leave
 // the RNG in the same state. NaNs are never chosen unless every untried value is NaN.
+// With tolerance t > 0 and a positive finite maximum m, every untried value >= m·(1 − t) counts as tied (still
+// one draw); t = 0 is the exact arg-max above.
 // Throws std::logic_error if every point is tried.
-std::size_t argMaxUntried(std::span<const double> values, std::span<const unsigned char> tried, Rng& rng);
+std::size_t argMaxUntried(std::span<const double> values, std::span<const unsigned char> tried, Rng& rng,
+                          double tolerance = 0.0);
 
 // Draws an untried point with probability ∝ max(score, 0) (one uniformUnit draw). Throws std::logic_error if
 // the untried mass is 0 (callers fall back first) or every point is tried.

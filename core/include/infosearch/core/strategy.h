@@ -32,6 +32,7 @@ struct SelectionContext {
   std::span<const double> uncertainty;   // the uncertainty function (std or variance, per config)
   std::span<const double> variance;      // the uncertainty GP's posterior variance
   const Penalisation* penalisation;      // null unless the learner maintains one
+  double tieTolerance = 0.0;             // LearnerConfig::tieTolerance, for arg-max picks
 };
 
 // What a strategy hears after every counted trial.
