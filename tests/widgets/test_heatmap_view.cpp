@@ -327,6 +327,31 @@ private slots:
     QVERIFY(titleInk > 40);
   }
 
+  // A nearly flat uncertainty (every value within 3e-9 of 1) once read "1 … 1" with every tick "1.00000000".
+  void aNearlyFlatRangeIsLabelledWithTheDigitsThatTellItApart() {
+    HeatmapView view;
+    view.resize(400, 350);
+    const int columns = 4, rows = 3;
+    std::vector<double> values(static_cast<std::size_t>(columns * rows));
+    for (std::size_t i = 0; i < values.size(); ++i) values[i] = 1.0 - 3e-9 * static_cast<double>(i) / 11.0;
+    view.setData(columns, rows, values, xAxis(columns), yAxis(rows), "Uncertainty", "uncertainty");
+    QCOMPARE(view.rangeText(), QString("uncertainty: 0.999999997 … 1"));
+    const QStringList labels = view.colourBarLabels();
+    QVERIFY2(labels.size() >= 2, qPrintable(labels.join(", ")));
+    QCOMPARE(QSet<QString>(labels.begin(), labels.end()).size(), labels.size());
+    for (const QString& label : labels) {
+      const double v = label.toDouble();
+      QVERIFY2(v >= 1.0 - 3e-9 - 1e-15 && v <= 1.0 + 1e-15, qPrintable(label));
+    }
+    // A span at rounding level is a constant, with one label.
+    view.setData(columns, rows, std::vector<double>(values.size(), 0.5), xAxis(columns), yAxis(rows), "U", "u");
+    QCOMPARE(view.rangeText(), QString("u: 0.5 (constant)"));
+    QCOMPARE(view.colourBarLabels(), QStringList{"0.500"});
+    // An ordinary range keeps its short labels.
+    view.setData(columns, rows, field(columns, rows), xAxis(columns), yAxis(rows), "Penalisation", "P");
+    for (const QString& label : view.colourBarLabels()) QVERIFY2(label.size() <= 5, qPrintable(label));
+  }
+
   void rejectsMismatchedData() {
     HeatmapView view;
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument,

@@ -28,11 +28,17 @@ struct Ticks {
   int decimals = 0;
 };
 
-// Round-number ticks inside [lo, hi], at most about `wanted` of them (1, 2 or 5 × 10^k apart).
+// A span so small against the values that it is rounding, not information: shown as a constant.
+bool negligibleSpan(double lo, double hi) {
+  return !(hi - lo > 1e-12 * std::max(std::abs(lo), std::abs(hi)));
+}
+
+// Round-number ticks inside [lo, hi], at most about `wanted` of them (1, 2 or 5 × 10^k apart), with the decimals
+// that tell them apart (a nearly flat uncertainty spans 1e-9 near 1).
 Ticks niceTicks(double lo, double hi, int wanted) {
   Ticks ticks;
   if (!std::isfinite(lo) || !std::isfinite(hi)) return ticks;
-  if (!(hi > lo)) {
+  if (negligibleSpan(lo, hi)) {
     ticks.values.push_back(lo);
     const double magnitude = std::abs(lo) > 0 ? std::floor(std::log10(std::abs(lo))) : 0.0;
     ticks.decimals = std::clamp(static_cast<int>(2 - magnitude), 0, 6);
@@ -48,8 +54,13 @@ Ticks niceTicks(double lo, double hi, int wanted) {
     const double v = k * step;
     ticks.values.push_back(std::abs(v) < eps ? 0.0 : v);
   }
-  ticks.decimals = std::clamp(static_cast<int>(-std::floor(std::log10(step) + 1e-9)), 0, 8);
+  ticks.decimals = std::clamp(static_cast<int>(-std::floor(std::log10(step) + 1e-9)), 0, 15);
   return ticks;
+}
+
+// The colour bar's ticks: one label per ~2.2 text lines of bar.
+Ticks colourBarTicks(double lo, double hi, int barHeight, int lineHeight) {
+  return niceTicks(lo, hi, std::max(2, static_cast<int>(barHeight / (2.2 * lineHeight))));
 }
 
 QString number(double v, int decimals) {
@@ -76,12 +87,14 @@ QString formatValue(double v) {
   return QString::number(v, 'g', 4);
 }
 
-// The range as "lo … hi" with enough decimals for its span.
+// The range as "lo … hi" with enough digits to tell lo from hi.
 QString formatRange(double lo, double hi) {
-  if (!(hi > lo)) return QString::number(lo, 'g', 6) + QStringLiteral(" (constant)");
+  if (negligibleSpan(lo, hi)) return QString::number(lo, 'g', 6) + QStringLiteral(" (constant)");
   const int decimals = std::clamp(static_cast<int>(3 - std::floor(std::log10(hi - lo))), 0, 6);
-  if (std::max(std::abs(lo), std::abs(hi)) >= 1e6 || (hi - lo) < 1e-5) {
-    return QString::number(lo, 'g', 4) + QStringLiteral(" … ") + QString::number(hi, 'g', 4);
+  const double magnitude = std::max(std::abs(lo), std::abs(hi));
+  if (magnitude >= 1e6 || (hi - lo) < 1e-5) {
+    const int digits = std::clamp(static_cast<int>(std::ceil(std::log10(magnitude / (hi - lo)))) + 2, 4, 15);
+    return QString::number(lo, 'g', digits) + QStringLiteral(" … ") + QString::number(hi, 'g', digits);
   }
   return number(lo, decimals) + QStringLiteral(" … ") + number(hi, decimals);
 }
@@ -453,6 +466,14 @@ QString HeatmapView::rangeText() const {
   return text;
 }
 
+QStringList HeatmapView::colourBarLabels() const {
+  QStringList labels;
+  if (!m_hasRange) return labels;
+  const Ticks ticks = colourBarTicks(m_lo, m_hi, layout().bar.height(), QFontMetrics(font()).height());
+  for (const double v : ticks.values) labels.push_back(number(v, ticks.decimals));
+  return labels;
+}
+
 QSize HeatmapView::sizeHint() const {
   return {440, 380};
 }
@@ -557,7 +578,7 @@ void HeatmapView::paintEvent(QPaintEvent*) {
   p.drawRect(QRectF(bar).adjusted(-0.5, -0.5, 0.5, 0.5));
   p.setPen(text);
   if (m_hasRange) {
-    const Ticks barTicks = niceTicks(m_lo, m_hi, std::max(2, static_cast<int>(bar.height() / (2.2 * lh))));
+    const Ticks barTicks = colourBarTicks(m_lo, m_hi, bar.height(), lh);
     for (const double v : barTicks.values) {
       const double f = m_hi > m_lo ? (v - m_lo) / (m_hi - m_lo) : 0.5;
       const double y = bar.top() + bar.height() * (1.0 - f);

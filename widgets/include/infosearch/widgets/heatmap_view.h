@@ -83,6 +83,9 @@ public:
   QString cellText(int column, int row) const;
   // The text shown for the last hovered cell ("" when the pointer is not over the map).
   const QString& hoverText() const { return m_hoverText; }
+  // The subtitle's range ("name: lo … hi") and the colour bar's tick labels, bottom to top, at the current size.
+  QString rangeText() const;
+  QStringList colourBarLabels() const;
 
   QSize sizeHint() const override;
   QSize minimumSizeHint() const override;
@@ -113,7 +116,6 @@ private:
   void invalidateLayout();
   const Layout& layout() const;
   Layout computeLayout() const;
-  QString rangeText() const;
 
   int m_columns = 0;
   int m_rows = 0;
