@@ -76,6 +76,18 @@ private slots:
     QCOMPARE(segments[0]->pen().color(), chart.runColor(id));
   }
 
+  void anEmptyChartSaysWhy() {
+    // A session trained without an evaluation schedule has no curve: the title says so rather than a bare frame.
+    LearningCurveChart chart;
+    QVERIFY2(chart.chart()->title().contains("no evaluations yet"), qPrintable(chart.chart()->title()));
+    const int id = chart.addRun("informed", {});
+    QVERIFY(chart.chart()->title().contains("no evaluations yet"));
+    chart.setRun(id, sampleRun());
+    QCOMPARE(chart.chart()->title(), QString("Learning curve"));
+    chart.clearRuns();
+    QVERIFY(chart.chart()->title().contains("no evaluations yet"));
+  }
+
   void bandIsMeanPlusMinusStd() {
     LearningCurveChart chart;
     const auto run = sampleRun();

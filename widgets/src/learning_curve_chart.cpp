@@ -240,6 +240,9 @@ void LearningCurveChart::rescaleAxes() {
     }
   }
   if (m_hasReference) maxError = std::max(maxError, m_referenceValue);
+  // An empty frame would look like a broken chart: say why it is empty.
+  m_chart->setTitle(any ? tr("Learning curve")
+                         : tr("Learning curve: no evaluations yet (evaluate the test set to draw one)"));
   if (!any || maxTrial <= minTrial) {
     // One evaluation (or none): centre it in a small range so it is not drawn on the frame.
     minTrial = any ? std::max(0.0, minTrial - 1.0) : 0.0;
