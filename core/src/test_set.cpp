@@ -63,6 +63,8 @@ TestSet TestSet::fromCsv(const std::string& path) {
   if (!in) throw std::invalid_argument(path + ": cannot read the test-set file");
   TestSet set;
   set.name = std::filesystem::path(path).filename().string();
+  // A file named like a preset must not pass for it: evaluations on the session's own set are told apart by name.
+  if (set.name == "sim-paper" || set.name == "robot-paper") set.name += " (file)";
   std::string raw;
   std::size_t lineNumber = 0;
   bool seenContent = false;

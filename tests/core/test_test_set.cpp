@@ -51,6 +51,13 @@ private slots:
     QCOMPARE(set.distances, (std::vector<double>{0.0, 7.25, 15.0}));
   }
 
+  void aFileNamedLikeAPresetIsNotThatPreset() {
+    // A session's own evaluations are those on its preset's name (Session::loggedEvaluations()).
+    QCOMPARE(TestSet::fromCsv(write("sim-paper", "0,10\n")).name, std::string("sim-paper (file)"));
+    QCOMPARE(TestSet::fromCsv(write("robot-paper", "0,10\n")).name, std::string("robot-paper (file)"));
+    QCOMPARE(TestSet::fromCsv(write("sim-paper.csv", "0,10\n")).name, std::string("sim-paper.csv"));
+  }
+
   void headerIsOptional() {
     const TestSet set = TestSet::fromCsv(write("plain.csv", "0,10\n0,20\n5,10\n"));
     QCOMPARE(set.targets.size(), std::size_t(3));

@@ -24,7 +24,8 @@ struct TestSet {
   static TestSet preset(std::string_view name);
   // A custom set from a CSV file (docs/sessions.md "Test sets"): one `angle,distance` per line (degrees, cm), an
   // optional header line `angle,distance`, blank lines and `#` comments skipped. The targets keep the file's order;
-  // `angles` / `distances` are the distinct values, ascending. The name is the file name. Throws
+  // `angles` / `distances` are the distinct values, ascending. The name is the file name (with " (file)"
+  // appended if it is a preset's name, so it is never taken for that preset). Throws
   // std::invalid_argument naming the file and line: "targets.csv line 4: expected 'angle,distance' (two numbers),
   // got 'abc,3'"; non-finite numbers, a negative distance, or no target at all are errors.
   static TestSet fromCsv(const std::string& path);
