@@ -88,7 +88,9 @@ struct Learner::State {
         tried(space.size(), 0),
         failed(space.size(), 0),
         succeeded(space.size(), 0) {
-    if (config.uncertaintyInputs == UncertaintyInputs::AllTrials) uncertaintyModel.emplace(space, uncertaintyKernel(config, space.dimensions()), 0);
+    if (config.uncertaintyInputs == UncertaintyInputs::AllTrials) {
+      uncertaintyModel.emplace(space, uncertaintyKernel(config, space.dimensions()), 0);
+    }
     if (strategy->usesPenalisation() || config.constrainBaselines) {
       penalisation.emplace(space, config.penalisation);
     } else {

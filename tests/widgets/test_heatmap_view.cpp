@@ -344,7 +344,9 @@ private slots:
       QVERIFY2(v >= 1.0 - 3e-9 - 1e-15 && v <= 1.0 + 1e-15, qPrintable(label));
     }
     // A span at rounding level is a constant, with one label.
-    view.setData(columns, rows, std::vector<double>(values.size(), 0.5), xAxis(columns), yAxis(rows), "U", "u");
+    std::vector<double> flat(values.size(), 0.5);
+    flat[3] = 0.5 + 1e-14;
+    view.setData(columns, rows, flat, xAxis(columns), yAxis(rows), "U", "u");
     QCOMPARE(view.rangeText(), QString("u: 0.5 (constant)"));
     QCOMPARE(view.colourBarLabels(), QStringList{"0.500"});
     // An ordinary range keeps its short labels.
