@@ -7,10 +7,16 @@
 #include <fstream>
 #include <optional>
 #include <stdexcept>
+#include <string_view>
 
 namespace infosearch::core {
 
 namespace {
+
+// The presets' names: what a session's `test_set` holds, and what no custom file may be named.
+constexpr std::string_view kSimPaper = "sim-paper";
+constexpr std::string_view kRobotPaper = "robot-paper";
+
 std::vector<double> arithmetic(double first, double step, int count) {
   std::vector<double> out;
   for (int i = 0; i < count; ++i) out.push_back(first + step * i);
@@ -64,7 +70,7 @@ TestSet TestSet::fromCsv(const std::string& path) {
   TestSet set;
   set.name = std::filesystem::path(path).filename().string();
   // A file named like a preset must not pass for it: evaluations on the session's own set are told apart by name.
-  if (set.name == "sim-paper" || set.name == "robot-paper") set.name += " (file)";
+  if (set.name == kSimPaper || set.name == kRobotPaper) set.name += " (file)";
   std::string raw;
   std::size_t lineNumber = 0;
   bool seenContent = false;
@@ -108,17 +114,18 @@ TestSet TestSet::fromCsv(const std::string& path) {
 }
 
 TestSet TestSet::simulationPaper() {
-  return grid("sim-paper", arithmetic(-65.0, 5.0, 20), arithmetic(5.0, 5.0, 7));
+  return grid(std::string(kSimPaper), arithmetic(-65.0, 5.0, 20), arithmetic(5.0, 5.0, 7));
 }
 
 TestSet TestSet::robotPaper() {
-  return grid("robot-paper", {0.0, 10.0, 15.0, 20.0}, {100.0, 120.0, 150.0, 175.0, 200.0, 250.0, 300.0});
+  return grid(std::string(kRobotPaper), {0.0, 10.0, 15.0, 20.0}, {100.0, 120.0, 150.0, 175.0, 200.0, 250.0, 300.0});
 }
 
 TestSet TestSet::preset(std::string_view name) {
-  if (name == "sim-paper") return simulationPaper();
-  if (name == "robot-paper") return robotPaper();
-  throw std::invalid_argument("unknown test set '" + std::string(name) + "' (presets: 'sim-paper', 'robot-paper')");
+  if (name == kSimPaper) return simulationPaper();
+  if (name == kRobotPaper) return robotPaper();
+  throw std::invalid_argument("unknown test set '" + std::string(name) + "' (presets: '" + std::string(kSimPaper) +
+                              "', '" + std::string(kRobotPaper) + "')");
 }
 
 }  // namespace infosearch::core
