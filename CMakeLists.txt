@@ -16,6 +16,12 @@ set(INFOSEARCH_SANITIZE "" CACHE STRING "Sanitizers for every target: address (A
 option(INFOSEARCH_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(INFOSEARCH_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang++)" OFF)
 option(INFOSEARCH_BUILD_BENCHMARKS "Build the benchmarks in tests/bench" ON)
+# The libraries and executables compile their sources a batch per translation unit (docs/ARCHITECTURE.md "Build
+# helpers"): the same third-party headers and template instantiations once per batch, not once per file. OFF builds
+# each file alone, the check that each includes what it uses. The tests are one file per executable: not batched.
+option(INFOSEARCH_UNITY_BUILD "Compile the libraries' and executables' sources in batches (unity build)" ON)
+set(CMAKE_UNITY_BUILD ${INFOSEARCH_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 include(CTest) # provides BUILD_TESTING
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

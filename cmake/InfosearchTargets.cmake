@@ -2,6 +2,12 @@
 
 function(infosearch_set_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  # In a unity batch each source is #included, so GCC takes a class in a .cpp for a header's class and warns when
+  # it holds a type of the source's anonymous namespace (GridGp::State, Session::State), which is right for a .cpp.
+  get_target_property(unity ${target} UNITY_BUILD)
+  if(unity)
+    target_compile_options(${target} PRIVATE -Wno-subobject-linkage)
+  endif()
   if(INFOSEARCH_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
@@ -89,6 +95,11 @@ endfunction()
 # test's own includes are checked.
 function(_infosearch_test_pch_macros target)
   target_compile_options(${target} PRIVATE -UQT_TESTCASE_BUILDDIR -UQT_TESTCASE_SOURCEDIR)
+  # A Release test's own code is the harness around the libraries' calls, which keep -O3: -O1 compiles it in about
+  # two thirds of the time (most of a test's compile is optimisation and code generation of its templates). GCC 12 at
+  # -O1 takes std::string's inlined copies for out-of-bounds writes (false positives in libstdc++'s
+  # char_traits; -Warray-bounds and -Wstringop-overflow); the ASan stage checks the tests' bounds at run time instead.
+  target_compile_options(${target} PRIVATE "$<$<CONFIG:Release>:-O1;-Wno-array-bounds;-Wno-stringop-overflow>")
 endfunction()
 
 # Sets <out> to core, gui or widgets: the Qt modules among <libs> and what they link, transitively.

@@ -1,4 +1,5 @@
 set(CMAKE_AUTOMOC ON)
+set(CMAKE_UNITY_BUILD OFF) # one source per test executable: nothing to batch
 # The tests that run threads of ours (test-set evaluation, the training loop, the GUI worker, the robot link): they get
 # the label "threaded" (infosearch_add_qtest), and the CI's TSan stage builds infosearch_threaded_tests and runs
 # `ctest -L threaded`.

@@ -60,12 +60,12 @@ std::vector<std::size_t> trialList(const QString& text, const char* option) {
   return {trials.begin(), trials.end()};
 }
 
-struct SweepPlan {
+struct ReportedSweep {
   std::string env;
   std::string outcomeTable;  // empty: live
 };
 
-SweepPlan readPlan(const fs::path& dir) {
+ReportedSweep readPlan(const fs::path& dir) {
   const fs::path file = dir / "sweep.json";
   std::ifstream in(file);
   if (!in) throw UsageError(dir.string() + " is not a sweep directory (no sweep.json)");
@@ -75,7 +75,7 @@ SweepPlan readPlan(const fs::path& dir) {
   } catch (const nlohmann::json::exception& error) {
     throw UsageError(file.string() + ": not valid JSON (" + error.what() + ")");
   }
-  SweepPlan plan;
+  ReportedSweep plan;
   if (!json.is_object() || !json.contains("env") || !json["env"].is_string()) {
     throw UsageError(file.string() + ": env: expected a string");
   }
@@ -180,7 +180,7 @@ int runReport(const QStringList& args) {
 
   const fs::path dir = dirArg.toStdString();
   if (!fs::is_directory(dir)) throw UsageError("sweep directory " + dir.string() + " does not exist");
-  const SweepPlan plan = readPlan(dir);
+  const ReportedSweep plan = readPlan(dir);
   const fs::path summaryFile = dir / "summary.csv";
   if (!fs::exists(summaryFile)) {
     throw UsageError(summaryFile.string() + " does not exist (write it with infosearch-cli sweep-summary " +

@@ -65,12 +65,12 @@ InterruptGuard::InterruptGuard(core::Environment& environment) {
   g_interrupted.store(false);
   // The watcher starts with both signals blocked (a new thread inherits the mask), so they go to the other threads:
   // a blocking read on the main thread — the operator's prompt on stdin — must see EINTR to end.
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGINT);
-  sigaddset(&signals, SIGTERM);
+  sigset_t stopSignals;
+  sigemptyset(&stopSignals);
+  sigaddset(&stopSignals, SIGINT);
+  sigaddset(&stopSignals, SIGTERM);
   sigset_t previousMask;
-  pthread_sigmask(SIG_BLOCK, &signals, &previousMask);
+  pthread_sigmask(SIG_BLOCK, &stopSignals, &previousMask);
   m_watcher = std::thread([&environment] { watch(environment); });
   pthread_sigmask(SIG_SETMASK, &previousMask, nullptr);
   g_armed.store(true);

@@ -31,15 +31,6 @@ bool satisfies(double value, NumberRule rule) {
 
 }  // namespace
 
-std::string describeJsonValue(const nlohmann::json& value) {
-  // dump() may throw on invalid UTF-8; replace so that an error message never becomes a second error.
-  std::string text = value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-  constexpr std::size_t kMaxLength = 60;
-  if (text.size() > kMaxLength) text = text.substr(0, kMaxLength) + "...";
-  return text;
-}
-
-
 nlohmann::json parseJsonDocument(const std::string& text) {
   const nlohmann::json::parser_callback_t limitDepth = [](int depth, nlohmann::json::parse_event_t event,
                                                           nlohmann::json&) {

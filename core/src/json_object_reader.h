@@ -5,6 +5,7 @@
 #pragma once
 
 #include "infosearch/core/json_parse_error.h"
+#include "infosearch/core/json_value_text.h"
 
 #include <nlohmann/json.hpp>
 
@@ -66,8 +67,7 @@ private:
   static const nlohmann::json& emptyObject();
 };
 
-// The shortest useful rendering of a JSON value for an error message (long values are cut).
-std::string describeJsonValue(const nlohmann::json& value);
+using core::describeJsonValue;  // json_value_text.h
 using core::parseErrorMessage;  // json_parse_error.h
 
 // Parses one JSON document read from outside (config.json, a log line). Nesting deeper than kMaxJsonDepth is refused

@@ -3,6 +3,7 @@
 #include "base64.h"
 
 #include "infosearch/core/json_parse_error.h"
+#include "infosearch/core/json_value_text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -21,13 +22,6 @@ constexpr int kMaxDepth = 32;
 constexpr std::size_t kMaxWord = 64;
 constexpr int kMaxImageSide = 65536;
 
-// A value as an error message shows it: short, valid UTF-8 whatever the input.
-std::string describe(const json& value) {
-  std::string text = value.dump(-1, ' ', false, json::error_handler_t::replace);
-  constexpr std::size_t kMax = 60;
-  if (text.size() > kMax) text = text.substr(0, kMax) + "...";
-  return text;
-}
 
 std::string shortened(std::string_view text, std::size_t max = 60) {
   std::string out(text.substr(0, max));
@@ -56,7 +50,7 @@ public:
   [[noreturn]] void fail(const std::string& field, const std::string& expected, const json* got,
                          const std::string& code = "bad_request") const {
     throw ProtocolError(m_type + ": field \"" + field + "\": expected " + expected + ", got " +
-                            (got ? describe(*got) : std::string("nothing (the field is missing)")),
+                            (got ? core::describeJsonValue(*got) : std::string("nothing (the field is missing)")),
                         code, m_id);
   }
 
@@ -276,7 +270,8 @@ std::optional<std::uint64_t> readId(const json& object, std::string_view type, b
   if (it->is_number_unsigned()) return it->get<std::uint64_t>();
   if (it->is_number_integer() && it->get<std::int64_t>() >= 0)
     return static_cast<std::uint64_t>(it->get<std::int64_t>());
-  throw ProtocolError(std::string(type) + ": field \"id\": expected a non-negative integer, got " + describe(*it));
+  throw ProtocolError(std::string(type) + ": field \"id\": expected a non-negative integer, got " +
+                      core::describeJsonValue(*it));
 }
 
 int readVersion(const Fields& fields) {
@@ -297,7 +292,9 @@ Message decodeObject(const json& object) {
     throw ProtocolError("message: field \"type\": expected one of " + knownTypes() +
                         ", got nothing (the field is missing)");
   }
-  if (!typeIt->is_string()) throw ProtocolError("message: field \"type\": expected a string, got " + describe(*typeIt));
+  if (!typeIt->is_string()) {
+    throw ProtocolError("message: field \"type\": expected a string, got " + core::describeJsonValue(*typeIt));
+  }
   const std::string& type = typeIt->get_ref<const std::string&>();
   if (std::find(kTypes.begin(), kTypes.end(), type) == kTypes.end()) {
     // The id, when readable, lets a bridge answer the request with an error instead of dropping it.
@@ -423,7 +420,7 @@ Message decode(std::string_view line) {
   }
   if (line.empty()) throw ProtocolError("empty line (expected one JSON object)");
   const json object = parseLine(line);
-  if (!object.is_object()) throw ProtocolError("expected a JSON object, got " + describe(object));
+  if (!object.is_object()) throw ProtocolError("expected a JSON object, got " + core::describeJsonValue(object));
   return decodeObject(object);
 }
 

@@ -1,5 +1,7 @@
 #include "infosearch/hardware/robot_environment_config.h"
 
+#include "infosearch/core/json_value_text.h"
+
 #include "infosearch/hardware/robot_parameter_space.h"
 
 #include <cstdint>
@@ -11,15 +13,10 @@ namespace {
 
 using nlohmann::json;
 
-std::string describe(const json& value) {
-  std::string text = value.dump(-1, ' ', false, json::error_handler_t::replace);
-  if (text.size() > 60) text = text.substr(0, 60) + "...";
-  return text;
-}
 
 [[noreturn]] void fail(const std::string& field, const std::string& expected, const json& got) {
   throw std::invalid_argument("field \"environment_options." + field + "\": expected " + expected + ", got " +
-                              describe(got));
+                              core::describeJsonValue(got));
 }
 
 long long integer(const json& value, const std::string& field, long long lo, long long hi) {
@@ -64,7 +61,7 @@ void readLink(const json& link, TcpRobotLinkOptions& options) {
 RobotEnvironmentConfig RobotEnvironmentConfig::fromJson(const nlohmann::json& environmentOptions) {
   const json& o = environmentOptions;
   if (!o.is_object()) {
-    throw std::invalid_argument("field \"environment_options\": expected an object, got " + describe(o));
+    throw std::invalid_argument("field \"environment_options\": expected an object, got " + core::describeJsonValue(o));
   }
   RobotEnvironmentConfig config{{}, {}, {}, robotParameterSpace(o)};
   if (o.contains("host")) {

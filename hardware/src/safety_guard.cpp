@@ -1,5 +1,7 @@
 #include "infosearch/hardware/safety_guard.h"
 
+#include "infosearch/core/json_value_text.h"
+
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -12,21 +14,16 @@ using nlohmann::json;
 
 const std::string kPrefix = "environment_options.safety";
 
-std::string describe(const json& value) {
-  std::string text = value.dump(-1, ' ', false, json::error_handler_t::replace);
-  if (text.size() > 60) text = text.substr(0, 60) + "...";
-  return text;
-}
-
-[[noreturn]] void fail(const std::string& field, const std::string& expected, const json& got) {
-  throw std::invalid_argument("field \"" + field + "\": expected " + expected + ", got " + describe(got));
+[[noreturn]] void failSafety(const std::string& field, const std::string& expected, const json& got) {
+  throw std::invalid_argument("field \"" + field + "\": expected " + expected + ", got " +
+                              core::describeJsonValue(got));
 }
 
 double positive(const json& object, const std::string& key, double fallback, const std::string& path) {
   if (!object.contains(key)) return fallback;
   const json& value = object[key];
   if (!value.is_number() || !std::isfinite(value.get<double>()) || value.get<double>() <= 0.0) {
-    fail(path + "." + key, "a positive number (m)", value);
+    failSafety(path + "." + key, "a positive number (m)", value);
   }
   return value.get<double>();
 }
@@ -37,13 +34,13 @@ SafetyInterval interval(const json& object, const std::string& key, const std::s
   const json& value = object[key];
   const std::string field = path + "." + key;
   const std::string expected = "[lo, hi] in m with lo < hi (null for no bound)";
-  if (!value.is_array() || value.size() != 2) fail(field, expected, value);
+  if (!value.is_array() || value.size() != 2) failSafety(field, expected, value);
   for (std::size_t i = 0; i < 2; ++i) {
     if (value[i].is_null()) continue;
-    if (!value[i].is_number() || !std::isfinite(value[i].get<double>())) fail(field, expected, value);
+    if (!value[i].is_number() || !std::isfinite(value[i].get<double>())) failSafety(field, expected, value);
     (i == 0 ? out.lo : out.hi) = value[i].get<double>();
   }
-  if (!(out.lo < out.hi)) fail(field, expected, value);
+  if (!(out.lo < out.hi)) failSafety(field, expected, value);
   return out;
 }
 
@@ -52,10 +49,10 @@ HandWorkspace workspace(const json& object, const std::string& key, const std::s
   if (!object.contains(key)) return out;
   const json& value = object[key];
   const std::string field = path + "." + key;
-  if (!value.is_object()) fail(field, "an object with x, y, z intervals", value);
+  if (!value.is_object()) failSafety(field, "an object with x, y, z intervals", value);
   for (const auto& [name, ignored] : value.items()) {
     (void)ignored;
-    if (name != "x" && name != "y" && name != "z") fail(field + "." + name, "no such field (x, y, z)", value[name]);
+    if (name != "x" && name != "y" && name != "z") failSafety(field + "." + name, "no such field (x, y, z)", value[name]);
   }
   out.x = interval(value, "x", field);
   out.y = interval(value, "y", field);
@@ -91,10 +88,10 @@ double parameter(const SwingParameters& parameters, const char* name) {
 SafetyLimits SafetyLimits::fromJson(const nlohmann::json& safety) {
   SafetyLimits limits;
   if (safety.is_null()) return limits;
-  if (!safety.is_object()) fail(kPrefix, "an object", safety);
+  if (!safety.is_object()) failSafety(kPrefix, "an object", safety);
   for (const auto& [name, value] : safety.items()) {
     if (name != "max_dx" && name != "max_dy" && name != "left" && name != "right") {
-      fail(kPrefix + "." + name, "no such field (max_dx, max_dy, left, right)", value);
+      failSafety(kPrefix + "." + name, "no such field (max_dx, max_dy, left, right)", value);
     }
   }
   limits.maxDx = positive(safety, "max_dx", limits.maxDx, kPrefix);
