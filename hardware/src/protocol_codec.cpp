@@ -22,7 +22,6 @@ constexpr int kMaxDepth = 32;
 constexpr std::size_t kMaxWord = 64;
 constexpr int kMaxImageSide = 65536;
 
-
 std::string shortened(std::string_view text, std::size_t max = 60) {
   std::string out(text.substr(0, max));
   if (text.size() > max) out += "...";

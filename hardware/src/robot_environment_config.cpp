@@ -13,7 +13,6 @@ namespace {
 
 using nlohmann::json;
 
-
 [[noreturn]] void fail(const std::string& field, const std::string& expected, const json& got) {
   throw std::invalid_argument("field \"environment_options." + field + "\": expected " + expected + ", got " +
                               core::describeJsonValue(got));

@@ -19,7 +19,6 @@ std::vector<core::Dimension> authorsDimensions() {
           {"r_y", "m", -0.10, 0.50, 5}, {"w", "rad", -0.97, 0.40, 6}, {"s", "", 0.5, 1.0, 5}};
 }
 
-
 [[noreturn]] void failSpace(const std::string& field, const std::string& expected, const json& got) {
   throw std::invalid_argument("field \"environment_options.space" + field + "\": expected " + expected + ", got " +
                               core::describeJsonValue(got));

@@ -52,7 +52,9 @@ HandWorkspace workspace(const json& object, const std::string& key, const std::s
   if (!value.is_object()) failSafety(field, "an object with x, y, z intervals", value);
   for (const auto& [name, ignored] : value.items()) {
     (void)ignored;
-    if (name != "x" && name != "y" && name != "z") failSafety(field + "." + name, "no such field (x, y, z)", value[name]);
+    if (name != "x" && name != "y" && name != "z") {
+      failSafety(field + "." + name, "no such field (x, y, z)", value[name]);
+    }
   }
   out.x = interval(value, "x", field);
   out.y = interval(value, "y", field);

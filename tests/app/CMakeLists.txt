@@ -65,5 +65,5 @@ add_dependencies(app_test_gui_robot infosearch-cli infosearch-robot-sim)
 
 # The learning worker on its own thread without the window, its thread-safe members called throughout; in the
 # TSan stage too, its queued calls made through post_order_application (README "Tests").
-infosearch_add_qtest(app_test_learning_worker GUI SOURCES test_learning_worker.cpp post_order_application.cpp
+infosearch_add_qtest(app_test_learning_worker GUI SOURCES test_learning_worker.cpp
   LIBS infosearch::studio LABELS app TIMEOUT 600)

@@ -11,6 +11,8 @@
 
 #include <QApplication>
 
+#include <atomic>
+#include <thread>
 #include <utility>
 
 namespace infosearch::test {
@@ -18,10 +20,20 @@ namespace infosearch::test {
 class PostOrderApplication : public QApplication {
 public:
   using QApplication::QApplication;
-  bool notify(QObject* receiver, QEvent* event) override;
 
-  static void beginPost();
-  static void endPost();
+  bool notify(QObject* receiver, QEvent* event) override {
+    // A post of postAcross() that is in the queue but not counted yet is at most a few instructions from endPost();
+    // a thread never delivers events inside its own postAcross(), so this cannot wait on itself.
+    while (s_posted.load() < s_begun.load()) std::this_thread::yield();
+    return QApplication::notify(receiver, event);
+  }
+
+  static void beginPost() { s_begun.fetch_add(1); }
+  static void endPost() { s_posted.fetch_add(1); }
+
+private:
+  static inline std::atomic<unsigned long> s_begun{0};
+  static inline std::atomic<unsigned long> s_posted{0};
 };
 
 // Runs `post` (a queued invokeMethod, or a thread-safe member that posts, such as LearningWorker::requestSnapshot)
