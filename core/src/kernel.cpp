@@ -1,5 +1,6 @@
 #include "infosearch/core/kernel.h"
 
+#include "enum_names.h"
 #include "kernel_formula.h"
 
 #include <cmath>
@@ -9,19 +10,16 @@
 namespace infosearch::core {
 
 std::string toString(KernelType type) {
-  switch (type) {
-    case KernelType::SquaredExponential: return "se";
-    case KernelType::RationalQuadratic: return "rq";
-    case KernelType::Matern52: return "matern52";
-  }
-  return "se";
+  return enum_names::nameOf(enum_names::kKernelType, type);
 }
 
 KernelType kernelTypeFromString(std::string_view name) {
-  if (name == "se") return KernelType::SquaredExponential;
-  if (name == "rq") return KernelType::RationalQuadratic;
-  if (name == "matern52") return KernelType::Matern52;
-  throw std::invalid_argument("kernel type '" + std::string(name) + "' is not one of: se, rq, matern52");
+  for (const auto& [type, known] : enum_names::kKernelType) {
+    if (name == known) return type;
+  }
+  std::string names;
+  for (const auto& entry : enum_names::kKernelType) names += (names.empty() ? "" : ", ") + std::string(entry.second);
+  throw std::invalid_argument("kernel type '" + std::string(name) + "' is not one of: " + names);
 }
 
 Kernel::Kernel(KernelConfig config, std::size_t dimensions)

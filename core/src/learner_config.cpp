@@ -1,91 +1,9 @@
 // Profiles and the names of every option (learner_config.h). The JSON form lives in learner_config_json.cpp.
 #include "infosearch/core/learner_config.h"
 
-#include <array>
-#include <stdexcept>
-#include <utility>
+#include "enum_names.h"
 
 namespace infosearch::core {
-
-namespace {
-
-// One table per enum keeps toString and fromString from drifting apart.
-template <typename Enum, std::size_t N>
-std::string nameOf(const std::array<std::pair<Enum, const char*>, N>& table, Enum value) {
-  for (const auto& [key, name] : table) {
-    if (key == value) return name;
-  }
-  throw std::invalid_argument("learner config: enum value " + std::to_string(static_cast<int>(value)) + " has no name");
-}
-
-template <typename Enum, std::size_t N>
-Enum valueOf(const std::array<std::pair<Enum, const char*>, N>& table, std::string_view name, const char* what) {
-  std::string accepted;
-  for (const auto& [key, known] : table) {
-    if (name == known) return key;
-    accepted += (accepted.empty() ? "" : ", ") + std::string("'") + known + "'";
-  }
-  throw std::invalid_argument(std::string("unknown ") + what + " '" + std::string(name) + "' (expected one of " +
-                              accepted + ")");
-}
-
-constexpr std::array<std::pair<Profile, const char*>, 3> kProfiles{{
-    {Profile::Reference, "reference"},
-    {Profile::Paper, "paper"},
-    {Profile::Studio, "studio"},
-}};
-constexpr std::array<std::pair<StrategyKind, const char*>, 5> kStrategies{{
-    {StrategyKind::Informed, "informed"},
-    {StrategyKind::Random, "random"},
-    {StrategyKind::Uncertainty, "uncertainty"},
-    {StrategyKind::Entropy, "entropy"},
-    {StrategyKind::Bo, "bo"},
-}};
-constexpr std::array<std::pair<SelectionRule, const char*>, 2> kSelectionRules{{
-    {SelectionRule::ArgMax, "argmax"},
-    {SelectionRule::Sample, "sample"},
-}};
-constexpr std::array<std::pair<FailureShape, const char*>, 2> kFailureShapes{{
-    {FailureShape::Reference, "reference"},
-    {FailureShape::Paper, "paper"},
-}};
-constexpr std::array<std::pair<CounterRule, const char*>, 2> kCounterRules{{
-    {CounterRule::DecrementOnSuccess, "decrement_on_success"},
-    {CounterRule::FailuresOnly, "failures_only"},
-}};
-constexpr std::array<std::pair<UncertaintyInputs, const char*>, 2> kUncertaintyInputs{{
-    {UncertaintyInputs::AllTrials, "all_trials"},
-    {UncertaintyInputs::SuccessesOnly, "successes_only"},
-}};
-constexpr std::array<std::pair<UncertaintyMeasure, const char*>, 2> kUncertaintyMeasures{{
-    {UncertaintyMeasure::StandardDeviation, "std"},
-    {UncertaintyMeasure::Variance, "variance"},
-}};
-constexpr std::array<std::pair<BoReading, const char*>, 2> kBoReadings{{
-    {BoReading::Standard, "standard"},
-    {BoReading::Reference, "reference"},
-}};
-
-constexpr std::array<std::pair<CovUnit, const char*>, 3> kCovUnits{{
-    {CovUnit::Raw, "raw"},
-    {CovUnit::Range, "range"},
-    {CovUnit::Cells, "cells"},
-}};
-constexpr std::array<std::pair<TaskPriorMean, const char*>, 2> kTaskPriorMeans{{
-    {TaskPriorMean::Zero, "zero"},
-    {TaskPriorMean::Successes, "successes"},
-}};
-constexpr std::array<std::pair<InverseCriterion, const char*>, 2> kInverseCriteria{{
-    {InverseCriterion::Weighted, "weighted"},
-    {InverseCriterion::Euclidean, "euclidean"},
-}};
-constexpr std::array<std::pair<DegenerateFallback, const char*>, 3> kDegenerateFallbacks{{
-    {DegenerateFallback::Uncertainty, "uncertainty"},
-    {DegenerateFallback::Random, "random"},
-    {DegenerateFallback::LeastPenalised, "least_penalised"},
-}};
-
-}  // namespace
 
 LearnerConfig LearnerConfig::forProfile(Profile profile) {
   // The struct's defaults are the reference profile; the paper profile changes only what its text says.
@@ -119,48 +37,48 @@ LearnerConfig LearnerConfig::forProfile(Profile profile) {
 }
 
 std::string toString(CovUnit value) {
-  return nameOf(kCovUnits, value);
+  return enum_names::nameOf(enum_names::kCovUnit, value);
 }
 std::string toString(DegenerateFallback value) {
-  return nameOf(kDegenerateFallbacks, value);
+  return enum_names::nameOf(enum_names::kDegenerateFallback, value);
 }
 std::string toString(TaskPriorMean value) {
-  return nameOf(kTaskPriorMeans, value);
+  return enum_names::nameOf(enum_names::kTaskPriorMean, value);
 }
 
 std::string toString(InverseCriterion value) {
-  return nameOf(kInverseCriteria, value);
+  return enum_names::nameOf(enum_names::kInverseCriterion, value);
 }
 std::string toString(Profile value) {
-  return nameOf(kProfiles, value);
+  return enum_names::nameOf(enum_names::kProfile, value);
 }
 std::string toString(StrategyKind value) {
-  return nameOf(kStrategies, value);
+  return enum_names::nameOf(enum_names::kStrategy, value);
 }
 std::string toString(SelectionRule value) {
-  return nameOf(kSelectionRules, value);
+  return enum_names::nameOf(enum_names::kSelectionRule, value);
 }
 std::string toString(FailureShape value) {
-  return nameOf(kFailureShapes, value);
+  return enum_names::nameOf(enum_names::kFailureShape, value);
 }
 std::string toString(CounterRule value) {
-  return nameOf(kCounterRules, value);
+  return enum_names::nameOf(enum_names::kCounterRule, value);
 }
 std::string toString(UncertaintyInputs value) {
-  return nameOf(kUncertaintyInputs, value);
+  return enum_names::nameOf(enum_names::kUncertaintyInputs, value);
 }
 std::string toString(UncertaintyMeasure value) {
-  return nameOf(kUncertaintyMeasures, value);
+  return enum_names::nameOf(enum_names::kUncertaintyMeasure, value);
 }
 std::string toString(BoReading value) {
-  return nameOf(kBoReadings, value);
+  return enum_names::nameOf(enum_names::kBoReading, value);
 }
 
 Profile profileFromString(std::string_view name) {
-  return valueOf(kProfiles, name, "profile");
+  return enum_names::valueOf(enum_names::kProfile, name, "profile");
 }
 StrategyKind strategyFromString(std::string_view name) {
-  return valueOf(kStrategies, name, "strategy");
+  return enum_names::valueOf(enum_names::kStrategy, name, "strategy");
 }
 
 }  // namespace infosearch::core

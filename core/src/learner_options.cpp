@@ -2,6 +2,8 @@
 // that names the LearnerConfig field once for both reading and writing.
 #include "infosearch/core/learner_options.h"
 
+#include "enum_names.h"
+
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -13,24 +15,6 @@
 namespace infosearch::core {
 
 namespace {
-
-// Every value of each enum, in declaration order (also the order of LearnerOption::names and of messages).
-constexpr std::array kEveryProfile{Profile::Reference, Profile::Paper, Profile::Studio};
-constexpr std::array kEveryStrategy{StrategyKind::Informed, StrategyKind::Random, StrategyKind::Uncertainty,
-                                    StrategyKind::Entropy, StrategyKind::Bo};
-constexpr std::array kEverySelectionRule{SelectionRule::ArgMax, SelectionRule::Sample};
-constexpr std::array kEveryKernelType{KernelType::SquaredExponential, KernelType::RationalQuadratic,
-                                      KernelType::Matern52};
-constexpr std::array kEveryFailureShape{FailureShape::Reference, FailureShape::Paper};
-constexpr std::array kEveryCounterRule{CounterRule::DecrementOnSuccess, CounterRule::FailuresOnly};
-constexpr std::array kEveryUncertaintyInputs{UncertaintyInputs::AllTrials, UncertaintyInputs::SuccessesOnly};
-constexpr std::array kEveryUncertaintyMeasure{UncertaintyMeasure::StandardDeviation, UncertaintyMeasure::Variance};
-constexpr std::array kEveryBoReading{BoReading::Standard, BoReading::Reference};
-constexpr std::array kEveryCovUnit{CovUnit::Raw, CovUnit::Range, CovUnit::Cells};
-constexpr std::array kEveryDegenerateFallback{DegenerateFallback::Uncertainty, DegenerateFallback::Random,
-                                              DegenerateFallback::LeastPenalised};
-constexpr std::array kEveryTaskPriorMean{TaskPriorMean::Zero, TaskPriorMean::Successes};
-constexpr std::array kEveryInverseCriterion{InverseCriterion::Weighted, InverseCriterion::Euclidean};
 
 // The descriptive part of an entry; the helpers below add the kind, range and accessors.
 struct Meta {
@@ -121,13 +105,13 @@ std::vector<LearnerOption> buildTable() {
        .label = "Profile",
        .help = "Which reading of the method: the reference implementation's, the paper's text, or the "
                "readings the project's study found best (studio); the other defaults follow it."},
-      kEveryProfile, [](auto& c) -> auto& { return c.profile; }));
+      enum_names::valuesOf(enum_names::kProfile), [](auto& c) -> auto& { return c.profile; }));
   t.push_back(enumeration(
       {.path = {"strategy"},
        .flag = "strategy",
        .label = "Strategy",
        .help = "How the next trial is chosen: informed search or one of the baselines."},
-      kEveryStrategy, [](auto& c) -> auto& { return c.strategy; }));
+      enum_names::valuesOf(enum_names::kStrategy), [](auto& c) -> auto& { return c.strategy; }));
   t.push_back(enumeration(
       {.path = {"selection"},
        .flag = "sample",
@@ -135,7 +119,7 @@ std::vector<LearnerOption> buildTable() {
        .help = "Take the arg-max of the selection function (seeded tie-break) or sample the next "
                "trial from it.",
        .flagSets = "sample"},
-      kEverySelectionRule, [](auto& c) -> auto& { return c.selection; }));
+      enum_names::valuesOf(enum_names::kSelectionRule), [](auto& c) -> auto& { return c.selection; }));
   t.push_back(real(
       {.path = {"tie_tolerance"},
        .label = "Tie tolerance",
@@ -148,7 +132,7 @@ std::vector<LearnerOption> buildTable() {
        .flag = "kernel",
        .label = "Kernel",
        .help = "Covariance function of the Gaussian-process models."},
-      kEveryKernelType, [](auto& c) -> auto& { return c.kernel.type; }));
+      enum_names::valuesOf(enum_names::kKernelType), [](auto& c) -> auto& { return c.kernel.type; }));
   t.push_back(real(
       {.path = {"kernel", "signal_variance"}, .label = "Signal variance σ_f²", .help = "Kernel amplitude sigma_f^2."},
       RealRule::Positive, [](auto& c) -> auto& { return c.kernel.signalVariance; }));
@@ -177,7 +161,7 @@ std::vector<LearnerOption> buildTable() {
        .label = "Cov unit",
        .help = "Unit of cov per dimension: raw units squared, a fraction of the range squared, or of the grid "
                "step squared."},
-      kEveryCovUnit, [](auto& c) -> auto& { return c.penalisation.covUnit; }));
+      enum_names::valuesOf(enum_names::kCovUnit), [](auto& c) -> auto& { return c.penalisation.covUnit; }));
   t.push_back(real(
       {.path = {"penalisation", "success_cov_scale"},
        .label = "Success cov scale",
@@ -195,24 +179,24 @@ std::vector<LearnerOption> buildTable() {
        .label = "Failure shape",
        .help = "Failure bumps wider (reference) or narrower (paper) along repeating dimensions.",
        .advanced = true},
-      kEveryFailureShape, [](auto& c) -> auto& { return c.penalisation.failureShape; }));
+      enum_names::valuesOf(enum_names::kFailureShape), [](auto& c) -> auto& { return c.penalisation.failureShape; }));
   t.push_back(enumeration(
       {.path = {"penalisation", "counter_rule"},
        .label = "Counter rule",
        .help = "Per-dimension failure counters: decremented by a success (paper) or counted over "
                "failed trials only (reference).",
        .advanced = true},
-      kEveryCounterRule, [](auto& c) -> auto& { return c.penalisation.counterRule; }));
+      enum_names::valuesOf(enum_names::kCounterRule), [](auto& c) -> auto& { return c.penalisation.counterRule; }));
   t.push_back(enumeration(
       {.path = {"uncertainty", "inputs"},
        .label = "Uncertainty inputs",
        .help = "Which trials train the uncertainty model: all trials or successes only."},
-      kEveryUncertaintyInputs, [](auto& c) -> auto& { return c.uncertaintyInputs; }));
+      enum_names::valuesOf(enum_names::kUncertaintyInputs), [](auto& c) -> auto& { return c.uncertaintyInputs; }));
   t.push_back(enumeration(
       {.path = {"uncertainty", "measure"},
        .label = "Uncertainty measure",
        .help = "Posterior standard deviation (reference) or variance (paper) as the uncertainty."},
-      kEveryUncertaintyMeasure, [](auto& c) -> auto& { return c.uncertaintyMeasure; }));
+      enum_names::valuesOf(enum_names::kUncertaintyMeasure), [](auto& c) -> auto& { return c.uncertaintyMeasure; }));
   t.push_back(optionalReal(
       {.path = {"uncertainty", "lengthscale_sq"},
        .label = "Uncertainty σ_l²",
@@ -232,7 +216,7 @@ std::vector<LearnerOption> buildTable() {
        .help = "Modified BO acquisition: the well-defined standard one or the reference's "
                "degenerate one.",
        .advanced = true},
-      kEveryBoReading, [](auto& c) -> auto& { return c.boReading; }));
+      enum_names::valuesOf(enum_names::kBoReading), [](auto& c) -> auto& { return c.boReading; }));
   t.push_back(enumeration(
       {.path = {"degenerate_fallback"},
        .flag = "degenerate-fallback",
@@ -240,7 +224,7 @@ std::vector<LearnerOption> buildTable() {
        .help = "Pick when the selection function is zero on every untried point: the highest uncertainty, a "
                "uniformly random point, or the least-penalised point.",
        .advanced = true},
-      kEveryDegenerateFallback, [](auto& c) -> auto& { return c.degenerateFallback; }));
+      enum_names::valuesOf(enum_names::kDegenerateFallback), [](auto& c) -> auto& { return c.degenerateFallback; }));
   t.push_back(enumeration(
       {.path = {"task_prior_mean"},
        .flag = "task-prior-mean",
@@ -248,7 +232,7 @@ std::vector<LearnerOption> buildTable() {
        .help = "Prior mean of the angle and distance models: 0, or the mean of the successful outcomes so far "
                "(predictions between sparse successes do not shrink towards 0).",
        .advanced = true},
-      kEveryTaskPriorMean, [](auto& c) -> auto& { return c.taskPriorMean; }));
+      enum_names::valuesOf(enum_names::kTaskPriorMean), [](auto& c) -> auto& { return c.taskPriorMean; }));
   t.push_back(real(
       {.path = {"bo", "undecided_band"},
        .label = "BO undecided band",
@@ -304,7 +288,7 @@ std::vector<LearnerOption> buildTable() {
        .help = "What the inverse model minimises: the weighted angle and distance error (delta), or the distance "
                "between the predicted and the target puck position (the test error).",
        .advanced = true},
-      kEveryInverseCriterion, [](auto& c) -> auto& { return c.inverse.criterion; }));
+      enum_names::valuesOf(enum_names::kInverseCriterion), [](auto& c) -> auto& { return c.inverse.criterion; }));
   t.push_back(unsignedInteger(
       {.path = {"stopping", "max_trials"},
        .flag = "trials",
@@ -515,7 +499,7 @@ OptionValue LearnerOption::defaultValue(Profile profile) const {
 }
 
 bool LearnerOption::profileDependent() const {
-  for (Profile profile : kEveryProfile) {
+  for (Profile profile : enum_names::valuesOf(enum_names::kProfile)) {
     if (defaultValue(profile) != defaultValue(Profile::Reference)) return true;
   }
   return false;
@@ -525,7 +509,7 @@ std::string LearnerOption::defaultText(bool code) const {
   const auto quoted = [code](const std::string& text) { return code ? "`" + text + "`" : text; };
   if (!profileDependent()) return quoted(textOf(defaultValue(Profile::Reference)));
   std::string out;
-  for (Profile profile : kEveryProfile) {
+  for (Profile profile : enum_names::valuesOf(enum_names::kProfile)) {
     out += (out.empty() ? "" : ", ") + quoted(textOf(defaultValue(profile))) + " (" + toString(profile) + ")";
   }
   return out;
