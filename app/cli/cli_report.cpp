@@ -12,6 +12,7 @@
 #include "report_selection.h"
 #include "report_summary.h"
 #include "session_access.h"
+#include "sweep_plan.h"
 #include "verb_parser.h"
 
 #include "infosearch/core/session.h"
@@ -25,14 +26,11 @@
 #include <QSaveFile>
 #include <QTextStream>
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <deque>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -65,33 +63,21 @@ struct ReportedSweep {
   std::string outcomeTable;  // empty: live
 };
 
+// The plan as `sweep` and `sweep-run` read it (sweep_plan.h), so report refuses what they would refuse.
 ReportedSweep readPlan(const fs::path& dir) {
-  const fs::path file = dir / "sweep.json";
-  std::ifstream in(file);
-  if (!in) throw UsageError(dir.string() + " is not a sweep directory (no sweep.json)");
-  nlohmann::json json;
+  SweepPlan plan;
   try {
-    json = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& error) {
-    throw UsageError(file.string() + ": not valid JSON (" + error.what() + ")");
+    plan = loadSweepPlan(dir);
+  } catch (const std::runtime_error& error) {
+    throw UsageError(error.what());
   }
-  ReportedSweep plan;
-  if (!json.is_object() || !json.contains("env") || !json["env"].is_string()) {
-    throw UsageError(file.string() + ": env: expected a string");
-  }
-  plan.env = json["env"].get<std::string>();
-  const nlohmann::json table = json.value("outcome_table", nlohmann::json());
-  if (table.is_string()) {
-    plan.outcomeTable = table.get<std::string>();
-  } else if (!table.is_null()) {
-    throw UsageError(file.string() + ": outcome_table: expected a path or null");
-  }
+  ReportedSweep reported{plan.environment, plan.outcomeTable.value_or("")};
   // A sweep directory that was moved or copied still holds its table under tables/.
-  const fs::path local = dir / "tables" / (plan.env + ".jsonl");
-  if (!plan.outcomeTable.empty() && !fs::exists(plan.outcomeTable) && fs::exists(local)) {
-    plan.outcomeTable = local.string();
+  const fs::path local = sweepTablePath(dir, reported.env);
+  if (!reported.outcomeTable.empty() && !fs::exists(reported.outcomeTable) && fs::exists(local)) {
+    reported.outcomeTable = local.string();
   }
-  return plan;
+  return reported;
 }
 
 std::string quoted(const QString& arg) {

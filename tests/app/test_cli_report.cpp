@@ -328,8 +328,8 @@ private slots:
                                  << "infosearch-cli report: sweep directory " + m_dir.filePath("nope") +
                                         " does not exist\n";
     QTest::newRow("not a sweep") << QStringList{"report", m_sweep + "/runs", "--out", m_out}
-                                 << "infosearch-cli report: " + m_sweep +
-                                        "/runs is not a sweep directory (no sweep.json)\n";
+                                 << "infosearch-cli report: " + m_sweep + "/runs/sweep.json: cannot open (is " +
+                                        m_sweep + "/runs a sweep directory?)\n";
     QTest::newRow("report seed absent") << QStringList{"report",         m_sweep, "--out",          m_out,
                                                        "--select-seeds", "1-2",   "--report-seeds", "3-5"}
                                         << "infosearch-cli report: --report-seeds 3-5: seed 5 has no run in " +
@@ -383,6 +383,21 @@ private slots:
                           "/summary.csv line 1: expected the header 'run,env,strategy,"
                           "kernel,lengthscale_sq,cov,seed,options,trial,successes,"
                           "failures,mean_error,std_error,failed'\n");
+  }
+
+  // report reads the plan as sweep-run does: a plan sweep-run refuses (here: no trial budget) is refused with the
+  // same line, before any summary is read.
+  void refusesAPlanSweepRunRefuses() {
+    const QString broken = m_dir.filePath("badplan");
+    QVERIFY(QDir().mkpath(broken));
+    QFile::copy(m_sweep + "/summary.csv", broken + "/summary.csv");
+    writeFile(broken + "/sweep.json", "{\"format\": 1, \"env\": \"reacher2\", \"eval_schedule\": \"5\", \"runs\": []}");
+    const QString expected = broken + "/sweep.json: field \"trials\": expected a whole number\n";
+    const Run report = cli({"report", broken, "--out", m_out});
+    QCOMPARE(report.err, "infosearch-cli report: " + expected);
+    QCOMPARE(report.status, 2);
+    const Run sweepRun = cli({"sweep-run", broken, "--run", "r0000"});
+    QCOMPARE(sweepRun.err, "infosearch-cli sweep-run: " + expected);
   }
 
   // evaluate --targets: the custom set's name in the summary line; a bad file is one line naming file and line.
