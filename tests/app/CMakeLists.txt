@@ -67,3 +67,11 @@ add_dependencies(app_test_gui_robot infosearch-cli infosearch-robot-sim)
 # TSan stage too, its queued calls made through post_order_application (README "Tests").
 infosearch_add_qtest(app_test_learning_worker GUI SOURCES test_learning_worker.cpp
   LIBS infosearch::studio LABELS app TIMEOUT 600)
+
+# Sessions recorded before the study changed the learner (legacy_sessions/README.md): loaded, read back and
+# relearned trial for trial by today's infosearch-cli.
+infosearch_add_qtest(app_test_cli_legacy_sessions SOURCES test_cli_legacy_sessions.cpp
+  LIBS nlohmann_json::nlohmann_json LABELS app TIMEOUT 600)
+target_compile_definitions(app_test_cli_legacy_sessions PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>"
+  INFOSEARCH_LEGACY_SESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/legacy_sessions")
+add_dependencies(app_test_cli_legacy_sessions infosearch-cli)
