@@ -93,7 +93,9 @@ endfunction()
 # per directory, for QFINDTESTDATA only, which no test uses: undefined for every test (QtTest then uses its own
 # defaults), one header serves all directories. -DCMAKE_DISABLE_PRECOMPILE_HEADERS=ON builds without, so that each
 # test's own includes are checked.
-function(_infosearch_test_pch_macros target)
+# _infosearch_test_flags: the flags every test and every donor share (the macros above and the Release tests'
+# optimisation level below), since a donor's header serves only tests compiled with the same ones.
+function(_infosearch_test_flags target)
   target_compile_options(${target} PRIVATE -UQT_TESTCASE_BUILDDIR -UQT_TESTCASE_SOURCEDIR)
   # A Release test's own code is the harness around the libraries' calls, which keep -O3: -O1 compiles it in about
   # two thirds of the time (most of a test's compile is optimisation and code generation of its templates). GCC 12 at
@@ -146,14 +148,30 @@ function(_infosearch_test_pch_donor flavour out)
       list(APPEND modules Qt6::Widgets)
     endif()
     target_link_libraries(${donor} PRIVATE ${modules})
-    set_target_properties(${donor} PROPERTIES AUTOMOC OFF)
     infosearch_set_warnings(${donor})
     infosearch_set_sanitizers(${donor})
-    _infosearch_test_pch_macros(${donor})
+    _infosearch_test_flags(${donor})
     target_precompile_headers(${donor} PRIVATE <QtTest/QtTest> <nlohmann/json.hpp>)
     target_link_libraries(${donor} PRIVATE nlohmann_json::nlohmann_json)
   endif()
   set(${out} ${donor} PARENT_SCOPE)
+endfunction()
+
+# The test's moc: its QObject class and slots live in its own (first) source, which ends with #include
+# "<source>.moc". moc needs neither include paths nor the compiler's predefined macros for that, so it runs directly
+# on the one file (about 10 ms) instead of through AUTOMOC (about 1.8 s per target and build: a CMake process that
+# scans the target's dependencies through every Qt header it includes).
+function(_infosearch_test_moc target source)
+  get_filename_component(path ${source} ABSOLUTE)
+  get_filename_component(base ${source} NAME_WE)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/${target}_moc)
+  set(defines $<TARGET_PROPERTY:${target},COMPILE_DEFINITIONS>)
+  add_custom_command(OUTPUT ${dir}/${base}.moc
+    COMMAND Qt6::moc "$<$<BOOL:${defines}>:-D$<JOIN:${defines},;-D>>" ${path} -o ${dir}/${base}.moc
+    DEPENDS ${path} Qt6::moc
+    COMMENT "moc ${base}.cpp" COMMAND_EXPAND_LISTS VERBATIM)
+  target_sources(${target} PRIVATE ${dir}/${base}.moc)
+  target_include_directories(${target} PRIVATE ${dir})
 endfunction()
 
 # infosearch_add_qtest(<name> SOURCES ... LIBS ... [GUI] [LABELS ...] [TIMEOUT s])
@@ -162,20 +180,19 @@ endfunction()
 function(infosearch_add_qtest name)
   cmake_parse_arguments(ARG "GUI" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  list(GET ARG_SOURCES 0 test_source)
+  _infosearch_test_moc(${name} ${test_source})
   target_link_libraries(${name} PRIVATE Qt6::Test ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE
     INFOSEARCH_RESOURCE_DIR="${INFOSEARCH_RESOURCE_DIR}"
     INFOSEARCH_BINARY_DIR="${CMAKE_BINARY_DIR}")
   infosearch_set_warnings(${name})
   infosearch_set_sanitizers(${name})
-  _infosearch_test_pch_macros(${name})
+  _infosearch_test_flags(${name})
   if(NOT CMAKE_DISABLE_PRECOMPILE_HEADERS)
     _infosearch_qt_flavour(flavour Qt6::Test ${ARG_LIBS})
     _infosearch_test_pch_donor(${flavour} donor)
     target_precompile_headers(${name} REUSE_FROM ${donor})
-    # AUTOMOC's mocs_compilation.cpp is empty when the test includes its own .moc: loading the header would cost more.
-    set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/${name}_autogen/mocs_compilation.cpp
-      PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
   endif()
   add_test(NAME ${name} COMMAND ${name})
   set(env "INFOSEARCH_RESOURCE_DIR=${INFOSEARCH_RESOURCE_DIR}" ${INFOSEARCH_SANITIZER_TEST_ENV})

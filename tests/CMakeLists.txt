@@ -1,4 +1,4 @@
-set(CMAKE_AUTOMOC ON)
+# No AUTOMOC here: each test runs moc on its own source (infosearch_add_qtest, cmake/InfosearchTargets.cmake).
 set(CMAKE_UNITY_BUILD OFF) # one source per test executable: nothing to batch
 # The tests that run threads of ours (test-set evaluation, the training loop, the GUI worker, the robot link): they get
 # the label "threaded" (infosearch_add_qtest), and the CI's TSan stage builds infosearch_threaded_tests and runs
