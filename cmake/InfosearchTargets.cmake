@@ -165,6 +165,7 @@ function(_infosearch_test_moc target source)
   get_filename_component(path ${source} ABSOLUTE)
   get_filename_component(base ${source} NAME_WE)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/${target}_moc)
+  file(MAKE_DIRECTORY ${dir})  # moc does not make it, nor do Makefiles (Ninja does)
   set(defines $<TARGET_PROPERTY:${target},COMPILE_DEFINITIONS>)
   add_custom_command(OUTPUT ${dir}/${base}.moc
     COMMAND Qt6::moc "$<$<BOOL:${defines}>:-D$<JOIN:${defines},;-D>>" ${path} -o ${dir}/${base}.moc
