@@ -40,6 +40,14 @@ hardware::RobotInfo SimRobotBackend::welcome() {
   info.robot = "infosearch-robot-sim";
   info.capabilities = {"state", "execute", "frame", "reset", "estop"};
   info.parameters = kParameterNames;
+  // The simulated robot's own limits (docs/robot-sim.md "Bridge"): the authors' grid with a margin, s bounded away
+  // from 0 so that a swing ends (at s = 0.25 the longest move of these limits takes about 3.2 s, settling at most 6 s).
+  info.limits.parameters = {{"l_x", {-0.5, 0.3}}, {"l_y", {-0.3, 0.3}}, {"r_x", {-0.2, 0.4}},
+                            {"r_y", {-0.3, 0.7}}, {"w", {-1.2, 0.6}},   {"s", {0.25, 1.0}}};
+  info.limits.maxSwingSeconds = 10.0;
+  // Where the hands can be: within each arm's reach of its shoulder, as a box (docs/robot-sim.md "Scene").
+  info.limits.left = {{-0.3, 1.0}, {-0.4, 1.2}, {0.0, 2.0}};
+  info.limits.right = {{-0.3, 1.0}, {-1.0, 0.6}, {0.0, 2.0}};
   return info;
 }
 
@@ -113,6 +121,10 @@ void SimRobotBackend::reset() {
 
 void SimRobotBackend::emergencyStop() {
   m_scene.requestStop();
+}
+
+void SimRobotBackend::resume() {
+  m_scene.clearStop();
 }
 
 }  // namespace infosearch::robot_sim

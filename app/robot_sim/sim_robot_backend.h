@@ -33,6 +33,7 @@ public:
   hardware::EncodedFrame capture() override;
   void reset() override;
   void emergencyStop() override;
+  void resume() override;
 
   // The swing named by the protocol's parameters; throws std::invalid_argument naming the parameter.
   static sim::BimanualSwing swingFrom(const hardware::SwingParameters& parameters);

@@ -117,6 +117,48 @@ private:
   std::optional<std::uint64_t> m_id;
 };
 
+Range rangeOf(const Fields& fields, const json& value, const std::string& field) {
+  if (!value.is_array() || value.size() != 2 || !Fields::finite(value[0]) || !Fields::finite(value[1]) ||
+      !(value[0].get<double>() <= value[1].get<double>())) {
+    fields.fail(field, "[lo, hi], two finite numbers with lo <= hi", &value);
+  }
+  return {value[0].get<double>(), value[1].get<double>()};
+}
+
+const json& member(const Fields& fields, const json& object, const std::string& parent, const std::string& key,
+                   const std::string& expected) {
+  if (!object.is_object()) fields.fail(parent, "an object", &object);
+  const auto it = object.find(key);
+  if (it == object.end()) fields.fail(parent + "." + key, expected, nullptr);
+  return *it;
+}
+
+WorkspaceBox boxOf(const Fields& fields, const json& object, const std::string& field) {
+  const std::string range = "[lo, hi] (m)";
+  return {rangeOf(fields, member(fields, object, field, "x", range), field + ".x"),
+          rangeOf(fields, member(fields, object, field, "y", range), field + ".y"),
+          rangeOf(fields, member(fields, object, field, "z", range), field + ".z")};
+}
+
+BridgeLimits limitsOf(const Fields& fields, const std::vector<std::string>& names) {
+  const json& limits = fields.required("limits");
+  BridgeLimits out;
+  const json& parameters = member(fields, limits, "limits", "parameters", "an object: parameter name -> [min, max]");
+  for (const std::string& name : names) {
+    out.parameters[name] = rangeOf(
+        fields, member(fields, parameters, "limits.parameters", name, "[min, max] for every parameter of the welcome"),
+        "limits.parameters." + name);
+  }
+  const json& swing = member(fields, limits, "limits", "max_swing_s", "a number > 0 (s)");
+  if (!Fields::finite(swing) || !(swing.get<double>() > 0.0)) fields.fail("limits.max_swing_s", "a number > 0 (s)", &swing);
+  out.maxSwingSeconds = swing.get<double>();
+  const json& workspace = member(fields, limits, "limits", "workspace", "an object with left and right boxes");
+  const std::string box = "a box {\"x\": [lo, hi], \"y\": [lo, hi], \"z\": [lo, hi]}";
+  out.left = boxOf(fields, member(fields, workspace, "limits.workspace", "left", box), "limits.workspace.left");
+  out.right = boxOf(fields, member(fields, workspace, "limits.workspace", "right", box), "limits.workspace.right");
+  return out;
+}
+
 std::array<double, 3> position(const Fields& fields, const std::string& key) {
   const std::vector<double> v = fields.numbers(key, 3);
   return {v[0], v[1], v[2]};
@@ -151,6 +193,33 @@ json positionJson(std::string_view type, const std::string& field, const std::ar
   return out;
 }
 
+json rangeJson(std::string_view type, const std::string& field, const Range& r) {
+  if (!(r.lo <= r.hi)) refuse(type, "field \"" + field + "\" is not an interval [lo, hi] with lo <= hi");
+  return json::array({finiteNumber(type, field + "[0]", r.lo), finiteNumber(type, field + "[1]", r.hi)});
+}
+
+json boxJson(std::string_view type, const std::string& field, const WorkspaceBox& box) {
+  return {{"x", rangeJson(type, field + ".x", box.x)},
+          {"y", rangeJson(type, field + ".y", box.y)},
+          {"z", rangeJson(type, field + ".z", box.z)}};
+}
+
+json limitsJson(const RobotInfo& info) {
+  const BridgeLimits& limits = info.limits;
+  json parameters = json::object();
+  for (const std::string& name : info.parameters) {
+    const auto it = limits.parameters.find(name);
+    if (it == limits.parameters.end()) refuse("welcome", "parameter \"" + shortened(name) + "\" has no limits");
+    parameters[name] = rangeJson("welcome", "limits.parameters." + name, it->second);
+  }
+  if (!(limits.maxSwingSeconds > 0.0)) refuse("welcome", "field \"limits.max_swing_s\" is not a number > 0");
+  return {{"parameters", parameters},
+          {"max_swing_s", finiteNumber("welcome", "limits.max_swing_s", limits.maxSwingSeconds)},
+          {"workspace",
+           {{"left", boxJson("welcome", "limits.workspace.left", limits.left)},
+            {"right", boxJson("welcome", "limits.workspace.right", limits.right)}}}};
+}
+
 json wordsJson(std::string_view type, const std::string& field, const std::vector<std::string>& words) {
   json out = json::array();
   for (const std::string& w : words) {
@@ -177,13 +246,16 @@ struct ToJson {
   json operator()(const Reset& m) const { return {{"type", "reset"}, {"id", m.id}}; }
   json operator()(const EStop& m) const { return {{"type", "estop"}, {"id", m.id}}; }
   json operator()(const Ping& m) const { return {{"type", "ping"}, {"id", m.id}}; }
+  json operator()(const Resume& m) const { return {{"type", "resume"}, {"id", m.id}}; }
   json operator()(const Welcome& m) const {
     return {{"type", "welcome"},
             {"id", m.id},
             {"version", m.info.version},
             {"robot", m.info.robot},
             {"capabilities", wordsJson("welcome", "capabilities", m.info.capabilities)},
-            {"parameters", wordsJson("welcome", "parameters", m.info.parameters)}};
+            {"parameters", wordsJson("welcome", "parameters", m.info.parameters)},
+            {"limits", limitsJson(m.info)},
+            {"estopped", m.info.estopped}};
   }
   json operator()(const State& m) const {
     json joints = json::array();
@@ -222,6 +294,11 @@ struct ToJson {
   json operator()(const ResetDone& m) const { return {{"type", "reset_done"}, {"id", m.id}}; }
   json operator()(const EStopped& m) const { return {{"type", "estopped"}, {"id", m.id}}; }
   json operator()(const Pong& m) const { return {{"type", "pong"}, {"id", m.id}}; }
+  json operator()(const Resumed& m) const { return {{"type", "resumed"}, {"id", m.id}}; }
+  json operator()(const Notice& m) const {
+    if (!isWord(m.event, false)) refuse("notice", "event \"" + shortened(m.event) + "\" is not a word [a-z0-9_]");
+    return {{"type", "notice"}, {"event", m.event}, {"message", m.message}};
+  }
   json operator()(const Error& m) const {
     if (!isWord(m.code, false)) refuse("error", "code \"" + shortened(m.code) + "\" is not a word [a-z0-9_]");
     json out = {{"type", "error"}, {"code", m.code}, {"message", m.message}};
@@ -232,9 +309,9 @@ struct ToJson {
 
 // --- decoding -------------------------------------------------------------------------------------------------
 
-const std::array<std::string_view, 15> kTypes = {"hello", "get_state",  "execute",  "get_frame", "reset",
-                                                 "estop", "ping",       "welcome",  "state",     "result",
-                                                 "frame", "reset_done", "estopped", "pong",      "error"};
+const std::array<std::string_view, 18> kTypes = {
+    "hello",  "get_state", "execute", "get_frame",  "reset",    "estop", "ping",    "resume", "welcome",
+    "state",  "result",    "frame",   "reset_done", "estopped", "pong",  "resumed", "notice", "error"};
 
 std::string knownTypes() {
   std::string out;
@@ -244,15 +321,28 @@ std::string knownTypes() {
 
 
 json parseLine(std::string_view line) {
-  const json::parser_callback_t limitDepth = [](int depth, json::parse_event_t event, json&) {
+  // The keys seen so far in each object being read, innermost last: a repeated key is refused, since a JSON
+  // library would silently keep one of the two (docs/robot-protocol.md "Lines").
+  std::vector<std::vector<std::string>> keys;
+  const json::parser_callback_t check = [&keys](int depth, json::parse_event_t event, json& parsed) {
     if (depth >= kMaxDepth &&
         (event == json::parse_event_t::object_start || event == json::parse_event_t::array_start)) {
       throw ProtocolError("not a protocol line: JSON nested deeper than " + std::to_string(kMaxDepth) + " levels");
     }
+    if (event == json::parse_event_t::object_start) keys.emplace_back();
+    if (event == json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
+    if (event == json::parse_event_t::key && !keys.empty()) {
+      const std::string& key = parsed.get_ref<const std::string&>();
+      std::vector<std::string>& seen = keys.back();
+      if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
+        throw ProtocolError("not a protocol line: the key \"" + shortened(key) + "\" appears twice in one object");
+      }
+      seen.push_back(key);
+    }
     return true;
   };
   try {
-    return json::parse(line.begin(), line.end(), limitDepth);
+    return json::parse(line.begin(), line.end(), check);
   } catch (const json::exception& e) {  // a syntax error, invalid UTF-8, or a number like 1e400
     throw ProtocolError("not JSON: " + shortened(core::parseErrorMessage(e), 300));
   }
@@ -263,14 +353,15 @@ std::optional<std::uint64_t> readId(const json& object, std::string_view type, b
   if (it == object.end() || it->is_null()) {
     if (optional) return std::nullopt;
     throw ProtocolError(std::string(type) +
-                        ": field \"id\": expected a non-negative integer, got nothing (the field "
-                        "is missing)");
+                        ": field \"id\": expected an integer in [0, " + std::to_string(kMaxMessageId) +
+                        "], got nothing (the field is missing)");
   }
-  if (it->is_number_unsigned()) return it->get<std::uint64_t>();
-  if (it->is_number_integer() && it->get<std::int64_t>() >= 0)
+  // Only an integer literal within 2^53 - 1 (docs/robot-protocol.md "Ids"): 1e3, 7.0 and 2^64 are JSON floats.
+  if (it->is_number_unsigned() && it->get<std::uint64_t>() <= kMaxMessageId) return it->get<std::uint64_t>();
+  if (it->is_number_integer() && !it->is_number_unsigned() && it->get<std::int64_t>() >= 0)
     return static_cast<std::uint64_t>(it->get<std::int64_t>());
-  throw ProtocolError(std::string(type) + ": field \"id\": expected a non-negative integer, got " +
-                      core::describeJsonValue(*it));
+  throw ProtocolError(std::string(type) + ": field \"id\": expected an integer in [0, " +
+                      std::to_string(kMaxMessageId) + "], got " + core::describeJsonValue(*it));
 }
 
 int readVersion(const Fields& fields) {
@@ -305,7 +396,7 @@ Message decodeObject(const json& object) {
     throw ProtocolError("unknown message type \"" + shortened(type) + "\" (known: " + knownTypes() + ")", "bad_request",
                         id);
   }
-  const std::optional<std::uint64_t> id = readId(object, type, type == "error");
+  const std::optional<std::uint64_t> id = type == "notice" ? std::nullopt : readId(object, type, type == "error");
   const Fields fields(object, type, id);
   const std::uint64_t rid = id.value_or(0);
 
@@ -336,12 +427,19 @@ Message decodeObject(const json& object) {
   if (type == "reset") return Reset{rid};
   if (type == "estop") return EStop{rid};
   if (type == "ping") return Ping{rid};
+  if (type == "resume") return Resume{rid};
+  if (type == "resumed") return Resumed{rid};
+  if (type == "notice") return Notice{std::nullopt, fields.word("event"), fields.string("message")};
   if (type == "welcome") {
     Welcome m{rid, {}};
     m.info.version = readVersion(fields);
     m.info.robot = fields.string("robot");
     m.info.capabilities = fields.words("capabilities", true);
     m.info.parameters = fields.words("parameters", true);
+    m.info.limits = limitsOf(fields, m.info.parameters);
+    const json& estopped = fields.required("estopped");
+    if (!estopped.is_boolean()) fields.fail("estopped", "true or false", &estopped);
+    m.info.estopped = estopped.get<bool>();
     return m;
   }
   if (type == "state") {

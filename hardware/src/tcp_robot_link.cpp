@@ -60,6 +60,7 @@ public:
     return std::get<protocol::Frame>(call(protocol::FrameRequest{}, "frame", m_options.requestTimeout)).frame;
   }
   void reset() { call(protocol::Reset{}, "reset_done", m_options.requestTimeout); }
+  void resume() { call(protocol::Resume{}, "resumed", m_options.requestTimeout); }
 
   RobotInfo connect() {
     std::lock_guard call(m_callMutex);
@@ -91,6 +92,15 @@ public:
     std::string text = m_options.host + ":" + std::to_string(m_options.port);
     if (m_connection && m_connection->ready) return text + " connected (" + m_info.robot + ")";
     return text + " not connected" + (m_lastError.empty() ? std::string() : ": " + m_lastError);
+  }
+
+  LinkHealth health() const {
+    std::lock_guard lock(m_mutex);
+    LinkHealth out;
+    out.address = address();
+    out.connected = m_connection && m_connection->ready;
+    out.lastError = m_lastError;
+    return out;
   }
 
   void disconnect(const std::string& why) {
@@ -439,6 +449,12 @@ EncodedFrame TcpRobotLink::capture() {
 }
 void TcpRobotLink::reset() {
   m_impl->reset();
+}
+void TcpRobotLink::resume() {
+  m_impl->resume();
+}
+LinkHealth TcpRobotLink::health() const {
+  return m_impl->health();
 }
 void TcpRobotLink::emergencyStop() {
   m_impl->emergencyStop();

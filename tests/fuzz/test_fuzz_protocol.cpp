@@ -64,6 +64,7 @@ public:
   EncodedFrame capture() override { return {"png", 1, 1, "x"}; }
   void reset() override {}
   void emergencyStop() override {}
+  void resume() override {}
 };
 
 }  // namespace

@@ -27,6 +27,11 @@ public:
     m_info.robot = "fake-robot";
     m_info.capabilities = {"state", "execute", "frame", "reset", "estop"};
     m_info.parameters = {"l_x", "l_y", "r_x", "r_y", "w", "s"};
+    for (const auto& name : m_info.parameters) m_info.limits.parameters[name] = {-10.0, 10.0};
+    m_info.limits.parameters["s"] = {0.1, 1.0};
+    m_info.limits.maxSwingSeconds = 10.0;
+    m_info.limits.left = {{-5.0, 5.0}, {-5.0, 5.0}, {-5.0, 5.0}};
+    m_info.limits.right = m_info.limits.left;
     m_state.left = {0.40, 0.20, 0.90};
     m_state.right = {0.40, -0.20, 0.90};
     m_state.joints = {0.1, -0.2, 0.3};
@@ -59,6 +64,7 @@ public:
     return {"png", 32, 24, std::string(png.begin(), png.end())};
   }
   void reset() override { m_resets.fetch_add(1); }
+  void resume() override { clearEstop(); }
   void emergencyStop() override {
     std::lock_guard lock(m_mutex);
     ++m_estops;

@@ -14,9 +14,24 @@
 #include <atomic>
 #include <optional>
 #include <span>
+#include <stdexcept>
 #include <string>
 
 namespace infosearch::core {
+
+// Thrown by Environment::execute() when no trial took place at all, so there is nothing to log: the robot cannot be
+// reached (nothing was sent), or it is held by its e-stop. The training loop then returns End::Unavailable with
+// code() and what(); an evaluation in flight is cut short and not logged (made up on resume).
+class EnvironmentUnavailable : public std::runtime_error {
+public:
+  // `code`: a word for the caller to act on, e.g. "unreachable" or "estopped".
+  EnvironmentUnavailable(std::string code, const std::string& message)
+      : std::runtime_error(message), m_code(std::move(code)) {}
+  const std::string& code() const { return m_code; }
+
+private:
+  std::string m_code;
+};
 
 class Environment {
 public:

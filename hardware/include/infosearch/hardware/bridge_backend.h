@@ -2,7 +2,11 @@
 // (docs/robot-protocol.md "Connecting your own robot"). The server turns each request into one call and each return
 // value into the reply; an exception becomes an "error" reply with code "internal" and the exception's text.
 //
-// Thread rules: welcome(), state(), execute(), capture() and reset() are called from one server thread, one at a time.
+// The server checks every request first (names, the welcome's limits, the e-stop latch), so bad input never reaches a
+// backend; welcome() must declare the limits (docs/robot-protocol.md "Messages").
+//
+// Thread rules: welcome(), state(), execute(), capture(), reset() and resume() are called from one server thread, one
+// at a time.
 // emergencyStop() is called from another thread, also while execute() runs (an "estop" request, or the client lost
 // during an execute); execute() must then stop the robot and return promptly (SwingResult::unknown("aborted")).
 #pragma once
@@ -25,8 +29,11 @@ public:
   virtual EncodedFrame capture() = 0;
   // Puts the puck back at its start and the robot in its start pose; returns when done.
   virtual void reset() = 0;
-  // Stops the robot at once. Any thread; must not block on a running execute().
+  // Stops the robot at once and latches: until resume(), execute() and reset() must not move the robot (they return
+  // SwingResult::unknown("aborted") / throw). Any thread; must not block on a running execute().
   virtual void emergencyStop() = 0;
+  // Releases the latch (the operator's "resume"); called on the server thread, never while execute() runs.
+  virtual void resume() = 0;
 };
 
 }  // namespace infosearch::hardware

@@ -13,6 +13,8 @@ struct BridgeFaults {
   std::chrono::milliseconds replyDelay{0};
   // Send one line that is not JSON just before the K-th reply (pongs are not counted; the welcome is reply 1).
   int malformedBeforeReply = 0;
+  // Add 7 m to the left hand's x in the K-th state reply (a corrupted reading; pongs and other replies not counted).
+  int corruptStateAt = 0;
 };
 
 }  // namespace infosearch::hardware

@@ -14,6 +14,8 @@ public:
     Timeout,  // no reply within the request's timeout (the connection is then closed)
     Refused,  // the robot answered with an "error" reply (code and message in what())
     Aborted,  // emergencyStop() was called while the request ran
+    Unreachable,  // no connection could be made after the reconnect attempts: nothing was sent
+    EStopped,     // the bridge refused with "estopped": its e-stop latch is set (released only by resume())
   };
 
   LinkError(Kind kind, const std::string& message) : std::runtime_error(message), m_kind(kind) {}

@@ -44,6 +44,10 @@ struct Ping {  // "ping": heartbeat; may be sent at any time, also during an exe
   std::uint64_t id = 0;
   bool operator==(const Ping&) const = default;
 };
+struct Resume {  // "resume": releases the bridge's e-stop latch (the session's connection only)
+  std::uint64_t id = 0;
+  bool operator==(const Resume&) const = default;
+};
 
 // Replies (robot → client).
 struct Welcome {  // "welcome", reply to hello
@@ -78,19 +82,34 @@ struct Pong {  // "pong", reply to ping
   std::uint64_t id = 0;
   bool operator==(const Pong&) const = default;
 };
+struct Resumed {  // "resumed", reply to resume
+  std::uint64_t id = 0;
+  bool operator==(const Resumed&) const = default;
+};
+// "notice": the one message a bridge sends unprompted, without an id; event "estopped" = the robot was e-stopped by
+// something other than this connection's own estop. Clients ignore events they do not know.
+struct Notice {
+  std::optional<std::uint64_t> id;  // always empty: a notice answers no request
+  std::string event;                // a word
+  std::string message;              // one line for a human
+  bool operator==(const Notice&) const = default;
+};
 struct Error {  // "error", reply to a request that cannot be served; id absent when the request had none
   std::optional<std::uint64_t> id;
-  std::string code;     // bad_request, version, no_hello, busy, unsupported, internal (docs/robot-protocol.md)
+  std::string code;     // a code of docs/robot-protocol.md "Errors", e.g. bad_request, busy, out_of_limits
   std::string message;  // one line for a human
   bool operator==(const Error&) const = default;
 };
 
-using Message = std::variant<Hello, StateRequest, Execute, FrameRequest, Reset, EStop, Ping, Welcome, State, Result,
-                             Frame, ResetDone, EStopped, Pong, Error>;
+using Message = std::variant<Hello, StateRequest, Execute, FrameRequest, Reset, EStop, Ping, Resume, Welcome, State,
+                             Result, Frame, ResetDone, EStopped, Pong, Resumed, Notice, Error>;
+
+// Whether the message is one a client sends (hello ... resume) rather than a reply or notice.
+bool isRequest(const Message& message);
 
 // The "type" word of a message, e.g. "get_state".
 std::string_view typeName(const Message& message);
-// The message's id (an error's may be absent).
+// The message's id (an error's may be absent, a notice's always is).
 std::optional<std::uint64_t> messageId(const Message& message);
 
 }  // namespace infosearch::hardware::protocol

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -14,9 +15,36 @@
 namespace infosearch::hardware {
 
 // The protocol version this code speaks (docs/robot-protocol.md "Versions").
-inline constexpr int kProtocolVersion = 1;
+inline constexpr int kProtocolVersion = 2;
 // Longest line either side accepts, '\n' excluded: a frame is one line of base64 (16 MiB ≈ a 12 MB image).
 inline constexpr std::size_t kMaxLineBytes = std::size_t{16} << 20;
+
+// The largest id a message may carry: 2^53 - 1, the largest integer every JSON library reads exactly
+// (docs/robot-protocol.md "Ids").
+inline constexpr std::uint64_t kMaxMessageId = (std::uint64_t{1} << 53) - 1;
+
+// A closed interval [lo, hi] of finite numbers.
+struct Range {
+  double lo = 0.0;
+  double hi = 0.0;
+  bool contains(double v) const { return v >= lo && v <= hi; }
+  bool operator==(const Range&) const = default;
+};
+
+// Where one hand can plausibly be, task frame, m.
+struct WorkspaceBox {
+  Range x, y, z;
+  bool contains(const std::array<double, 3>& p) const { return x.contains(p[0]) && y.contains(p[1]) && z.contains(p[2]); }
+  bool operator==(const WorkspaceBox&) const = default;
+};
+
+// The bridge's own limits, declared in its welcome and enforced by it (docs/robot-protocol.md "Messages").
+struct BridgeLimits {
+  std::map<std::string, Range> parameters;  // every parameter name of the welcome: [min, max]
+  double maxSwingSeconds = 0.0;             // the longest an execute takes to its result, settling included
+  WorkspaceBox left, right;
+  bool operator==(const BridgeLimits&) const = default;
+};
 
 // What the robot says of itself in its welcome.
 struct RobotInfo {
@@ -24,6 +52,8 @@ struct RobotInfo {
   std::string robot;                      // a free name, e.g. "infosearch-robot-sim"
   std::vector<std::string> capabilities;  // e.g. "state", "execute", "frame", "reset", "estop"
   std::vector<std::string> parameters;    // the names execute accepts, e.g. l_x, l_y, r_x, r_y, w, s
+  BridgeLimits limits;
+  bool estopped = false;  // the bridge's e-stop latch was set when it welcomed this connection
   bool operator==(const RobotInfo&) const = default;
 };
 

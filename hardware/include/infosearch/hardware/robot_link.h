@@ -10,9 +10,20 @@
 #include "infosearch/hardware/link_error.h"
 #include "infosearch/hardware/protocol_types.h"
 
+#include <chrono>
+#include <optional>
 #include <string>
 
 namespace infosearch::hardware {
+
+// How the link is, for a status display or a link-loss dialog (docs/robot.md "Link loss").
+struct LinkHealth {
+  std::string address;    // "host:port"
+  bool connected = false;
+  std::string lastError;  // why the last connection or request failed; empty when none did
+  std::optional<std::chrono::system_clock::time_point> lastContact;  // the last reply received, if any
+  int failedAttempts = 0;  // connection attempts failed in a row (0 once connected)
+};
 
 class RobotLink {
 public:
@@ -24,11 +35,15 @@ public:
   virtual SwingResult execute(const SwingParameters& parameters) = 0;
   virtual EncodedFrame capture() = 0;
   virtual void reset() = 0;
+  // Releases the bridge's e-stop latch ("resume", docs/robot-protocol.md "E-stop"). Only on the operator's word.
+  virtual void resume() = 0;
 
   virtual void emergencyStop() = 0;
   virtual bool connected() const = 0;
   // One line for a status display, e.g. "127.0.0.1:5555 connected (infosearch-robot-sim)".
   virtual std::string describe() const = 0;
+  // Thread-safe, like describe().
+  virtual LinkHealth health() const = 0;
 };
 
 }  // namespace infosearch::hardware

@@ -42,9 +42,11 @@ public:
   SwingResult execute(const SwingParameters& parameters) override;
   EncodedFrame capture() override;
   void reset() override;
+  void resume() override;
   void emergencyStop() override;
   bool connected() const override;
   std::string describe() const override;
+  LinkHealth health() const override;
 
   // Connects now (with the backoff rules) and returns the welcome; throws LinkError(Lost) after the last attempt.
   RobotInfo connect();
