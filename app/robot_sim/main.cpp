@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (options.target) scene->showTarget(scene->floorPoint(*options.target));
+    scene->setRealTime(options.realTime);
     robot_sim::SimRobotBackend backend(*scene, {options.frameWidth, options.frameHeight});
     hardware::BridgeServerOptions serverOptions;
     serverOptions.host = options.host;

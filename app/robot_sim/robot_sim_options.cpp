@@ -47,6 +47,8 @@ const char* RobotSimOptions::usage() {
          "  --drop-at N            fault: drop the connection during the N-th execute\n"
          "  --delay-ms D           fault: delay every reply but pongs by D ms\n"
          "  --garbage-at K         fault: send a line that is not JSON before the K-th reply\n"
+         "  --corrupt-state-at K   fault: add 7 m to the left hand's x in the K-th state reply\n"
+         "  --real-time            each swing (move and settling) takes its simulated duration in wall time\n"
          "  --markers Z            print the head camera's model and 20 floor markers at height Z m (JSON) and exit\n"
          "  --help                 this text\n";
 }
@@ -57,6 +59,10 @@ RobotSimOptions RobotSimOptions::parse(const std::vector<std::string>& arguments
     const std::string& option = arguments[i];
     if (option == "--help" || option == "-h") {
       o.help = true;
+      continue;
+    }
+    if (option == "--real-time") {
+      o.realTime = true;
       continue;
     }
     if (option.rfind("--", 0) != 0) throw RobotSimUsageError("unexpected argument '" + option + "' (see --help)");
@@ -99,6 +105,8 @@ RobotSimOptions RobotSimOptions::parse(const std::vector<std::string>& arguments
       o.faults.replyDelay = std::chrono::milliseconds(integer(option, value, 0, 3600000, "milliseconds >= 0"));
     } else if (option == "--garbage-at") {
       o.faults.malformedBeforeReply = integer(option, value, 0, 1000000000, "a count >= 0 (0 = off)");
+    } else if (option == "--corrupt-state-at") {
+      o.faults.corruptStateAt = integer(option, value, 1, 1000000000, "a count >= 1");
     } else {
       throw RobotSimUsageError("unknown option '" + option + "' (see --help)");
     }

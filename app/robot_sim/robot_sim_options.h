@@ -30,6 +30,7 @@ struct RobotSimOptions {
   int frameHeight = 960;
   std::optional<core::Target> target;  // a green target disc shown on the floor (θ°, L cm)
   std::optional<double> markersPlane;  // --markers Z: print the calibration markers at height Z and exit
+  bool realTime = false;               // each swing takes its simulated duration in wall time
   bool help = false;
 
   static RobotSimOptions parse(const std::vector<std::string>& arguments);

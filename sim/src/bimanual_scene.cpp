@@ -6,6 +6,7 @@
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -221,6 +222,15 @@ StickPose BimanualScene::handPose() const {
   return *m_kin.pose(m_kin.leftStart(), m_kin.rightStart(), 0.0);
 }
 
+void BimanualScene::requestStop() {
+  {
+    // Set under the mutex so a real-time wait cannot miss it between its check and its sleep.
+    const std::lock_guard<std::mutex> lock(m_stopMutex);
+    m_stop.store(true);
+  }
+  m_stopWake.notify_all();
+}
+
 void BimanualScene::reset() {
   m_puck = m_puckStart;
   poseAtRest(m_data);
@@ -354,6 +364,7 @@ BimanualTrial BimanualScene::execute(const BimanualSwing& swing) {
   double fuseTime = 0.0;
   std::array<double, 3> hold{};  // the blade's reference once the fuse broke: where it was
   const double horizon = trial.swingTime + m_settleTime;
+  const auto wallStart = std::chrono::steady_clock::now();
   while (d->time < horizon) {
     if (m_stop.load()) {
       trial.status = BimanualTrial::Status::Aborted;
@@ -385,6 +396,15 @@ BimanualTrial BimanualScene::execute(const BimanualSwing& swing) {
                                       2.0 * zeta * omega * (vel[static_cast<size_t>(i)] - v));
     }
     mj_step(m, d);
+    if (m_realTime) {
+      // The state at d->time is not reached before that much wall time (absolute deadlines: no drift).
+      const auto due = wallStart + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                       std::chrono::duration<double>(d->time));
+      if (std::chrono::steady_clock::now() < due) {
+        std::unique_lock<std::mutex> lock(m_stopMutex);
+        m_stopWake.wait_until(lock, due, [this] { return m_stop.load(); });
+      }
+    }
     if (d->warning[mjWARN_BADQACC].number > 0 || d->warning[mjWARN_BADQVEL].number > 0 ||
         d->warning[mjWARN_BADQPOS].number > 0) {
       return fail("unstable", {{"time", d->time}});

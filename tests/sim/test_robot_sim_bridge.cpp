@@ -205,6 +205,28 @@ private slots:
     QCOMPARE(bridge.exitCode(), 0);
   }
 
+  void realTimeSwingTakesItsDurationInWallTime() {
+    QProcess bridge;
+    bridge.start(INFOSEARCH_ROBOT_SIM_EXE, {"--port", "0", "--frame", "64x48", "--real-time"});
+    QVERIFY(bridge.waitForStarted(10000));
+    QVERIFY(bridge.waitForReadyRead(20000));
+    const int port = QString::fromUtf8(bridge.readLine()).trimmed().toInt();
+    QVERIFY(port > 0);
+    infosearch::hardware::TcpRobotLink link(linkOptions(static_cast<std::uint16_t>(port)));
+    // A miss (the blade moves backwards): about 0.3 s of swing, no settling.
+    QElapsedTimer timer;
+    timer.start();
+    const SwingResult miss = link.execute(swing(0.1, 0.0, 0.0, 0.0, -0.285, 1.0));
+    QVERIFY(miss.status == SwingResult::Status::Done);
+    const double swingTime = miss.debug.at("swing_time").get<double>();
+    QVERIFY2(swingTime > 0.1 && timer.elapsed() >= 1000.0 * swingTime,
+             qPrintable(QString("%1 ms for a %2 s swing").arg(timer.elapsed()).arg(swingTime)));
+    link.disconnect();
+    bridge.terminate();
+    QVERIFY(bridge.waitForFinished(10000));
+    QCOMPARE(bridge.exitCode(), 0);
+  }
+
   void markersArePrintedForACalibration() {
     QProcess bridge;
     bridge.start(INFOSEARCH_ROBOT_SIM_EXE, {"--markers", "0.01", "--frame", "800x600"});
@@ -222,11 +244,15 @@ private slots:
 
   void badOptionsGiveOneLineAndStatusTwo() {
     const QStringList cases[] = {
-        {"--port", "70000"}, {"--puck-mass", "-1"}, {"--frame", "12x"}, {"--what", "1"}, {"--log"}};
+        {"--port", "70000"}, {"--puck-mass", "-1"}, {"--frame", "12x"},        {"--what", "1"},
+        {"--log"},           {"--corrupt-state-at", "0"}, {"--corrupt-state-at", "2x"}};
     const char* expected[] = {"--port '70000': expected a port 0..65535",
                               "--puck-mass '-1': expected a mass in kg, 0.001..100",
                               "--frame '12x': expected WxH with 16..4096 pixels each way, e.g. 1280x960",
-                              "unknown option '--what' (see --help)", "--log: a value is missing (see --help)"};
+                              "unknown option '--what' (see --help)",
+                              "--log: a value is missing (see --help)",
+                              "--corrupt-state-at '0': expected a count >= 1",
+                              "--corrupt-state-at '2x': expected a count >= 1"};
     for (size_t i = 0; i < std::size(cases); ++i) {
       QProcess bridge;
       bridge.start(INFOSEARCH_ROBOT_SIM_EXE, cases[i]);

@@ -9,7 +9,11 @@
 //
 // The scene has a current state: where the puck lies (moved by swings, put back by reset()) and the target disc.
 // After a swing the robot is back in its start pose. The same swing from the same state gives the same result.
-// Threads: one thread uses the scene; only requestStop() may be called from another.
+// Real-time mode (infosearch-robot-sim --real-time, docs/robot-sim.md "Options"): execute() waits so that simulated
+// time never runs ahead of wall time, so the move and the settling take as long as on a robot; it only delays, the
+// results are bit-identical. The stop is latched: requestStop() aborts the running swing within milliseconds (also
+// while it waits) and every later one before it moves, until clearStop(); execute() never clears it.
+// Threads: one thread uses the scene; only requestStop() and clearStop() may be called from another.
 #pragma once
 
 #include "infosearch/core/outcome.h"
@@ -20,8 +24,10 @@
 #include <nlohmann/json.hpp>
 
 #include <atomic>
+#include <condition_variable>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -83,9 +89,13 @@ public:
   BimanualTrial execute(const BimanualSwing& swing);
   // The puck back at its start, the robot in its start pose (the target disc stays).
   void reset();
-  // Any thread: makes a running execute() return Aborted at its next step (and the next one, until clearStop()).
-  void requestStop() { m_stop.store(true); }
+  // Any thread: makes a running execute() return Aborted at its next step, and every later one before it moves,
+  // until clearStop(). Wakes a real-time swing that is waiting for wall time.
+  void requestStop();
   void clearStop() { m_stop.store(false); }
+  // Swings take their simulated duration in wall time (off by default: as fast as the CPU allows).
+  void setRealTime(bool on) { m_realTime = on; }
+  bool realTime() const { return m_realTime; }
 
   // Shows the green target disc at a floor point, or hides it.
   void showTarget(std::optional<Vec2> floorPoint);
@@ -127,6 +137,9 @@ private:
   BimanualKinematics m_kin;
   mjData* m_data = nullptr;  // the current state, for rendering
   std::atomic<bool> m_stop{false};
+  std::mutex m_stopMutex;  // with m_stopWake: a real-time wait ends as soon as requestStop() runs
+  std::condition_variable m_stopWake;
+  bool m_realTime = false;
   Vec2 m_puckStart{};
   Vec2 m_puck{};
   std::optional<Vec2> m_target;
