@@ -404,6 +404,12 @@ BimanualTrial BimanualScene::execute(const BimanualSwing& swing) {
         std::unique_lock<std::mutex> lock(m_stopMutex);
         m_stopWake.wait_until(lock, due, [this] { return m_stop.load(); });
       }
+      // A stop that came while waiting ends the swing now, also in its last step (before the rest check below).
+      if (m_stop.load()) {
+        trial.status = BimanualTrial::Status::Aborted;
+        trial.reason = "aborted";
+        break;
+      }
     }
     if (d->warning[mjWARN_BADQACC].number > 0 || d->warning[mjWARN_BADQVEL].number > 0 ||
         d->warning[mjWARN_BADQPOS].number > 0) {
