@@ -86,8 +86,8 @@ sim::BimanualSwing SimRobotBackend::swingFrom(const hardware::SwingParameters& p
 
 hardware::SwingResult SimRobotBackend::execute(const hardware::SwingParameters& parameters) {
   const sim::BimanualSwing swing = swingFrom(parameters);
-  // An e-stop counts for the swing it interrupts; one received while the robot stood still is done with.
-  m_scene.clearStop();
+  // The scene's stop is latched like emergencyStop() (bridge_backend.h): an e-stop that came before this swing
+  // started aborts it before it moves; only resume() clears it.
   const sim::BimanualTrial trial = m_scene.execute(swing);
   switch (trial.status) {
     case sim::BimanualTrial::Status::Done:
@@ -116,14 +116,18 @@ hardware::EncodedFrame SimRobotBackend::capture() {
 }
 
 void SimRobotBackend::reset() {
+  // reset() moves the robot: refused while e-stopped (bridge_backend.h).
+  if (m_estopped.load()) throw std::runtime_error("reset: the robot is e-stopped (resume first)");
   m_scene.reset();
 }
 
 void SimRobotBackend::emergencyStop() {
+  m_estopped.store(true);
   m_scene.requestStop();
 }
 
 void SimRobotBackend::resume() {
+  m_estopped.store(false);
   m_scene.clearStop();
 }
 

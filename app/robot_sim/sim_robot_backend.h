@@ -11,6 +11,7 @@
 #include "infosearch/sim/bimanual_scene.h"
 #include "infosearch/sim/offscreen_renderer.h"
 
+#include <atomic>
 #include <memory>
 
 namespace infosearch::robot_sim {
@@ -41,6 +42,7 @@ public:
 private:
   sim::BimanualScene& m_scene;
   SimRobotBackendOptions m_options;
+  std::atomic<bool> m_estopped{false};  // emergencyStop() until resume(): reset() refuses
   std::unique_ptr<sim::OffscreenRenderer> m_renderer;  // made on the backend thread by the first capture()
 };
 

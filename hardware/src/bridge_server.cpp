@@ -2,17 +2,21 @@
 
 #include "infosearch/hardware/protocol_codec.h"
 
+#include "bridge_audit_log.h"
+#include "execute_check.h"
 #include "reply_slot.h"
 
 #include <asio.hpp>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
-#include <fstream>
 #include <functional>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <thread>
 
 namespace infosearch::hardware {
@@ -20,16 +24,36 @@ namespace infosearch::hardware {
 namespace {
 
 using asio::ip::tcp;
-using Clock = std::chrono::steady_clock;
 
 // A line that is no JSON at all, sent by the malformed-line fault.
 constexpr std::string_view kMalformedLine = "{\"type\": \"result\", this is not JSON\n";
+// Connections served at once (docs/robot-protocol.md "Sessions and connections").
+constexpr std::size_t kMaxConnections = 8;
+
+bool isImmediate(const protocol::Message& m) {
+  return std::holds_alternative<protocol::Pong>(m) || std::holds_alternative<protocol::EStopped>(m);
+}
+
+// What the audit log records of a line sent: the message, a frame's data replaced by its size.
+nlohmann::json logged(const protocol::Message& m) {
+  nlohmann::json out = protocol::toJson(m);
+  if (const auto* frame = std::get_if<protocol::Frame>(&m)) {
+    out["data"] = "<" + std::to_string(frame->frame.bytes.size()) + " bytes>";
+  }
+  return out;
+}
 
 }  // namespace
 
-// Everything on the network happens on the io thread (acceptor, the client's socket, its buffers and flags); the
-// backend's calls, except emergencyStop(), run one at a time on the worker thread, whose results are posted back to
-// the io thread. That is why ping and estop are answered while an execute runs (docs/robot-protocol.md "Order").
+// Everything on the network happens on the io thread (acceptor, sockets, buffers, the session); the backend's calls,
+// except emergencyStop(), run one at a time on the worker thread, whose answers are posted back to the io thread.
+// That is why ping and estop are answered while an execute runs (docs/robot-protocol.md "Order").
+//
+// The e-stop latch (docs/robot-protocol.md "E-stop") is m_latched with an epoch counted up by every estop read. A
+// request remembers the epoch at which it was read; when the worker serves it, a different epoch means an estop was
+// read after it, so an execute ends aborted (also when it returned done), a reset is refused, and a resume does not
+// release the later estop. The backend latches too (bridge_backend.h), which covers an execute the worker starts just
+// as an estop is read.
 class BridgeServer::Impl {
 public:
   Impl(BridgeBackend& backend, BridgeServerOptions options)
@@ -38,10 +62,7 @@ public:
   ~Impl() { stop(); }
 
   void start() {
-    if (!m_options.commandLog.empty()) {
-      m_log.open(m_options.commandLog, std::ios::app);
-      if (!m_log) throw std::runtime_error("bridge: cannot open the command log " + m_options.commandLog.string());
-    }
+    m_log.open(m_options.commandLog);
     try {
       const tcp::endpoint endpoint(asio::ip::make_address(m_options.host), m_options.port);
       m_acceptor.open(endpoint.protocol());
@@ -53,7 +74,7 @@ public:
       throw std::runtime_error("bridge: cannot listen on " + m_options.host + ":" + std::to_string(m_options.port) +
                                ": " + e.code().message());
     }
-    m_started = Clock::now();
+    m_log.restartClock();
     m_worker = std::thread([this] { workerLoop(); });
     accept();
     m_ioThread = std::thread([this] { m_io.run(); });
@@ -72,7 +93,7 @@ public:
       asio::post(m_io, [this, closed] {
         asio::error_code ignored;
         m_acceptor.close(ignored);
-        if (const auto client = m_client) closeClient(*client, "the bridge stops");
+        for (const auto& c : std::vector(m_connections)) closeConnection(c, "the bridge stops");
         closed->set(true);
       });
       closed->wait();
@@ -100,27 +121,32 @@ public:
 
   void dropClient() {
     asio::post(m_io, [this] {
-      if (const auto client = m_client) closeClient(*client, "dropped on request");
+      for (const auto& c : std::vector(m_connections)) closeConnection(c, "dropped on request");
     });
   }
 
   std::size_t connectionsServed() const { return m_served.load(); }
 
 private:
-  struct Client {
-    explicit Client(tcp::socket s, std::size_t maxLine) : socket(std::move(s)), buffer(maxLine + 1) {}
+  struct Connection {
+    Connection(tcp::socket s, std::size_t maxLine) : socket(std::move(s)), buffer(maxLine + 1) {}
     tcp::socket socket;
     asio::streambuf buffer;
+    std::size_t number = 0;
+    std::string peer;
+    // io thread only
     std::deque<std::string> writes;
     bool writing = false;
     bool open = true;
-    bool greeted = false;  // hello received
-    std::size_t number = 0;
+    std::optional<std::string> closeWhenWritten;  // why, once a reply that ends the connection is queued
+    std::set<std::uint64_t> usedIds;
+    std::size_t pending = 0;  // jobs of this connection on the worker whose answer has not come back
     // Shared with the worker thread.
     std::mutex jobMutex;
-    bool alive = true;       // false once closed: queued requests are skipped
-    bool executing = false;  // the worker is in the backend's execute() for this client
+    bool alive = true;       // false once closed: its queued requests are skipped
+    bool executing = false;  // the worker is in the backend's execute() for it
   };
+  using ConnectionPtr = std::shared_ptr<Connection>;
 
   BridgeFaults faults() {
     std::lock_guard lock(m_faultsMutex);
@@ -135,226 +161,313 @@ private:
         if (ec != asio::error::operation_aborted && m_acceptor.is_open()) accept();
         return;
       }
-      if (m_client) {
-        // One client at a time: say why and close (docs/robot-protocol.md "Connections").
-        auto refused = std::make_shared<tcp::socket>(std::move(socket));
-        auto line = std::make_shared<std::string>(protocol::encode(
-            protocol::Error{std::nullopt, "busy", "another client is connected; this bridge serves one at a time"}));
-        asio::async_write(*refused, asio::buffer(*line), [refused, line](const asio::error_code&, std::size_t) {
-          asio::error_code ignored;
-          refused->shutdown(tcp::socket::shutdown_both, ignored);
-          refused->close(ignored);
-        });
+      asio::error_code ignored;
+      socket.set_option(tcp::no_delay(true), ignored);
+      auto c = std::make_shared<Connection>(std::move(socket), m_options.maxLineBytes);
+      c->number = ++m_numbered;
+      const auto remote = c->socket.remote_endpoint(ignored);
+      c->peer = ignored ? std::string("?") : remote.address().to_string() + ":" + std::to_string(remote.port());
+      m_log.write(c->number, {{"opened", c->peer}});
+      m_connections.push_back(c);
+      if (m_connections.size() > kMaxConnections) {
+        sendLine(c, protocol::Error{std::nullopt, "busy",
+                                    "this bridge serves at most " + std::to_string(kMaxConnections) +
+                                        " connections at once; closing"});
+        c->closeWhenWritten = "over the limit of " + std::to_string(kMaxConnections) + " connections";
       } else {
-        asio::error_code ignored;
-        socket.set_option(tcp::no_delay(true), ignored);
-        m_client = std::make_shared<Client>(std::move(socket), m_options.maxLineBytes);
-        m_client->number = ++m_served;
-        read(m_client);
+        ++m_served;
+        read(c);
       }
       accept();
     });
   }
 
-  void closeClient(Client& client, const std::string& why) {
-    if (!client.open) return;
-    client.open = false;
-    log({{"connection", client.number}, {"closed", why}});
+  void closeConnection(const ConnectionPtr& c, const std::string& why) {
+    if (!c->open) return;
+    c->open = false;
     bool executing = false;
     {
-      std::lock_guard lock(client.jobMutex);
-      client.alive = false;
-      executing = client.executing;
+      std::lock_guard lock(c->jobMutex);
+      c->alive = false;
+      executing = c->executing;
     }
-    // A client lost during a swing cannot stop it any more: the bridge does (docs/robot-protocol.md "E-stop").
-    if (executing) m_backend.emergencyStop();
+    // A session lost during a swing cannot stop it any more: the bridge does (docs/robot-protocol.md "E-stop").
+    if (executing) {
+      try {
+        latch(c, "connection lost during execute");
+      } catch (const std::exception& e) {
+        m_log.write(c->number, {{"error", std::string("emergency stop failed: ") + e.what()}});
+      }
+    }
+    m_log.write(c->number, {{"closed", why}});
+    if (m_session == c) m_session.reset();
+    std::erase(m_connections, c);
     asio::error_code ignored;
-    client.socket.shutdown(tcp::socket::shutdown_both, ignored);
-    client.socket.close(ignored);
-    if (m_client.get() == &client) m_client.reset();
+    c->socket.shutdown(tcp::socket::shutdown_both, ignored);
+    c->socket.close(ignored);
+  }
+
+  // --- the latch ----------------------------------------------------------------------------------------------
+
+  // Sets the latch and stops the robot; `from` is the connection it concerns (null: the bridge itself).
+  void latch(const ConnectionPtr& from, const std::string& why) {
+    {
+      std::lock_guard lock(m_latchMutex);
+      m_latched = true;
+      ++m_epoch;
+    }
+    m_log.write(from ? from->number : 0, {{"estop", why}});
+    m_backend.emergencyStop();
+  }
+
+  std::uint64_t epoch() {
+    std::lock_guard lock(m_latchMutex);
+    return m_epoch;
   }
 
   // --- reading ------------------------------------------------------------------------------------------------
 
-  void read(const std::shared_ptr<Client>& client) {
-    asio::async_read_until(
-        client->socket, client->buffer, '\n', [this, client](const asio::error_code& ec, std::size_t length) {
-          if (!client->open) return;
-          if (ec == asio::error::not_found) {  // the buffer is full and holds no '\n': a line over the limit
-            log({{"connection", client->number},
-                 {"malformed", "(a line longer than " + std::to_string(m_options.maxLineBytes) + " bytes)"}});
-            sendNow(client, protocol::encode(protocol::Error{
-                                std::nullopt, "bad_request",
-                                "line longer than " + std::to_string(m_options.maxLineBytes) + " bytes; closing"}));
-            closeAfterWrites(client);
-            return;
-          }
-          if (ec) {
-            closeClient(*client, ec == asio::error::eof ? "the client closed the connection" : ec.message());
-            return;
-          }
-          std::string line(asio::buffers_begin(client->buffer.data()),
-                           asio::buffers_begin(client->buffer.data()) + static_cast<std::ptrdiff_t>(length));
-          client->buffer.consume(length);
-          handleLine(client, line);
-          if (client->open) read(client);
-        });
+  void read(const ConnectionPtr& c) {
+    asio::async_read_until(c->socket, c->buffer, '\n', [this, c](const asio::error_code& ec, std::size_t length) {
+      if (!c->open) return;
+      if (ec == asio::error::not_found) {  // the buffer is full and holds no '\n': a line over the limit
+        const std::string limit = std::to_string(m_options.maxLineBytes);
+        m_log.write(c->number, {{"malformed", "(a line longer than " + limit + " bytes)"},
+                                {"error", "line longer than " + limit + " bytes"}});
+        answer(c, protocol::Error{std::nullopt, "bad_request", "line longer than " + limit + " bytes; closing"},
+               "line too long");
+        return;
+      }
+      if (ec) {
+        closeConnection(c, ec == asio::error::eof ? "the client closed the connection" : ec.message());
+        return;
+      }
+      // Every complete line already received is handled in this one handler, so an estop written together with an
+      // execute is read before the execute's answer can be sent (the answer comes back in a later handler).
+      for (std::size_t n = length; n > 0 && c->open && !c->closeWhenWritten; n = bufferedLine(*c)) {
+        std::string line(asio::buffers_begin(c->buffer.data()),
+                         asio::buffers_begin(c->buffer.data()) + static_cast<std::ptrdiff_t>(n));
+        c->buffer.consume(n);
+        handleLine(c, line);
+      }
+      if (c->open && !c->closeWhenWritten) read(c);
+    });
   }
 
-  void handleLine(const std::shared_ptr<Client>& client, const std::string& line) {
+  // The length of the next complete line in the connection's buffer, '\n' included; 0 if none.
+  static std::size_t bufferedLine(Connection& c) {
+    const auto begin = asio::buffers_begin(c.buffer.data());
+    const auto end = asio::buffers_end(c.buffer.data());
+    const auto newline = std::find(begin, end, '\n');
+    return newline == end ? 0 : static_cast<std::size_t>(newline - begin) + 1;
+  }
+
+  void handleLine(const ConnectionPtr& c, const std::string& line) {
     protocol::Message message;
     try {
       message = protocol::decode(line);
     } catch (const ProtocolError& e) {
       std::string shown = line.substr(0, 200);
-      if (shown.ends_with('\n')) shown.pop_back();
-      log({{"connection", client->number}, {"malformed", shown}, {"error", e.what()}});
-      reply(client, protocol::Error{e.id(), e.code(), e.what()});
+      while (!shown.empty() && (shown.back() == '\n' || shown.back() == '\r')) shown.pop_back();
+      m_log.write(c->number, {{"malformed", shown}, {"error", e.what()}});
+      // A hello of another version ends the connection (docs/robot-protocol.md "Versions").
+      const bool version = e.code() == "version";
+      answer(c, protocol::Error{e.id(), e.code(), e.what()},
+             version ? std::optional<std::string>("hello of another version") : std::nullopt);
       return;
     }
-    log({{"connection", client->number}, {"received", protocol::toJson(message)}});
+    m_log.write(c->number, {{"received", protocol::toJson(message)}});
     const std::uint64_t id = protocol::messageId(message).value_or(0);
-
-    if (std::holds_alternative<protocol::Ping>(message)) {
-      sendNow(client, protocol::encode(protocol::Pong{id}));  // never delayed, never counted
+    if (!protocol::isRequest(message)) {
+      answer(c, protocol::Error{id, "bad_request",
+                                "\"" + std::string(protocol::typeName(message)) + "\" is a reply, not a request"});
       return;
     }
-    if (!client->greeted && !std::holds_alternative<protocol::Hello>(message)) {
-      reply(client, protocol::Error{id, "no_hello", "the first request of a connection must be hello"});
+    if (!c->usedIds.insert(id).second) {
+      answer(c, protocol::Error{id, "duplicate_id",
+                                "id " + std::to_string(id) + " was already used on this connection; not served"});
+      return;
+    }
+    // Served on any connection at any time, at once (docs/robot-protocol.md "Sessions and connections").
+    if (std::holds_alternative<protocol::Ping>(message)) {
+      answer(c, protocol::Pong{id});
       return;
     }
     if (std::holds_alternative<protocol::EStop>(message)) {
-      try {
-        m_backend.emergencyStop();
-        reply(client, protocol::EStopped{id});
-      } catch (const std::exception& e) {
-        reply(client, protocol::Error{id, "internal", std::string("emergency stop failed: ") + e.what()});
-      }
+      estop(c, id);
       return;
     }
     if (std::holds_alternative<protocol::Hello>(message)) {
-      if (client->greeted) {
-        reply(client, protocol::Error{id, "bad_request", "hello was already received on this connection"});
-        return;
+      if (m_session == c) {
+        answer(c, protocol::Error{id, "bad_request", "hello was already answered on this connection"});
+      } else if (m_session) {
+        answer(c, protocol::Error{id, "busy", "another connection holds the robot; only ping and estop are served "
+                                              "here (send hello again later)"});
+      } else {
+        m_session = c;  // held from now on; released if the welcome fails
+        submit(c, std::move(message), epoch());
       }
-      client->greeted = true;
-    }
-    const bool isRequest =
-        std::holds_alternative<protocol::Hello>(message) || std::holds_alternative<protocol::StateRequest>(message) ||
-        std::holds_alternative<protocol::Execute>(message) || std::holds_alternative<protocol::FrameRequest>(message) ||
-        std::holds_alternative<protocol::Reset>(message);
-    if (!isRequest) {
-      reply(client, protocol::Error{id, "bad_request",
-                                    "\"" + std::string(protocol::typeName(message)) + "\" is a reply, not a request"});
       return;
     }
-    // Requests are served in order, one at a time; one sent while another runs waits for it.
-    const bool execute = std::holds_alternative<protocol::Execute>(message);
-    bool drop = false;
-    if (execute) {
-      const int dropAt = faults().dropDuringExecute;
-      ++m_executes;
-      drop = dropAt > 0 && m_executes == static_cast<std::size_t>(dropAt);
+    if (m_session != c) {
+      if (m_session) {
+        answer(c, protocol::Error{id, "busy", "another connection holds the robot; only ping and estop are served here"});
+      } else {
+        answer(c, protocol::Error{id, "no_hello", "no connection holds the robot: send hello first"});
+      }
+      return;
     }
-    submit([this, client, message = std::move(message), id, execute, drop] {
+    submit(c, std::move(message), epoch());
+  }
+
+  void estop(const ConnectionPtr& c, std::uint64_t id) {
+    try {
+      latch(c, "request");
+    } catch (const std::exception& e) {
+      answer(c, protocol::Error{id, "internal", std::string("emergency stop failed: ") + e.what()});
+      return;
+    }
+    answer(c, protocol::EStopped{id});
+    if (m_session && m_session != c) {
+      sendLine(m_session, protocol::Notice{std::nullopt, "estopped",
+                                           "e-stop received on connection " + std::to_string(c->number) + " (" +
+                                               c->peer + ")"});
+    }
+  }
+
+  // --- the worker: the session's requests, in order -------------------------------------------------------
+
+  void submit(const ConnectionPtr& c, protocol::Message message, std::uint64_t readAt) {
+    ++c->pending;
+    const bool execute = std::holds_alternative<protocol::Execute>(message);
+    enqueue([this, c, message = std::move(message), readAt, execute] {
+      bool alive = false;
       {
-        std::lock_guard lock(client->jobMutex);
-        if (!client->alive) return;  // the client is gone: its queued requests are not served
-        client->executing = execute;
+        std::lock_guard lock(c->jobMutex);
+        alive = c->alive;
+        c->executing = alive && execute;
       }
-      protocol::Message answer = serve(message, id);
+      std::optional<protocol::Message> reply;
+      if (alive) reply = serve(c, message, readAt);
       {
-        std::lock_guard lock(client->jobMutex);
-        client->executing = false;
+        std::lock_guard lock(c->jobMutex);
+        c->executing = false;
       }
-      asio::post(m_io, [this, client, drop, answer = std::move(answer)] {
-        if (!client->open) return;
-        if (drop) {
-          closeClient(*client, "fault: dropped during execute");
-          return;
+      asio::post(m_io, [this, c, reply = std::move(reply), readAt,
+                        hello = std::holds_alternative<protocol::Hello>(message)]() mutable {
+        --c->pending;
+        if (!c->open || !reply) return;
+        // An estop read before the result is sent aborts the swing, also one that just ended
+        // (docs/robot-protocol.md "E-stop").
+        if (auto* result = std::get_if<protocol::Result>(&*reply); result && epoch() != readAt) {
+          result->result = SwingResult::unknown("aborted", result->result.debug);
         }
-        reply(client, answer);
+        // A failed welcome does not hold the robot.
+        if (hello && std::holds_alternative<protocol::Error>(*reply) && m_session == c) m_session.reset();
+        answer(c, *reply);
       });
     });
   }
 
-  // On the worker thread: one backend call, its answer or an internal error.
-  protocol::Message serve(const protocol::Message& message, std::uint64_t id) {
+  // On the worker thread: one request, checked against the latch and the welcome, then one backend call.
+  protocol::Message serve(const ConnectionPtr& c, const protocol::Message& message, std::uint64_t readAt) {
+    const std::uint64_t id = protocol::messageId(message).value_or(0);
+    const auto estopSince = [&] { return epoch() != readAt; };
+    const auto latched = [&] {
+      std::lock_guard lock(m_latchMutex);
+      return m_latched;
+    };
+    const protocol::Error refusedLatched{id, "estopped", std::string(protocol::typeName(message)) +
+                                                             ": the e-stop latch is set (send resume to release it)"};
     try {
-      if (std::holds_alternative<protocol::Hello>(message)) {
-        RobotInfo info = m_backend.welcome();
-        info.version = kProtocolVersion;
-        return protocol::Welcome{id, std::move(info)};
+      if (std::holds_alternative<protocol::Hello>(message)) return welcome(id);
+      if (std::holds_alternative<protocol::StateRequest>(message)) {
+        protocol::State reply{id, m_backend.state()};
+        const int corruptAt = faults().corruptStateAt;
+        if (++m_states == corruptAt && corruptAt > 0) reply.state.left[0] += 7.0;
+        return reply;
       }
-      if (std::holds_alternative<protocol::StateRequest>(message)) return protocol::State{id, m_backend.state()};
-      if (const auto* execute = std::get_if<protocol::Execute>(&message)) {
-        return protocol::Result{id, m_backend.execute(execute->parameters)};
-      }
+      if (const auto* execute = std::get_if<protocol::Execute>(&message)) return serveExecute(c, *execute, readAt);
       if (std::holds_alternative<protocol::FrameRequest>(message)) return protocol::Frame{id, m_backend.capture()};
-      m_backend.reset();
-      return protocol::ResetDone{id};
+      if (std::holds_alternative<protocol::Reset>(message)) {
+        if (estopSince() || latched()) return refusedLatched;
+        try {
+          m_backend.reset();
+        } catch (const std::exception&) {
+          if (estopSince()) return refusedLatched;  // the backend refused because of the estop
+          throw;
+        }
+        return protocol::ResetDone{id};
+      }
+      // resume: releases the estops read before it, not one read since (docs/robot-protocol.md "E-stop").
+      std::lock_guard lock(m_latchMutex);
+      if (m_epoch == readAt) {
+        m_backend.resume();
+        if (m_latched) m_log.write(c->number, {{"resumed", true}});
+        m_latched = false;
+      }
+      return protocol::Resumed{id};
     } catch (const std::exception& e) {
       return protocol::Error{id, "internal", std::string(protocol::typeName(message)) + " failed: " + e.what()};
     }
   }
 
-  // --- writing ------------------------------------------------------------------------------------------------
-
-  // A reply to a request: counted for the malformed-line fault and delayed by the delay fault.
-  void reply(const std::shared_ptr<Client>& client, const protocol::Message& message) {
-    std::string line;
+  protocol::Message welcome(std::uint64_t id) {
+    RobotInfo info = m_backend.welcome();
+    info.version = kProtocolVersion;
+    {
+      std::lock_guard lock(m_latchMutex);
+      info.estopped = m_latched;
+    }
+    protocol::Welcome reply{id, info};
     try {
-      line = protocol::encode(message);
-    } catch (const ProtocolError& e) {  // the backend returned something the protocol cannot carry
-      line = protocol::encode(protocol::Error{protocol::messageId(message), "internal", e.what()});
+      protocol::encode(reply);  // the limits are the backend's: refuse a welcome the protocol cannot carry
+    } catch (const ProtocolError& e) {
+      return protocol::Error{id, "internal", std::string("the backend's welcome: ") + e.what()};
     }
-    const BridgeFaults f = faults();
-    ++m_replies;
-    if (f.malformedBeforeReply > 0 && m_replies == static_cast<std::size_t>(f.malformedBeforeReply)) {
-      line = std::string(kMalformedLine) + line;
-    }
-    if (f.replyDelay.count() <= 0) {
-      sendNow(client, std::move(line));
-      return;
-    }
-    auto timer = std::make_shared<asio::steady_timer>(m_io, f.replyDelay);
-    timer->async_wait([this, client, timer, line = std::move(line)](const asio::error_code& ec) mutable {
-      if (!ec && client->open) sendNow(client, std::move(line));
-    });
+    m_info = std::move(info);
+    return reply;
   }
 
-  void sendNow(const std::shared_ptr<Client>& client, std::string line) {
-    if (!client->open) return;
-    client->writes.push_back(std::move(line));
-    if (!client->writing) writeNext(client);
-  }
-
-  void writeNext(const std::shared_ptr<Client>& client) {
-    if (client->writes.empty() || !client->open) {
-      client->writing = false;
-      return;
+  protocol::Message serveExecute(const ConnectionPtr& c, const protocol::Execute& request, std::uint64_t readAt) {
+    if (!m_info) return protocol::Error{request.id, "internal", "execute: no welcome was sent"};
+    if (auto refused = detail::checkExecute(*m_info, request)) return *refused;
+    const auto aborted = [&](nlohmann::json debug = nlohmann::json::object()) {
+      return protocol::Result{request.id, SwingResult::unknown("aborted", std::move(debug))};
+    };
+    {
+      std::lock_guard lock(m_latchMutex);
+      if (m_epoch != readAt) return aborted();  // an estop read after this execute: no motion starts
+      if (m_latched) {
+        return protocol::Error{request.id, "estopped", "execute: the e-stop latch is set (send resume to release it)"};
+      }
     }
-    client->writing = true;
-    asio::async_write(client->socket, asio::buffer(client->writes.front()),
-                      [this, client](const asio::error_code& ec, std::size_t) {
-                        client->writes.pop_front();
-                        if (ec) {
-                          client->writing = false;
-                          closeClient(*client, "write failed: " + ec.message());
-                          return;
-                        }
-                        writeNext(client);
-                      });
+    const int dropAt = faults().dropDuringExecute;
+    if (++m_executes == dropAt && dropAt > 0) {
+      // The fault closes the connection with this execute under way (executing is set), so the robot is stopped
+      // as on any loss; the result is never sent.
+      auto closed = std::make_shared<detail::ReplySlot<bool>>();
+      asio::post(m_io, [this, c, closed] {
+        closeConnection(c, "fault: dropped during execute");
+        closed->set(true);
+      });
+      closed->wait();
+    }
+    SwingResult result;
+    try {
+      result = m_backend.execute(request.parameters);
+    } catch (const std::exception&) {
+      if (epoch() != readAt) return aborted();
+      throw;
+    }
+    // A swing an estop was read during is aborted, whatever the backend said (docs/robot-protocol.md "E-stop").
+    if (epoch() != readAt && !(result.status == SwingResult::Status::Unknown && result.reason == "aborted")) {
+      return aborted(result.debug.is_object() ? result.debug : nlohmann::json::object());
+    }
+    return protocol::Result{request.id, std::move(result)};
   }
 
-  void closeAfterWrites(const std::shared_ptr<Client>& client) {
-    auto timer = std::make_shared<asio::steady_timer>(m_io, std::chrono::milliseconds(50));
-    timer->async_wait([this, client, timer](const asio::error_code&) { closeClient(*client, "line too long"); });
-  }
-
-  // --- the worker ---------------------------------------------------------------------------------------------
-
-  void submit(std::function<void()> job) {
+  void enqueue(std::function<void()> job) {
     {
       std::lock_guard lock(m_jobsMutex);
       m_jobs.push_back(std::move(job));
@@ -376,32 +489,121 @@ private:
     }
   }
 
-  // --- the command log ----------------------------------------------------------------------------------------
+  // --- writing ------------------------------------------------------------------------------------------------
 
-  void log(nlohmann::json entry) {
-    if (!m_log.is_open()) return;
-    entry["t_ms"] = std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - m_started).count();
-    m_log << entry.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
-    m_log.flush();  // a test (or an operator) reads it while the bridge runs
+  // A reply on the io thread. pong and estopped go out at once; every other reply keeps the connection's order:
+  // while requests of it are on the worker, it waits behind them. `closeAfter`: the connection ends once it is sent.
+  void answer(const ConnectionPtr& c, protocol::Message message, std::optional<std::string> closeAfter = {}) {
+    if (!c->open) return;
+    if (closeAfter) c->closeWhenWritten = closeAfter;  // nothing more is read from it
+    if (isImmediate(message)) {
+      sendLine(c, message);
+      return;
+    }
+    if (c->pending > 0) {
+      ++c->pending;
+      enqueue([this, c, message = std::move(message), closeAfter] {
+        asio::post(m_io, [this, c, message, closeAfter] {
+          --c->pending;
+          reply(c, message, closeAfter.has_value());
+        });
+      });
+      return;
+    }
+    reply(c, std::move(message), closeAfter.has_value());
+  }
+
+  // A reply other than pong and estopped: counted for the malformed-line fault and delayed by the delay fault.
+  void reply(const ConnectionPtr& c, const protocol::Message& message, bool closing) {
+    if (!c->open) return;
+    const BridgeFaults f = faults();
+    ++m_replies;
+    const bool garbage = f.malformedBeforeReply > 0 && m_replies == static_cast<std::size_t>(f.malformedBeforeReply);
+    const auto send = [this, c, message, garbage] {
+      if (garbage) {
+        m_log.write(c->number, {{"fault", "a line that is not JSON sent before the next reply"}});
+        sendRaw(c, std::string(kMalformedLine));
+      }
+      sendLine(c, message);
+    };
+    if (f.replyDelay.count() <= 0 || closing) {
+      send();
+      return;
+    }
+    auto timer = std::make_shared<asio::steady_timer>(m_io, f.replyDelay);
+    timer->async_wait([c, timer, send](const asio::error_code& ec) {
+      if (!ec && c->open) send();
+    });
+  }
+
+  void sendLine(const ConnectionPtr& c, const protocol::Message& message) {
+    if (!c->open) return;
+    std::string line;
+    protocol::Message sent = message;
+    try {
+      line = protocol::encode(message);
+    } catch (const ProtocolError& e) {  // the backend returned something the protocol cannot carry
+      sent = protocol::Error{protocol::messageId(message), "internal", e.what()};
+      line = protocol::encode(sent);
+    }
+    m_log.write(c->number, {{"sent", logged(sent)}});
+    sendRaw(c, std::move(line));
+  }
+
+  void sendRaw(const ConnectionPtr& c, std::string line) {
+    if (!c->open) return;
+    c->writes.push_back(std::move(line));
+    if (!c->writing) writeNext(c);
+  }
+
+  void writeNext(const ConnectionPtr& c) {
+    if (!c->open) {
+      c->writing = false;
+      return;
+    }
+    if (c->writes.empty()) {
+      c->writing = false;
+      if (c->closeWhenWritten && c->pending == 0) closeConnection(c, *c->closeWhenWritten);
+      return;
+    }
+    c->writing = true;
+    asio::async_write(c->socket, asio::buffer(c->writes.front()), [this, c](const asio::error_code& ec, std::size_t) {
+      c->writes.pop_front();
+      if (ec) {
+        c->writing = false;
+        closeConnection(c, "write failed: " + ec.message());
+        return;
+      }
+      writeNext(c);
+    });
   }
 
   BridgeBackend& m_backend;
   BridgeServerOptions m_options;
   std::mutex m_faultsMutex;
   BridgeFaults m_faults;
+  detail::BridgeAuditLog m_log;
 
   asio::io_context m_io;
   tcp::acceptor m_acceptor;
   std::thread m_ioThread;
   std::uint16_t m_port = 0;
-  Clock::time_point m_started = Clock::now();
-  std::ofstream m_log;
 
   // io thread only
-  std::shared_ptr<Client> m_client;
-  std::size_t m_executes = 0;
+  std::vector<ConnectionPtr> m_connections;
+  ConnectionPtr m_session;  // the connection whose hello was answered, until it closes
+  std::size_t m_numbered = 0;
   std::size_t m_replies = 0;
   std::atomic<std::size_t> m_served{0};
+
+  // worker thread only
+  std::optional<RobotInfo> m_info;  // the last welcome sent: what an execute is checked against
+  int m_executes = 0;
+  int m_states = 0;
+
+  std::mutex m_latchMutex;
+  bool m_latched = false;
+  std::uint64_t m_epoch = 0;
 
   std::mutex m_jobsMutex;
   std::condition_variable m_jobsChanged;

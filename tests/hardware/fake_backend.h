@@ -1,6 +1,7 @@
 // An in-test robot for the link tests: a BridgeBackend whose answers the test sets, which records every call, and
 // whose execute can be held until the test releases it (or an e-stop ends it), so that faults can be timed to
-// happen mid-execute. Its frames are real PNGs (a grey image whose level is the capture count).
+// happen mid-execute. Like a robot (bridge_backend.h), its e-stop latches: until resume(), execute() returns aborted
+// without moving and reset() throws. Its frames are real PNGs (a grey image whose level is the capture count).
 #pragma once
 
 #include "infosearch/hardware/bridge_backend.h"
@@ -16,6 +17,7 @@
 #include <fstream>
 #include <functional>
 #include <mutex>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -37,7 +39,10 @@ public:
     m_state.joints = {0.1, -0.2, 0.3};
   }
 
-  hardware::RobotInfo welcome() override { return m_info; }
+  hardware::RobotInfo welcome() override {
+    std::lock_guard lock(m_mutex);
+    return m_info;
+  }
   hardware::RobotState state() override {
     std::lock_guard lock(m_mutex);
     ++m_stateCalls;
@@ -45,6 +50,7 @@ public:
   }
   hardware::SwingResult execute(const hardware::SwingParameters& parameters) override {
     std::unique_lock lock(m_mutex);
+    if (m_estopped) return hardware::SwingResult::unknown("aborted");  // latched: no motion starts
     m_executed.push_back(parameters);
     m_executing = true;
     m_changed.notify_all();
@@ -63,8 +69,16 @@ public:
     cv::imencode(".png", image, png);
     return {"png", 32, 24, std::string(png.begin(), png.end())};
   }
-  void reset() override { m_resets.fetch_add(1); }
-  void resume() override { clearEstop(); }
+  void reset() override {
+    std::lock_guard lock(m_mutex);
+    if (m_estopped) throw std::runtime_error("e-stopped: reset refused until resume");
+    m_resets.fetch_add(1);
+  }
+  void resume() override {
+    std::lock_guard lock(m_mutex);
+    ++m_resumes;
+    m_estopped = false;
+  }
   void emergencyStop() override {
     std::lock_guard lock(m_mutex);
     ++m_estops;
@@ -107,6 +121,18 @@ public:
     std::lock_guard lock(m_mutex);
     return m_estops;
   }
+  int resumes() const {
+    std::lock_guard lock(m_mutex);
+    return m_resumes;
+  }
+  bool estopped() const {
+    std::lock_guard lock(m_mutex);
+    return m_estopped;
+  }
+  void setInfo(hardware::RobotInfo info) {
+    std::lock_guard lock(m_mutex);
+    m_info = std::move(info);
+  }
   int stateCalls() const {
     std::lock_guard lock(m_mutex);
     return m_stateCalls;
@@ -125,6 +151,7 @@ private:
   bool m_executing = false;
   bool m_estopped = false;
   int m_estops = 0;
+  int m_resumes = 0;
   int m_stateCalls = 0;
   std::atomic<int> m_resets{0};
   std::atomic<int> m_captures{0};

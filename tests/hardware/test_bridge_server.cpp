@@ -1,6 +1,7 @@
-// BridgeServer driven line by line by a raw socket client (docs/robot-protocol.md): the handshake and its errors,
-// requests answered in order, ping and estop answered while an execute runs, the one-client rule, a client lost
-// mid-swing stopping the robot, bounded lines, the fault of a malformed line, and the command log holding every line.
+// BridgeServer driven line by line by raw socket clients (docs/robot-protocol.md): the handshake and its errors,
+// requests answered in order, ping and estop answered at once on any connection, sessions, the e-stop latch and
+// resume, the limits, duplicate ids, strict ids and keys, a client lost mid-swing stopping the robot, bounded lines,
+// the faults, and the audit log.
 #include "fake_backend.h"
 
 #include "infosearch/hardware/bridge_server.h"
@@ -17,7 +18,7 @@ namespace test = infosearch::test;
 
 namespace {
 
-// A blocking client: one line out, one line in.
+// A blocking client: lines out, lines in.
 class RawClient {
 public:
   explicit RawClient(std::uint16_t port) : m_socket(m_io) {
@@ -36,6 +37,16 @@ public:
     return line;
   }
   Message read() { return decode(readLine()); }
+  Error readError() {
+    const std::string line = readLine();
+    const Message m = decode(line);
+    if (!std::holds_alternative<Error>(m)) throw std::runtime_error("expected an error, got " + line);
+    return std::get<Error>(m);
+  }
+  Welcome hello(std::uint64_t id) {
+    send(Hello{id, kProtocolVersion, "raw"});
+    return std::get<Welcome>(read());
+  }
   void close() { m_socket.close(); }
 
 private:
@@ -46,10 +57,15 @@ private:
 
 struct ServerBench {
   explicit ServerBench(BridgeServerOptions options = {}) {
-    log = std::filesystem::path(dir.path().toStdString()) / "commands.jsonl";
+    log = std::filesystem::path(dir.path().toStdString()) / "audit.jsonl";
     options.commandLog = log;
     server = std::make_unique<BridgeServer>(backend, options);
     server->start();
+  }
+  std::vector<nlohmann::json> records() const {
+    std::vector<nlohmann::json> out;
+    for (const std::string& line : test::readLines(log)) out.push_back(nlohmann::json::parse(line));
+    return out;
   }
   QTemporaryDir dir;
   std::filesystem::path log;
@@ -57,27 +73,36 @@ struct ServerBench {
   std::unique_ptr<BridgeServer> server;
 };
 
+std::string line(const std::string& text) {
+  return text + "\n";
+}
+
+bool isAborted(const Message& m, std::uint64_t id) {
+  const auto* r = std::get_if<Result>(&m);
+  return r && r->id == id && r->result.status == SwingResult::Status::Unknown && r->result.reason == "aborted";
+}
+
 }  // namespace
 
 class TestBridgeServer : public QObject {
   Q_OBJECT
 
 private slots:
-  void handshakeRequestsErrorsAndTheLog() {
+  void handshakeRequestsAndErrors() {
     ServerBench bench;
     RawClient client(bench.server->port());
     client.send(StateRequest{1});
-    QCOMPARE(
-        client.readLine(),
-        std::string(
-            R"({"code":"no_hello","id":1,"message":"the first request of a connection must be hello","type":"error"})"));
-    client.send(Hello{2, 1, "raw"});
-    const auto welcome = std::get<Welcome>(client.read());
-    QCOMPARE(welcome.id, std::uint64_t{2});
+    QCOMPARE(client.readLine(),
+             std::string(R"({"code":"no_hello","id":1,"message":"no connection holds the robot: send hello first",)"
+                         R"("type":"error"})"));
+    const Welcome welcome = client.hello(2);
     QCOMPARE(welcome.info.robot, std::string("fake-robot"));
-    QCOMPARE(welcome.info.version, 1);
-    client.send(Hello{3, 1, "raw"});
-    QCOMPARE(std::get<Error>(client.read()).message, std::string("hello was already received on this connection"));
+    QCOMPARE(welcome.info.version, kProtocolVersion);
+    QVERIFY(!welcome.info.estopped);
+    client.send(Hello{3, kProtocolVersion, "raw"});
+    const Error again = client.readError();
+    QCOMPARE(again.code, std::string("bad_request"));
+    QCOMPARE(again.id.value_or(0), std::uint64_t{3});
     client.send(StateRequest{4});
     QCOMPARE(std::get<State>(client.read()).state.left[0], 0.40);
     client.send(Execute{5, test::swing(0.1, 0, 0, 0)});
@@ -87,56 +112,142 @@ private slots:
     client.send(Reset{7});
     QVERIFY(std::holds_alternative<ResetDone>(client.read()));
     client.send("this is not JSON\n");
-    const auto garbage = std::get<Error>(client.read());
+    const Error garbage = client.readError();
     QCOMPARE(garbage.code, std::string("bad_request"));
     QVERIFY(!garbage.id);
     QVERIFY2(garbage.message.starts_with("not JSON: "), garbage.message.c_str());
-    client.send(R"({"type": "jump", "id": 8})"
-                "\n");
-    const auto unknown = std::get<Error>(client.read());
-    QCOMPARE(unknown.id.value_or(0), std::uint64_t{8});
+    client.send(line(R"({"type": "jump", "id": 8})"));
+    QCOMPARE(client.readError().id.value_or(0), std::uint64_t{8});
     client.send(Pong{9});
-    QCOMPARE(std::get<Error>(client.read()).message, std::string("\"pong\" is a reply, not a request"));
+    QCOMPARE(client.readError().message, std::string("\"pong\" is a reply, not a request"));
     client.send(Ping{10});
     QVERIFY((client.read() == Message{Pong{10}}));
-    client.close();
-    bench.server->stop();
-
-    const auto lines = test::readLines(bench.log);
-    std::vector<std::string> kinds;
-    for (const std::string& line : lines) {
-      const auto entry = nlohmann::json::parse(line);
-      QVERIFY(entry.contains("t_ms"));
-      QCOMPARE(entry["connection"].get<int>(), 1);
-      if (entry.contains("received"))
-        kinds.push_back(entry["received"]["type"].get<std::string>());
-      else if (entry.contains("malformed"))
-        kinds.push_back("malformed:" + entry["malformed"].get<std::string>());
-      else
-        kinds.push_back("closed");
-    }
-    QCOMPARE(kinds, (std::vector<std::string>{"get_state", "hello", "hello", "get_state", "execute", "get_frame",
-                                              "reset", "malformed:this is not JSON",
-                                              "malformed:{\"type\": \"jump\", \"id\": 8}", "pong", "ping", "closed"}));
+    client.send(Resume{11});
+    QVERIFY((client.read() == Message{Resumed{11}}));
   }
 
-  void wrongVersionIsRefusedWithCodeVersion() {
+  void pingAndEstopBeforeHello() {
     ServerBench bench;
     RawClient client(bench.server->port());
-    client.send(R"({"type": "hello", "id": 1, "version": 2})"
-                "\n");
-    const auto error = std::get<Error>(client.read());
+    client.send(Ping{1});
+    QVERIFY((client.read() == Message{Pong{1}}));
+    client.send(EStop{2});
+    QVERIFY((client.read() == Message{EStopped{2}}));
+    QCOMPARE(bench.backend.estops(), 1);
+    QVERIFY(client.hello(3).info.estopped);  // the latch is reported in the welcome
+  }
+
+  void wrongVersionIsRefusedAndTheConnectionClosed() {
+    ServerBench bench;
+    RawClient client(bench.server->port());
+    client.send(line(R"({"type": "hello", "id": 1, "version": 1})"));
+    client.send(Hello{2, kProtocolVersion, "raw"});  // too late: the bridge has closed
+    const Error error = client.readError();
     QCOMPARE(error.code, std::string("version"));
     QCOMPARE(error.id.value_or(0), std::uint64_t{1});
     QCOMPARE(error.message,
-             std::string("hello: field \"version\": expected 1 (this side speaks protocol version 1), got 2"));
+             std::string("hello: field \"version\": expected 2 (this side speaks protocol version 2), got 1"));
+    QCOMPARE(client.readLine(), std::string("(closed)"));
+    // The robot is free for the next connection.
+    RawClient next(bench.server->port());
+    QVERIFY(!next.hello(1).info.estopped);
   }
 
-  void pingAndEstopAreAnsweredWhileAnExecuteRuns() {
+  void strictIdsAndKeys() {
     ServerBench bench;
     RawClient client(bench.server->port());
-    client.send(Hello{1, 1, "raw"});
-    client.read();
+    client.hello(1);
+    for (const char* id : {"9007199254740993", "18446744073709551616", "1e3", "7.0", "-1", "\"5\""}) {
+      client.send(line(std::string(R"({"type":"get_state","id":)") + id + "}"));
+      const Error e = client.readError();
+      QVERIFY2(e.code == "bad_request" && !e.id, id);
+    }
+    client.send(line(R"({"type":"get_state","id":9007199254740991})"));
+    QCOMPARE(std::get<State>(client.read()).id, kMaxMessageId);
+    client.send(line(R"({"type":"ping","id":5,"type":"estop"})"));
+    QCOMPARE(client.readError().code, std::string("bad_request"));
+    client.send(Ping{6});
+    QVERIFY((client.read() == Message{Pong{6}}));
+    QCOMPARE(bench.backend.estops(), 0);  // the repeated key did not e-stop
+  }
+
+  void duplicateIdsAreRefusedAndNotServed() {
+    ServerBench bench;
+    RawClient client(bench.server->port());
+    client.hello(1);
+    client.send(Execute{2, test::swing(0, 0, 0, 0)});
+    QVERIFY(std::holds_alternative<Result>(client.read()));
+    client.send(Execute{2, test::swing(0.1, 0, 0, 0)});
+    const Error e = client.readError();
+    QCOMPARE(e.code, std::string("duplicate_id"));
+    QCOMPARE(e.id.value_or(0), std::uint64_t{2});
+    client.send(EStop{1});  // the hello's id
+    QCOMPARE(client.readError().code, std::string("duplicate_id"));
+    QCOMPARE(bench.backend.executed().size(), std::size_t{1});
+    QCOMPARE(bench.backend.estops(), 0);
+    // Ids are per connection.
+    RawClient other(bench.server->port());
+    other.send(Ping{2});
+    QVERIFY((other.read() == Message{Pong{2}}));
+  }
+
+  void limitsAndParameterNames() {
+    ServerBench bench;
+    RawClient client(bench.server->port());
+    client.hello(1);
+    client.send(Execute{2, test::swing(0, 0, 0, 0, 100.0)});
+    const Error out = client.readError();
+    QCOMPARE(out.code, std::string("out_of_limits"));
+    QCOMPARE(out.message, std::string("execute: parameter \"w\" = 100 is outside the bridge's limits [-10, 10]"));
+    auto missing = test::swing(0, 0, 0, 0);
+    missing.erase("s");
+    client.send(Execute{3, missing});
+    const Error miss = client.readError();
+    QCOMPARE(miss.code, std::string("bad_request"));
+    QVERIFY2(miss.message.starts_with("execute: field \"parameters.s\""), miss.message.c_str());
+    auto unknown = test::swing(0, 0, 0, 0);
+    unknown["zz"] = 0.0;
+    client.send(Execute{4, unknown});
+    const Error unk = client.readError();
+    QCOMPARE(unk.code, std::string("bad_request"));
+    QVERIFY2(unk.message.starts_with("execute: field \"parameters.zz\""), unk.message.c_str());
+    client.send(Execute{5, test::swing(0, 0, 0, 0, 0.0, 0.05)});  // s below its min 0.1
+    QCOMPARE(client.readError().code, std::string("out_of_limits"));
+    QVERIFY(bench.backend.executed().empty());  // none reached the backend
+  }
+
+  void executeAndEstopInOneWriteEndAborted() {
+    ServerBench bench;
+    RawClient client(bench.server->port());
+    client.hello(1);
+    // The estop is read right after the execute, whether or not the worker has started it.
+    client.send(encode(Execute{2, test::swing(0, 0, 0, 0)}) + encode(EStop{3}));
+    bool estopped = false, aborted = false;
+    for (int i = 0; i < 2; ++i) {
+      const Message m = client.read();
+      estopped = estopped || m == Message{EStopped{3}};
+      aborted = aborted || isAborted(m, 2);
+    }
+    QVERIFY(estopped);
+    QVERIFY(aborted);
+    // Latched: execute and reset refused, the rest served.
+    client.send(Execute{4, test::swing(0, 0, 0, 0)});
+    QCOMPARE(client.readError().code, std::string("estopped"));
+    client.send(Reset{5});
+    QCOMPARE(client.readError().code, std::string("estopped"));
+    client.send(StateRequest{6});
+    QVERIFY(std::holds_alternative<State>(client.read()));
+    // resume, queued in order with the execute after it: that one is served.
+    client.send(encode(Resume{7}) + encode(Execute{8, test::swing(0, 0, 0, 0)}));
+    QVERIFY((client.read() == Message{Resumed{7}}));
+    QCOMPARE(std::get<Result>(client.read()).result.status, SwingResult::Status::Done);
+    QCOMPARE(bench.backend.resumes(), 1);
+  }
+
+  void estopWhileAnExecuteRunsAndThenResume() {
+    ServerBench bench;
+    RawClient client(bench.server->port());
+    client.hello(1);
     bench.backend.hold();
     client.send(Execute{2, test::swing(0, 0, 0, 0)});
     QVERIFY(bench.backend.waitUntilExecuting());
@@ -144,63 +255,96 @@ private slots:
     QVERIFY((client.read() == Message{Pong{3}}));
     client.send(EStop{4});
     QVERIFY((client.read() == Message{EStopped{4}}));
-    const auto result = std::get<Result>(client.read());
-    QCOMPARE(result.id, std::uint64_t{2});
-    QVERIFY(result.result.status == SwingResult::Status::Unknown);
-    QCOMPARE(result.result.reason, std::string("aborted"));
+    QVERIFY(isAborted(client.read(), 2));
     QCOMPARE(bench.backend.estops(), 1);
   }
 
-  void requestsSentWhileOneRunsAreServedInOrder() {
+  void anExecuteThatReturnsDoneAfterAnEstopIsAborted() {
     ServerBench bench;
     RawClient client(bench.server->port());
-    client.send(Hello{1, 1, "raw"});
-    client.read();
+    client.hello(1);
     bench.backend.hold();
     client.send(Execute{2, test::swing(0, 0, 0, 0)});
-    client.send(StateRequest{3});
-    client.send(Reset{4});
     QVERIFY(bench.backend.waitUntilExecuting());
-    bench.backend.release();
-    QCOMPARE(std::get<Result>(client.read()).id, std::uint64_t{2});
-    QCOMPARE(std::get<State>(client.read()).id, std::uint64_t{3});
-    QCOMPARE(std::get<ResetDone>(client.read()).id, std::uint64_t{4});
+    RawClient other(bench.server->port());
+    other.send(EStop{1});
+    QVERIFY((other.read() == Message{EStopped{1}}));
+    // The session's connection is told, then its execute ends aborted.
+    const Message notice = client.read();
+    QVERIFY(std::holds_alternative<Notice>(notice));
+    QCOMPARE(std::get<Notice>(notice).event, std::string("estopped"));
+    QVERIFY2(std::get<Notice>(notice).message.starts_with("e-stop received on connection 2 (127.0.0.1:"),
+             std::get<Notice>(notice).message.c_str());
+    QVERIFY(isAborted(client.read(), 2));
   }
 
-  void oneClientAtATime() {
+  void sessionsAndASecondConnection() {
     ServerBench bench;
-    RawClient first(bench.server->port());
-    first.send(Hello{1, 1, "first"});
-    first.read();
+    RawClient session(bench.server->port());
+    session.hello(1);
     RawClient second(bench.server->port());
-    QCOMPARE(second.readLine(), std::string(R"({"code":"busy","id":null,"message":"another client is connected; this )"
-                                            R"(bridge serves one at a time","type":"error"})"));
-    QCOMPARE(second.readLine(), std::string("(closed)"));
-    first.close();
-    QTRY_COMPARE_WITH_TIMEOUT(bench.server->connectionsServed(), std::size_t{1}, 1000);
-    // The first gone, the next is served.
-    for (int attempt = 0;; ++attempt) {
-      RawClient third(bench.server->port());
-      third.send(Hello{1, 1, "third"});
-      const std::string line = third.readLine();
-      if (line.find("welcome") != std::string::npos) break;
-      QVERIFY2(attempt < 50, line.c_str());  // the server may not have seen the first close yet
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    second.send(Hello{1, kProtocolVersion, "second"});
+    const Error busy = second.readError();
+    QCOMPARE(busy.code, std::string("busy"));
+    QCOMPARE(busy.id.value_or(0), std::uint64_t{1});
+    second.send(StateRequest{2});
+    QCOMPARE(second.readError().code, std::string("busy"));
+    second.send(Resume{3});
+    QCOMPARE(second.readError().code, std::string("busy"));
+    second.send(Ping{4});
+    QVERIFY((second.read() == Message{Pong{4}}));
+    second.send(EStop{5});
+    QVERIFY((second.read() == Message{EStopped{5}}));
+    QVERIFY(std::holds_alternative<Notice>(session.read()));
+    session.send(Execute{2, test::swing(0, 0, 0, 0)});
+    QCOMPARE(session.readError().code, std::string("estopped"));
+    // The session gone, the second connection may take the robot; the latch survives.
+    session.close();
+    for (std::uint64_t id = 6;; ++id) {
+      second.send(Hello{id, kProtocolVersion, "second"});
+      const Message m = second.read();
+      if (const auto* w = std::get_if<Welcome>(&m)) {
+        QVERIFY(w->info.estopped);
+        break;
+      }
+      QVERIFY(id < 200);  // the bridge may not have seen the close yet
+      QTest::qWait(10);
     }
-    QCOMPARE(bench.server->connectionsServed(), std::size_t{2});
+    second.send(Resume{500});
+    QVERIFY((second.read() == Message{Resumed{500}}));
+    second.send(Execute{501, test::swing(0, 0, 0, 0)});
+    QCOMPARE(std::get<Result>(second.read()).result.status, SwingResult::Status::Done);
   }
 
-  void aClientLostMidSwingStopsTheRobot() {
+  void overTheConnectionLimitBusyThenClosed() {
+    ServerBench bench;
+    std::vector<std::unique_ptr<RawClient>> clients;
+    for (int i = 0; i < 8; ++i) {
+      clients.push_back(std::make_unique<RawClient>(bench.server->port()));
+      clients.back()->send(Ping{1});
+      QVERIFY(std::holds_alternative<Pong>(clients.back()->read()));
+    }
+    RawClient ninth(bench.server->port());
+    QVERIFY(ninth.readLine().starts_with(R"({"code":"busy","id":null,)"));
+    QCOMPARE(ninth.readLine(), std::string("(closed)"));
+    QCOMPARE(bench.server->connectionsServed(), std::size_t{8});
+  }
+
+  void aSessionLostMidSwingStopsTheRobotAndLatches() {
     ServerBench bench;
     {
       RawClient client(bench.server->port());
-      client.send(Hello{1, 1, "raw"});
-      client.read();
+      client.hello(1);
       bench.backend.hold();
       client.send(Execute{2, test::swing(0, 0, 0, 0)});
       QVERIFY(bench.backend.waitUntilExecuting());
     }  // closed mid-swing
     QTRY_COMPARE_WITH_TIMEOUT(bench.backend.estops(), 1, 2000);
+    RawClient next(bench.server->port());
+    QVERIFY(next.hello(1).info.estopped);
+    bool found = false;
+    for (const auto& r : bench.records()) found = found || r.value("estop", "") == "connection lost during execute";
+    QVERIFY(found);
   }
 
   void tooLongALineIsAnsweredAndClosed() {
@@ -209,7 +353,7 @@ private slots:
     ServerBench bench(options);
     RawClient client(bench.server->port());
     client.send(std::string(2048, 'x'));
-    QCOMPARE(std::get<Error>(client.read()).message, std::string("line longer than 1024 bytes; closing"));
+    QCOMPARE(client.readError().message, std::string("line longer than 1024 bytes; closing"));
     QCOMPARE(client.readLine(), std::string("(closed)"));
   }
 
@@ -220,14 +364,99 @@ private slots:
     ServerBench bench(options);
     RawClient client(bench.server->port());
     const auto started = std::chrono::steady_clock::now();
-    client.send(Hello{1, 1, "raw"});
-    QVERIFY(std::holds_alternative<Welcome>(client.read()));
+    client.hello(1);
     QVERIFY(std::chrono::steady_clock::now() - started >= std::chrono::milliseconds(150));
-    client.send(Ping{2});  // pongs are neither delayed nor counted
+    const auto quick = std::chrono::steady_clock::now();
+    client.send(Ping{2});  // pongs and estopped are neither delayed nor counted
     QVERIFY((client.read() == Message{Pong{2}}));
-    client.send(StateRequest{3});
+    client.send(EStop{3});
+    QVERIFY((client.read() == Message{EStopped{3}}));
+    QVERIFY(std::chrono::steady_clock::now() - quick < std::chrono::milliseconds(150));
+    client.send(StateRequest{4});
     QCOMPARE(client.readLine(), std::string("{\"type\": \"result\", this is not JSON"));
     QVERIFY(std::holds_alternative<State>(client.read()));
+  }
+
+  void faultCorruptState() {
+    BridgeServerOptions options;
+    options.faults.corruptStateAt = 2;
+    ServerBench bench(options);
+    RawClient client(bench.server->port());
+    client.hello(1);
+    for (std::uint64_t id = 2; id <= 4; ++id) client.send(StateRequest{id});
+    QCOMPARE(std::get<State>(client.read()).state.left[0], 0.40);
+    QCOMPARE(std::get<State>(client.read()).state.left[0], 7.40);
+    QCOMPARE(std::get<State>(client.read()).state.left[0], 0.40);
+  }
+
+  void faultDropDuringExecuteStopsTheRobot() {
+    BridgeServerOptions options;
+    options.faults.dropDuringExecute = 1;
+    ServerBench bench(options);
+    RawClient client(bench.server->port());
+    client.hello(1);
+    client.send(Execute{2, test::swing(0, 0, 0, 0)});
+    QCOMPARE(client.readLine(), std::string("(closed)"));
+    QTRY_COMPARE_WITH_TIMEOUT(bench.backend.estops(), 1, 2000);
+  }
+
+  void theAuditLog() {
+    ServerBench bench;
+    {
+      RawClient client(bench.server->port());
+      client.hello(1);
+      client.send(FrameRequest{2});
+      QVERIFY(std::holds_alternative<Frame>(client.read()));
+      client.send("not JSON\n");
+      client.readError();
+      RawClient other(bench.server->port());
+      other.send(EStop{1});
+      other.read();
+      client.read();  // the notice
+      client.send(Resume{3});
+      client.read();
+    }
+    QTRY_VERIFY_WITH_TIMEOUT(bench.records().size() >= 2 && bench.records().back().contains("closed") &&
+                                 bench.records()[bench.records().size() - 2].contains("closed"),
+                             2000);
+    std::vector<std::string> events;
+    for (const auto& r : bench.records()) {
+      QVERIFY(r["t_ms"].is_number_integer());
+      std::string event = std::to_string(r["connection"].get<int>()) + " ";
+      if (r.contains("opened")) {
+        QVERIFY(r["opened"].get<std::string>().starts_with("127.0.0.1:"));
+        event += "opened";
+      } else if (r.contains("received")) {
+        event += "received " + r["received"]["type"].get<std::string>();
+      } else if (r.contains("sent")) {
+        event += "sent " + r["sent"]["type"].get<std::string>();
+        if (r["sent"]["type"] == "frame") event += " " + r["sent"]["data"].get<std::string>();
+      } else if (r.contains("malformed")) {
+        event += "malformed " + r["malformed"].get<std::string>();
+        QVERIFY(r["error"].get<std::string>().starts_with("not JSON"));
+      } else if (r.contains("estop")) {
+        event += "estop " + r["estop"].get<std::string>();
+      } else if (r.contains("resumed")) {
+        event += "resumed";
+      } else if (r.contains("closed")) {
+        event += "closed";
+      } else {
+        event += r.dump();
+      }
+      events.push_back(event);
+    }
+    QCOMPARE(events.size(), std::size_t{17});
+    const std::vector<std::string> head = {"1 opened", "1 received hello", "1 sent welcome", "1 received get_frame"};
+    QCOMPARE(std::vector<std::string>(events.begin(), events.begin() + 4), head);
+    QVERIFY2(events[4].starts_with("1 sent frame <") && events[4].ends_with(" bytes>"), events[4].c_str());
+    const std::vector<std::string> tail = {
+        "1 malformed not JSON", "1 sent error",  "2 opened",        "2 received estop", "2 estop request",
+        "2 sent estopped",      "1 sent notice", "1 received resume", "1 resumed",      "1 sent resumed"};
+    QCOMPARE(std::vector<std::string>(events.begin() + 5, events.begin() + 15), tail);
+    // Both closed, in either order.
+    std::vector<std::string> closes(events.begin() + 15, events.end());
+    std::sort(closes.begin(), closes.end());
+    QCOMPARE(closes, (std::vector<std::string>{"1 closed", "2 closed"}));
   }
 
   void cannotListenTwiceOnOnePort() {
