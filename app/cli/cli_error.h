@@ -5,7 +5,8 @@
 
 namespace infosearch::app {
 
-enum ExitStatus { kExitOk = 0, kExitRuntime = 1, kExitUsage = 2 };
+// 3: the robot could not be reached or is e-stopped; nothing was lost and the session resumes (docs/robot.md).
+enum ExitStatus { kExitOk = 0, kExitRuntime = 1, kExitUsage = 2, kExitUnavailable = 3 };
 
 // Bad usage or bad input (argument, config, session file): exit status 2 with a one-line reason.
 class UsageError : public std::runtime_error {

@@ -131,10 +131,24 @@ int trainOn(core::Session& session, core::Learner& learner, const VerbParser& ve
                         << "`infosearch-cli resume " << QString::fromStdString(session.directory().string()) << "`\n";
     return kExitRuntime;
   }
+  const QString resume = "`infosearch-cli resume " + QString::fromStdString(session.directory().string()) + "`";
+  if (outcome.end == core::TrainingResult::End::Unavailable) {
+    // Nothing was logged for the attempt; the session is whole (docs/robot.md "Link loss").
+    QTextStream(stderr) << "infosearch-cli: " << QString::fromStdString(outcome.unavailableMessage)
+                        << " — every trial so far is in the log; continue with " << resume << "\n";
+    return outcome.unavailableCode == "limits" ? kExitUsage : kExitUnavailable;
+  }
   if (interrupts.interrupted()) {
     QTextStream(stderr) << "infosearch-cli: interrupted; every finished trial is in the log — continue with "
-                        << "`infosearch-cli resume " << QString::fromStdString(session.directory().string()) << "`\n";
+                        << resume << "\n";
     return kExitRuntime;
+  }
+  if (outcome.end == core::TrainingResult::End::Aborted) {
+    // Not our Ctrl-C: the robot was e-stopped from elsewhere (a button, `infosearch-cli estop`) mid-trial.
+    QTextStream(stderr) << "infosearch-cli: the environment aborted the trial (an e-stop from outside this process); "
+                        << "it is logged and will be repeated — release the e-stop (infosearch-cli estop --release) "
+                        << "and continue with " << resume << "\n";
+    return kExitUnavailable;
   }
   return kExitOk;
 }

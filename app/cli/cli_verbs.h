@@ -1,5 +1,6 @@
 // The verbs of infosearch-cli. Each takes the arguments after the verb, prints to stdout/stderr and returns the
-// exit status (0 ok, 1 runtime failure); bad usage or input throws UsageError (exit 2).
+// exit status (0 ok, 1 runtime failure, 3 the robot unavailable: cli_error.h); bad usage or input throws
+// UsageError (exit 2).
 #pragma once
 
 #include <QStringList>
@@ -24,5 +25,6 @@ int runSweepSummary(const QStringList& args);
 int runReport(const QStringList& args);
 int runCalibrate(const QStringList& args);
 int runTrack(const QStringList& args);
+int runEstop(const QStringList& args);
 
 }  // namespace infosearch::app

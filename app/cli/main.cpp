@@ -35,7 +35,10 @@ const char* kUsage =
     "  sweep-summary DIR                  (re)write a sweep's summary.csv\n"
     "  report DIR                         a sweep's figures, results table and chosen settings\n"
     "  calibrate                          a camera's floor calibration from image <-> floor points\n"
-    "  track                              the puck and target in a camera image, on the floor, in (theta, L)\n";
+    "  track                              the puck and target in a camera image, on the floor, in (theta, L)\n"
+    "  estop --port P [--host H]          e-stop a robot's bridge from outside the session; --release releases it\n"
+    "exit status: 0 done, 1 runtime error, 2 bad usage or input, 3 the robot is unreachable or e-stopped\n"
+    "(train / resume: the session is intact; release the e-stop or restart the bridge, then `resume DIR`)\n";
 
 // `export` and `report` draw widgets (heat-map panels, charts) into PNG/SVG, which needs a QApplication; they run on
 // the offscreen platform unless QT_QPA_PLATFORM says otherwise. Every other verb keeps the cheap QCoreApplication
@@ -71,6 +74,7 @@ int main(int argc, char** argv) {
       {"render", runRender},     {"run-trial", runRunTrial},     {"tabulate", runTabulate},
       {"sweep", runSweep},       {"sweep-run", runSweepRun},     {"sweep-summary", runSweepSummary},
       {"report", runReport},     {"calibrate", runCalibrate},   {"track", runTrack},
+      {"estop", runEstop},
   };
   QTextStream err(stderr);
   if (verb == "--help" || verb == "-h" || verb == "help") {

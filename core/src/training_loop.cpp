@@ -40,6 +40,8 @@ std::string TrainingResult::describe() const {
       return "aborted";
     case End::NoAnswers:
       return "no outcome in " + std::to_string(unknownsInARow) + " trials in a row (" + lastUnknownReason + ")";
+    case End::Unavailable:
+      return "robot unavailable (" + unavailableCode + "): " + unavailableMessage;
   }
   return "stopped";
 }
@@ -101,42 +103,50 @@ TrainingResult TrainingLoop::run(const TrainingOptions& options, TrainingObserve
   });
   const std::size_t degenerateBefore = m_learner.degenerateSelections();
   result.end = TrainingResult::End::StopRule;
-  if (!m_madeUp && !makeUpEvaluations(options, observer, stop)) {
-    result.end = TrainingResult::End::Aborted;
-  } else if (!m_madeUp) {
-    result.end = TrainingResult::End::Paused;
-  }
-  std::size_t unknownsInARow = 0;
-  while (result.end == TrainingResult::End::StopRule && !m_learner.stopReason()) {
-    if (stop != nullptr && stop->pauseRequested()) {
+  // No trial took place (EnvironmentUnavailable, core/environment.h): nothing is logged for that attempt, and an
+  // evaluation it cut short is made up on resume, as after an abort.
+  try {
+    if (!m_madeUp && !makeUpEvaluations(options, observer, stop)) {
+      result.end = TrainingResult::End::Aborted;
+    } else if (!m_madeUp) {
       result.end = TrainingResult::End::Paused;
-      break;
     }
-    if (options.maxSteps && result.steps >= *options.maxSteps) {
-      result.end = TrainingResult::End::StepLimit;
-      break;
+    std::size_t unknownsInARow = 0;
+    while (result.end == TrainingResult::End::StopRule && !m_learner.stopReason()) {
+      if (stop != nullptr && stop->pauseRequested()) {
+        result.end = TrainingResult::End::Paused;
+        break;
+      }
+      if (options.maxSteps && result.steps >= *options.maxSteps) {
+        result.end = TrainingResult::End::StepLimit;
+        break;
+      }
+      const TrialRecord record = m_learner.step(m_environment);
+      m_session.appendTrial(record);
+      ++result.steps;
+      if (observer != nullptr) observer->trialRecorded(record, m_learner);
+      if (record.outcome.isUnknown() && record.outcome.reason == unknown::kAborted) {
+        result.end = TrainingResult::End::Aborted;
+        break;
+      }
+      unknownsInARow = record.outcome.isUnknown() ? unknownsInARow + 1 : 0;
+      if (unknownsInARow >= options.maxConsecutiveUnknowns) {
+        result.end = TrainingResult::End::NoAnswers;
+        result.unknownsInARow = unknownsInARow;
+        result.lastUnknownReason = record.outcome.reason;
+        break;
+      }
+      const std::size_t counted = m_learner.countedTrials();
+      if (!record.outcome.isUnknown() && schedule.isDue(counted) && !isLogged(m_session, counted) &&
+          !evaluateAndLog(m_learner, options, observer)) {
+        result.end = TrainingResult::End::Aborted;
+        break;
+      }
     }
-    const TrialRecord record = m_learner.step(m_environment);
-    m_session.appendTrial(record);
-    ++result.steps;
-    if (observer != nullptr) observer->trialRecorded(record, m_learner);
-    if (record.outcome.isUnknown() && record.outcome.reason == unknown::kAborted) {
-      result.end = TrainingResult::End::Aborted;
-      break;
-    }
-    unknownsInARow = record.outcome.isUnknown() ? unknownsInARow + 1 : 0;
-    if (unknownsInARow >= options.maxConsecutiveUnknowns) {
-      result.end = TrainingResult::End::NoAnswers;
-      result.unknownsInARow = unknownsInARow;
-      result.lastUnknownReason = record.outcome.reason;
-      break;
-    }
-    const std::size_t counted = m_learner.countedTrials();
-    if (!record.outcome.isUnknown() && schedule.isDue(counted) && !isLogged(m_session, counted) &&
-        !evaluateAndLog(m_learner, options, observer)) {
-      result.end = TrainingResult::End::Aborted;
-      break;
-    }
+  } catch (const EnvironmentUnavailable& error) {
+    result.end = TrainingResult::End::Unavailable;
+    result.unavailableCode = error.code();
+    result.unavailableMessage = error.what();
   }
   m_learner.setLogSink({});
   result.stopReason = m_learner.stopReason();

@@ -2,7 +2,10 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
+#include <tuple>
 
 namespace infosearch::hardware {
 
@@ -41,8 +44,27 @@ std::string_view kindName(LinkError::Kind kind) {
       return "refused";
     case LinkError::Kind::Aborted:
       return "aborted";
+    case LinkError::Kind::Unreachable:
+      return "unreachable";
+    case LinkError::Kind::EStopped:
+      return "estopped";
   }
   return "lost";
+}
+
+// Two decimals, as the limits refusal quotes numbers ("the grid reaches 0.40").
+std::string twoDecimals(double value) {
+  char buffer[48];
+  std::snprintf(buffer, sizeof buffer, "%.2f", value);
+  return buffer;
+}
+
+double distance(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+json boxJson(const WorkspaceBox& box) {
+  return {{"x", {box.x.lo, box.x.hi}}, {"y", {box.y.lo, box.y.hi}}, {"z", {box.z.lo, box.z.hi}}};
 }
 
 }  // namespace
@@ -63,6 +85,79 @@ void RobotEnvironment::abort() {
   m_link->emergencyStop();
 }
 
+// docs/robot-protocol.md "Messages" (welcome.limits): a grid that reaches outside what the bridge allows would be
+// refused trial after trial; better one clear line before the first.
+void RobotEnvironment::checkBridge() {
+  RobotInfo info;
+  try {
+    info = m_link->info();
+  } catch (const LinkError& e) {
+    unavailable(e);
+  }
+  const std::string address = m_link->health().address;
+  for (const core::Dimension& dimension : m_space.allDimensions()) {
+    const auto it = info.limits.parameters.find(dimension.name);
+    if (it == info.limits.parameters.end()) {
+      throw core::EnvironmentUnavailable("limits", "parameter \"" + dimension.name + "\": the bridge at " + address +
+                                                       " declares no limits for it (it takes no such parameter)");
+    }
+    const Range& allowed = it->second;
+    if (dimension.lo < allowed.lo) {
+      throw core::EnvironmentUnavailable("limits", "parameter \"" + dimension.name + "\": the grid reaches " +
+                                                       twoDecimals(dimension.lo) + " but the bridge at " + address +
+                                                       " allows at least " + twoDecimals(allowed.lo));
+    }
+    const double top = dimension.value(dimension.count - 1);
+    if (top > allowed.hi) {
+      throw core::EnvironmentUnavailable("limits", "parameter \"" + dimension.name + "\": the grid reaches " +
+                                                       twoDecimals(top) + " but the bridge at " + address +
+                                                       " allows at most " + twoDecimals(allowed.hi));
+    }
+  }
+  m_bridgeLimits = info.limits;
+  m_guard.boundBy(info.limits.left, info.limits.right);
+  m_checkedLimits = true;
+}
+
+std::optional<json> RobotEnvironment::implausible(const RobotState& state) const {
+  for (const auto& [hand, position, box] : {std::tuple{"left", state.left, m_bridgeLimits.left},
+                                            std::tuple{"right", state.right, m_bridgeLimits.right}}) {
+    const bool finite = std::isfinite(position[0]) && std::isfinite(position[1]) && std::isfinite(position[2]);
+    if (!finite || !box.contains(position)) {
+      return json{{"hand", hand},
+                  {"position", finite ? json(position) : json("not finite")},
+                  {"rule", "outside the bridge's workspace"},
+                  {"workspace", boxJson(box)}};
+    }
+    if (m_options.resetEachTrial && m_lastPlausible) {
+      const auto& before = std::string_view(hand) == "left" ? m_lastPlausible->left : m_lastPlausible->right;
+      const double moved = distance(position, before);
+      if (moved > m_options.plausibleJump) {
+        return json{{"hand", hand},
+                    {"position", position},
+                    {"rule", "more than " + twoDecimals(m_options.plausibleJump) +
+                                 " m from the last plausible state after a reset"},
+                    {"last_plausible", before},
+                    {"distance", moved}};
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+void RobotEnvironment::unavailable(const LinkError& error) const {
+  const LinkHealth health = m_link->health();
+  if (error.kind() == LinkError::Kind::EStopped) {
+    const auto colon = health.address.rfind(':');
+    const std::string host = colon == std::string::npos ? health.address : health.address.substr(0, colon);
+    const std::string port = colon == std::string::npos ? std::string("?") : health.address.substr(colon + 1);
+    throw core::EnvironmentUnavailable("estopped", std::string(error.what()) + "; the robot at " + health.address +
+                                                       " is e-stopped; release it with infosearch-cli estop --release "
+                                                       "--host " + host + " --port " + port);
+  }
+  throw core::EnvironmentUnavailable("unreachable", error.what());
+}
+
 EncodedFrame RobotEnvironment::capture(bool afterSwing) {
   EncodedFrame frame = m_link->capture();
   if (m_frameObserver) m_frameObserver(frame, afterSwing);
@@ -76,6 +171,7 @@ Outcome RobotEnvironment::execute(std::span<const double> parameters, std::optio
                                 std::to_string(parameters.size()));
   }
   if (abortRequested()) return Outcome::unknown(core::unknown::kAborted);
+  if (!m_checkedLimits) checkBridge();
   SwingParameters swing;
   for (std::size_t d = 0; d < parameters.size(); ++d) swing[m_space.dimension(d).name] = parameters[d];
 
@@ -86,6 +182,11 @@ Outcome RobotEnvironment::execute(std::span<const double> parameters, std::optio
     if (m_options.resetEachTrial) m_link->reset();
     step = "state";
     const RobotState now = m_link->state();
+    if (auto why = implausible(now)) {  // not believed, so not used for the guard either
+      extras["implausible_state"] = std::move(*why);
+      return Outcome::unknown("implausible_state", std::move(extras));
+    }
+    m_lastPlausible = now;
     if (const auto violation = m_guard.check(now, swing)) {
       extras["safety"] = violation->numbers;
       extras["safety_violation"] = violation->what;
@@ -120,6 +221,10 @@ Outcome RobotEnvironment::execute(std::span<const double> parameters, std::optio
     extras["step"] = step;
     if (e.kind() == LinkError::Kind::Aborted || abortRequested()) {
       return Outcome::unknown(core::unknown::kAborted, std::move(extras));
+    }
+    // Nothing was sent for this call, the execute included (Unreachable), or nothing moves (EStopped): no trial.
+    if (e.kind() == LinkError::Kind::EStopped || e.kind() == LinkError::Kind::Unreachable) {
+      unavailable(e);
     }
     if (e.kind() == LinkError::Kind::Refused) return Outcome::unknown("robot_error", std::move(extras));
     return Outcome::unknown(core::unknown::kLinkLost, std::move(extras));

@@ -2,6 +2,7 @@
 
 #include "infosearch/core/json_value_text.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -105,6 +106,25 @@ SafetyLimits SafetyLimits::fromJson(const nlohmann::json& safety) {
 
 nlohmann::json SafetyLimits::toJson() const {
   return {{"max_dx", maxDx}, {"max_dy", maxDy}, {"left", workspaceJson(left)}, {"right", workspaceJson(right)}};
+}
+
+namespace {
+
+SafetyInterval intersected(const SafetyInterval& own, const Range& bridge) {
+  return {std::max(own.lo, bridge.lo), std::min(own.hi, bridge.hi)};
+}
+
+HandWorkspace intersected(const HandWorkspace& own, const WorkspaceBox& bridge) {
+  return {intersected(own.x, bridge.x), intersected(own.y, bridge.y), intersected(own.z, bridge.z)};
+}
+
+}  // namespace
+
+SafetyLimits SafetyLimits::boundBy(const WorkspaceBox& leftBox, const WorkspaceBox& rightBox) const {
+  SafetyLimits out = *this;
+  out.left = intersected(left, leftBox);
+  out.right = intersected(right, rightBox);
+  return out;
 }
 
 SafetyGuard::SafetyGuard(SafetyLimits limits) : m_limits(std::move(limits)) {}

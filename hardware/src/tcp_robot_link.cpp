@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
 #include <deque>
 #include <map>
 #include <mutex>
@@ -36,6 +37,13 @@ public:
       : m_options(std::move(options)), m_work(asio::make_work_guard(m_io)), m_thread([this] { m_io.run(); }) {}
 
   ~Impl() {
+    // An e-stop on its own connection still under way is let finish (bounded by its timeout), so a link destroyed
+    // right after emergencyStop() (the CLI exiting on Ctrl-C) does not cut it off.
+    {
+      std::unique_lock lock(m_mutex);
+      m_changed.wait_for(lock, m_options.connectTimeout + std::chrono::milliseconds(200),
+                         [this] { return m_sideStops == 0; });
+    }
     disconnect("the link is closed");
     m_work.reset();
     m_io.stop();
@@ -53,14 +61,18 @@ public:
     return std::get<protocol::State>(call(protocol::StateRequest{}, "state", m_options.requestTimeout)).state;
   }
   SwingResult execute(const SwingParameters& parameters) {
-    return std::get<protocol::Result>(call(protocol::Execute{0, parameters}, "result", m_options.executeTimeout))
-        .result;
+    return std::get<protocol::Result>(call(protocol::Execute{0, parameters}, "result", std::nullopt)).result;
   }
   EncodedFrame capture() {
     return std::get<protocol::Frame>(call(protocol::FrameRequest{}, "frame", m_options.requestTimeout)).frame;
   }
   void reset() { call(protocol::Reset{}, "reset_done", m_options.requestTimeout); }
-  void resume() { call(protocol::Resume{}, "resumed", m_options.requestTimeout); }
+  void resume() {
+    call(protocol::Resume{}, "resumed", m_options.requestTimeout);
+    std::lock_guard lock(m_mutex);
+    m_latched.reset();
+    m_info.estopped = false;
+  }
 
   RobotInfo connect() {
     std::lock_guard call(m_callMutex);
@@ -69,8 +81,9 @@ public:
     return m_info;
   }
 
-  // Any thread, without the call mutex: a running call is failed at once and estop goes out on the open connection.
-  // With no connection nothing of ours runs on the robot, and a bridge stops a swing whose client is lost.
+  // Any thread, without the call mutex, never waiting: a running call is failed at once, and estop goes out on the
+  // session's connection and on a fresh connection of its own, so a hung session connection cannot swallow it
+  // (docs/robot-protocol.md "E-stop").
   void emergencyStop() {
     m_estops.fetch_add(1);
     std::shared_ptr<Connection> connection;
@@ -78,8 +91,11 @@ public:
       std::lock_guard lock(m_mutex);
       failPending(LinkError::Kind::Aborted, "emergency stop");
       connection = m_connection;
+      ++m_sideStops;
     }
+    m_changed.notify_all();  // a backoff wait ends at once
     if (connection) send(connection, protocol::encode(protocol::EStop{m_nextId.fetch_add(1)}));
+    sideStop();
   }
 
   bool connected() const {
@@ -100,6 +116,8 @@ public:
     out.address = address();
     out.connected = m_connection && m_connection->ready;
     out.lastError = m_lastError;
+    out.lastContact = m_lastContact;
+    out.failedAttempts = m_failedAttempts;
     return out;
   }
 
@@ -143,11 +161,29 @@ private:
 
   // --- requests -----------------------------------------------------------------------------------------------
 
-  protocol::Message call(protocol::Message message, std::string_view expected, std::chrono::milliseconds timeout) {
+  // `timeout` empty: an execute's, known only once connected (it depends on the welcome's max_swing_s).
+  protocol::Message call(protocol::Message message, std::string_view expected,
+                         std::optional<std::chrono::milliseconds> timeout) {
     std::lock_guard call(m_callMutex);
     const std::uint64_t estops = m_estops.load();
     ensureConnected();
-    return request(std::move(message), expected, timeout, estops);
+    const bool moves = std::holds_alternative<protocol::Execute>(message) || std::holds_alternative<protocol::Reset>(message);
+    {
+      std::lock_guard lock(m_mutex);
+      // The bridge told us it was e-stopped from elsewhere: nothing that moves is sent until resume().
+      if (moves && m_latched) throw LinkError(LinkError::Kind::EStopped, *m_latched);
+    }
+    return request(std::move(message), expected, timeout.value_or(executeTimeout()), estops);
+  }
+
+  // docs/robot-protocol.md "Timeouts and reconnecting": max_swing_s plus the request timeout, capped by the option.
+  std::chrono::milliseconds executeTimeout() const {
+    std::lock_guard lock(m_mutex);
+    const double swing = m_info.limits.maxSwingSeconds;
+    if (!(swing > 0.0)) return m_options.executeTimeout;
+    const auto derived = std::chrono::milliseconds(static_cast<long long>(std::min(swing, 86'400.0) * 1000.0)) +
+                         m_options.requestTimeout;
+    return std::min(m_options.executeTimeout, derived);
   }
 
   // Sends one request on the current connection and waits for its reply (m_callMutex held by the caller).
@@ -186,7 +222,7 @@ private:
     if (const auto* failure = std::get_if<Failure>(&*got)) throw LinkError(failure->kind, failure->why);
     protocol::Message answer = std::move(std::get<protocol::Message>(*got));
     if (const auto* error = std::get_if<protocol::Error>(&answer)) {
-      throw LinkError(LinkError::Kind::Refused,
+      throw LinkError(error->code == "estopped" ? LinkError::Kind::EStopped : LinkError::Kind::Refused,
                       "the robot answered " + type + " with error " + error->code + ": " + error->message);
     }
     if (protocol::typeName(answer) != expected) {
@@ -202,31 +238,48 @@ private:
 
   std::string address() const { return m_options.host + ":" + std::to_string(m_options.port); }
 
+  // The wait before the next attempt after `failed` failed ones in a row: 0, then backoffInitial doubling up to
+  // backoffMax. The count survives the call, so a call right after an unreachable one goes on with the schedule.
+  std::chrono::milliseconds backoffAfter(int failed) const {
+    if (failed <= 0) return std::chrono::milliseconds(0);
+    std::chrono::milliseconds wait = m_options.backoffInitial;
+    for (int i = 1; i < failed && wait < m_options.backoffMax; ++i) wait *= 2;
+    return std::min(wait, m_options.backoffMax);
+  }
+
   void ensureConnected() {
     {
       std::lock_guard lock(m_mutex);
       if (m_connection && m_connection->open && m_connection->ready) return;
     }
     const std::uint64_t estops = m_estops.load();
-    std::chrono::milliseconds backoff = m_options.backoffInitial;
     std::string last;
     const int attempts = std::max(1, m_options.reconnectAttempts);
     for (int attempt = 0; attempt < attempts; ++attempt) {
-      if (attempt > 0) {
-        std::this_thread::sleep_for(backoff);
-        backoff = std::min(backoff * 2, m_options.backoffMax);
+      {
+        std::unique_lock lock(m_mutex);
+        const auto due = m_lastAttempt + backoffAfter(m_failedAttempts);
+        m_changed.wait_until(lock, due, [&] { return m_estops.load() != estops; });
       }
       if (m_estops.load() != estops) throw LinkError(LinkError::Kind::Aborted, "emergency stop while connecting");
       try {
         connectOnce(estops);
+        std::lock_guard lock(m_mutex);
+        m_failedAttempts = 0;
         return;
       } catch (const LinkError& e) {
         if (e.kind() == LinkError::Kind::Aborted) throw;
         last = e.what();
+        std::lock_guard lock(m_mutex);
+        ++m_failedAttempts;
+        m_lastAttempt = Clock::now();
       }
     }
-    throw LinkError(LinkError::Kind::Lost, "cannot connect to the robot at " + address() + " after " +
-                                               std::to_string(attempts) + " attempts: " + last);
+    const std::string why = "cannot connect to the robot at " + address() + " after " + std::to_string(attempts) +
+                            " attempts: " + last;
+    std::lock_guard lock(m_mutex);
+    m_lastError = last;
+    throw LinkError(LinkError::Kind::Unreachable, why);
   }
 
   void connectOnce(std::uint64_t estops) {
@@ -271,6 +324,12 @@ private:
     }
     std::lock_guard lock(m_mutex);
     m_info = std::get<protocol::Welcome>(welcome).info;
+    // A latch already set at the bridge: nothing that moves is sent until the operator's resume().
+    if (m_info.estopped) {
+      m_latched = "the robot at " + address() + " is e-stopped (its welcome says so)";
+    } else {
+      m_latched.reset();
+    }
     connection->ready = connection->open;
     if (!connection->ready) throw LinkError(LinkError::Kind::Lost, "the connection closed after the handshake");
     m_lastError.clear();
@@ -313,6 +372,71 @@ private:
   }
 
   // --- the io thread ------------------------------------------------------------------------------------------
+  // An estop on a connection of its own, without hello (docs/robot-protocol.md "Sessions and connections"): connect,
+  // send, wait for "estopped" or the connect timeout, close. All on the io thread; the caller does not wait.
+  struct SideStop {
+    explicit SideStop(asio::io_context& io) : resolver(io), socket(io), timer(io) {}
+    tcp::resolver resolver;
+    tcp::socket socket;
+    asio::steady_timer timer;
+    asio::streambuf buffer;
+    std::string line;
+    bool done = false;
+  };
+
+  void sideStop() {
+    auto stop = std::make_shared<SideStop>(m_io);
+    stop->line = protocol::encode(protocol::EStop{m_nextId.fetch_add(1)});
+    asio::post(m_io, [this, stop] {
+      stop->timer.expires_after(m_options.connectTimeout);
+      stop->timer.async_wait([this, stop](const asio::error_code& ec) {
+        if (!ec) finishSideStop(stop);
+      });
+      stop->resolver.async_resolve(
+          m_options.host, std::to_string(m_options.port),
+          [this, stop](const asio::error_code& ec, const tcp::resolver::results_type& endpoints) {
+            if (ec || stop->done) return finishSideStop(stop);
+            asio::async_connect(stop->socket, endpoints, [this, stop](const asio::error_code& error, const tcp::endpoint&) {
+              if (error || stop->done) return finishSideStop(stop);
+              asio::async_write(stop->socket, asio::buffer(stop->line), [this, stop](const asio::error_code& e, std::size_t) {
+                if (e || stop->done) return finishSideStop(stop);
+                readSideStop(stop);
+              });
+            });
+          });
+    });
+  }
+
+  void readSideStop(const std::shared_ptr<SideStop>& stop) {
+    asio::async_read_until(stop->socket, stop->buffer, '\n', [this, stop](const asio::error_code& ec, std::size_t length) {
+      if (ec || stop->done) return finishSideStop(stop);
+      const std::string line(asio::buffers_begin(stop->buffer.data()),
+                             asio::buffers_begin(stop->buffer.data()) + static_cast<std::ptrdiff_t>(length));
+      stop->buffer.consume(length);
+      try {
+        if (std::holds_alternative<protocol::EStopped>(protocol::decode(line))) return finishSideStop(stop);
+      } catch (const ProtocolError&) {
+        return finishSideStop(stop);
+      }
+      readSideStop(stop);
+    });
+  }
+
+  void finishSideStop(const std::shared_ptr<SideStop>& stop) {
+    if (stop->done) return;
+    stop->done = true;
+    asio::error_code ignored;
+    stop->timer.cancel();
+    stop->resolver.cancel();
+    stop->socket.shutdown(tcp::socket::shutdown_both, ignored);
+    stop->socket.close(ignored);
+    {
+      std::lock_guard lock(m_mutex);
+      --m_sideStops;
+    }
+    m_changed.notify_all();
+  }
+
 
   void send(const std::shared_ptr<Connection>& connection, std::string line) {
     asio::post(m_io, [this, connection, line = std::move(line)]() mutable {
@@ -363,6 +487,10 @@ private:
             close(connection, std::string("the robot sent a line that is not the protocol: ") + e.what());
             return;
           }
+          {
+            std::lock_guard lock(m_mutex);
+            m_lastContact = std::chrono::system_clock::now();
+          }
           dispatch(connection, std::move(message));
           read(connection);
         });
@@ -372,6 +500,16 @@ private:
     const std::optional<std::uint64_t> id = protocol::messageId(message);
     if (std::holds_alternative<protocol::Pong>(message)) {
       if (connection->pingId == id) connection->pingId.reset();
+      return;
+    }
+    if (const auto* notice = std::get_if<protocol::Notice>(&message)) {
+      // The robot was e-stopped from elsewhere. A running execute gets its own "aborted" result from the bridge;
+      // what comes next must not move it (docs/robot-protocol.md "E-stop"). Other events are not ours to know.
+      if (notice->event == "estopped") {
+        std::lock_guard lock(m_mutex);
+        m_latched = "the robot at " + address() + " was e-stopped: " + notice->message;
+        m_info.estopped = true;
+      }
       return;
     }
     if (!id) {  // an error about nothing we sent, e.g. "busy": another client holds the bridge
@@ -419,11 +557,18 @@ private:
   asio::io_context m_io;
   asio::executor_work_guard<asio::io_context::executor_type> m_work;
 
-  mutable std::mutex m_mutex;  // m_connection, m_pending, m_info, m_lastError, Connection::open/ready
+  // m_connection, m_pending, m_info, m_lastError, the health and backoff state, Connection::open/ready
+  mutable std::mutex m_mutex;
+  std::condition_variable m_changed;  // an e-stop (ends a backoff wait), a side e-stop finished
   std::shared_ptr<Connection> m_connection;
   std::map<std::uint64_t, std::shared_ptr<Pending>> m_pending;
   RobotInfo m_info;
   std::string m_lastError;
+  std::optional<std::string> m_latched;  // a notice "estopped" arrived (why), until resume() or a new welcome
+  std::optional<std::chrono::system_clock::time_point> m_lastContact;
+  int m_failedAttempts = 0;
+  Clock::time_point m_lastAttempt{};
+  int m_sideStops = 0;  // e-stops on their own connection still under way
 
   std::mutex m_callMutex;  // one request at a time
   std::atomic<std::uint64_t> m_nextId{1};

@@ -84,6 +84,7 @@ private:
                               asio::buffers_begin(buffer.data()) + static_cast<std::ptrdiff_t>(length));
       hardware::RobotInfo info;
       info.robot = "silent";
+      info.limits.maxSwingSeconds = 10.0;  // a v2 welcome declares limits
       const auto id = hardware::protocol::messageId(hardware::protocol::decode(hello)).value_or(0);
       reply = hardware::protocol::encode(hardware::protocol::Welcome{id, info});
     }

@@ -18,7 +18,8 @@ struct SafetyInterval {
   double hi = std::numeric_limits<double>::infinity();
 };
 
-// A box in the robot's task frame, m; unbounded unless configured (the rig's limits are the lab's to give).
+// A box in the robot's task frame, m; unbounded unless configured. A RobotEnvironment bounds it further by the
+// bridge's declared workspace once connected (SafetyLimits::boundBy).
 struct HandWorkspace {
   SafetyInterval x, y, z;
 };
@@ -34,6 +35,11 @@ struct SafetyLimits {
   // expected.
   static SafetyLimits fromJson(const nlohmann::json& safety);
   nlohmann::json toJson() const;
+
+  // These limits with each hand's box intersected with the bridge's workspace for that hand (docs/robot.md
+  // "Safety"): the session's own boxes can only narrow what the bridge allows. An empty intersection refuses every
+  // swing, as it should.
+  SafetyLimits boundBy(const WorkspaceBox& left, const WorkspaceBox& right) const;
 };
 
 struct SafetyViolation {
@@ -50,6 +56,8 @@ public:
   std::optional<SafetyViolation> check(const RobotState& now, const SwingParameters& parameters) const;
 
   const SafetyLimits& limits() const { return m_limits; }
+  // The guard with SafetyLimits::boundBy applied.
+  void boundBy(const WorkspaceBox& left, const WorkspaceBox& right) { m_limits = m_limits.boundBy(left, right); }
 
 private:
   SafetyLimits m_limits;
