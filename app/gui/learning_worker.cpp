@@ -32,6 +32,14 @@ QString captionOf(const core::TrialRecord& record) {
   return text;
 }
 
+// Why the robot could not be used, in words, from core::EnvironmentUnavailable's code.
+QString unavailableWhy(const std::string& code) {
+  if (code == "unreachable") return "link lost";
+  if (code == "estopped") return "the robot is e-stopped";
+  if (code == "limits") return "outside the bridge's limits";
+  return QString::fromStdString(code);
+}
+
 QImage toImage(const sim::RgbImage& image) {
   return QImage(image.pixels.data(), image.width, image.height, image.width * 3, QImage::Format_RGB888).copy();
 }
@@ -84,6 +92,12 @@ std::optional<LearningWorker::LinkStatus> LearningWorker::linkStatus() const {
   const std::lock_guard lock(m_linkMutex);
   if (!m_link) return std::nullopt;
   return LinkStatus{QString::fromStdString(m_link->describe()), m_link->connected()};
+}
+
+std::optional<hardware::LinkHealth> LearningWorker::linkHealth() const {
+  const std::lock_guard lock(m_linkMutex);
+  if (!m_link) return std::nullopt;
+  return m_link->health();
 }
 
 void LearningWorker::setOperatorPrompt(std::shared_ptr<hardware::OperatorPrompt> prompt) {
@@ -251,6 +265,24 @@ void LearningWorker::stop() {
   if (m_learner) setState(State::Idle, "stopped");
 }
 
+void LearningWorker::releaseEstopAndStart() {
+  if (!requireSession() || m_running) return;
+  if (m_robot) {
+    try {
+      m_robot->link().resume();
+    } catch (const hardware::LinkError& error) {
+      if (error.kind() == hardware::LinkError::Kind::Unreachable) {
+        pauseUnavailable("unreachable", error.what());
+      } else {
+        emit failed(QString("cannot release the robot's e-stop: %1").arg(error.what()));
+        setState(State::Idle, "the e-stop is still set");
+      }
+      return;
+    }
+  }
+  start();
+}
+
 void LearningWorker::reset() {
   if (!requireSession()) return;
   const core::SessionConfig config = m_session->config();
@@ -287,6 +319,10 @@ void LearningWorker::runOneTrial() {
   try {
     installRolloutObserver();  // removed again once the trial is recorded (Observer::trialRecorded)
     afterTrial(m_loop->run(options, m_observer.get(), &m_stop));
+  } catch (const core::EnvironmentUnavailable& error) {
+    // The loop returns End::Unavailable for this; a loop that lets it through is handled alike.
+    if (m_striker) m_striker->setRolloutObserver({});
+    pauseUnavailable(error.code(), error.what());
   } catch (const std::exception& error) {
     if (m_striker) m_striker->setRolloutObserver({});
     const bool wasRunning = m_running;
@@ -321,6 +357,8 @@ void LearningWorker::afterTrial(const core::TrainingResult& result) {
     case core::TrainingResult::End::Aborted:
       m_running = false;
       m_environment->clearAbort();
+      // A fresh loop makes up an evaluation the abort cut short on its first run (training_loop.h).
+      m_loop = std::make_unique<core::TrainingLoop>(*m_session, *m_learner, *m_environment);
       publishIfNew();
       setState(State::Idle, "stopped: the trial in flight is logged as unknown and will be repeated");
       return;
@@ -329,6 +367,9 @@ void LearningWorker::afterTrial(const core::TrainingResult& result) {
       publishIfNew();
       setState(State::Idle, QString::fromStdString("stopped: " + result.describe() +
                                                    "; every trial is logged, start again to repeat the last one"));
+      return;
+    case core::TrainingResult::End::Unavailable:
+      pauseUnavailable(result.unavailableCode, result.unavailableMessage);
       return;
     case core::TrainingResult::End::Paused:
     case core::TrainingResult::End::StepLimit:
@@ -339,6 +380,25 @@ void LearningWorker::afterTrial(const core::TrainingResult& result) {
   } else if (m_state != State::Running) {
     publishIfNew();
   }
+}
+
+void LearningWorker::pauseUnavailable(const std::string& code, const std::string& message, QString incomplete) {
+  m_running = false;
+  publishIfNew();
+  const QString why = unavailableWhy(code);
+  if (m_session && m_learner && m_environment) {
+    const std::vector<std::size_t> missing = core::missingEvaluations(*m_session);
+    if (!missing.empty() && incomplete.isEmpty()) {
+      incomplete = QString("evaluation at trial %1 incomplete: %2; made up on resume").arg(missing.front()).arg(why);
+      emit evaluationIncomplete(missing.front(), incomplete);
+    }
+    // A fresh loop makes up what evaluations.jsonl lacks on its first run (training_loop.h), as on reopening.
+    m_loop = std::make_unique<core::TrainingLoop>(*m_session, *m_learner, *m_environment);
+  }
+  QString text = QString("paused: %1: %2").arg(why, QString::fromStdString(message));
+  if (!incomplete.isEmpty()) text += "; " + incomplete;
+  setState(m_learner && m_learner->stopReason() ? State::Finished : State::Idle, text);
+  emit robotUnavailable(QString::fromStdString(code), QString::fromStdString(message));
 }
 
 void LearningWorker::publishPending() {
@@ -435,6 +495,15 @@ void LearningWorker::runTestSet() {
                           .arg(summary.trial)
                           .arg(summary.meanError, 0, 'f', 2)
                           .arg(summary.failed));
+  } catch (const core::EnvironmentUnavailable& error) {
+    m_environment->clearAbort();
+    const auto trial = static_cast<qulonglong>(m_learner->countedTrials());
+    const QString incomplete = QString("evaluation at trial %1 incomplete: %2; not logged: run the test set again "
+                                       "when the robot is back")
+                                   .arg(trial)
+                                   .arg(unavailableWhy(error.code()));
+    emit evaluationIncomplete(trial, incomplete);
+    pauseUnavailable(error.code(), error.what(), incomplete);
   } catch (const std::exception& error) {
     emit failed(QString("test set: %1").arg(error.what()));
   }
@@ -470,6 +539,9 @@ void LearningWorker::testTarget(double angleDeg, double distanceCm) {
     }
     emit testDone(report);
     if (m_scene) emit framesReady(framesOf(rollout, report.target, report.describe(), m_speed == Speed::RealTime));
+  } catch (const core::EnvironmentUnavailable& error) {
+    m_cameraTarget.reset();
+    pauseUnavailable(error.code(), error.what());
   } catch (const std::exception& error) {
     m_cameraTarget.reset();
     emit failed(QString("test target: %1").arg(error.what()));
@@ -497,6 +569,9 @@ void LearningWorker::runTrial(qulonglong index) {
     result.stopReason = m_learner->stopReason();
     result.steps = 1;
     afterTrial(result);
+  } catch (const core::EnvironmentUnavailable& error) {
+    if (m_striker) m_striker->setRolloutObserver({});
+    pauseUnavailable(error.code(), error.what());
   } catch (const std::exception& error) {
     emit failed(QString("run trial: %1").arg(error.what()));
   }

@@ -12,7 +12,13 @@
 // arena its rendered frames and click-to-test geometry; a robot gives its camera's frames (before and after each
 // swing) and a link status; the operator environment asks through the prompt set with setOperatorPrompt().
 //
-// Thread rule: requestSnapshot(), requestFrame(), abortTrial() and linkStatus() may be called from any thread;
+// When the robot cannot be used at all (core::EnvironmentUnavailable: unreachable, e-stopped, outside the bridge's
+// limits) nothing is logged for that attempt: the worker pauses itself (Idle, the message saying why) and sends
+// robotUnavailable(); an evaluation the outage cut short is named by evaluationIncomplete() and made up on the next
+// start (docs/robot.md "Link loss").
+//
+// Thread rule: requestSnapshot(), requestFrame(), abortTrial(), linkStatus() and linkHealth() may be called from any
+// thread;
 // setOperatorPrompt() before the worker's thread starts; every other member runs on the worker's thread (call the
 // slots queued).
 #pragma once
@@ -26,6 +32,7 @@
 #include "infosearch/core/session.h"
 #include "infosearch/core/snapshot.h"
 #include "infosearch/core/training_loop.h"
+#include "infosearch/hardware/robot_link.h"
 
 #include <QObject>
 #include <QString>
@@ -91,6 +98,8 @@ public:
     bool connected = false;
   };
   std::optional<LinkStatus> linkStatus() const;
+  // The link's health (address, last error, last contact, failed attempts); nullopt without a robot. Thread-safe.
+  std::optional<hardware::LinkHealth> linkHealth() const;
 
   // How the operator environment asks its questions (the application's dialog). Call before the thread starts.
   void setOperatorPrompt(std::shared_ptr<hardware::OperatorPrompt> prompt);
@@ -103,6 +112,9 @@ public slots:
   void pause();
   void step();
   void stop();
+  // The operator's word after an e-stop: releases the bridge's e-stop latch (link resume(), docs/robot-protocol.md
+  // "E-stop"), then start(). Without a robot, start() alone.
+  void releaseEstopAndStart();
   // Starts over: a new session with the same config in a new directory beside this one (nothing is deleted).
   void reset();
   void setSpeed(infosearch::app::LearningWorker::Speed speed);
@@ -128,12 +140,19 @@ signals:
   void testDone(const infosearch::app::TestReport& report);
   void stateChanged(infosearch::app::LearningWorker::State state, const QString& message);
   void failed(const QString& message);
+  // The robot could not be used and the worker paused itself: `code` is core::EnvironmentUnavailable's
+  // ("unreachable", "estopped", "limits"), `message` its one line.
+  void robotUnavailable(const QString& code, const QString& message);
+  // An evaluation (scheduled, or Run test set) ended before its last test: not logged. `text` says so in one line.
+  void evaluationIncomplete(qulonglong trial, const QString& text);
 
 private:
   class Observer;
   void runNext();
   void runOneTrial();
   void afterTrial(const core::TrainingResult& result);
+  // `incomplete`: the line already sent by evaluationIncomplete(), if any, for the state's message.
+  void pauseUnavailable(const std::string& code, const std::string& message, QString incomplete = {});
   void publishSnapshot();
   void publishPending();
   void publishIfNew();  // when the GUI has not yet been sent the latest trial

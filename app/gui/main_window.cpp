@@ -3,6 +3,7 @@
 #include "dialog_operator_prompt.h"
 #include "error_map.h"
 #include "heatmap_panel.h"
+#include "link_loss_dialog.h"
 #include "new_session_dialog.h"
 #include "recent_sessions_menu.h"
 #include "session_environment_names.h"
@@ -95,6 +96,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         QGuiApplication::platformName() != "offscreen") {
       QMessageBox::warning(this, "Informed Search Studio", message);
     }
+  });
+  connect(m_worker, &LearningWorker::robotUnavailable, this, &MainWindow::onRobotUnavailable);
+  connect(m_worker, &LearningWorker::evaluationIncomplete, this, [this](qulonglong, const QString& text) {
+    m_incompleteEvaluation = text;
+    statusBar()->showMessage(text, 30000);
   });
   m_thread.setObjectName("learning worker");
   m_thread.start();
@@ -306,7 +312,7 @@ void MainWindow::buildActions() {
   const auto queued = [this](const char* method) {
     return [this, method] { QMetaObject::invokeMethod(m_worker, method, Qt::QueuedConnection); };
   };
-  m_startAction = bar->addAction(style()->standardIcon(QStyle::SP_MediaPlay), "Start", this, queued("start"));
+  m_startAction = bar->addAction(style()->standardIcon(QStyle::SP_MediaPlay), "Start", this, &MainWindow::startTraining);
   m_pauseAction = bar->addAction(style()->standardIcon(QStyle::SP_MediaPause), "Pause", this, queued("pause"));
   m_stepAction = bar->addAction(style()->standardIcon(QStyle::SP_MediaSkipForward), "Step", this, queued("step"));
   m_stopAction = bar->addAction(style()->standardIcon(QStyle::SP_MediaStop), "Stop", this, [this] {
@@ -363,7 +369,74 @@ void MainWindow::buildActions() {
 void MainWindow::emergencyStop() {
   m_worker->abortTrial();  // thread-safe and immediate: a robot's link sends estop now, even mid-swing
   QMetaObject::invokeMethod(m_worker, "stop", Qt::QueuedConnection);
+  // The bridge latches the e-stop (docs/robot-protocol.md "E-stop"): Start asks before releasing it.
+  if (m_info && m_info->config.environment == kRobotEnvironment) m_estopLatched = true;
   statusBar()->showMessage("Emergency stop sent; the run is stopped. Start again when the robot is safe.", 15000);
+}
+
+void MainWindow::startTraining() {
+  if (m_estopLatched) {
+    askToReleaseEstop();
+    return;
+  }
+  if (m_linkLoss) m_linkLoss->hide();
+  m_incompleteEvaluation.clear();
+  QMetaObject::invokeMethod(m_worker, "start", Qt::QueuedConnection);
+}
+
+void MainWindow::askToReleaseEstop() {
+  if (m_releaseQuestion) {
+    m_releaseQuestion->raise();
+    return;
+  }
+  // Shown with open(), not exec(): the window keeps running (and a test answers it by its object name).
+  auto* question = new QMessageBox(QMessageBox::Question, "Robot e-stopped",
+                                   "The robot is e-stopped. Release the e-stop and move the robot again?",
+                                   QMessageBox::Yes | QMessageBox::No, this);
+  question->setObjectName("estopReleaseQuestion");
+  question->setDefaultButton(QMessageBox::No);
+  question->setAttribute(Qt::WA_DeleteOnClose);
+  connect(question, &QMessageBox::finished, this, [this, question] {
+    if (question->clickedButton() != question->button(QMessageBox::Yes)) return;
+    m_estopLatched = false;
+    if (m_linkLoss) m_linkLoss->hide();
+    m_incompleteEvaluation.clear();
+    QMetaObject::invokeMethod(m_worker, "releaseEstopAndStart", Qt::QueuedConnection);
+  });
+  m_releaseQuestion = question;
+  question->open();
+}
+
+void MainWindow::onRobotUnavailable(const QString& code, const QString& message) {
+  updateLinkStatus();
+  if (code == "estopped") {
+    m_estopLatched = true;
+    askToReleaseEstop();
+  } else if (code == "limits") {
+    if (m_limitsError) m_limitsError->close();
+    auto* error = new QMessageBox(QMessageBox::Critical, "Outside the robot's limits", message, QMessageBox::Ok, this);
+    error->setObjectName("robotLimitsError");
+    error->setAttribute(Qt::WA_DeleteOnClose);
+    m_limitsError = error;
+    error->open();
+  } else {
+    showLinkLoss(message);
+  }
+}
+
+void MainWindow::showLinkLoss(const QString& message) {
+  if (!m_linkLoss) {
+    m_linkLoss = new LinkLossDialog(this);
+    connect(m_linkLoss, &LinkLossDialog::reconnectRequested, this, &MainWindow::startTraining);
+    connect(m_linkLoss, &LinkLossDialog::stopRequested, this, [this] {
+      statusBar()->showMessage("Training stopped: the robot link is lost. The session stays open; Start reconnects.",
+                               15000);
+    });
+  }
+  m_linkLoss->setDetails(m_worker->linkHealth(), message);
+  m_linkLoss->setNote(m_incompleteEvaluation);
+  m_linkLoss->show();
+  m_linkLoss->raise();
 }
 
 void MainWindow::updateLinkStatus() {
@@ -420,6 +493,10 @@ void MainWindow::onSessionOpened(const SessionInfo& info) {
   setWindowTitle(QString("%1 — Informed Search Studio").arg(info.directory));
   const bool robot = isRobotEnvironmentName(info.config.environment);
   m_estopAction->setVisible(robot);
+  // The latch, if set, is learned from the bridge (a loop ending "estopped"), not carried over from another session.
+  m_estopLatched = false;
+  m_incompleteEvaluation.clear();
+  if (m_linkLoss) m_linkLoss->hide();
   if (info.config.environment == kRobotEnvironment) {
     m_linkTimer.start();
   } else {

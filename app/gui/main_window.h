@@ -1,7 +1,8 @@
 // The application's main window: the arena (rendered scene, click-to-test; a robot's camera), three parameter-space
 // panels sharing one slice, a trial scrubber, learning curves, the θ×L test-error map and the trial table. For a
-// robot session the status bar shows the link and the toolbar an E-stop; the operator environment asks through a
-// dialog (dialog_operator_prompt.h). It owns the learning
+// robot session the status bar shows the link and the toolbar an E-stop; a link the worker cannot reach shows the
+// link-loss dialog (link_loss_dialog.h), and Start after an e-stop asks before releasing the bridge's latch
+// (docs/robot-protocol.md "E-stop"); the operator environment asks through a dialog (dialog_operator_prompt.h). It owns the learning
 // worker's thread and talks to the worker only through queued calls and signals (learning_worker.h); every view
 // draws immutable snapshots it is sent. GUI thread only.
 #pragma once
@@ -16,6 +17,7 @@
 #include "infosearch/core/snapshot.h"
 
 #include <QMainWindow>
+#include <QPointer>
 #include <QThread>
 #include <QTimer>
 
@@ -28,6 +30,7 @@ class QAction;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
+class QMessageBox;
 class QMenu;
 class QPushButton;
 class QSlider;
@@ -49,6 +52,7 @@ namespace infosearch::app {
 
 class DialogOperatorPrompt;
 class HeatmapPanel;
+class LinkLossDialog;
 class RecentSessionsMenu;
 
 class MainWindow : public QMainWindow {
@@ -87,6 +91,13 @@ public:
   QAction* emergencyStopAction() const { return m_estopAction; }
   QLabel* linkStatusLabel() const { return m_linkLabel; }
   DialogOperatorPrompt* operatorPrompt() const { return m_operatorPrompt; }
+  // The link-loss dialog (null until the link was first lost; hidden once answered).
+  LinkLossDialog* linkLossDialog() const { return m_linkLoss; }
+  // Whether the window believes the bridge's e-stop latch is set (after E-STOP, or a loop that ended "estopped"):
+  // Start then asks before releasing it.
+  bool estopLatched() const { return m_estopLatched; }
+  // What Start does (the toolbar's action and Space).
+  void startTraining();
   // Queues a test of the target under arena image pixel `pixel` (what a click in test mode does).
   void testAtPixel(QPointF pixel);
 
@@ -126,6 +137,9 @@ private:
   void testTypedTarget();
   void emergencyStop();
   void updateLinkStatus();
+  void onRobotUnavailable(const QString& code, const QString& message);
+  void showLinkLoss(const QString& message);
+  void askToReleaseEstop();
 
   QThread m_thread;
   LearningWorker* m_worker = nullptr;  // lives in m_thread; deleted when the thread finishes
@@ -179,6 +193,11 @@ private:
   QAction* m_testModeAction = nullptr;
   QAction* m_testSetAction = nullptr;
   QAction* m_estopAction = nullptr;
+  LinkLossDialog* m_linkLoss = nullptr;        // a child, made when first needed
+  QPointer<QMessageBox> m_releaseQuestion;     // "release the e-stop?", while open
+  QPointer<QMessageBox> m_limitsError;         // the bridge's limits refused the session, while open
+  bool m_estopLatched = false;
+  QString m_incompleteEvaluation;  // the last "evaluation at trial K incomplete" line, until the next start
 };
 
 }  // namespace infosearch::app

@@ -1,0 +1,152 @@
+// Link loss under the window's worker (docs/robot.md "Link loss"), against infosearch-robot-sim killed (SIGKILL) and
+// restarted on the same port: after the kill at most one unknown row (the trial in flight), then the worker pauses
+// itself and the link-loss dialog names the bridge, the failure and the last contact; nothing is logged while it
+// waits; Reconnect after the restart trains on; a Run test set the kill cuts short ends at once, marked incomplete,
+// and is not logged; Stop leaves the session open.
+#include "robot_bridge_support.h"
+
+#include "link_loss_dialog.h"
+#include "main_window.h"
+#include "new_session_dialog.h"
+
+#include <QLabel>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QTemporaryDir>
+#include <QLineEdit>
+#include <QComboBox>
+#include <QtTest>
+
+#include <memory>
+
+using namespace infosearch;
+using app::LearningWorker;
+using app::MainWindow;
+using test::jsonLines;
+
+namespace {
+
+constexpr int kTimeout = 60000;
+
+int receivedExecutes(const QString& log) {
+  int n = 0;
+  for (const auto& line : jsonLines(log)) n += line.contains("received") && line["received"].value("type", "") == "execute";
+  return n;
+}
+
+int rows(const QString& directory) { return static_cast<int>(jsonLines(directory + "/trials.jsonl").size()); }
+
+int unknownRowsFrom(const QString& directory, int first) {
+  const auto trials = jsonLines(directory + "/trials.jsonl");
+  int n = 0;
+  for (qsizetype k = first; k < trials.size(); ++k) n += trials[k]["status"].get<std::string>() == "unknown";
+  return n;
+}
+
+}  // namespace
+
+class TestGuiLinkLoss : public QObject {
+  Q_OBJECT
+private slots:
+  void initTestCase() {
+    QVERIFY(m_dir.isValid());
+    QString error;
+    m_calibration = test::makeRobotCalibration(m_dir.path(), &error);
+    QVERIFY2(!m_calibration.isEmpty(), qPrintable(error));
+  }
+
+  void killedBridgePausesAndReconnectResumes() {
+    auto bridge = std::make_unique<test::RobotBridge>(m_dir.filePath("bridge-1.jsonl"));
+    const int port = bridge->port();
+    QVERIFY(port > 0);
+    const QString address = QString("127.0.0.1:%1").arg(port);
+    const QString directory = m_dir.filePath("session");
+
+    MainWindow window;
+    window.show();
+    QSignalSpy shown(&window, &MainWindow::sessionShown);
+    app::NewSessionDialog dialog;
+    dialog.environmentCombo()->setCurrentIndex(dialog.environmentCombo()->findData("robot"));
+    dialog.portInput()->setValue(port);
+    dialog.calibrationEdit()->setText(m_calibration);
+    dialog.directoryEdit()->setText(directory);
+    QString error;
+    auto config = dialog.validated(&error);
+    QVERIFY2(config, qPrintable(error));
+    config->learner.seed = 1;
+    config->learner.stopping.maxTrials = 12;  // some successes, so that a test set swings
+    config->evalSchedule = core::EvalSchedule::every(0);
+    window.createSession(directory, *config);
+    QVERIFY(shown.wait(kTimeout));
+    QSignalSpy incomplete(window.worker(), &LearningWorker::evaluationIncomplete);
+
+    // 1. Killed while training: the trial in flight may add one unknown row; then the worker pauses.
+    window.startTraining();
+    QTRY_VERIFY_WITH_TIMEOUT(rows(directory) >= 2, kTimeout);
+    const int before = rows(directory);
+    bridge->kill();
+    QTRY_VERIFY_WITH_TIMEOUT(window.linkLossDialog() != nullptr && window.linkLossDialog()->isVisible(), kTimeout);
+    QCOMPARE(window.workerState(), LearningWorker::State::Idle);
+    app::LinkLossDialog* lost = window.linkLossDialog();
+    QCOMPARE(lost->objectName(), QString("linkLossDialog"));
+    QCOMPARE(lost->addressText(), address);
+    QVERIFY2(!lost->failureText().isEmpty(), "the dialog does not say what failed");
+    QVERIFY2(lost->lastContactText().contains(" s ago)"), qPrintable(lost->lastContactText()));
+    QVERIFY2(lost->attemptsText().toInt() >= 1, qPrintable(lost->attemptsText()));
+    const int afterKill = rows(directory);
+    QVERIFY2(afterKill <= before + 1, qPrintable(QString("%1 rows after the kill").arg(afterKill - before)));
+    QVERIFY(unknownRowsFrom(directory, before) <= 1);
+    QTRY_VERIFY_WITH_TIMEOUT(window.linkStatusLabel()->styleSheet().contains("#b00020"), kTimeout);
+    // Nothing is logged while the dialog waits (two calls' worth of the link's backoff and more).
+    QTest::qWait(3000);
+    QCOMPARE(rows(directory), afterKill);
+    QVERIFY(lost->isVisible());
+    QCOMPARE(window.workerState(), LearningWorker::State::Idle);
+
+    // 2. The bridge is back on its port: Reconnect trains on, and new trials are logged.
+    bridge = std::make_unique<test::RobotBridge>(m_dir.filePath("bridge-2.jsonl"), QStringList{}, port);
+    QCOMPARE(bridge->port(), port);
+    QTest::mouseClick(lost->reconnectButton(), Qt::LeftButton);
+    QVERIFY(!lost->isVisible());
+    QTRY_COMPARE_WITH_TIMEOUT(window.workerState(), LearningWorker::State::Finished, kTimeout);
+    QVERIFY(rows(directory) > afterKill);
+    QVERIFY(rows(directory) - afterKill > unknownRowsFrom(directory, afterKill));  // counted trials among them
+    QVERIFY(window.liveSnapshot() && window.liveSnapshot()->successes > 0);
+
+    // 3. Killed during Run test set: the evaluation ends (well before its 28 tests would have) and says so.
+    const QString log = m_dir.filePath("bridge-2.jsonl");
+    const int trained = receivedExecutes(log);
+    const int finishedRows = rows(directory);
+    QMetaObject::invokeMethod(window.worker(), "runTestSet", Qt::QueuedConnection);
+    QTRY_VERIFY_WITH_TIMEOUT(receivedExecutes(log) > trained, kTimeout);
+    QElapsedTimer sinceKill;
+    sinceKill.start();
+    bridge->kill();
+    QTRY_VERIFY_WITH_TIMEOUT(incomplete.size() == 1, kTimeout);
+    QVERIFY2(sinceKill.elapsed() < 20000, qPrintable(QString("%1 ms").arg(sinceKill.elapsed())));
+    const QString text = incomplete.at(0).at(1).toString();
+    QVERIFY2(text.startsWith(QString("evaluation at trial %1 incomplete: link lost")
+                                 .arg(window.liveSnapshot()->counted)),
+             qPrintable(text));
+    QTRY_VERIFY_WITH_TIMEOUT(lost->isVisible(), kTimeout);
+    QVERIFY2(lost->noteText() == text, qPrintable(lost->noteText()));
+    QVERIFY(jsonLines(directory + "/evaluations.jsonl").isEmpty());
+    QCOMPARE(rows(directory), finishedRows);  // test trials are never training rows
+
+    // 4. Stop: the dialog goes, training stays stopped, the session stays open.
+    QTest::mouseClick(lost->stopButton(), Qt::LeftButton);
+    QVERIFY(!lost->isVisible());
+    QTest::qWait(200);
+    QVERIFY(window.workerState() != LearningWorker::State::NoSession);
+    QVERIFY(window.workerState() != LearningWorker::State::Running);
+    QCOMPARE(rows(directory), finishedRows);
+  }
+
+private:
+  QTemporaryDir m_dir;
+  QString m_calibration;
+};
+
+QTEST_MAIN(TestGuiLinkLoss)
+#include "test_gui_link_loss.moc"
