@@ -63,6 +63,13 @@ target_compile_definitions(app_test_gui_robot PRIVATE INFOSEARCH_CLI="$<TARGET_F
 target_link_libraries(app_test_gui_robot PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(app_test_gui_robot infosearch-cli infosearch-robot-sim)
 
+# Link loss under the window's worker: infosearch-robot-sim killed and restarted on its port (the link-loss dialog,
+# Reconnect, an evaluation cut short).
+target_compile_definitions(app_test_gui_link_loss PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>"
+  INFOSEARCH_ROBOT_SIM="$<TARGET_FILE:infosearch-robot-sim>")
+target_link_libraries(app_test_gui_link_loss PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(app_test_gui_link_loss infosearch-cli infosearch-robot-sim)
+
 # The learning worker on its own thread without the window, its thread-safe members called throughout; in the
 # TSan stage too, its queued calls made through post_order_application (README "Tests").
 infosearch_add_qtest(app_test_learning_worker GUI SOURCES test_learning_worker.cpp

@@ -46,10 +46,10 @@ private:
 };
 
 // Writes `directory`/calibration.json from the simulator's own camera model and returns its path; empty with
-// `error` set when a step fails.
-inline QString makeRobotCalibration(const QString& directory, QString* error) {
+// `error` set when a step fails. `simArguments`: the bridge's camera options (e.g. --frame 320x240) it is made for.
+inline QString makeRobotCalibration(const QString& directory, QString* error, const QStringList& simArguments = {}) {
   QProcess markers;
-  markers.start(INFOSEARCH_ROBOT_SIM, {"--markers", "0"});
+  markers.start(INFOSEARCH_ROBOT_SIM, QStringList{"--markers", "0"} + simArguments);
   if (!markers.waitForFinished(60000) || markers.exitCode() != 0) {
     *error = "infosearch-robot-sim --markers 0 failed: " + QString::fromUtf8(markers.readAllStandardError());
     return {};

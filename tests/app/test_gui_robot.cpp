@@ -3,6 +3,9 @@
 // and refuses bad ones by name; the status bar shows the link; the E-stop button reaches the bridge mid-swing (its
 // command log holds the estop) and the trial in flight is logged as unknown; the arena shows the robot's camera; the
 // operator's dialog records what is typed into it, trial by trial, and its Abort / the E-stop withdraw the question.
+// The E-stop also reaches a bridge that never answers while the worker waits on it, and at 100 seeded random
+// instants mid-swing (a real-time bridge) every interrupted trial is logged unknown aborted; Start after an E-stop
+// asks before releasing the bridge's latch (docs/robot-protocol.md "E-stop").
 #include "robot_bridge_support.h"
 
 #include "dialog_operator_prompt.h"
@@ -18,6 +21,7 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QRadioButton>
 #include <QSpinBox>
@@ -26,7 +30,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <atomic>
 #include <filesystem>
+#include <map>
+#include <mutex>
+#include <random>
+#include <thread>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 using namespace infosearch;
 using app::LearningWorker;
@@ -65,6 +80,125 @@ core::SessionConfig robotConfig(int port, const QString& calibration, const QStr
 void invoke(MainWindow& window, const char* slot) {
   QMetaObject::invokeMethod(window.worker(), slot, Qt::QueuedConnection);
 }
+
+// Processes events until `done()` or `ms` have passed, in 1 ms steps (QTRY_* polls every 50 ms).
+template <typename Done>
+bool waitFor(Done done, int ms) {
+  QElapsedTimer timer;
+  timer.start();
+  while (!done()) {
+    if (timer.elapsed() > ms) return false;
+    QTest::qWait(1);
+  }
+  return true;
+}
+
+// A bridge that accepts connections on loopback and never answers; it keeps the lines it reads (a thread of its own).
+class SilentBridge {
+public:
+  SilentBridge() {
+    m_listener = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    socklen_t length = sizeof address;
+    if (m_listener < 0 || ::bind(m_listener, reinterpret_cast<sockaddr*>(&address), length) != 0 ||
+        ::listen(m_listener, 8) != 0 || ::getsockname(m_listener, reinterpret_cast<sockaddr*>(&address), &length) != 0) {
+      return;
+    }
+    m_port = ntohs(address.sin_port);
+    m_thread = std::thread([this] { serve(); });
+  }
+  ~SilentBridge() {
+    m_stop = true;
+    if (m_thread.joinable()) m_thread.join();
+    if (m_listener >= 0) ::close(m_listener);
+  }
+  SilentBridge(const SilentBridge&) = delete;
+  SilentBridge& operator=(const SilentBridge&) = delete;
+
+  int port() const { return m_port; }
+  // Lines read so far, and those of one message type.
+  int lines() const {
+    const std::lock_guard lock(m_mutex);
+    return static_cast<int>(m_lines.size());
+  }
+  int received(const std::string& type) const {
+    const std::lock_guard lock(m_mutex);
+    const std::string key = "\"type\":\"" + type + "\"";
+    return static_cast<int>(std::count_if(m_lines.begin(), m_lines.end(),
+                                          [&](const std::string& l) { return l.find(key) != std::string::npos; }));
+  }
+
+private:
+  void serve() {
+    std::map<int, std::string> connections;  // socket → bytes after its last newline
+    while (!m_stop) {
+      std::vector<pollfd> fds{{m_listener, POLLIN, 0}};
+      for (const auto& [fd, pending] : connections) fds.push_back({fd, POLLIN, 0});
+      if (::poll(fds.data(), fds.size(), 20) <= 0) continue;
+      if (fds[0].revents & POLLIN) {
+        const int fd = ::accept(m_listener, nullptr, nullptr);
+        if (fd >= 0) connections[fd];
+      }
+      for (std::size_t k = 1; k < fds.size(); ++k) {
+        if (!(fds[k].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+        char buffer[4096];
+        const ssize_t n = ::recv(fds[k].fd, buffer, sizeof buffer, 0);
+        if (n <= 0) {
+          ::close(fds[k].fd);
+          connections.erase(fds[k].fd);
+          continue;
+        }
+        std::string& pending = connections[fds[k].fd];
+        pending.append(buffer, static_cast<std::size_t>(n));
+        for (std::size_t end; (end = pending.find('\n')) != std::string::npos; pending.erase(0, end + 1)) {
+          const std::lock_guard lock(m_mutex);
+          m_lines.push_back(pending.substr(0, end));
+        }
+      }
+    }
+    for (const auto& [fd, pending] : connections) ::close(fd);
+  }
+
+  int m_listener = -1;
+  int m_port = 0;
+  std::atomic<bool> m_stop{false};
+  mutable std::mutex m_mutex;
+  std::vector<std::string> m_lines;
+  std::thread m_thread;
+};
+
+// The window's open "release the e-stop?" question, or null.
+QMessageBox* releaseQuestion(MainWindow& window) {
+  for (QMessageBox* box : window.findChildren<QMessageBox*>("estopReleaseQuestion")) {
+    if (box->isVisible()) return box;
+  }
+  return nullptr;
+}
+
+// Counts the bridge's received executes as its command log grows, reading only what was appended.
+class ExecuteCounter {
+public:
+  explicit ExecuteCounter(const QString& log) : m_file(log) {}
+  int count() {
+    if (!m_file.isOpen() && !m_file.open(QIODevice::ReadOnly)) return 0;
+    m_pending += m_file.readAll();
+    const qsizetype end = m_pending.lastIndexOf('\n');
+    if (end < 0) return m_count;
+    const QByteArray lines = m_pending.left(end + 1);
+    m_pending.remove(0, end + 1);
+    for (const QByteArray& line : lines.split('\n')) {
+      m_count += line.contains("\"received\"") && line.contains("\"type\":\"execute\"");
+    }
+    return m_count;
+  }
+
+private:
+  QFile m_file;
+  QByteArray m_pending;
+  int m_count = 0;
+};
 
 }  // namespace
 
@@ -176,6 +310,106 @@ private slots:
     QCOMPARE(trials.size(), qsizetype{1});
     QCOMPARE(trials[0]["status"].get<std::string>(), std::string("unknown"));
     QCOMPARE(trials[0]["reason"].get<std::string>(), std::string("aborted"));
+  }
+
+  // A bridge that accepts and never answers: the worker's thread waits for its welcome. The E-STOP returns at once
+  // (it does not queue behind the worker), an estop reaches the bridge, the worker stops long before the link's
+  // timeouts, and the trial is logged unknown aborted. Start then asks before releasing the latch; No sends nothing.
+  void emergencyStopReachesAHungBridge() {
+    SilentBridge silent;
+    QVERIFY(silent.port() > 0);
+    const auto sent = [&](const char* type) { return silent.received(type); };
+    const QString directory = m_dir.filePath("hung");
+    MainWindow window;
+    window.show();
+    QSignalSpy shown(&window, &MainWindow::sessionShown);
+    core::SessionConfig config = robotConfig(silent.port(), m_calibration, directory);
+    config.environmentOptions["link"] = {
+        {"connect_timeout_ms", 30000}, {"request_timeout_ms", 30000}, {"heartbeat_timeout_ms", 30000}};
+    window.createSession(directory, config);
+    QVERIFY(shown.wait(kTimeout));
+    window.startTraining();
+    QTRY_VERIFY_WITH_TIMEOUT(sent("hello") >= 1, kTimeout);
+    QElapsedTimer pressed;
+    pressed.start();
+    window.emergencyStopAction()->trigger();
+    QVERIFY2(pressed.elapsed() < 500, qPrintable(QString("E-STOP took %1 ms").arg(pressed.elapsed())));
+    QTRY_VERIFY_WITH_TIMEOUT(sent("estop") >= 1, 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(window.workerState(), LearningWorker::State::Idle, 10000);
+    QVERIFY(window.estopLatched());
+    // Nothing was sent but the hello, so there may be no trial to log; if one is, it is the aborted one.
+    const auto trials = jsonLines(directory + "/trials.jsonl");
+    QVERIFY(trials.size() <= 1);
+    if (!trials.isEmpty()) QCOMPARE(trials[0]["reason"].get<std::string>(), std::string("aborted"));
+
+    const int before = silent.lines();
+    window.startTraining();
+    QMessageBox* question = nullptr;
+    QVERIFY(waitFor([&] { return (question = releaseQuestion(window)) != nullptr; }, 5000));
+    QCOMPARE(question->text(), QString("The robot is e-stopped. Release the e-stop and move the robot again?"));
+    QTest::mouseClick(question->button(QMessageBox::No), Qt::LeftButton);
+    QTest::qWait(500);
+    QCOMPARE(silent.lines(), before);  // no resume, no hello
+    QCOMPARE(window.workerState(), LearningWorker::State::Idle);
+    QVERIFY(window.estopLatched());
+  }
+
+  // E-STOP at 100 seeded random instants within 120 ms of the bridge reading a swing (real time: the swing is still
+  // running), each released through Start's question: every interrupted trial is logged unknown aborted, none done.
+  void emergencyStopAtRandomInstants() {
+    const QStringList camera{"--frame", "320x240"};
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    QString error;
+    const QString calibration = test::makeRobotCalibration(dir.path(), &error, camera);
+    QVERIFY2(!calibration.isEmpty(), qPrintable(error));
+    const QString log = dir.filePath("bridge.jsonl");
+    test::RobotBridge bridge(log, QStringList{"--real-time"} + camera);
+    QVERIFY(bridge.port() > 0);
+    const QString directory = dir.filePath("session");
+    MainWindow window;
+    window.show();
+    QSignalSpy shown(&window, &MainWindow::sessionShown);
+    core::SessionConfig config = robotConfig(bridge.port(), calibration, directory);
+    config.learner.stopping.maxTrials = 1000;
+    window.createSession(directory, config);
+    QVERIFY(shown.wait(kTimeout));
+
+    std::mt19937 random(21);
+    std::uniform_int_distribution<int> delayMs(0, 120);
+    ExecuteCounter executes(log);
+    for (int k = 0; k < 100; ++k) {
+      const int sentBefore = executes.count();
+      const qsizetype rowsBefore = jsonLines(directory + "/trials.jsonl").size();
+      window.startTraining();
+      if (k > 0) {
+        QMessageBox* question = nullptr;
+        QVERIFY2(waitFor([&] { return (question = releaseQuestion(window)) != nullptr; }, 5000),
+                 qPrintable(QString("E-stop %1: Start did not ask to release the e-stop").arg(k)));
+        QTest::mouseClick(question->button(QMessageBox::Yes), Qt::LeftButton);
+      }
+      QVERIFY2(waitFor([&] { return executes.count() > sentBefore; }, 20000),
+               qPrintable(QString("E-stop %1: no swing was sent").arg(k)));
+      const int delay = delayMs(random);
+      QTest::qWait(delay);
+      window.emergencyStopAction()->trigger();
+      QVERIFY(waitFor([&] { return window.workerState() == LearningWorker::State::Idle; }, 20000));
+      QVERIFY(waitFor([&] { return jsonLines(directory + "/trials.jsonl").size() > rowsBefore; }, 20000));
+      const auto trials = jsonLines(directory + "/trials.jsonl");
+      const auto& last = trials.back();
+      QVERIFY2(last["status"].get<std::string>() == "unknown" && last["reason"].get<std::string>() == "aborted",
+               qPrintable(QString("E-stop %1 (%2 ms after the swing was read): logged %3")
+                              .arg(k)
+                              .arg(delay)
+                              .arg(QString::fromStdString(last.dump()))));
+    }
+    // No swing the bridge ran ended done.
+    int done = 0;
+    for (const auto& line : jsonLines(log)) {
+      done += line.contains("sent") && line["sent"].value("type", "") == "result" &&
+              line["sent"].value("status", "") == "done";
+    }
+    QCOMPARE(done, 0);
   }
 
   // A click on the camera image tests the floor point under it: a floor marker's pixel (the simulator's own camera
