@@ -347,24 +347,24 @@ private:
         alive = c->alive;
         c->executing = alive && execute;
       }
-      std::optional<protocol::Message> reply;
-      if (alive) reply = serve(c, message, readAt);
+      std::optional<protocol::Message> served;
+      if (alive) served = serve(c, message, readAt);
       {
         std::lock_guard lock(c->jobMutex);
         c->executing = false;
       }
-      asio::post(m_io, [this, c, reply = std::move(reply), readAt,
+      asio::post(m_io, [this, c, answer = std::move(served), readAt,
                         hello = std::holds_alternative<protocol::Hello>(message)]() mutable {
         --c->pending;
-        if (!c->open || !reply) return;
+        if (!c->open || !answer) return;
         // An estop read before the result is sent aborts the swing, also one that just ended
         // (docs/robot-protocol.md "E-stop").
-        if (auto* result = std::get_if<protocol::Result>(&*reply); result && epoch() != readAt) {
+        if (auto* result = std::get_if<protocol::Result>(&*answer); result && epoch() != readAt) {
           result->result = SwingResult::unknown("aborted", result->result.debug);
         }
         // A failed welcome does not hold the robot.
-        if (hello && std::holds_alternative<protocol::Error>(*reply) && m_session == c) m_session.reset();
-        answer(c, *reply);
+        if (hello && std::holds_alternative<protocol::Error>(*answer) && m_session == c) m_session.reset();
+        reply(c, *answer, false);  // its turn: the answers queued behind it come after
       });
     });
   }
