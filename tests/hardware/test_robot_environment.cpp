@@ -4,6 +4,7 @@
 // and every link fault — dropped, killed, timed out, garbage — an unknown outcome, never a success or failure.
 #include "link_fixture.h"
 
+#include "infosearch/hardware/estop_client.h"
 #include "infosearch/hardware/robot_environment.h"
 #include "infosearch/hardware/robot_parameter_space.h"
 
@@ -70,6 +71,17 @@ struct EnvironmentBench : test::LinkBench {
   std::shared_ptr<FakeObserver> observer;
   std::unique_ptr<RobotEnvironment> environment;
 };
+
+// The code and message of the core::EnvironmentUnavailable `call` throws; ("", "(none)") when it returns.
+template <class F>
+std::pair<std::string, std::string> unavailableOf(F&& call) {
+  try {
+    call();
+  } catch (const infosearch::core::EnvironmentUnavailable& e) {
+    return {e.code(), e.what()};
+  }
+  return {"", "(none)"};
+}
 
 // l_x, l_y, r_x, r_y, w, s
 const std::vector<double> kSafe = {-0.1, 0.05, 0.0425, 0.2, -0.4, 0.75};
@@ -180,7 +192,10 @@ private slots:
     QCOMPARE(outcome.reason, std::string("link_lost"));
     QCOMPARE(outcome.extras["step"].get<std::string>(), std::string("execute"));
     QCOMPARE(outcome.extras["link_error_kind"].get<std::string>(), std::string("lost"));
-    QVERIFY(bench.environment->execute(kSafe).isSuccess());  // the link reconnects for the next trial
+    // The bridge latched when its client went mid-swing: no trial until the operator releases it.
+    QCOMPARE(unavailableOf([&] { bench.environment->execute(kSafe); }).first, std::string("estopped"));
+    bench.link->resume();
+    QVERIFY(bench.environment->execute(kSafe).isSuccess());  // the link reconnected for the next trial
   }
 
   void bridgeKilledMidExecuteIsUnknownLinkLost() {
@@ -239,24 +254,119 @@ private slots:
     const Outcome outcome = running.get();
     QVERIFY(outcome.isUnknown());
     QCOMPARE(outcome.reason, std::string("aborted"));
-    QTRY_COMPARE_WITH_TIMEOUT(bench.backend.estops(), 1, 2000);
+    QTRY_VERIFY_WITH_TIMEOUT(bench.backend.estops() >= 1, 2000);
     // Aborted until cleared, and nothing is sent meanwhile.
     QCOMPARE(bench.environment->execute(kSafe).reason, std::string("aborted"));
     QCOMPARE(bench.backend.executed().size(), std::size_t{1});
-    bench.backend.clearEstop();
     bench.backend.release();
+    bench.link->resume();  // the operator's word
     bench.environment->clearAbort();
     QVERIFY(bench.environment->execute(kSafe).isSuccess());
   }
 
-  void nothingListeningIsUnknownLinkLost() {
+  void nothingListeningIsUnavailableAndNoTrial() {
     TcpRobotLinkOptions options = test::quickLinkOptions(0);
     EnvironmentBench bench({}, &options);
     bench.server->stop();
+    const auto [code, message] = unavailableOf([&] { bench.environment->execute(kSafe); });
+    QCOMPARE(code, std::string("unreachable"));
+    QVERIFY2(message.starts_with("cannot connect to the robot at 127.0.0.1:" + std::to_string(bench.port) +
+                                 " after 3 attempts: "),
+             message.c_str());
+  }
+
+  void unreachableBetweenTrialsIsUnavailable() {
+    EnvironmentBench bench;
+    QVERIFY(bench.environment->execute(kSafe).isSuccess());
+    bench.server->stop();
+    QTRY_VERIFY_WITH_TIMEOUT(!bench.link->connected(), 2000);
+    QCOMPARE(unavailableOf([&] { bench.environment->execute(kSafe); }).first, std::string("unreachable"));
+    bench.startServer(bench.port);
+    QVERIFY(bench.environment->execute(kSafe).isSuccess());
+  }
+
+  void aGridBeyondTheBridgesLimitsIsRefusedBeforeAnyTrial() {
+    class Narrow : public test::FakeBackend {
+    public:
+      RobotInfo welcome() override {
+        RobotInfo info = test::FakeBackend::welcome();
+        info.limits.parameters["w"] = {-1.2, 0.30};
+        return info;
+      }
+    } backend;
+    BridgeServer server(backend);
+    server.start();
+    auto link = std::make_shared<TcpRobotLink>(test::quickLinkOptions(server.port()));
+    RobotEnvironment environment(link, std::make_shared<FakeObserver>(), SafetyGuard{}, robotParameterSpace());
+    const auto [code, message] = unavailableOf([&] { environment.execute(kSafe); });
+    QCOMPARE(code, std::string("limits"));
+    QCOMPARE(message, "parameter \"w\": the grid reaches 0.40 but the bridge at 127.0.0.1:" +
+                          std::to_string(server.port()) + " allows at most 0.30");
+    QCOMPARE(backend.resets(), 0);
+    QVERIFY(backend.executed().empty());
+  }
+
+  void aCorruptedStateIsUnknownImplausibleNotAFailure() {
+    BridgeFaults faults;
+    faults.corruptStateAt = 2;  // the second trial's state: left x + 7 m
+    EnvironmentBench bench(faults);
+    QVERIFY(bench.environment->execute(kSafe).isSuccess());
     const Outcome outcome = bench.environment->execute(kSafe);
-    QVERIFY(outcome.isUnknown());
-    QCOMPARE(outcome.reason, std::string("link_lost"));
-    QCOMPARE(outcome.extras["step"].get<std::string>(), std::string("reset"));
+    QVERIFY2(outcome.isUnknown(), outcome.extras.dump().c_str());
+    QCOMPARE(outcome.reason, std::string("implausible_state"));
+    QCOMPARE(outcome.extras["implausible_state"]["hand"].get<std::string>(), std::string("left"));
+    QVERIFY(!outcome.extras.contains("safety"));  // the guard never saw it
+    QCOMPARE(bench.backend.executed().size(), std::size_t{1});
+    QVERIFY(bench.environment->execute(kSafe).isSuccess());  // the next reading is believed again
+  }
+
+  void aStateFarFromTheStartPoseIsImplausible() {
+    EnvironmentBench bench;
+    QVERIFY(bench.environment->execute(kSafe).isSuccess());
+    RobotState moved;
+    moved.left = {0.40, 0.20, 0.90};
+    moved.right = {0.40, -0.14, 0.90};  // 6 cm from where every reset left it
+    moved.joints = {0.1, -0.2, 0.3};
+    bench.backend.setState(moved);
+    const Outcome outcome = bench.environment->execute(kSafe);
+    QCOMPARE(outcome.reason, std::string("implausible_state"));
+    QCOMPARE(outcome.extras["implausible_state"]["hand"].get<std::string>(), std::string("right"));
+    QVERIFY2(outcome.extras["implausible_state"]["rule"].get<std::string>().find("0.05 m") != std::string::npos,
+             outcome.extras.dump().c_str());
+    QCOMPARE(bench.backend.executed().size(), std::size_t{1});
+  }
+
+  void theGuardsWorkspaceIsTheBridgesByDefault() {
+    class SmallBox : public test::FakeBackend {
+    public:
+      RobotInfo welcome() override {
+        RobotInfo info = test::FakeBackend::welcome();
+        info.limits.left = {{0.0, 0.45}, {-1.0, 1.0}, {0.0, 2.0}};
+        return info;
+      }
+    } backend;
+    BridgeServer server(backend);
+    server.start();
+    auto link = std::make_shared<TcpRobotLink>(test::quickLinkOptions(server.port()));
+    RobotEnvironment environment(link, std::make_shared<FakeObserver>(), SafetyGuard{}, robotParameterSpace());
+    // l_x = +0.1 from 0.40 aims the left hand at x = 0.50, outside the bridge's [0, 0.45].
+    const Outcome outcome = environment.execute(std::vector<double>{0.1, 0.05, 0.0425, 0.2, -0.4, 0.75});
+    QVERIFY(outcome.isFailure());
+    QCOMPARE(outcome.reason, std::string("constraint"));
+    QVERIFY2(outcome.extras["safety_violation"].get<std::string>().find("[0.000, 0.450]") != std::string::npos,
+             outcome.extras.dump().c_str());
+    QVERIFY(backend.executed().empty());
+  }
+
+  void anEstoppedRobotIsUnavailableWithTheReleaseCommand() {
+    EnvironmentBench bench;
+    sendEmergencyStop("127.0.0.1", bench.port, 2s);
+    const auto [code, message] = unavailableOf([&] { bench.environment->execute(kSafe); });
+    QCOMPARE(code, std::string("estopped"));
+    const std::string release =
+        "release it with infosearch-cli estop --release --host 127.0.0.1 --port " + std::to_string(bench.port);
+    QVERIFY2(message.find(release) != std::string::npos, message.c_str());
+    QVERIFY(bench.backend.executed().empty());
   }
 };
 

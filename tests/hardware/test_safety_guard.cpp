@@ -93,6 +93,25 @@ private slots:
     QCOMPARE(errorOf(3), std::string("field \"environment_options.safety\": expected an object, got 3"));
   }
 
+  void theBridgesWorkspaceBoundsTheSessionsBoxes() {
+    SafetyLimits own;
+    own.left.x = {-0.2, 0.3};  // narrower than the bridge's in x, unbounded elsewhere
+    const WorkspaceBox bridgeLeft{{-1.0, 1.0}, {-0.5, 0.5}, {0.0, 2.0}};
+    const WorkspaceBox bridgeRight{{-1.0, 1.0}, {-0.6, 0.4}, {0.0, 2.0}};
+    const SafetyLimits bounded = own.boundBy(bridgeLeft, bridgeRight);
+    QCOMPARE(bounded.left.x.lo, -0.2);
+    QCOMPARE(bounded.left.x.hi, 0.3);
+    QCOMPARE(bounded.left.y.hi, 0.5);
+    QCOMPARE(bounded.right.y.lo, -0.6);
+    QCOMPARE(bounded.right.z.hi, 2.0);
+    SafetyGuard guard(own);
+    guard.boundBy(bridgeLeft, bridgeRight);
+    QVERIFY(!guard.check(at(0, 0, 0, 0), {{"l_x", 0.0}, {"l_y", 0.0}, {"r_x", 0.0}, {"r_y", 0.0}}));
+    const auto violation = guard.check(at(0, 0, 0, 0), {{"l_x", 0.0}, {"l_y", 0.6}, {"r_x", 0.0}, {"r_y", 0.0}});
+    QVERIFY(violation);
+    QVERIFY2(violation->what.find("left hand's target y") != std::string::npos, violation->what.c_str());
+  }
+
   void aMissingParameterIsAnError() {
     const SafetyGuard guard;
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, guard.check(at(0, 0, 0, 0), {{"l_x", 0.0}}));

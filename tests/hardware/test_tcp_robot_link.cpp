@@ -4,9 +4,12 @@
 // as a LinkError of the right kind, and the next call reconnects.
 #include "link_fixture.h"
 
+#include "infosearch/hardware/estop_client.h"
+
 #include <QtTest/QtTest>
 
 #include <future>
+#include <set>
 
 using namespace infosearch::hardware;
 using namespace std::chrono_literals;
@@ -97,7 +100,7 @@ private slots:
     const auto [kind, message] = running.get();
     QVERIFY(kind == LinkError::Kind::Aborted);
     QCOMPARE(message, std::string("emergency stop"));
-    QTRY_COMPARE_WITH_TIMEOUT(bench.backend.estops(), 1, 2000);
+    QTRY_VERIFY_WITH_TIMEOUT(bench.backend.estops() >= 1, 2000);  // the session's estop and its own connection's
     QVERIFY(std::chrono::steady_clock::now() - stopAt < 2s);
     // The link stays up and serves the next request.
     bench.backend.clearEstop();
@@ -115,6 +118,12 @@ private slots:
     QVERIFY(kind == LinkError::Kind::Lost);
     QVERIFY2(contains(message, "closed the connection"), message.c_str());
     QVERIFY(!bench.link->connected());
+    // The bridge stopped the robot and latched when its client went mid-swing: the next execute is refused unsent.
+    const std::size_t executed = bench.backend.executed().size();
+    const auto [latchedKind, latched] = linkErrorOf([&] { bench.link->execute(test::swing(0, 0, 0, 0)); });
+    QVERIFY2(latchedKind == LinkError::Kind::EStopped, latched.c_str());
+    QCOMPARE(bench.backend.executed().size(), executed);
+    bench.link->resume();
     QVERIFY(bench.link->execute(test::swing(0, 0, 0, 0)).status == SwingResult::Status::Done);
     QCOMPARE(bench.link->connectionsMade(), std::size_t{2});
     QCOMPARE(bench.server->connectionsServed(), std::size_t{2});
@@ -147,7 +156,7 @@ private slots:
     // Nothing listens now: the call retries with backoff, then reports.
     const auto started = std::chrono::steady_clock::now();
     const auto [downKind, downMessage] = linkErrorOf([&] { bench.link->state(); });
-    QVERIFY(downKind == LinkError::Kind::Lost);
+    QVERIFY(downKind == LinkError::Kind::Unreachable);
     QVERIFY2(contains(downMessage, "after 3 attempts"), downMessage.c_str());
     QVERIFY(std::chrono::steady_clock::now() - started >= 60ms);  // backoff 20 ms, then 40 ms
 
@@ -214,7 +223,7 @@ private slots:
     options.reconnectAttempts = 1;
     TcpRobotLink link(options);
     const auto [kind, message] = linkErrorOf([&] { link.connect(); });
-    QVERIFY(kind == LinkError::Kind::Lost);
+    QVERIFY(kind == LinkError::Kind::Unreachable);
     QVERIFY2(contains(message, "the robot sent a line longer than 1048576 bytes"), message.c_str());
   }
 
@@ -225,10 +234,138 @@ private slots:
     options.reconnectAttempts = 1;
     TcpRobotLink second(options);
     const auto [kind, message] = linkErrorOf([&] { second.connect(); });
-    QVERIFY(kind == LinkError::Kind::Lost);
-    QVERIFY2(contains(message, "busy: another client is connected"), message.c_str());
+    QVERIFY(kind == LinkError::Kind::Unreachable);
+    QVERIFY2(contains(message, "error busy"), message.c_str());
     QVERIFY(bench.link->connected());  // the first is still served
     QCOMPARE(bench.link->state().left[0], 0.40);
+  }
+
+  void unreachableKeepsTheBackoffAcrossCalls() {
+    std::uint16_t port = 0;
+    {
+      test::LinkBench gone;  // a port nothing listens on once this bench is gone
+      port = gone.port;
+    }
+    TcpRobotLinkOptions options = test::quickLinkOptions(port);
+    options.backoffInitial = 40ms;
+    options.backoffMax = 160ms;
+    TcpRobotLink link(options);
+    auto started = std::chrono::steady_clock::now();
+    const auto [kind, message] = linkErrorOf([&] { link.state(); });
+    const auto first = std::chrono::steady_clock::now() - started;
+    QVERIFY(kind == LinkError::Kind::Unreachable);
+    QVERIFY2(contains(message, "cannot connect to the robot at 127.0.0.1:" + std::to_string(port) + " after 3 attempts"),
+             message.c_str());
+    QVERIFY(first >= 120ms);  // 40 + 80
+    const LinkHealth health = link.health();
+    QCOMPARE(health.failedAttempts, 3);
+    QVERIFY(!health.connected);
+    QVERIFY(!health.lastError.empty());
+    QCOMPARE(health.address, "127.0.0.1:" + std::to_string(port));
+    QVERIFY(!health.lastContact);
+    // The next call goes on with the schedule (160, 160, 160 ms), not from the start: no hammering.
+    started = std::chrono::steady_clock::now();
+    QVERIFY(linkErrorOf([&] { link.state(); }).first == LinkError::Kind::Unreachable);
+    QVERIFY(std::chrono::steady_clock::now() - started >= 400ms);
+    QCOMPARE(link.health().failedAttempts, 6);
+  }
+
+  void healthTellsTheLastContact() {
+    test::LinkBench bench;
+    const auto before = std::chrono::system_clock::now();
+    bench.link->state();
+    const LinkHealth health = bench.link->health();
+    QVERIFY(health.connected);
+    QCOMPARE(health.failedAttempts, 0);
+    QVERIFY(health.lastError.empty());
+    QVERIFY(health.lastContact && *health.lastContact >= before);
+  }
+
+  void welcomeLimitsAndTheExecuteTimeoutFromMaxSwing() {
+    class QuickSwing : public test::FakeBackend {
+    public:
+      RobotInfo welcome() override {
+        RobotInfo info = test::FakeBackend::welcome();
+        info.limits.maxSwingSeconds = 0.1;
+        return info;
+      }
+    } backend;
+    BridgeServer server(backend);
+    server.start();
+    TcpRobotLinkOptions options = test::quickLinkOptions(server.port());
+    options.requestTimeout = 200ms;
+    options.executeTimeout = 30s;
+    TcpRobotLink link(options);
+    const RobotInfo info = link.info();
+    QCOMPARE(info.limits.maxSwingSeconds, 0.1);
+    QCOMPARE(info.limits.parameters.at("s").lo, 0.1);
+    QVERIFY(!info.estopped);
+    backend.hold();
+    const auto [kind, message] = linkErrorOf([&] { link.execute(test::swing(0, 0, 0, 0)); });
+    QVERIFY(kind == LinkError::Kind::Timeout);
+    QVERIFY2(contains(message, "within 300 ms"), message.c_str());  // 0.1 s + the request timeout, not 30 s
+    backend.release();
+  }
+
+  void anEstopFromElsewhereIsNoticedAndNothingMovesUntilResume() {
+    test::LinkBench bench;
+    bench.link->connect();
+    bench.backend.hold();
+    auto running = std::async(std::launch::async, [&] { return bench.link->execute(test::swing(0, 0, 0, 0)); });
+    QVERIFY(bench.backend.waitUntilExecuting());
+    sendEmergencyStop("127.0.0.1", bench.port, 2s);  // another connection, as `infosearch-cli estop` does
+    QVERIFY(running.wait_for(2s) == std::future_status::ready);
+    const SwingResult aborted = running.get();  // the running execute still gets its result from the bridge
+    QVERIFY(aborted.status == SwingResult::Status::Unknown);
+    QCOMPARE(aborted.reason, std::string("aborted"));
+    QTRY_VERIFY_WITH_TIMEOUT(bench.link->info().estopped, 2000);
+    const auto [kind, message] = linkErrorOf([&] { bench.link->execute(test::swing(0, 0, 0, 0)); });
+    QVERIFY2(kind == LinkError::Kind::EStopped, message.c_str());
+    QVERIFY2(contains(message, "e-stopped"), message.c_str());
+    QCOMPARE(bench.backend.executed().size(), std::size_t{1});
+    QCOMPARE(bench.link->state().left[0], 0.40);  // reading is still served
+    // Releasing needs the session: another connection is told busy; the session's own resume works.
+    const auto [busyKind, busy] = linkErrorOf([&] { releaseEmergencyStop("127.0.0.1", bench.port, 2s); });
+    QVERIFY(busyKind == LinkError::Kind::Refused);
+    QVERIFY2(contains(busy, "error busy"), busy.c_str());
+    bench.backend.release();
+    bench.link->resume();
+    QVERIFY(bench.link->execute(test::swing(0, 0, 0, 0)).status == SwingResult::Status::Done);
+  }
+
+  void emergencyStopGoesOutOnAConnectionOfItsOwnToo() {
+    test::LinkBench bench;
+    bench.link->connect();
+    bench.link->emergencyStop();
+    QTRY_VERIFY_WITH_TIMEOUT(bench.backend.estops() >= 1, 2000);
+    // The latch is set at the bridge: an execute is refused as e-stopped.
+    const auto [kind, message] = linkErrorOf([&] { bench.link->execute(test::swing(0, 0, 0, 0)); });
+    QVERIFY2(kind == LinkError::Kind::EStopped, message.c_str());
+    bench.link.reset();  // waits for the e-stop of its own connection to be answered
+    bench.server->stop();
+    std::set<int> connections;
+    for (const std::string& line : test::readLines(bench.log)) {
+      const auto entry = nlohmann::json::parse(line);
+      if (entry.contains("received") && entry["received"]["type"] == "estop") {
+        connections.insert(entry["connection"].get<int>());
+      }
+    }
+    QCOMPARE(connections.size(), std::size_t{2});
+  }
+
+  void estopClientStopsAndReleases() {
+    test::LinkBench bench;
+    sendEmergencyStop("127.0.0.1", bench.port, 2s);
+    QVERIFY(bench.link->info().estopped);
+    bench.link->disconnect();
+    releaseEmergencyStop("127.0.0.1", bench.port, 2s);
+    QVERIFY(!bench.link->connect().estopped);
+    const std::uint16_t port = bench.port;
+    bench.link.reset();
+    bench.server->stop();
+    const auto [kind, message] = linkErrorOf([&] { sendEmergencyStop("127.0.0.1", port, 1s); });
+    QVERIFY(kind == LinkError::Kind::Unreachable);
+    QVERIFY2(contains(message, "cannot connect to the robot at 127.0.0.1:" + std::to_string(port)), message.c_str());
   }
 
   void robotErrorRepliesAreRefusals() {
