@@ -93,6 +93,27 @@ private:
   int m_trainingCalls;
 };
 
+// The analytic striker that throws EnvironmentUnavailable from its `unavailableAt`-th execution on (1-based, test
+// trials included), until `available` is set: a robot that cannot be reached.
+class UnreachableStriker final : public Environment {
+public:
+  explicit UnreachableStriker(int unavailableAt) : m_unavailableAt(unavailableAt) {}
+  std::string name() const override { return m_inner.name(); }
+  const ParameterSpace& space() const override { return m_inner.space(); }
+  Outcome execute(std::span<const double> parameters, std::optional<Target> target) override {
+    if (!available && ++m_calls >= m_unavailableAt) {
+      throw EnvironmentUnavailable("unreachable", "cannot connect to the robot at 127.0.0.1:5555 after 5 attempts");
+    }
+    return m_inner.execute(parameters, target);
+  }
+  bool available = false;
+
+private:
+  test::AnalyticStriker m_inner;
+  int m_unavailableAt;
+  int m_calls = 0;
+};
+
 SessionConfig scheduledConfig(const Environment& environment) {
   SessionConfig config = makeConfig(environment, 0);
   config.evalSchedule = EvalSchedule::parse("1:4,3:10,5");  // 1, 2, 3, 4, 7, 10, 15, 20
@@ -280,6 +301,55 @@ private slots:
     QVERIFY(result.end == TrainingResult::End::Aborted);
     QCOMPARE(result.steps, std::size_t{5});
     QCOMPARE(Session::open(dir).loggedEvaluations().size(), std::size_t{0});
+  }
+
+  // EnvironmentUnavailable: the run ends Unavailable with the code and message, nothing logged for that attempt; a
+  // resume goes on as if it had never happened (the same log as an uninterrupted run).
+  void anUnavailableEnvironmentEndsTheRunWithNothingLogged() {
+    QTemporaryDir tmp;
+    const fs::path base = fs::path(tmp.path().toStdString());
+    UnreachableStriker environment(4);
+    Session session = Session::create(base / "down", makeConfig(environment, 0));
+    Learner learner(session.config().space, session.config().learner);
+    const TrainingResult result = TrainingLoop(session, learner, environment).run();
+    QVERIFY(result.end == TrainingResult::End::Unavailable);
+    QCOMPARE(result.steps, std::size_t{3});
+    QCOMPARE(result.unavailableCode, std::string("unreachable"));
+    QCOMPARE(result.describe(),
+             std::string("robot unavailable (unreachable): cannot connect to the robot at 127.0.0.1:5555 after 5 "
+                         "attempts"));
+    QCOMPARE(Session::open(base / "down").loggedTrials().size(), std::size_t{3});
+    environment.available = true;
+    TrainingLoop(session, learner, environment).run();  // the same learner goes on, as the GUI's would
+    test::AnalyticStriker plain;
+    Session whole = Session::create(base / "whole", makeConfig(plain, 0));
+    Learner wholeLearner(whole.config().space, whole.config().learner);
+    TrainingLoop(whole, wholeLearner, plain).run();
+    QCOMPARE(indices(Session::open(base / "down").loggedTrials()), indices(Session::open(base / "whole").loggedTrials()));
+  }
+
+  // Unavailable during an evaluation: the evaluation is not logged, and resuming makes it up.
+  void unavailableDuringAnEvaluationLogsNoEvaluation() {
+    QTemporaryDir tmp;
+    const fs::path dir = fs::path(tmp.path().toStdString()) / "s";
+    UnreachableStriker environment(5 + 3);  // 5 training trials, then the 3rd test trial of the first evaluation
+    TrainingOptions sequential;
+    sequential.threads = 1;
+    {
+      Session session = Session::create(dir, makeConfig(environment));
+      Learner learner(session.config().space, session.config().learner);
+      const TrainingResult result = TrainingLoop(session, learner, environment).run(sequential);
+      QVERIFY(result.end == TrainingResult::End::Unavailable);
+      QCOMPARE(result.steps, std::size_t{5});
+      QCOMPARE(Session::open(dir).loggedEvaluations().size(), std::size_t{0});
+    }
+    environment.available = true;
+    Session reopened = Session::open(dir);
+    auto replayed = reopened.replay();
+    TrainingLoop(reopened, *replayed, environment).run(sequential);
+    const auto evaluations = Session::open(dir).loggedEvaluations();
+    QVERIFY(!evaluations.empty());
+    QCOMPARE(evaluations.front().trial, std::size_t{5});
   }
 
   void scheduleAndRowsAreFollowed() {
