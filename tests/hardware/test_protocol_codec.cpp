@@ -14,10 +14,15 @@ using namespace infosearch::hardware::protocol;
 namespace {
 
 std::vector<Message> everyMessage() {
-  RobotInfo info{kProtocolVersion,
-                 "robot \"Å\"",
-                 {"state", "execute", "frame", "reset", "estop"},
-                 {"l_x", "l_y", "r_x", "r_y", "w", "s"}};
+  RobotInfo info;
+  info.robot = "robot \"Å\"";
+  info.capabilities = {"state", "execute", "frame", "reset", "estop"};
+  info.parameters = {"l_x", "l_y", "r_x", "r_y", "w", "s"};
+  for (const std::string& name : info.parameters) info.limits.parameters[name] = {-0.5, 0.75};
+  info.limits.maxSwingSeconds = 10.0;
+  info.limits.left = {{-0.3, 1.0}, {-0.4, 1.2}, {0.0, 2.0}};
+  info.limits.right = {{-0.3, 1.0}, {-1.0, 0.6}, {0.0, 2.0}};
+  info.estopped = true;
   RobotState state{{0.45, 0.2, 0.91}, {0.4, -0.25, 0.905}, {0.1, -1.5707963267948966, 3.0e-7}};
   std::string bytes;
   for (int i = 0; i < 256; ++i) bytes += static_cast<char>(i);  // every byte value, base64 must carry them all
@@ -27,7 +32,10 @@ std::vector<Message> everyMessage() {
           FrameRequest{4},
           Reset{5},
           EStop{6},
-          Ping{18446744073709551615ull},
+          Ping{kMaxMessageId},
+          Resume{9},
+          Resumed{9},
+          Notice{std::nullopt, "estopped", "e-stop received on connection 3 (127.0.0.1:40212)"},
           Welcome{1, info},
           State{2, state},
           Result{3, SwingResult::done({{"puck", {1.25, -0.3}}, {"nested", {{"a", {1, 2, {{"b", nullptr}}}}}}})},
@@ -80,8 +88,8 @@ private slots:
 
   void linesAsDocumented() {
     // The examples of docs/robot-protocol.md, byte for byte (keys in alphabetical order, as nlohmann writes them).
-    QCOMPARE(encode(Hello{1, 1, "infosearch"}),
-             std::string(R"({"client":"infosearch","id":1,"type":"hello","version":1})"
+    QCOMPARE(encode(Hello{1, kProtocolVersion, "infosearch"}),
+             std::string(R"({"client":"infosearch","id":1,"type":"hello","version":2})"
                          "\n"));
     QCOMPARE(encode(Result{4, SwingResult::failure("no_ik")}),
              std::string(R"({"id":4,"reason":"no_ik","status":"failure","type":"result"})"
@@ -102,21 +110,22 @@ private slots:
     QCOMPARE(errorOf("[1, 2]"), std::string("expected a JSON object, got [1,2]"));
     QCOMPARE(errorOf(R"({"id": 1})"),
              std::string("message: field \"type\": expected one of hello, get_state, execute, get_frame, reset, estop, "
-                         "ping, welcome, state, result, frame, reset_done, estopped, pong, error, got nothing (the "
-                         "field is missing)"));
+                         "ping, resume, welcome, state, result, frame, reset_done, estopped, pong, resumed, notice, "
+                         "error, got nothing (the field is missing)"));
     QCOMPARE(errorOf(R"({"type": 7, "id": 1})"), std::string("message: field \"type\": expected a string, got 7"));
     QCOMPARE(errorOf(R"({"type": "jump", "id": 1})"),
              std::string("unknown message type \"jump\" (known: hello, get_state, execute, get_frame, reset, estop, "
-                         "ping, welcome, state, result, frame, reset_done, estopped, pong, error)"));
+                         "ping, resume, welcome, state, result, frame, reset_done, estopped, pong, resumed, notice, "
+                         "error)"));
     QCOMPARE(errorOf(R"({"type": "ping"})"),
-             std::string("ping: field \"id\": expected a non-negative integer, got nothing (the field is missing)"));
+             std::string("ping: field \"id\": expected an integer in [0, 9007199254740991], got nothing (the field is missing)"));
     QCOMPARE(errorOf(R"({"type": "ping", "id": -1})"),
-             std::string("ping: field \"id\": expected a non-negative integer, got -1"));
+             std::string("ping: field \"id\": expected an integer in [0, 9007199254740991], got -1"));
     QCOMPARE(errorOf(R"({"type": "ping", "id": 1.5})"),
-             std::string("ping: field \"id\": expected a non-negative integer, got 1.5"));
-    QCOMPARE(errorOf(R"({"type": "hello", "id": 1, "version": 2})"),
-             std::string("hello: field \"version\": expected 1 (this side speaks protocol version 1), got 2"));
-    QCOMPARE(codeOf(R"({"type": "hello", "id": 1, "version": 2})"), std::string("version"));
+             std::string("ping: field \"id\": expected an integer in [0, 9007199254740991], got 1.5"));
+    QCOMPARE(errorOf(R"({"type": "hello", "id": 1, "version": 1})"),
+             std::string("hello: field \"version\": expected 2 (this side speaks protocol version 2), got 1"));
+    QCOMPARE(codeOf(R"({"type": "hello", "id": 1, "version": 1})"), std::string("version"));
     QCOMPARE(errorOf(R"({"type": "hello", "id": 1, "version": "1"})"),
              std::string("hello: field \"version\": expected an integer, got \"1\""));
     QCOMPARE(errorOf(R"({"type": "execute", "id": 3, "parameters": {"l_x": "0.1"}})"),
@@ -158,9 +167,15 @@ private slots:
     QCOMPARE(errorOf("{\"type\": \"ping\", \"id\": NaN}").substr(0, 10), std::string("not JSON: "));
     QCOMPARE(errorOf("{\"type\": \"execute\", \"id\": 1, \"parameters\": {\"s\": 1e400}}").substr(0, 10),
              std::string("not JSON: "));
-    // 1e308 is JSON and finite; a number too large for uint64 as an id becomes a double and is refused.
+    // 1e308 is JSON and finite; a number too large for uint64 as an id becomes a double and is refused, and so is
+    // every id beyond 2^53 - 1, a fraction or an exponent (docs/robot-protocol.md "Ids").
     QCOMPARE(errorOf(R"({"type": "ping", "id": 18446744073709551616})"),
-             std::string("ping: field \"id\": expected a non-negative integer, got 1.8446744073709552e+19"));
+             std::string("ping: field \"id\": expected an integer in [0, 9007199254740991], got 1.8446744073709552e+19"));
+    for (const char* id : {"9007199254740992", "1e3", "7.0", "-1"}) {
+      QVERIFY2(errorOf(std::string(R"({"type": "ping", "id": )") + id + "}").starts_with("ping: field \"id\""), id);
+    }
+    QCOMPARE(errorOf(R"({"type":"ping","id":1,"type":"estop"})"),
+             std::string("not a protocol line: the key \"type\" appears twice in one object"));
     const std::string deep =
         "{\"type\": \"result\", \"id\": 1, \"status\": \"done\", \"debug\": {\"a\":" + std::string(40, '[') +
         std::string(40, ']') + "}}";
