@@ -240,6 +240,7 @@ void LearningWorker::start() {
     return;
   }
   m_running = true;
+  m_unknownsInARow = 0;
   m_stop.reset();
   m_environment->clearAbort();
   setState(State::Running, "training");
@@ -347,6 +348,23 @@ void LearningWorker::afterTrial(const core::TrainingResult& result) {
       emit framesReady(frames);
     }
     publishPending();
+  }
+  // The loop runs one trial per call here, so its own limit on unknowns in a row never fires: the worker keeps
+  // the count, so that a robot that answers nothing (every execute timing out, say) does not log a row per trial
+  // forever (docs/robot.md "Link loss").
+  if (result.end == core::TrainingResult::End::StepLimit && result.steps > 0) {
+    const core::Outcome& last = m_learner->trials().back().outcome;
+    m_unknownsInARow = last.isUnknown() ? m_unknownsInARow + 1 : 0;
+    if (m_unknownsInARow >= core::TrainingOptions{}.maxConsecutiveUnknowns) {
+      m_running = false;
+      publishIfNew();
+      setState(State::Idle, QString("stopped: no outcome in %1 trials in a row (%2); every trial is logged, start "
+                                    "again to repeat the last one")
+                                .arg(m_unknownsInARow)
+                                .arg(QString::fromStdString(last.reason)));
+      m_unknownsInARow = 0;
+      return;
+    }
   }
   switch (result.end) {
     case core::TrainingResult::End::StopRule:

@@ -182,6 +182,7 @@ private:
   std::optional<core::Target> m_cameraTarget;             // shown on the robot camera's frames during a test
   core::StopToken m_stop;
   bool m_running = false;
+  std::size_t m_unknownsInARow = 0;  // trials in a row without an outcome, since start()
   Speed m_speed = Speed::Fast;
   State m_state = State::NoSession;
 

@@ -143,6 +143,35 @@ private slots:
     QCOMPARE(rows(directory), finishedRows);
   }
 
+  // A bridge that answers, but never an execute in time (every reply 300 ms late, the execute timeout 100 ms): every
+  // trial is unknown link_lost, and the worker stops after five in a row instead of logging one per trial forever.
+  void unknownsInARowStopTheWorker() {
+    test::RobotBridge bridge(m_dir.filePath("slow.jsonl"), {"--delay-ms", "300"});
+    QVERIFY(bridge.port() > 0);
+    const QString directory = m_dir.filePath("slow-session");
+    MainWindow window;
+    window.show();
+    QSignalSpy shown(&window, &MainWindow::sessionShown);
+    app::NewSessionDialog dialog;
+    dialog.environmentCombo()->setCurrentIndex(dialog.environmentCombo()->findData("robot"));
+    dialog.portInput()->setValue(bridge.port());
+    dialog.calibrationEdit()->setText(m_calibration);
+    dialog.directoryEdit()->setText(directory);
+    QString error;
+    auto config = dialog.validated(&error);
+    QVERIFY2(config, qPrintable(error));
+    config->learner.stopping.maxTrials = 50;
+    config->environmentOptions["link"] = {{"execute_timeout_ms", 100}, {"request_timeout_ms", 5000}};
+    window.createSession(directory, *config);
+    QVERIFY(shown.wait(kTimeout));
+    window.startTraining();
+    QTRY_VERIFY_WITH_TIMEOUT(window.workerState() == LearningWorker::State::Idle && rows(directory) > 0, kTimeout);
+    QCOMPARE(rows(directory), 5);
+    QCOMPARE(unknownRowsFrom(directory, 0), 5);
+    QTest::qWait(1000);
+    QCOMPARE(rows(directory), 5);
+  }
+
 private:
   QTemporaryDir m_dir;
   QString m_calibration;
