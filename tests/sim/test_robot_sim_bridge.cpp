@@ -121,13 +121,15 @@ private slots:
     link.reset();
     seen = puckSeenAt(*scene, link.capture(), 0.45, -0.35);
     QVERIFY2(seen.isEmpty(), qPrintable(seen));
-    // A swing without all six parameters is refused with an error reply naming the one missing.
+    // A swing without all six parameters is refused by the bridge (bad_request) naming the one missing, before the
+    // scene sees it (docs/robot-protocol.md "Errors").
     try {
       link.execute({{"l_x", 0.0}});
       QFAIL("an incomplete swing was executed");
     } catch (const infosearch::hardware::LinkError& e) {
       QVERIFY(e.kind() == infosearch::hardware::LinkError::Kind::Refused);
-      QVERIFY2(QString(e.what()).contains("'l_y' missing"), e.what());
+      QVERIFY2(QString(e.what()).contains("error bad_request") && QString(e.what()).contains("\"parameters.l_y\""),
+               e.what());
     }
     link.disconnect();
     server.stop();
@@ -197,7 +199,16 @@ private slots:
     } catch (const infosearch::hardware::LinkError& e) {
       QVERIFY2(e.kind() == infosearch::hardware::LinkError::Kind::Lost, e.what());
     }
-    // The link reconnects; the next execute is served (the puck lies where the dropped swing left it).
+    // A session lost during an execute stops the robot and sets the e-stop latch (docs/robot-protocol.md "E-stop"):
+    // the link reconnects, the welcome says so, and the next execute is refused until resume.
+    QVERIFY(link.connect().estopped);
+    try {
+      link.execute(kPass);
+      QFAIL("an execute was served with the e-stop latch set");
+    } catch (const infosearch::hardware::LinkError& e) {
+      QVERIFY2(e.kind() == infosearch::hardware::LinkError::Kind::EStopped, e.what());
+    }
+    link.resume();
     QVERIFY(link.execute(kPass).status == SwingResult::Status::Done);
     link.disconnect();
     bridge.terminate();
