@@ -9,6 +9,7 @@ set(INFOSEARCH_THREADED_TESTS core_test_evaluation core_test_training_loop app_t
   sim_test_robot_sim_bridge)
 add_custom_target(infosearch_threaded_tests)
 add_subdirectory(smoke)
+add_subdirectory(bridge_template)
 foreach(area core sim app widgets hardware slurm fuzz crash)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
