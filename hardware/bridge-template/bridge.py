@@ -769,7 +769,13 @@ class Bridge:
             self.close(conn, "connection error: %s" % e)
             return
         if not data:
-            self.close(conn, conn.closing or "the client closed the connection")
+            with self.lock:
+                unsent = bool(conn.out)
+            if conn.closing is None and unsent:
+                # The client shut its side (e.g. `printf ... | nc -N`): what it was already answered still goes out.
+                self.close_after_output(conn, "the client closed the connection")
+            else:
+                self.close(conn, conn.closing or "the client closed the connection")
             return
         if conn.closing is not None:
             return  # being closed: what it sends now is not read

@@ -306,6 +306,26 @@ class TestSessions(BridgeTestCase):
         self.assertEqual(client.call("resume")["type"], "resumed")
         self.assertEqual(client.call("execute", parameters=SWING)["status"], "done")
 
+    def test_an_estop_with_a_bad_or_reused_id_still_stops(self):
+        # The template's reading of two rules at odds (README.md "What the template guarantees"): a bad id is
+        # refused, but an object whose type is estop always sets the latch — stopping is never wrong.
+        client = self.connect()
+        client.send_raw(b"{\"type\":\"estop\",\"id\":7.0}\n")
+        self.assertError(client.read(), "bad_request", None)
+        welcome = client.call("hello", version=2)
+        self.assertIs(welcome["estopped"], True)
+        self.assertEqual(client.call("resume")["type"], "resumed")
+        self.assertError(client.call("estop", id=1), "duplicate_id", 1)  # hello had id 1
+        self.assertError(client.call("execute", parameters=SWING), "estopped")
+
+    def test_replies_go_out_after_the_client_shuts_its_side(self):
+        client = self.connect()
+        client.send_raw(b"{\"type\":\"estop\",\"id\":1}\n{\"type\":\"ping\",\"id\":2}\n")
+        client.sock.shutdown(socket.SHUT_WR)  # printf ... | nc -N HOST PORT
+        self.assertEqual(client.reply(1)["type"], "estopped")
+        self.assertEqual(client.reply(2)["type"], "pong")
+        self.assertTrue(client.closed_by_bridge())
+
     def test_busy_and_the_notice(self):
         holder, _ = self.session()
         other = self.connect()
