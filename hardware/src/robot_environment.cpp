@@ -151,9 +151,9 @@ void RobotEnvironment::unavailable(const LinkError& error) const {
     const auto colon = health.address.rfind(':');
     const std::string host = colon == std::string::npos ? health.address : health.address.substr(0, colon);
     const std::string port = colon == std::string::npos ? std::string("?") : health.address.substr(colon + 1);
-    throw core::EnvironmentUnavailable("estopped", std::string(error.what()) + "; the robot at " + health.address +
-                                                       " is e-stopped; release it with infosearch-cli estop --release "
-                                                       "--host " + host + " --port " + port);
+    throw core::EnvironmentUnavailable("estopped", "the robot at " + health.address + " is e-stopped (" +
+                                                       error.what() + "); release it with infosearch-cli estop "
+                                                       "--release --host " + host + " --port " + port);
   }
   throw core::EnvironmentUnavailable("unreachable", error.what());
 }

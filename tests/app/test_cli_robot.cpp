@@ -72,6 +72,21 @@ bool editEnvironmentOptions(const QString& session, Edit edit) {
   return true;
 }
 
+// Waits until the bridge's audit log shows `count` executes received while `train` runs.
+bool waitForExecutes(QProcess& train, const QString& log, int count) {
+  QElapsedTimer waited;
+  waited.start();
+  while (waited.elapsed() < 120000 && train.state() == QProcess::Running) {
+    int executes = 0;
+    for (const auto& line : jsonLines(log)) {
+      executes += line.contains("received") && line["received"].value("type", "") == "execute";
+    }
+    if (executes >= count) return true;
+    train.waitForFinished(20);
+  }
+  return false;
+}
+
 int sessionPort(const QString& session) {
   return nlohmann::json::parse(infosearch::test::readAll(session + "/config.json").toStdString())
       ["environment_options"]["port"];
@@ -152,17 +167,31 @@ private slots:
       // The link dropped during the 3rd swing, garbage before the 6th reply.
       Bridge bridge(m_dir.filePath("faults1.jsonl"), {"--drop-at", "3", "--garbage-at", "6"});
       const Run train = cli(trainArgs(session, bridge.port(), m_calibration, "random", 6));
-      QVERIFY2(train.status == 0, qPrintable(train.err + train.out));
+      // The bridge stopped the robot and latched when the link dropped mid-swing: the run ends, exit 3, with the
+      // command that releases it (docs/robot-protocol.md "E-stop").
+      const QString release = QString("infosearch-cli estop --release --host 127.0.0.1 --port %1").arg(bridge.port());
+      QCOMPARE(train.status, 3);
+      QVERIFY2(train.err.contains("e-stopped") && train.err.contains(release), qPrintable(train.err));
+      const Run released = cli({"estop", "--release", "--host", "127.0.0.1", "--port", QString::number(bridge.port())});
+      QVERIFY2(released.status == 0, qPrintable(released.err));
+      QCOMPARE(released.out, QString("e-stop released 127.0.0.1:%1\n").arg(bridge.port()));
+      const Run resume = cli({"resume", session, "--quiet"});
+      QVERIFY2(resume.status == 0, qPrintable(resume.err + resume.out));
     }
     auto trials = jsonLines(session + "/trials.jsonl");
     QCOMPARE(counted(trials), std::size_t{6});
     QVERIFY2(trials.size() > 6, "the dropped swing was not logged as unknown");
     QVERIFY(noCountedRepeats(trials));
-    // The bridge is gone (the session's port is closed): the run ends with a clear message after its unknown
-    // trials, the log intact.
+    // The bridge is gone (the session's port is closed): after the reconnect backoff (0.1 + 0.2 + 0.4 + 0.8 s) the
+    // run ends, exit 3, with a clear message and no row added.
+    QElapsedTimer took;
+    took.start();
     const Run lost = cli({"resume", session, "--trials", "8"});
-    QCOMPARE(lost.status, 1);
-    QVERIFY2(lost.err.contains("no outcome in 5 trials in a row (link_lost)"), qPrintable(lost.err));
+    QCOMPARE(lost.status, 3);
+    QVERIFY2(lost.err.contains(QString("cannot connect to the robot at 127.0.0.1:%1 after 5 attempts")
+                                   .arg(sessionPort(session))),
+             qPrintable(lost.err));
+    QVERIFY2(took.elapsed() >= 1500, qPrintable(QString::number(took.elapsed())));
     const auto afterLoss = jsonLines(session + "/trials.jsonl");
     QCOMPARE(counted(afterLoss), std::size_t{6});
     for (int i = 0; i < trials.size(); ++i) QCOMPARE(afterLoss[i], trials[i]);
@@ -264,9 +293,12 @@ private slots:
       Bridge late(lateLog, {"--delay-ms", "800"}, port);
       QCOMPARE(late.port(), port);
       const Run run = cli({"resume", session, "--trials", "4"});
-      // Five timeouts in a row end the run (unless the random picks reach the budget through the safety guard's
-      // refusals first, which need no reply).
-      if (run.status == 1) {
+      // A timed-out execute closes the connection; if the swing still ran, the bridge stops the robot and latches
+      // and the run ends, exit 3; otherwise five timeouts in a row end it, exit 1 (unless the random picks reach the budget through the safety guard's refusals first, which need
+      // no reply).
+      if (run.status == 3) {
+        QVERIFY2(run.err.contains("e-stopped"), qPrintable(run.err));
+      } else if (run.status == 1) {  // each result was ready before the connection closed: no stop, five unknowns
         QVERIFY2(run.err.contains("no outcome in 5 trials in a row (link_lost)"), qPrintable(run.err));
       } else {
         QVERIFY2(run.status == 0, qPrintable(run.err));
@@ -317,6 +349,81 @@ private slots:
     for (int i = 0; i < afterLate.size(); ++i) QCOMPARE(resumed[i], afterLate[i]);
     QCOMPARE(resumed[afterLate.size()]["trial"].get<int>(), afterLate.last()["trial"].get<int>() + 1);
     QVERIFY(noCountedRepeats(resumed));
+  }
+
+  // The bridge killed mid-session (docs/robot.md "Link loss"): at most one unknown row (the swing in flight), then
+  // after the reconnect backoff the run ends, exit 3; the bridge restarted on the same port, resume goes on.
+  void aKilledBridgeCostsAtMostOneRowAndExit3() {
+    const QString session = m_dir.filePath("killed");
+    const QString log = m_dir.filePath("killed1.jsonl");
+    auto bridge = std::make_unique<Bridge>(log, QStringList{"--real-time"});
+    QVERIFY(bridge->port() > 0);
+    const int port = bridge->port();
+    QProcess train;
+    train.setProgram(INFOSEARCH_CLI);
+    train.setArguments(trainArgs(session, port, m_calibration, "random", 30));
+    train.start();
+    QVERIFY(train.waitForStarted(30000));
+    QVERIFY2(waitForExecutes(train, log, 2), qPrintable(train.readAllStandardError()));
+    const int rowsBefore = static_cast<int>(jsonLines(session + "/trials.jsonl").size());
+    bridge.reset();  // SIGKILL
+    QVERIFY(train.waitForFinished(60000));
+    const QString err = QString::fromUtf8(train.readAllStandardError());
+    QCOMPARE(train.exitCode(), 3);
+    QVERIFY2(err.contains(QString("cannot connect to the robot at 127.0.0.1:%1 after 5 attempts").arg(port)),
+             qPrintable(err));
+    const auto trials = jsonLines(session + "/trials.jsonl");
+    int lost = 0;
+    for (int i = rowsBefore; i < trials.size(); ++i) lost += trials[i]["status"] == "unknown";
+    QVERIFY2(lost <= 1 && trials.size() - rowsBefore <= 1, qPrintable(QString("%1 rows after the kill").arg(trials.size() - rowsBefore)));
+    Bridge restarted(m_dir.filePath("killed2.jsonl"), {}, port);
+    QCOMPARE(restarted.port(), port);
+    const Run resume = cli({"resume", session, "--trials", QString::number(counted(trials) + 2), "--quiet"});
+    QVERIFY2(resume.status == 0, qPrintable(resume.err));
+    QCOMPARE(counted(jsonLines(session + "/trials.jsonl")), counted(trials) + 2);
+  }
+
+  // `infosearch-cli estop` from another process stops a swing that this session started (robot-sim --real-time):
+  // the trial is logged unknown aborted, the bridge's audit log shows the estop on a connection of its own, and the
+  // run ends with exit 3 until the e-stop is released.
+  void estopFromAnotherProcessStopsTheSwing() {
+    const QString session = m_dir.filePath("stopped");
+    const QString log = m_dir.filePath("stopped1.jsonl");
+    Bridge bridge(log, {"--real-time"});
+    QVERIFY(bridge.port() > 0);
+    QProcess train;
+    train.setProgram(INFOSEARCH_CLI);
+    train.setArguments(trainArgs(session, bridge.port(), m_calibration, "random", 30));
+    train.start();
+    QVERIFY(train.waitForStarted(30000));
+    QVERIFY2(waitForExecutes(train, log, 1), qPrintable(train.readAllStandardError()));
+    const Run estop = cli({"estop", "--host", "127.0.0.1", "--port", QString::number(bridge.port())});
+    QVERIFY2(estop.status == 0, qPrintable(estop.err));
+    QCOMPARE(estop.out, QString("e-stopped 127.0.0.1:%1\n").arg(bridge.port()));
+    QVERIFY(train.waitForFinished(60000));
+    QCOMPARE(train.exitCode(), 3);
+    const auto trials = jsonLines(session + "/trials.jsonl");
+    QVERIFY(!trials.isEmpty());
+    // The swing in flight ends aborted; had the estop come between swings, the next one is refused unsent.
+    int doneAfterStop = 0;
+    const auto audit = jsonLines(log);
+    const int stopLine = firstReceived(audit, "estop");
+    QVERIFY(stopLine >= 0);
+    int sessionConnection = -1;
+    for (int i = 0; i < stopLine; ++i) {
+      if (audit[i].contains("received") && audit[i]["received"]["type"] == "hello") {
+        sessionConnection = audit[i]["connection"].get<int>();
+      }
+    }
+    QVERIFY(audit[stopLine]["connection"].get<int>() != sessionConnection);
+    for (int i = stopLine; i < audit.size(); ++i) {
+      if (audit[i].contains("sent") && audit[i]["sent"].value("type", "") == "result") {
+        doneAfterStop += audit[i]["sent"].value("status", "") == "done";
+      }
+    }
+    QCOMPARE(doneAfterStop, 0);
+    const auto& last = trials.last();
+    if (last["status"] == "unknown") QCOMPARE(last["reason"].get<std::string>(), std::string("aborted"));
   }
 
   // No link at all: the operator is shown each trial's parameters and types its outcome (docs/robot-vision.md
