@@ -68,6 +68,13 @@ public:
   }
   void reset() { call(protocol::Reset{}, "reset_done", m_options.requestTimeout); }
   void resume() {
+    // Our own e-stops still on their way on their own connections first: one arriving after the resume would set
+    // the latch again.
+    {
+      std::unique_lock lock(m_mutex);
+      m_changed.wait_for(lock, m_options.connectTimeout + std::chrono::milliseconds(200),
+                         [this] { return m_sideStops == 0; });
+    }
     call(protocol::Resume{}, "resumed", m_options.requestTimeout);
     std::lock_guard lock(m_mutex);
     m_latched.reset();
