@@ -310,6 +310,7 @@ class Connection:
         self.used_ids = set()
         self.closed = False
         self.closing = None  # the reason, once the connection is closed after its pending output
+        self.ignoring = False  # being closed after its owed replies: only ping and estop are still served
         self.shut = False  # our side shut down; draining the peer until it closes or linger_deadline
         self.linger_deadline = None
         self.events = 0
@@ -323,7 +324,7 @@ class Job:
 
     def __init__(self, conn, kind, request_id=None, message=None, reply=None):
         self.conn = conn
-        self.kind = kind  # "reply", "get_state", "get_frame", "execute", "reset"
+        self.kind = kind  # "reply", "close", "get_state", "get_frame", "execute", "reset"
         self.id = request_id
         self.message = message
         self.reply = reply
@@ -448,6 +449,8 @@ class Bridge:
             return
         type_name = message.get("type")
         request_id = read_id(message)
+        if conn.ignoring and type_name not in ("ping", "estop"):
+            return  # the connection is being closed; only ping and estop are still served
         if type_name == "estop":
             # An object whose type is estop stops the robot, whatever else is wrong with it (its id): stopping
             # is always safe, and a watchdog's e-stop must never be lost to a bookkeeping error.
@@ -465,14 +468,17 @@ class Bridge:
             if request_id in conn.used_ids:
                 raise ProtocolError("duplicate_id", "%s: id %d was already used on this connection; not served"
                                     % (label, request_id), request_id)
-            conn.used_ids.add(request_id)
             if type_name in REPLIES:
                 raise ProtocolError("bad_request", '"%s" is a reply, not a request' % type_name, request_id)
             if type_name not in REQUESTS:
                 raise ProtocolError("bad_request", 'unknown message type "%s" (requests: %s)'
                                     % (_short(type_name), ", ".join(REQUESTS)), request_id)
             self.serve(conn, type_name, request_id, message)
+            conn.used_ids.add(request_id)
         except ProtocolError as e:
+            # An id is used once its line was read as a request; a line refused with bad_request uses none.
+            if request_id is not None and e.code != "bad_request":
+                conn.used_ids.add(request_id)
             self.answer(conn, type_name, self.error(e.code, e.message, e.id))
 
     def answer(self, conn, type_name, reply):
@@ -532,14 +538,22 @@ class Bridge:
         if "client" in message and not isinstance(message["client"], str):
             raise ProtocolError("bad_request", 'hello: field "client": expected a string, got %s'
                                 % describe(message["client"]), request_id)
+        if version != PROTOCOL_VERSION:
+            # Always refused and closed, also as a second hello on the session's connection (which then ends).
+            reply = self.error("version", 'hello: field "version": expected %d (this bridge speaks protocol version '
+                               "%d), got %d; closing" % (PROTOCOL_VERSION, PROTOCOL_VERSION, version), request_id)
+            if conn is self.session:
+                # After the replies it still owes, in order; then the worker closes it. Until then only ping and
+                # estop are served on it.
+                conn.ignoring = True
+                self.enqueue(Job(conn, "reply", reply=reply))
+                self.enqueue(Job(conn, "close", reply="hello of protocol version %d" % version))
+            else:
+                self.send(conn, reply)
+                self.close_after_output(conn, "hello of protocol version %d" % version)
+            return
         if conn is self.session:
             raise ProtocolError("bad_request", "hello was already received on this connection", request_id)
-        if version != PROTOCOL_VERSION:
-            self.send(conn, self.error("version", 'hello: field "version": expected %d (this bridge speaks protocol '
-                                       "version %d), got %d; closing" % (PROTOCOL_VERSION, PROTOCOL_VERSION,
-                                                                         version), request_id))
-            self.close_after_output(conn, "hello of protocol version %d" % version)
-            return
         with self.lock:
             if self.session is not None:
                 holder = self.session
@@ -623,7 +637,12 @@ class Bridge:
                         self.wake()
                         continue
                     job.stop_event = threading.Event()
-                self.current = job
+                if job.kind != "close":
+                    self.current = job
+            if job.kind == "close":  # what it was owed is queued: it goes once that is written
+                self.close_after_output(job.conn, job.reply)
+                self.wake()
+                continue
             try:
                 reply = self._call(job)
             except Exception as e:
@@ -718,7 +737,8 @@ class Bridge:
                 continue
             with self.lock:
                 has_output = bool(conn.out)
-            if not has_output and conn.closing is not None and not conn.shut:
+                closing = conn.closing
+            if not has_output and closing is not None and not conn.shut:
                 self._shut(conn)
             events = selectors.EVENT_READ | (selectors.EVENT_WRITE if has_output else 0)
             if events != conn.events:
@@ -829,9 +849,10 @@ class Bridge:
 
     def close_after_output(self, conn, why):
         """Close conn once its queued output is written (an error that ends the connection, then the close)."""
-        if conn.closed or conn.closing is not None:
-            return
-        conn.closing = why
+        with self.lock:
+            if conn.closed or conn.closing is not None:
+                return
+            conn.closing = why
         self._release(conn)
 
     def _shut(self, conn):

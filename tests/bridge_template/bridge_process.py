@@ -1,5 +1,9 @@
 """Shared by the bridge template's tests: the bridge as a subprocess on a free port, and a raw protocol client.
 
+INFOSEARCH_BRIDGE_TEMPLATE: the folder whose bridge.py is tested (default: hardware/bridge-template of this
+repository; a lab points it at its own copy). The hooks are the repository's toy robot (INFOSEARCH_BRIDGE_HOOKS to
+change that).
+
 Standard library only. Every process started here is killed by its test's cleanup; every file goes to the test's
 temporary directory (and no bytecode is written: python -B).
 """
@@ -15,6 +19,10 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 TEMPLATE = os.environ.get("INFOSEARCH_BRIDGE_TEMPLATE",
                           os.path.normpath(os.path.join(HERE, "..", "..", "hardware", "bridge-template")))
 BRIDGE = os.path.join(TEMPLATE, "bridge.py")
+# The toy robot the tests drive, always the repository's own (never a lab's real robot: these tests send it
+# thousands of requests), unless INFOSEARCH_BRIDGE_HOOKS names another hooks file.
+TOY_HOOKS = os.environ.get("INFOSEARCH_BRIDGE_HOOKS", os.path.normpath(
+    os.path.join(HERE, "..", "..", "hardware", "bridge-template", "robot_hooks.py")))
 TIMEOUT = 15.0  # seconds for any one reply (a loaded 2-core machine)
 
 # A swing the toy does (not a no_ik one): 0.3 / s seconds.
@@ -32,6 +40,8 @@ class BridgeProcess:
         args = [sys.executable, "-B", BRIDGE, "--host", "127.0.0.1", "--port", "0"]
         if self.log_path:
             args += ["--log", self.log_path]
+        if "--hooks" not in extra:
+            args += ["--hooks", TOY_HOOKS]
         args += list(extra)
         env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1")
         self.stderr = open(self.stderr_path, "wb")

@@ -213,6 +213,19 @@ class TestErrors(BridgeTestCase):
         # The bridge goes on serving.
         self.session()
 
+    def test_a_second_hello_of_another_version_ends_the_session(self):
+        client, _ = self.session()
+        execute = client.request("execute", parameters=SWING)
+        hello = client.request("hello", version=3)
+        client.request("get_state")  # not served any more: the connection is being closed
+        ping = client.request("ping")  # but ping and estop are, at once
+        self.assertEqual(client.reply(ping)["type"], "pong")
+        self.assertEqual(client.read()["id"], execute)  # what it was owed comes first
+        self.assertError(client.read(), "version", hello)
+        self.assertTrue(client.closed_by_bridge())
+        other, welcome = self.session()
+        self.assertIs(welcome["estopped"], False)  # nothing ran when it closed
+
     def test_no_hello(self):
         client = self.connect()
         for type_, fields in [("get_state", {}), ("get_frame", {}), ("reset", {}), ("resume", {}),
@@ -227,6 +240,13 @@ class TestErrors(BridgeTestCase):
         self.assertError(client.call("get_state", id=5), "duplicate_id", 5)
         self.assertError(client.call("ping", id=1), "duplicate_id", 1)
         self.assertError(client.call("execute", id=5, parameters=SWING), "duplicate_id", 5)
+        # A line refused with bad_request uses no id; any other answer does.
+        self.assertError(client.call("jump", id=7), "bad_request", 7)
+        self.assertEqual(client.call("get_state", id=7)["type"], "state")
+        self.assertError(client.call("execute", id=8, parameters={"l_x": 0}), "bad_request", 8)
+        self.assertEqual(client.call("ping", id=8)["type"], "pong")
+        self.assertError(client.call("execute", id=9, parameters=dict(SWING, w=9)), "out_of_limits", 9)
+        self.assertError(client.call("ping", id=9), "duplicate_id", 9)
         # Ids are per connection.
         other = self.connect()
         self.assertEqual(other.call("ping", id=5), {"type": "pong", "id": 5})

@@ -20,14 +20,14 @@ import unittest
 
 sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from bridge_process import TEMPLATE, BridgeProcess  # noqa: E402
+from bridge_process import TOY_HOOKS, BridgeProcess  # noqa: E402
 
 NAMES = ["l_x", "l_y", "r_x", "r_y", "w", "s"]
 CLI = os.environ.get("INFOSEARCH_CLI", "")
 
 
 def load_toy():
-    spec = importlib.util.spec_from_file_location("template_robot_hooks", os.path.join(TEMPLATE, "robot_hooks.py"))
+    spec = importlib.util.spec_from_file_location("template_robot_hooks", TOY_HOOKS)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
