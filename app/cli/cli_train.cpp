@@ -139,8 +139,17 @@ int trainOn(core::Session& session, core::Learner& learner, const VerbParser& ve
     return outcome.unavailableCode == "limits" ? kExitUsage : kExitUnavailable;
   }
   if (interrupts.interrupted()) {
-    QTextStream(stderr) << "infosearch-cli: interrupted; every finished trial is in the log — continue with "
-                        << resume << "\n";
+    // A robot's bridge now holds its e-stop latch: say how to release it, or `resume` would only meet it.
+    QString release;
+    if (environment->name() == "robot") {
+      const nlohmann::json& options = session.config().environmentOptions;
+      release = QString("the robot is e-stopped: release it with `infosearch-cli estop --release --host %1 --port %2` "
+                        "once it is safe; ")
+                    .arg(QString::fromStdString(options.value("host", std::string("127.0.0.1"))))
+                    .arg(options.value("port", 0));
+    }
+    QTextStream(stderr) << "infosearch-cli: interrupted; " << release
+                        << "every finished trial is in the log — continue with " << resume << "\n";
     return kExitRuntime;
   }
   if (outcome.end == core::TrainingResult::End::Aborted) {

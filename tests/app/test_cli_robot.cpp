@@ -236,8 +236,11 @@ private slots:
     const QString err = QString::fromUtf8(train.readAllStandardError());
     QCOMPARE(train.exitStatus(), QProcess::NormalExit);  // handled, not killed by the signal
     QCOMPARE(train.exitCode(), 1);
-    QVERIFY2(err.contains("infosearch-cli: interrupted; every finished trial is in the log — continue with "
-                          "`infosearch-cli resume " + session + "`"),
+    QVERIFY2(err.contains(QString("infosearch-cli: interrupted; the robot is e-stopped: release it with "
+                                  "`infosearch-cli estop --release --host 127.0.0.1 --port %1` once it is safe; "
+                                  "every finished trial is in the log — continue with `infosearch-cli resume %2`")
+                              .arg(slow->port())
+                              .arg(session)),
              qPrintable(err));
     // The e-stop reached the robot after the swing was sent.
     QVERIFY2(firstReceived(jsonLines(log), "estop", execute + 1) > execute, "no estop after the execute");
