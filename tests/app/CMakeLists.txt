@@ -56,6 +56,16 @@ target_compile_definitions(app_test_cli_robot PRIVATE INFOSEARCH_CLI="$<TARGET_F
   INFOSEARCH_ROBOT_SIM="$<TARGET_FILE:infosearch-robot-sim>")
 add_dependencies(app_test_cli_robot infosearch-cli infosearch-robot-sim)
 
+# Ctrl-C as an e-stop at seeded instants: the CLI's InterruptGuard (compiled in) around the training loop against an
+# in-process real-time simulated bridge, 100 times; then infosearch-cli against infosearch-robot-sim --real-time.
+infosearch_add_qtest(app_test_cli_interrupt_estop
+  SOURCES test_cli_interrupt_estop.cpp ${PROJECT_SOURCE_DIR}/app/cli/interrupt_guard.cpp
+  LIBS infosearch::session_environments infosearch_robot_sim nlohmann_json::nlohmann_json LABELS app TIMEOUT 600)
+target_include_directories(app_test_cli_interrupt_estop PRIVATE ${PROJECT_SOURCE_DIR}/app/cli)
+target_compile_definitions(app_test_cli_interrupt_estop PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>"
+  INFOSEARCH_ROBOT_SIM="$<TARGET_FILE:infosearch-robot-sim>")
+add_dependencies(app_test_cli_interrupt_estop infosearch-cli infosearch-robot-sim)
+
 # The robot's parts of the desktop application (new-session fields, link status, E-stop, the operator's dialog)
 # against infosearch-robot-sim, calibrated with infosearch-cli calibrate.
 target_compile_definitions(app_test_gui_robot PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>"

@@ -429,6 +429,46 @@ private slots:
     if (last["status"] == "unknown") QCOMPARE(last["reason"].get<std::string>(), std::string("aborted"));
   }
 
+  // A grid beyond the bridge's limits (docs/robot.md "The bridge's limits"; robot-sim allows w up to 0.6): exit 2
+  // before any trial, one line naming the parameter, the grid's bound and the bridge's; no row, no execute. `train`
+  // takes no space flags, so the session is made by `train` against an e-stopped bridge (exit 3, no trial) and its
+  // grid widened in config.json before `resume`, as a lab edits a session (docs/robot.md "Configuration").
+  void aGridBeyondTheBridgesLimitsIsRefusedBeforeAnyTrial() {
+    const QString session = m_dir.filePath("beyond-limits");
+    const QString log = m_dir.filePath("limits.jsonl");
+    Bridge bridge(log);
+    QVERIFY(bridge.port() > 0);
+    const QString port = QString::number(bridge.port());
+    const Run stop = cli({"estop", "--host", "127.0.0.1", "--port", port});
+    QVERIFY2(stop.status == 0, qPrintable(stop.err));
+    const Run made = cli(trainArgs(session, bridge.port(), m_calibration, "random", 5));
+    QVERIFY2(made.status == 3, qPrintable(made.err));
+    QVERIFY(jsonLines(session + "/trials.jsonl").isEmpty());
+    // The grid is recorded twice: the options the environment is built from and the learner's parameter_space.
+    {
+      auto config = nlohmann::json::parse(infosearch::test::readAll(session + "/config.json").toStdString());
+      config["environment_options"]["space"]["w"]["hi"] = 0.9;
+      for (auto& dimension : config["parameter_space"]["dimensions"]) {
+        if (dimension["name"] == "w") dimension["hi"] = 0.9;
+      }
+      QFile file(session + "/config.json");
+      QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Truncate));
+      file.write(QByteArray::fromStdString(config.dump(2) + "\n"));
+    }
+    const Run release = cli({"estop", "--release", "--host", "127.0.0.1", "--port", port});
+    QVERIFY2(release.status == 0, qPrintable(release.err));
+
+    const Run resume = cli({"resume", session, "--quiet"});
+    QVERIFY2(resume.status == 2, qPrintable(QString("exit %1: %2").arg(resume.status).arg(resume.err)));
+    QCOMPARE(resume.err.count('\n'), 1);
+    QVERIFY2(resume.err.startsWith(QString("infosearch-cli: parameter \"w\": the grid reaches 0.90 but the bridge at "
+                                           "127.0.0.1:%1 allows at most 0.60")
+                                       .arg(port)),
+             qPrintable(resume.err));
+    QVERIFY(jsonLines(session + "/trials.jsonl").isEmpty());
+    QCOMPARE(firstReceived(jsonLines(log), "execute"), -1);
+  }
+
   // No link at all: the operator is shown each trial's parameters and types its outcome (docs/robot-vision.md
   // "Operator environment"); "r" repeats the trial, end of input stops the run resumably.
   void operatorTypesTheOutcomes() {
