@@ -4,8 +4,8 @@ docs/robot-protocol.md (version 2), over real sockets, the bridge a subprocess o
 Checked: the welcome; every error code of the doc's table for the case it names; ping and estop before hello; the
 session rules (busy, no_hello, the connection limit, a later hello); the e-stop latch (refusals, resume, the notice,
 surviving a reconnect, set when the session is lost mid-swing); the heartbeat mid-swing; the audit log; SIGTERM /
-SIGINT; and the pipelined e-stop: 1200 executes each followed by an estop after 0 … 50 ms, none of which may end
-done.
+SIGINT; tests/hardware/protocol_client.py (a client written from the page) against it; and the pipelined e-stop:
+1200 executes each followed by an estop after 0 … 50 ms, none of which may end done.
 """
 import json
 import math
@@ -584,6 +584,22 @@ class TestAuditLogAndSignals(BridgeTestCase):
                              capture_output=True, timeout=60, cwd=self.tmp.name)
         self.assertEqual(run.returncode, 1)
         self.assertIn(b"cannot listen", run.stderr)
+
+
+class TestDocumentClient(BridgeTestCase):
+    """tests/hardware/protocol_client.py, a client written from the protocol page alone, against the template."""
+
+    def test_protocol_client(self):
+        import subprocess
+        client = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "hardware",
+                                               "protocol_client.py"))
+        if not os.path.exists(client):
+            self.skipTest("no tests/hardware/protocol_client.py")
+        run = subprocess.run([sys.executable, "-B", client, "127.0.0.1", str(self.bridge.port)], capture_output=True,
+                             timeout=120, cwd=self.tmp.name, stdin=subprocess.DEVNULL)
+        self.assertEqual(run.returncode, 0, run.stderr.decode("utf-8", "replace"))
+        seen = json.loads(run.stdout.decode("utf-8").strip().splitlines()[-1])
+        self.assertEqual(seen.get("robot"), "bridge-template-toy")
 
 
 if __name__ == "__main__":
