@@ -270,6 +270,9 @@ private:
       std::string shown = line.substr(0, 200);
       while (!shown.empty() && (shown.back() == '\n' || shown.back() == '\r')) shown.pop_back();
       m_log.write(c->number, {{"malformed", shown}, {"error", e.what()}});
+      // An estop whose line is refused (a bad id, say) still stops the robot: stopping is always safe, and a
+      // watchdog's e-stop must not be lost to a bookkeeping error (docs/robot-protocol.md "E-stop").
+      if (e.messageType() == "estop") latchOnRefusedEstop(c);
       // A hello of another version ends the connection (docs/robot-protocol.md "Versions").
       const bool version = e.code() == "version";
       answer(c, protocol::Error{e.id(), e.code(), e.what()},
@@ -284,6 +287,7 @@ private:
       return;
     }
     if (!c->usedIds.insert(id).second) {
+      if (std::holds_alternative<protocol::EStop>(message)) latchOnRefusedEstop(c);
       answer(c, protocol::Error{id, "duplicate_id",
                                 "id " + std::to_string(id) + " was already used on this connection; not served"});
       return;
@@ -320,6 +324,22 @@ private:
     submit(c, std::move(message), epoch());
   }
 
+  void latchOnRefusedEstop(const ConnectionPtr& c) {
+    try {
+      latch(c, "request (refused line)");
+    } catch (const std::exception&) {  // the error reply follows all the same
+    }
+    notifySession(c);
+  }
+
+  void notifySession(const ConnectionPtr& from) {
+    if (m_session && m_session != from) {
+      sendLine(m_session, protocol::Notice{std::nullopt, "estopped",
+                                           "e-stop received on connection " + std::to_string(from->number) + " (" +
+                                               from->peer + ")"});
+    }
+  }
+
   void estop(const ConnectionPtr& c, std::uint64_t id) {
     try {
       latch(c, "request");
@@ -328,11 +348,7 @@ private:
       return;
     }
     answer(c, protocol::EStopped{id});
-    if (m_session && m_session != c) {
-      sendLine(m_session, protocol::Notice{std::nullopt, "estopped",
-                                           "e-stop received on connection " + std::to_string(c->number) + " (" +
-                                               c->peer + ")"});
-    }
+    notifySession(c);
   }
 
   // --- the worker: the session's requests, in order -------------------------------------------------------

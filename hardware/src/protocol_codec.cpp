@@ -376,26 +376,43 @@ int readVersion(const Fields& fields) {
   return kProtocolVersion;
 }
 
+Message decodeTyped(const json& object, const std::string& type);
+
+// The id of a line refused for its type, when readable: a bridge answers that request with an error carrying it
+// (docs/robot-protocol.md "Errors").
+std::optional<std::uint64_t> idIfReadable(const json& object) {
+  try {
+    return readId(object, "message", true);
+  } catch (const ProtocolError&) {
+    return std::nullopt;
+  }
+}
+
 Message decodeObject(const json& object) {
   const auto typeIt = object.find("type");
   if (typeIt == object.end()) {
     throw ProtocolError("message: field \"type\": expected one of " + knownTypes() +
-                        ", got nothing (the field is missing)");
+                            ", got nothing (the field is missing)",
+                        "bad_request", idIfReadable(object));
   }
   if (!typeIt->is_string()) {
-    throw ProtocolError("message: field \"type\": expected a string, got " + core::describeJsonValue(*typeIt));
+    throw ProtocolError("message: field \"type\": expected a string, got " + core::describeJsonValue(*typeIt),
+                        "bad_request", idIfReadable(object));
   }
   const std::string& type = typeIt->get_ref<const std::string&>();
   if (std::find(kTypes.begin(), kTypes.end(), type) == kTypes.end()) {
-    // The id, when readable, lets a bridge answer the request with an error instead of dropping it.
-    std::optional<std::uint64_t> id;
-    try {
-      id = readId(object, "message", true);
-    } catch (const ProtocolError&) {
-    }
     throw ProtocolError("unknown message type \"" + shortened(type) + "\" (known: " + knownTypes() + ")", "bad_request",
-                        id);
+                        idIfReadable(object));
   }
+  try {
+    return decodeTyped(object, type);
+  } catch (ProtocolError& e) {
+    e.setMessageType(type);
+    throw;
+  }
+}
+
+Message decodeTyped(const json& object, const std::string& type) {
   const std::optional<std::uint64_t> id = type == "notice" ? std::nullopt : readId(object, type, type == "error");
   const Fields fields(object, type, id);
   const std::uint64_t rid = id.value_or(0);

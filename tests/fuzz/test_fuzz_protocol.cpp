@@ -156,16 +156,24 @@ public:
     if (!parsed || strict.bad) return nullError();
     const nlohmann::json doc = nlohmann::json::parse(line);
     if (!doc.is_object()) return nullError();
+    const auto idField = doc.find("id");
+    const bool idValid = idField != doc.end() && idField->is_number_integer() &&
+                         !(!idField->is_number_unsigned() && idField->get<std::int64_t>() < 0) &&
+                         !(idField->is_number_unsigned() && idField->get<std::uint64_t>() > (std::uint64_t{1} << 53) - 1);
+    // A line refused for its type carries its id when that is readable, else null (docs/robot-protocol.md "Errors").
+    const Expected typeError = idValid ? Expected{{"error:bad_request"}, idField->get<std::uint64_t>(), false, false}
+                                       : nullError();
     const auto type = doc.find("type");
-    if (type == doc.end() || !type->is_string()) return nullError();
+    if (type == doc.end() || !type->is_string()) return typeError;
     static const std::set<std::string> requests = {"hello", "get_state", "execute", "get_frame",
                                                    "reset", "estop",     "ping",    "resume"};
     const std::string t = type->get<std::string>();
-    if (!requests.contains(t)) return {{"error:bad_request"}, {}, false, false};  // unknown, or a reply type
-    const auto idField = doc.find("id");
-    if (idField == doc.end() || !idField->is_number_integer() ||
-        (!idField->is_number_unsigned() && idField->get<std::int64_t>() < 0) ||
-        (idField->is_number_unsigned() && idField->get<std::uint64_t>() > (std::uint64_t{1} << 53) - 1)) {
+    static const std::set<std::string> replies = {"welcome", "state",    "result", "frame",  "reset_done",
+                                                  "estopped", "pong",    "resumed", "notice", "error"};
+    if (!requests.contains(t) && !replies.contains(t)) return typeError;  // an unknown type
+    if (!requests.contains(t)) return {{"error:bad_request"}, {}, false, false};  // a reply type: its fields decide the id
+    if (!idValid) {
+      if (t == "estop") m_latched = true;  // an estop is acted on even when its id is refused
       return nullError();
     }
     const std::uint64_t id = idField->get<std::uint64_t>();
@@ -187,7 +195,10 @@ public:
         parameters[name] = value.get<double>();
       }
     }
-    if (!m_used.insert(id).second) return error("duplicate_id");
+    if (!m_used.insert(id).second) {
+      if (t == "estop") m_latched = true;
+      return error("duplicate_id");
+    }
     if (t == "ping") return {{"pong"}, id, false, true};
     if (t == "estop") {
       m_latched = true;

@@ -181,10 +181,24 @@ private slots:
     const Error e = client.readError();
     QCOMPARE(e.code, std::string("duplicate_id"));
     QCOMPARE(e.id.value_or(0), std::uint64_t{2});
-    client.send(EStop{1});  // the hello's id
-    QCOMPARE(client.readError().code, std::string("duplicate_id"));
     QCOMPARE(bench.backend.executed().size(), std::size_t{1});
     QCOMPARE(bench.backend.estops(), 0);
+    // An estop is acted on even when its id is refused (docs/robot-protocol.md "E-stop"): the answer is the error,
+    // but the robot stops and the latch is set.
+    client.send(EStop{1});  // the hello's id
+    QCOMPARE(client.readError().code, std::string("duplicate_id"));
+    QCOMPARE(bench.backend.estops(), 1);
+    client.send(Execute{3, test::swing(0, 0, 0, 0)});
+    QCOMPARE(client.readError().code, std::string("estopped"));
+    client.send(Resume{4});
+    QVERIFY((client.read() == Message{Resumed{4}}));
+    client.send(line(R"({"type":"estop","id":1e3})"));
+    const Error bad = client.readError();
+    QVERIFY(bad.code == "bad_request" && !bad.id);
+    QCOMPARE(bench.backend.estops(), 2);
+    client.send(Execute{5, test::swing(0, 0, 0, 0)});
+    QCOMPARE(client.readError().code, std::string("estopped"));
+    QCOMPARE(bench.backend.executed().size(), std::size_t{1});
     // Ids are per connection.
     RawClient other(bench.server->port());
     other.send(Ping{2});

@@ -19,10 +19,15 @@ public:
   const std::string& code() const { return m_code; }
   // The id of the request, when the line was JSON with a valid "id".
   std::optional<std::uint64_t> id() const { return m_id; }
+  // The message's "type" when the line was an object whose type could be read (a known one), else empty: a bridge
+  // acts on an "estop" even when the rest of its line is refused (docs/robot-protocol.md "E-stop").
+  const std::string& messageType() const { return m_type; }
+  void setMessageType(std::string type) { m_type = std::move(type); }
 
 private:
   std::string m_code;
   std::optional<std::uint64_t> m_id;
+  std::string m_type;
 };
 
 }  // namespace infosearch::hardware
