@@ -131,6 +131,16 @@ private slots:
       QVERIFY2(QString(e.what()).contains("error bad_request") && QString(e.what()).contains("\"parameters.l_y\""),
                e.what());
     }
+    // The simulated robot's own limits (docs/robot-sim.md "Bridge"): a wild wrist angle and a speed so slow that the
+    // swing would never end are refused before the scene sees them.
+    for (const auto& [wrist, speed] : {std::pair{100.0, 0.75}, std::pair{-0.4, 1e-9}}) {
+      try {
+        link.execute(swing(0.0, 0.0, 0.05, 0.05, wrist, speed));
+        QFAIL("a swing beyond the bridge's limits was executed");
+      } catch (const infosearch::hardware::LinkError& e) {
+        QVERIFY2(QString(e.what()).contains("error out_of_limits"), e.what());
+      }
+    }
     link.disconnect();
     server.stop();
 
@@ -142,7 +152,7 @@ private slots:
       if (entry.contains("received")) types.push_back(entry["received"]["type"].get<std::string>());
     }
     const std::vector<std::string> executes(std::count(types.begin(), types.end(), "execute"), "execute");
-    QCOMPARE(int(executes.size()), 4);
+    QCOMPARE(int(executes.size()), 6);  // the refused ones too
     QCOMPARE(QString::fromStdString(types.front()), QString("hello"));
   }
 
