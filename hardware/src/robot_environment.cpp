@@ -222,8 +222,10 @@ Outcome RobotEnvironment::execute(std::span<const double> parameters, std::optio
     if (e.kind() == LinkError::Kind::Aborted || abortRequested()) {
       return Outcome::unknown(core::unknown::kAborted, std::move(extras));
     }
-    // Nothing was sent for this call, the execute included (Unreachable), or nothing moves (EStopped): no trial.
-    if (e.kind() == LinkError::Kind::EStopped || e.kind() == LinkError::Kind::Unreachable) {
+    // Nothing was sent for this call and no swing was made (Unreachable before the execute was answered), or
+    // nothing moves (EStopped): no trial. After a swing the trial happened, and is logged unknown like any loss.
+    const bool swung = step == "frame_after";
+    if (e.kind() == LinkError::Kind::EStopped || (e.kind() == LinkError::Kind::Unreachable && !swung)) {
       unavailable(e);
     }
     if (e.kind() == LinkError::Kind::Refused) return Outcome::unknown("robot_error", std::move(extras));

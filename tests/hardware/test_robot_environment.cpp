@@ -83,6 +83,30 @@ std::pair<std::string, std::string> unavailableOf(F&& call) {
   return {"", "(none)"};
 }
 
+// A TcpRobotLink whose second camera frame (the one after the swing) cannot be fetched because the bridge is gone
+// and stays gone: the swing was sent and done, so the trial is logged (unknown), not dropped as unreachable.
+class UnreachableAfterSwing : public RobotLink {
+public:
+  explicit UnreachableAfterSwing(std::shared_ptr<RobotLink> inner) : m_inner(std::move(inner)) {}
+  RobotInfo info() override { return m_inner->info(); }
+  RobotState state() override { return m_inner->state(); }
+  SwingResult execute(const SwingParameters& parameters) override { return m_inner->execute(parameters); }
+  EncodedFrame capture() override {
+    if (++m_captures == 2) throw LinkError(LinkError::Kind::Unreachable, "cannot connect to the robot (test)");
+    return m_inner->capture();
+  }
+  void reset() override { m_inner->reset(); }
+  void resume() override { m_inner->resume(); }
+  void emergencyStop() override { m_inner->emergencyStop(); }
+  bool connected() const override { return m_inner->connected(); }
+  std::string describe() const override { return m_inner->describe(); }
+  LinkHealth health() const override { return m_inner->health(); }
+
+private:
+  std::shared_ptr<RobotLink> m_inner;
+  int m_captures = 0;
+};
+
 // l_x, l_y, r_x, r_y, w, s
 const std::vector<double> kSafe = {-0.1, 0.05, 0.0425, 0.2, -0.4, 0.75};
 
@@ -283,6 +307,18 @@ private slots:
     QCOMPARE(unavailableOf([&] { bench.environment->execute(kSafe); }).first, std::string("unreachable"));
     bench.startServer(bench.port);
     QVERIFY(bench.environment->execute(kSafe).isSuccess());
+  }
+
+  void unreachableAfterTheSwingIsOneUnknownTrial() {
+    EnvironmentBench bench;
+    RobotEnvironment environment(std::make_shared<UnreachableAfterSwing>(bench.link), bench.observer, SafetyGuard{},
+                                 robotParameterSpace());
+    const Outcome outcome = environment.execute(kSafe);
+    QVERIFY(outcome.isUnknown());
+    QCOMPARE(outcome.reason, std::string("link_lost"));
+    QCOMPARE(outcome.extras["step"].get<std::string>(), std::string("frame_after"));
+    QCOMPARE(outcome.extras["link_error_kind"].get<std::string>(), std::string("unreachable"));
+    QCOMPARE(bench.backend.executed().size(), std::size_t{1});
   }
 
   void aGridBeyondTheBridgesLimitsIsRefusedBeforeAnyTrial() {
