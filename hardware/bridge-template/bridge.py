@@ -181,6 +181,39 @@ def id_problem(type_name, message):
     return '%s: field "id": expected an integer in [0, %d], got %s' % (type_name, MAX_ID, got)
 
 
+def check_hello(message, request_id):
+    """Check 4 for a hello: its version (bad_request when not an integer, version when not ours), its client."""
+    version = message.get("version")
+    if "version" not in message or type(version) is not int:
+        raise ProtocolError("bad_request", 'hello: field "version": expected an integer, got %s'
+                            % ("nothing (the field is missing)" if "version" not in message else describe(version)),
+                            request_id)
+    if version != PROTOCOL_VERSION:
+        raise ProtocolError("version", 'hello: field "version": expected %d (this bridge speaks protocol version %d), '
+                            "got %d; closing" % (PROTOCOL_VERSION, PROTOCOL_VERSION, version), request_id)
+    if "client" in message and not isinstance(message["client"], str):
+        raise ProtocolError("bad_request", 'hello: field "client": expected a string, got %s'
+                            % describe(message["client"]), request_id)
+
+
+def check_execute_fields(message, request_id):
+    """Check 4 for an execute: "parameters" is an object of words to finite numbers. Whether they are this
+    robot's names and within its limits is check 8 (Bridge.check_parameters)."""
+    parameters = message.get("parameters")
+    if not isinstance(parameters, dict):
+        got = "nothing (the field is missing)" if "parameters" not in message else describe(parameters)
+        raise ProtocolError("bad_request", 'execute: field "parameters": expected an object of parameter names to '
+                            "numbers, got %s" % got, request_id)
+    for name, value in parameters.items():
+        if not is_word(name, upper=True):
+            raise ProtocolError("bad_request", 'execute: field "parameters": expected parameter names that are words '
+                                "[A-Za-z0-9_], got %s" % describe(name), request_id)
+        if not is_number(value):
+            raise ProtocolError("bad_request", 'execute: field "parameters.%s": expected a finite number, got %s'
+                                % (name, describe(value)), request_id)
+    return parameters
+
+
 def encode(message):
     """A message as one protocol line (bytes, with its "\\n"). Raises ValueError for what JSON cannot carry."""
     return (json.dumps(message, allow_nan=False, separators=(",", ":"), ensure_ascii=False) + "\n").encode("utf-8")
@@ -311,6 +344,7 @@ class Connection:
         self.closed = False
         self.closing = None  # the reason, once the connection is closed after its pending output
         self.ignoring = False  # being closed after its owed replies: only ping and estop are still served
+        self.discarding = False  # being closed after a line over the limit: nothing more is read
         self.shut = False  # our side shut down; draining the peer until it closes or linger_deadline
         self.linger_deadline = None
         self.events = 0
@@ -324,11 +358,13 @@ class Job:
 
     def __init__(self, conn, kind, request_id=None, message=None, reply=None):
         self.conn = conn
-        self.kind = kind  # "reply", "close", "get_state", "get_frame", "execute", "reset"
+        self.kind = kind  # "reply", "close", "get_state", "get_frame", "execute", "reset", "resume"
         self.id = request_id
         self.message = message
         self.reply = reply
-        self.aborted = False  # an estop was read after this job was read (execute, reset)
+        # An estop was read after this job was read: an execute or reset ends aborted (never starts), a resume
+        # does not release the latch (docs/robot-protocol.md "E-stop").
+        self.aborted = False
         self.stop_event = None
 
 
@@ -412,10 +448,10 @@ class Bridge:
         with self.lock:
             self.latched = True
             for job in self.jobs:
-                if job.kind in ("execute", "reset"):
+                if job.kind in ("execute", "reset", "resume"):
                     job.aborted = True
             running = self.current
-            if running is not None and running.kind in ("execute", "reset"):
+            if running is not None and running.kind in ("execute", "reset", "resume"):
                 running.aborted = True
                 if running.stop_event is not None:
                     running.stop_event.set()
@@ -437,53 +473,80 @@ class Bridge:
     # --- reading (main thread) ---------------------------------------------------------------------------------
 
     def handle_line(self, conn, line):
+        """One line read: docs/robot-protocol.md "Errors", "Checks, in order", 1 to 9."""
         try:
             message = decode_line(line)
-        except Malformed as e:
+        except Malformed as e:  # check 1
             self.record({"malformed": line[:200].decode("utf-8", "replace"), "error": str(e)}, conn)
-            self.answer(conn, None, self.error("bad_request", str(e)))
+            self.answer(conn, self.error("bad_request", str(e)))
             return
         self.record({"received": message}, conn)
-        if not isinstance(message, dict):
-            self.answer(conn, None, self.error("bad_request", "expected a JSON object, got %s" % describe(message)))
+        if not isinstance(message, dict):  # check 1
+            self.answer(conn, self.error("bad_request", "expected a JSON object, got %s" % describe(message)))
             return
         type_name = message.get("type")
         request_id = read_id(message)
         if conn.ignoring and type_name not in ("ping", "estop"):
             return  # the connection is being closed; only ping and estop are still served
-        if type_name == "estop":
-            # An object whose type is estop stops the robot, whatever else is wrong with it (its id): stopping
-            # is always safe, and a watchdog's e-stop must never be lost to a bookkeeping error.
-            self.estop(conn, "request")
         try:
-            if "type" not in message:
-                raise ProtocolError("bad_request", 'message: field "type": expected one of %s, got nothing (the '
-                                    'field is missing)' % ", ".join(REQUESTS), request_id)
-            if not isinstance(type_name, str):
-                raise ProtocolError("bad_request", 'message: field "type": expected a string, got %s'
-                                    % describe(type_name), request_id)
-            label = type_name if type_name in REQUESTS + REPLIES else "message"
-            if request_id is None:
-                raise ProtocolError("bad_request", id_problem(label, message))
-            if request_id in conn.used_ids:
-                raise ProtocolError("duplicate_id", "%s: id %d was already used on this connection; not served"
-                                    % (label, request_id), request_id)
-            if type_name in REPLIES:
-                raise ProtocolError("bad_request", '"%s" is a reply, not a request' % type_name, request_id)
-            if type_name not in REQUESTS:
-                raise ProtocolError("bad_request", 'unknown message type "%s" (requests: %s)'
-                                    % (_short(type_name), ", ".join(REQUESTS)), request_id)
-            self.serve(conn, type_name, request_id, message)
-            conn.used_ids.add(request_id)
+            fields = self.check_line(conn, type_name, request_id, message)  # checks 2 to 6
         except ProtocolError as e:
-            # An id is used once its line was read as a request; a line refused with bad_request uses none.
-            if request_id is not None and e.code != "bad_request":
-                conn.used_ids.add(request_id)
-            self.answer(conn, type_name, self.error(e.code, e.message, e.id))
+            if type_name == "estop":
+                # Refused for its id (check 3 or 6), it still stops the robot: stopping is always safe, and a
+                # watchdog's e-stop must not be lost to a bookkeeping error (docs/robot-protocol.md "E-stop").
+                self.estop(conn, "request (refused line)")
+            if e.code == "version":
+                self.refuse_version(conn, self.error(e.code, e.message, e.id), message["version"])
+            else:
+                self.answer(conn, self.error(e.code, e.message, e.id))
+            return
+        conn.used_ids.add(request_id)  # it passed checks 1 to 5 (docs/robot-protocol.md "Ids")
+        try:
+            self.serve(conn, type_name, request_id, fields)  # checks 7 to 9
+        except ProtocolError as e:
+            self.answer(conn, self.error(e.code, e.message, e.id))
 
-    def answer(self, conn, type_name, reply):
-        """An error reply: on the session's connection in its place in the order, elsewhere at once."""
-        if conn is self.session and type_name not in ("ping", "estop"):
+    def check_line(self, conn, type_name, request_id, message):
+        """Checks 2 to 6 of a decoded object; returns the request's checked fields (execute: its parameters)."""
+        if "type" not in message:
+            raise ProtocolError("bad_request", 'message: field "type": expected one of %s, got nothing (the field '
+                                "is missing)" % ", ".join(REQUESTS), request_id)
+        if not isinstance(type_name, str):
+            raise ProtocolError("bad_request", 'message: field "type": expected a string, got %s'
+                                % describe(type_name), request_id)
+        if type_name not in REQUESTS + REPLIES:
+            raise ProtocolError("bad_request", 'unknown message type "%s" (requests: %s)'
+                                % (_short(type_name), ", ".join(REQUESTS)), request_id)
+        if request_id is None:
+            raise ProtocolError("bad_request", id_problem(type_name, message))
+        fields = None
+        if type_name == "hello":
+            check_hello(message, request_id)
+        elif type_name == "execute":
+            fields = check_execute_fields(message, request_id)
+        if type_name in REPLIES:
+            raise ProtocolError("bad_request", '"%s" is a reply, not a request' % type_name, request_id)
+        if request_id in conn.used_ids:
+            raise ProtocolError("duplicate_id", "%s: id %d was already used on this connection; not served"
+                                % (type_name, request_id), request_id)
+        return fields
+
+    def refuse_version(self, conn, reply, version):
+        """A hello of another version: error version, then the connection closes (docs/robot-protocol.md
+        "Versions"), also the session's own, after the replies it still owes."""
+        why = "hello of protocol version %s" % describe(version)
+        if conn is self.session:
+            conn.ignoring = True  # until it closes, only ping and estop are served on it
+            self.enqueue(Job(conn, "reply", reply=reply))
+            self.enqueue(Job(conn, "close", reply=why))
+        else:
+            self.send(conn, reply)
+            self.close_after_output(conn, why)
+
+    def answer(self, conn, reply):
+        """An error reply: on the session's connection in its place in the order (only pong and estopped
+        overtake, docs/robot-protocol.md "Order"); elsewhere nothing is queued, so at once."""
+        if conn is self.session:
             self.enqueue(Job(conn, "reply", reply=reply))
         else:
             self.send(conn, reply)
@@ -493,15 +556,17 @@ class Bridge:
             self.jobs.append(job)
             self.jobs_changed.notify()
 
-    def serve(self, conn, type_name, request_id, message):
+    def serve(self, conn, type_name, request_id, parameters):
+        """Checks 7 and 8 for a request whose line passed 1 to 6; the latch (check 9) is the worker's, at its turn."""
         if type_name == "ping":
             self.send(conn, {"type": "pong", "id": request_id})
             return
         if type_name == "estop":
-            self.send(conn, {"type": "estopped", "id": request_id})  # the latch was set in handle_line
+            self.estop(conn, "request")
+            self.send(conn, {"type": "estopped", "id": request_id})
             return
         if type_name == "hello":
-            self.hello(conn, request_id, message)
+            self.hello(conn, request_id)
             return
         # Every other request needs the session.
         if conn is not self.session:
@@ -510,48 +575,13 @@ class Bridge:
                                     "here", request_id)
             raise ProtocolError("no_hello", "%s needs the session: send hello first" % type_name, request_id)
         if type_name == "execute":
-            parameters = self.check_parameters(message, request_id)
-            job = Job(conn, "execute", request_id, parameters)
-        elif type_name == "reset":
-            if not callable(self.hooks.reset):
-                raise ProtocolError("unsupported", "reset: this bridge does not serve reset (its capabilities: %s)"
-                                    % ", ".join(self.hooks.capabilities), request_id)
-            job = Job(conn, "reset", request_id)
-        elif type_name == "resume":
-            self.resume(conn, request_id)
-            return
-        else:
-            job = Job(conn, type_name, request_id)
-        with self.lock:
-            if job.kind in ("execute", "reset") and self.latched:
-                job = Job(conn, "reply", reply=self.error(
-                    "estopped", "%s: the e-stop latch is set; nothing moves until resume" % type_name, request_id))
-            self.jobs.append(job)
-            self.jobs_changed.notify()
+            parameters = self.check_parameters(parameters, request_id)
+        if type_name == "reset" and not callable(self.hooks.reset):
+            raise ProtocolError("unsupported", "reset: this bridge does not serve reset (its capabilities: %s)"
+                                % ", ".join(self.hooks.capabilities), request_id)
+        self.enqueue(Job(conn, type_name, request_id, parameters))
 
-    def hello(self, conn, request_id, message):
-        version = message.get("version")
-        if "version" not in message or type(version) is not int:
-            raise ProtocolError("bad_request", 'hello: field "version": expected an integer, got %s'
-                                % ("nothing (the field is missing)" if "version" not in message
-                                   else describe(version)), request_id)
-        if "client" in message and not isinstance(message["client"], str):
-            raise ProtocolError("bad_request", 'hello: field "client": expected a string, got %s'
-                                % describe(message["client"]), request_id)
-        if version != PROTOCOL_VERSION:
-            # Always refused and closed, also as a second hello on the session's connection (which then ends).
-            reply = self.error("version", 'hello: field "version": expected %d (this bridge speaks protocol version '
-                               "%d), got %d; closing" % (PROTOCOL_VERSION, PROTOCOL_VERSION, version), request_id)
-            if conn is self.session:
-                # After the replies it still owes, in order; then the worker closes it. Until then only ping and
-                # estop are served on it.
-                conn.ignoring = True
-                self.enqueue(Job(conn, "reply", reply=reply))
-                self.enqueue(Job(conn, "close", reply="hello of protocol version %d" % version))
-            else:
-                self.send(conn, reply)
-                self.close_after_output(conn, "hello of protocol version %d" % version)
-            return
+    def hello(self, conn, request_id):
         if conn is self.session:
             raise ProtocolError("bad_request", "hello was already received on this connection", request_id)
         with self.lock:
@@ -569,38 +599,13 @@ class Bridge:
                                 "here" % holder.describe(), request_id)
         self.wake()
 
-    def resume(self, conn, request_id):
-        # The latch is released now, as the resume is read: an estop read after it sets it again, and every
-        # execute read before it was already decided (refused while latched, or aborted by the estop).
-        with self.lock:
-            was = self.latched
-            self.latched = False
-            if was:
-                self.record({"resumed": "request"}, conn)
-            self.jobs.append(Job(conn, "reply", reply={"type": "resumed", "id": request_id}))
-            self.jobs_changed.notify()
-        if was and callable(self.hooks.resume):
-            try:
-                self.hooks.resume()
-            except Exception as e:
-                log.error("resume() hook failed: %s", e)
-
-    def check_parameters(self, message, request_id):
-        if "parameters" not in message:
-            raise ProtocolError("bad_request", 'execute: field "parameters": expected an object of parameter names '
-                                "to numbers, got nothing (the field is missing)", request_id)
-        parameters = message["parameters"]
-        if not isinstance(parameters, dict):
-            raise ProtocolError("bad_request", 'execute: field "parameters": expected an object of parameter names '
-                                "to numbers, got %s" % describe(parameters), request_id)
-        for name, value in parameters.items():
+    def check_parameters(self, parameters, request_id):
+        """Check 8: exactly the welcome's names (bad_request), each within its limits (out_of_limits)."""
+        for name in parameters:
             if name not in self.hooks.limits:
                 raise ProtocolError("bad_request", 'execute: field "parameters.%s": not a parameter of this robot '
                                     "(its parameters: %s)" % (_short(name), ", ".join(self.hooks.parameters)),
                                     request_id)
-            if not is_number(value):
-                raise ProtocolError("bad_request", 'execute: field "parameters.%s": expected a finite number, got %s'
-                                    % (name, describe(value)), request_id)
         missing = [n for n in self.hooks.parameters if n not in parameters]
         if missing:
             raise ProtocolError("bad_request", 'execute: field "parameters.%s": expected a finite number, got '
@@ -636,6 +641,12 @@ class Bridge:
                         self._queue_line(job.conn, *self._aborted(job))
                         self.wake()
                         continue
+                    if self.latched:  # check 9, at its turn: a resume queued before it has been served by now
+                        refused = self.error("estopped", "%s: the e-stop latch is set; nothing moves until resume"
+                                             % job.kind, job.id)
+                        self._queue_line(job.conn, refused, encode(refused))
+                        self.wake()
+                        continue
                     job.stop_event = threading.Event()
                 if job.kind != "close":
                     self.current = job
@@ -647,7 +658,7 @@ class Bridge:
                 reply = self._call(job)
             except Exception as e:
                 what = {"get_state": "read_state()", "get_frame": "grab_frame()", "execute": "move()",
-                        "reset": "reset()"}[job.kind]
+                        "reset": "reset()", "resume": "resume()"}[job.kind]
                 log.exception("%s failed", what)
                 reply = self.error("internal", "%s failed: %s" % (what, _short(str(e) or type(e).__name__, 300)),
                                    job.id)
@@ -662,7 +673,7 @@ class Bridge:
                 line = encode(reply)
             with self.lock:
                 self.current = None
-                if job.aborted:  # stopped by an estop while it ran, or before its reply went out
+                if job.aborted and job.kind in ("execute", "reset"):  # an estop came while it ran, or just after
                     reply, line = self._aborted(job)
                 self._queue_line(job.conn, reply, line)
             self.wake()
@@ -674,7 +685,22 @@ class Bridge:
             reply = self.error("estopped", "reset: stopped by an e-stop", job.id)
         return reply, encode(reply)
 
+    def _resume(self, job):
+        """resume at its turn: releases the latch unless an estop was read after it (docs/robot-protocol.md
+        "E-stop"); so an execute read before it while latched was refused, one read after it is served."""
+        with self.lock:
+            release = self.latched and not job.aborted
+        if release and callable(self.hooks.resume):
+            self.hooks.resume()  # if it raises, the latch stays set and the client gets error internal
+        with self.lock:
+            if release and not job.aborted:  # an estop read meanwhile keeps it set
+                self.latched = False
+                self.record({"resumed": True}, job.conn)
+        return {"type": "resumed", "id": job.id}
+
     def _call(self, job):
+        if job.kind == "resume":
+            return self._resume(job)
         if job.kind == "get_state":
             reply = {"type": "state", "id": job.id}
             reply.update(check_state(self.hooks.module.read_state()))
@@ -797,11 +823,11 @@ class Bridge:
             else:
                 self.close(conn, conn.closing or "the client closed the connection")
             return
-        if conn.closing is not None:
+        if conn.closing is not None or conn.discarding:
             return  # being closed: what it sends now is not read
         conn.inbuf += data
         start = 0
-        while conn.closing is None and not conn.closed:
+        while conn.closing is None and not conn.closed and not conn.discarding:
             end = conn.inbuf.find(b"\n", max(start, conn.scan))
             if end < 0:
                 break
@@ -817,16 +843,22 @@ class Bridge:
         if start:
             del conn.inbuf[:start]
         conn.scan = len(conn.inbuf)
-        if conn.closing is None and not conn.closed and len(conn.inbuf) > MAX_LINE_BYTES:
+        if conn.closing is None and not conn.closed and not conn.discarding and len(conn.inbuf) > MAX_LINE_BYTES:
             self._too_long(conn, bytes(conn.inbuf[:200]))
 
     def _too_long(self, conn, head):
         why = "a line longer than %d bytes" % MAX_LINE_BYTES
         self.record({"malformed": head[:200].decode("utf-8", "replace"), "error": why}, conn)
-        self.send(conn, self.error("bad_request", "line longer than %d bytes; closing" % MAX_LINE_BYTES))
+        reply = self.error("bad_request", "line longer than %d bytes; closing" % MAX_LINE_BYTES)
         conn.inbuf = bytearray()
         conn.scan = 0
-        self.close_after_output(conn, "line too long")
+        if conn is self.session:  # after the replies it still owes, in order
+            conn.discarding = True
+            self.enqueue(Job(conn, "reply", reply=reply))
+            self.enqueue(Job(conn, "close", reply="line too long"))
+        else:
+            self.send(conn, reply)
+            self.close_after_output(conn, "line too long")
 
     def _write(self, conn):
         while True:

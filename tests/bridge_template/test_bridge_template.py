@@ -3,8 +3,9 @@ docs/robot-protocol.md (version 2), over real sockets, the bridge a subprocess o
 
 Checked: the welcome; every error code of the doc's table for the case it names; ping and estop before hello; the
 session rules (busy, no_hello, the connection limit, a later hello); the e-stop latch (refusals, resume, the notice,
-surviving a reconnect, set when the session is lost mid-swing); the heartbeat mid-swing; the audit log; SIGTERM /
-SIGINT; tests/hardware/protocol_client.py (a client written from the page) against it; and the pipelined e-stop:
+surviving a reconnect, set when the session is lost mid-swing, resume at its turn in the queue); the checks in
+their order and which refusals use an id; only pong and estopped overtake; the heartbeat mid-swing; the audit log;
+SIGTERM / SIGINT; tests/hardware/protocol_client.py (a client written from the page) against it; and the pipelined e-stop:
 1200 executes each followed by an estop after 0 … 50 ms, none of which may end done.
 """
 import json
@@ -168,10 +169,12 @@ class TestErrors(BridgeTestCase):
     def test_unknown_type_missing_fields_replies_as_requests(self):
         client, _ = self.session()
         self.assertError(client.call("jump"), "bad_request", client.next_id - 1)
-        client.send_raw(b"{\"id\":40}\n")  # no type
-        self.assertError(client.read(), "bad_request")
+        client.send_raw(b"{\"id\":40}\n")  # no type: refused with its id, which is readable
+        self.assertError(client.read(), "bad_request", 40)
         client.send_raw(b"{\"type\":7,\"id\":41}\n")
-        self.assertError(client.read(), "bad_request")
+        self.assertError(client.read(), "bad_request", 41)
+        client.send_raw(b"{\"type\":\"jump\",\"id\":4.0}\n")  # no readable id
+        self.assertError(client.read(), "bad_request", None)
         for reply_type in ["welcome", "state", "result", "frame", "reset_done", "estopped", "resumed", "pong",
                            "error", "notice"]:
             with self.subTest(type=reply_type):
@@ -240,11 +243,11 @@ class TestErrors(BridgeTestCase):
         self.assertError(client.call("get_state", id=5), "duplicate_id", 5)
         self.assertError(client.call("ping", id=1), "duplicate_id", 1)
         self.assertError(client.call("execute", id=5, parameters=SWING), "duplicate_id", 5)
-        # A line refused with bad_request uses no id; any other answer does.
+        # A line refused at checks 1 to 5 uses no id; one that passed them does, whatever its answer.
         self.assertError(client.call("jump", id=7), "bad_request", 7)
         self.assertEqual(client.call("get_state", id=7)["type"], "state")
-        self.assertError(client.call("execute", id=8, parameters={"l_x": 0}), "bad_request", 8)
-        self.assertEqual(client.call("ping", id=8)["type"], "pong")
+        self.assertError(client.call("execute", id=8, parameters={"l_x": 0}), "bad_request", 8)  # check 8
+        self.assertError(client.call("ping", id=8), "duplicate_id", 8)
         self.assertError(client.call("execute", id=9, parameters=dict(SWING, w=9)), "out_of_limits", 9)
         self.assertError(client.call("ping", id=9), "duplicate_id", 9)
         # Ids are per connection.
@@ -313,6 +316,14 @@ class TestErrors(BridgeTestCase):
         self.assertEqual(other.reply(2, timeout=60), {"type": "pong", "id": 2})
         records = self.bridge.log()
         self.assertTrue(any(r.get("connection") == 1 and "malformed" in r for r in records))
+        # On the session, the error keeps its place: after the result of the swing it was sent behind.
+        client, _ = self.session()
+        client.sock.settimeout(60)
+        execute = client.request("execute", parameters=SWING)
+        client.send_raw(b"x" * (16 * 1024 * 1024 + 1))
+        self.assertEqual(client.read(timeout=60)["id"], execute)
+        self.assertError(client.read(timeout=60), "bad_request", None)
+        self.assertTrue(client.closed_by_bridge(timeout=30))
 
 
 class TestSessions(BridgeTestCase):
@@ -515,6 +526,161 @@ class TestEStop(BridgeTestCase):
         self.assertEqual(done, 0)
         self.assertEqual(sum(n for (g, s, r), n in outcomes.items() if (s, r) == ("unknown", "aborted")), 1200)
         self.assertLess(took, 60)
+
+
+SLOW_FRAME_HOOKS = """
+import time
+ROBOT = "slow-frame-robot"
+PARAMETER_LIMITS = {"a": (0.0, 1.0)}
+MAX_SWING_S = 1.0
+WORKSPACE = {h: {"x": (0, 1), "y": (0, 1), "z": (0, 1)} for h in ("left", "right")}
+RESUMES = []
+def move(parameters, stop_event):
+    return {"status": "done"}
+def read_state():
+    return [0.5, 0.5, 0.5], [0.5, 0.5, 0.5], []
+def grab_frame():
+    time.sleep(0.4)  # a long request for the queue to wait behind
+    return "png", 1, 1, b"\\x89PNG"
+def resume():
+    RESUMES.append(time.monotonic())
+"""
+
+
+class TestChecksInOrder(BridgeTestCase):
+    """docs/robot-protocol.md "Errors" -> "Checks, in order", and "Ids": which refusals use an id."""
+
+    def test_fields_before_the_session_and_the_id(self):
+        loner = self.connect()  # nobody holds the robot: a malformed request is bad_request, not no_hello
+        self.assertError(loner.call("execute", parameters=dict(SWING, l_x="abc")), "bad_request", 1)
+        self.assertError(loner.call("execute", parameters={"a b": 1}), "bad_request", 2)
+        holder, _ = self.session()
+        other = self.connect()  # another holds it: bad_request, not busy
+        self.assertError(other.call("execute", parameters=dict(SWING, l_x="abc")), "bad_request", 1)
+        self.assertError(other.call("hello", version="2"), "bad_request", 2)
+        # Lines refused at checks 2 to 5 use no id, so their ids are still free.
+        self.assertError(other.call("execute", id=10, parameters=[]), "bad_request", 10)  # 4
+        self.assertError(other.call("pong", id=11), "bad_request", 11)  # 5
+        self.assertError(other.call("get_state", id=10), "busy", 10)  # 7: uses id 10
+        # A reused id: checks 2, 4 and 5 come before it, busy comes after.
+        self.assertError(other.call("jump", id=10), "bad_request", 10)
+        self.assertError(other.call("execute", id=10, parameters=dict(SWING, w=None)), "bad_request", 10)
+        self.assertError(other.call("state", id=10), "bad_request", 10)
+        self.assertError(other.call("get_state", id=10), "duplicate_id", 10)
+        self.assertError(other.call("hello", id=10, version=2), "duplicate_id", 10)
+        self.assertError(holder.call("get_state", id=1), "duplicate_id", 1)  # valid fields, reused id
+        # A hello of another version while a session is held: version (check 4), not busy; then closed.
+        reply = other.call("hello", id=10, version=3)
+        self.assertError(reply, "version", 10)
+        self.assertTrue(other.closed_by_bridge())
+        self.assertAlive(holder)
+
+    def test_refusals_after_check_5_use_their_id(self):
+        client, _ = self.session()
+        self.assertError(client.call("hello", id=20, version=2), "bad_request", 20)  # check 7
+        self.assertError(client.call("ping", id=20), "duplicate_id", 20)
+        self.assertError(client.call("execute", id=21, parameters=dict(SWING, z=1)), "bad_request", 21)  # 8
+        self.assertError(client.call("ping", id=21), "duplicate_id", 21)
+        self.assertError(client.call("execute", id=22, parameters=dict(SWING, s=9)), "out_of_limits", 22)  # 8
+        self.assertError(client.call("estop", id=22), "duplicate_id", 22)
+        # A hello of another version on the session's own connection: version, closed.
+        self.assertError(client.call("hello", id=23, version=1), "version", 23)
+        self.assertTrue(client.closed_by_bridge())
+
+    def test_only_pong_and_estopped_overtake(self):
+        client, _ = self.session()
+        # A swing of 0.4 s, then a ping and an estop refused for their ids, and a good ping, in one write.
+        lines = [{"type": "execute", "id": 2, "parameters": SWING}, {"type": "ping", "id": 1},
+                 {"type": "ping", "id": 3}]
+        client.send_raw(b"".join(json.dumps(m).encode() + b"\n" for m in lines) + b'{"type":"ping","id":-1}\n')
+        got = [client.read() for _ in range(4)]
+        self.assertEqual(got[0], {"type": "pong", "id": 3})  # overtakes the swing's result
+        self.assertEqual((got[1]["type"], got[1]["id"], got[1]["status"]), ("result", 2, "done"))
+        self.assertError(got[2], "duplicate_id", 1)  # errors keep their place
+        self.assertError(got[3], "bad_request", None)
+        # A refused estop stops the swing at once, but its error still comes after the result.
+        client.send_raw(b'{"type":"execute","id":4,"parameters":%s}\n{"type":"estop","id":4}\n'
+                        % json.dumps(SLOW_SWING).encode())
+        result, refused = client.read(), client.read()
+        self.assertEqual((result["id"], result["status"], result["reason"]), (4, "unknown", "aborted"))
+        self.assertError(refused, "duplicate_id", 4)
+
+    def test_a_refused_estop_latches_and_is_logged(self):
+        client, _ = self.session()
+        other = self.connect()
+        other.send_raw(b'{"type":"estop","id":"x"}\n')
+        self.assertError(other.read(), "bad_request", None)
+        self.assertEqual(client.wait_notice()["event"], "estopped")
+        self.assertError(client.call("reset"), "estopped")
+        self.assertEqual(client.call("resume")["type"], "resumed")
+        self.assertEqual(client.call("resume")["type"], "resumed")  # the latch clear: no "resumed" record
+        self.assertEqual(other.call("ping", id=5)["type"], "pong")
+        self.assertError(other.call("estop", id=5), "duplicate_id", 5)
+        self.assertError(client.call("execute", parameters=SWING), "estopped")
+        client.close()
+        records = self.bridge.wait_for_log(lambda r: r.get("connection") == 1 and "closed" in r)
+        estops = [(r["connection"], r["estop"]) for r in records if "estop" in r]
+        self.assertEqual(estops, [(2, "request (refused line)"), (2, "request (refused line)")])
+        self.assertEqual([r["connection"] for r in records if "resumed" in r], [1])
+
+
+class TestResumeAtItsTurn(BridgeTestCase):
+    """docs/robot-protocol.md "E-stop": resume acts at its turn in the session's queue, on the e-stops read
+    before it. A hooks file whose grab_frame takes 0.4 s keeps the queue waiting."""
+
+    def setUp(self):
+        super().setUp()
+        hooks = os.path.join(self.tmp.name, "slow_frame_hooks.py")
+        with open(hooks, "w") as f:
+            f.write(SLOW_FRAME_HOOKS)
+        self.slow = self.start_bridge(["--hooks", hooks])
+
+    def pipeline(self, client, *requests):
+        ids = []
+        data = b""
+        for type_, fields in requests:
+            ids.append(client.next_id)
+            data += json.dumps(dict(fields, type=type_, id=client.next_id)).encode() + b"\n"
+            client.next_id += 1
+        client.send_raw(data)
+        return ids
+
+    def test_resume_waits_its_turn(self):
+        client, _ = self.session(self.slow)
+        client.call("estop")
+        # An execute read while latched is refused, though a resume read after it comes before its reply.
+        execute, resume = self.pipeline(client, ("execute", {"parameters": {"a": 0.5}}), ("resume", {}))
+        self.assertError(client.read(), "estopped", execute)
+        self.assertEqual(client.read(), {"type": "resumed", "id": resume})
+        client.call("estop")
+        # The same behind a long request; an execute read after the resume is served.
+        frame, execute, resume, after = self.pipeline(client, ("get_frame", {}), ("execute", {"parameters": {"a": 0}}),
+                                                      ("resume", {}), ("execute", {"parameters": {"a": 1}}))
+        self.assertEqual(client.read()["id"], frame)
+        self.assertError(client.read(), "estopped", execute)
+        self.assertEqual(client.read(), {"type": "resumed", "id": resume})
+        self.assertEqual(client.read(), {"type": "result", "id": after, "status": "done"})
+        # resume then estop behind a long request: the estop was read after the resume, the latch stays set.
+        frame, resume = self.pipeline(client, ("get_frame", {}), ("resume", {}))
+        self.assertEqual(client.call("estop")["type"], "estopped")  # overtakes both
+        self.assertEqual(client.reply(resume)["type"], "resumed")
+        self.assertError(client.call("execute", parameters={"a": 0.5}), "estopped")
+
+    def test_a_resume_of_a_lost_session_is_not_served(self):
+        client, _ = self.session(self.slow)
+        client.call("estop")
+        frame, resume = self.pipeline(client, ("get_frame", {}), ("resume", {}))
+        self.slow.wait_for_log(lambda r: r.get("received", {}).get("type") == "resume")
+        client.close()  # while the frame is still being taken
+        deadline = time.monotonic() + 10
+        while True:
+            again = self.connect(self.slow)
+            welcome = again.call("hello", version=2)
+            if welcome["type"] == "welcome" or time.monotonic() > deadline:
+                break
+            time.sleep(0.05)
+        self.assertIs(welcome["estopped"], True)
+        self.assertFalse(any("resumed" in r for r in self.slow.log()))
 
 
 class TestAuditLogAndSignals(BridgeTestCase):
