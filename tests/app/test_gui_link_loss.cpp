@@ -3,19 +3,16 @@
 // itself and the link-loss dialog names the bridge, the failure and the last contact; nothing is logged while it
 // waits; Reconnect after the restart trains on; a Run test set the kill cuts short ends at once, marked incomplete,
 // and is not logged; Stop leaves the session open.
+#include "gui_robot_support.h"
 #include "robot_bridge_support.h"
 
 #include "link_loss_dialog.h"
 #include "main_window.h"
-#include "new_session_dialog.h"
 
 #include <QLabel>
 #include <QPushButton>
-#include <QSpinBox>
 #include <QStatusBar>
 #include <QTemporaryDir>
-#include <QLineEdit>
-#include <QComboBox>
 #include <QtTest>
 
 #include <memory>
@@ -66,18 +63,9 @@ private slots:
     MainWindow window;
     window.show();
     QSignalSpy shown(&window, &MainWindow::sessionShown);
-    app::NewSessionDialog dialog;
-    dialog.environmentCombo()->setCurrentIndex(dialog.environmentCombo()->findData("robot"));
-    dialog.portInput()->setValue(port);
-    dialog.calibrationEdit()->setText(m_calibration);
-    dialog.directoryEdit()->setText(directory);
-    QString error;
-    auto config = dialog.validated(&error);
-    QVERIFY2(config, qPrintable(error));
-    config->learner.seed = 1;
-    config->learner.stopping.maxTrials = 12;  // some successes, so that a test set swings
-    config->evalSchedule = core::EvalSchedule::every(0);
-    window.createSession(directory, *config);
+    core::SessionConfig config = test::robotConfig(port, m_calibration, directory);
+    config.learner.stopping.maxTrials = 12;  // some successes, so that a test set swings
+    window.createSession(directory, config);
     QVERIFY(shown.wait(kTimeout));
     QSignalSpy incomplete(window.worker(), &LearningWorker::evaluationIncomplete);
 
@@ -152,17 +140,10 @@ private slots:
     MainWindow window;
     window.show();
     QSignalSpy shown(&window, &MainWindow::sessionShown);
-    app::NewSessionDialog dialog;
-    dialog.environmentCombo()->setCurrentIndex(dialog.environmentCombo()->findData("robot"));
-    dialog.portInput()->setValue(bridge.port());
-    dialog.calibrationEdit()->setText(m_calibration);
-    dialog.directoryEdit()->setText(directory);
-    QString error;
-    auto config = dialog.validated(&error);
-    QVERIFY2(config, qPrintable(error));
-    config->learner.stopping.maxTrials = 50;
-    config->environmentOptions["link"] = {{"execute_timeout_ms", 100}, {"request_timeout_ms", 5000}};
-    window.createSession(directory, *config);
+    core::SessionConfig config = test::robotConfig(bridge.port(), m_calibration, directory);
+    config.learner.stopping.maxTrials = 50;
+    config.environmentOptions["link"] = {{"execute_timeout_ms", 100}, {"request_timeout_ms", 5000}};
+    window.createSession(directory, config);
     QVERIFY(shown.wait(kTimeout));
     window.startTraining();
     QTRY_VERIFY_WITH_TIMEOUT(window.workerState() == LearningWorker::State::Idle && rows(directory) > 0, kTimeout);

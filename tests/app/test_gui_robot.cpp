@@ -6,6 +6,7 @@
 // The E-stop also reaches a bridge that never answers while the worker waits on it, and at 100 seeded random
 // instants mid-swing (a real-time bridge) every interrupted trial is logged unknown aborted; Start after an E-stop
 // asks before releasing the bridge's latch (docs/robot-protocol.md "E-stop").
+#include "gui_robot_support.h"
 #include "robot_bridge_support.h"
 
 #include "dialog_operator_prompt.h"
@@ -59,22 +60,6 @@ int received(const QString& log, const std::string& type) {
     n += line.contains("received") && line["received"].value("type", "") == type;
   }
   return n;
-}
-
-// The config File ▸ New makes for a robot on `port`.
-core::SessionConfig robotConfig(int port, const QString& calibration, const QString& directory) {
-  app::NewSessionDialog dialog;
-  dialog.environmentCombo()->setCurrentIndex(dialog.environmentCombo()->findData("robot"));
-  dialog.portInput()->setValue(port);
-  dialog.calibrationEdit()->setText(calibration);
-  dialog.directoryEdit()->setText(directory);
-  QString error;
-  auto config = dialog.validated(&error);
-  if (!config) qFatal("the robot config was refused: %s", qPrintable(error));
-  config->learner.seed = 1;
-  config->learner.stopping.maxTrials = 20;
-  config->evalSchedule = core::EvalSchedule::every(0);
-  return *config;
 }
 
 void invoke(MainWindow& window, const char* slot) {
@@ -272,7 +257,7 @@ private slots:
     window.resize(1400, 900);
     window.show();
     QSignalSpy shown(&window, &MainWindow::sessionShown);
-    core::SessionConfig config = robotConfig(bridge.port(), m_calibration, directory);
+    core::SessionConfig config = test::robotConfig(bridge.port(), m_calibration, directory);
     config.environmentOptions["link"] = {
         {"connect_timeout_ms", 20000}, {"request_timeout_ms", 30000}, {"heartbeat_timeout_ms", 20000}};
     window.createSession(directory, config);
@@ -323,7 +308,7 @@ private slots:
     MainWindow window;
     window.show();
     QSignalSpy shown(&window, &MainWindow::sessionShown);
-    core::SessionConfig config = robotConfig(silent.port(), m_calibration, directory);
+    core::SessionConfig config = test::robotConfig(silent.port(), m_calibration, directory);
     config.environmentOptions["link"] = {
         {"connect_timeout_ms", 30000}, {"request_timeout_ms", 30000}, {"heartbeat_timeout_ms", 30000}};
     window.createSession(directory, config);
@@ -370,7 +355,7 @@ private slots:
     MainWindow window;
     window.show();
     QSignalSpy shown(&window, &MainWindow::sessionShown);
-    core::SessionConfig config = robotConfig(bridge.port(), calibration, directory);
+    core::SessionConfig config = test::robotConfig(bridge.port(), calibration, directory);
     config.learner.stopping.maxTrials = 1000;
     window.createSession(directory, config);
     QVERIFY(shown.wait(kTimeout));
@@ -431,7 +416,7 @@ private slots:
     MainWindow window;
     window.show();
     QSignalSpy shown(&window, &MainWindow::sessionShown);
-    core::SessionConfig config = robotConfig(bridge.port(), m_calibration, directory);
+    core::SessionConfig config = test::robotConfig(bridge.port(), m_calibration, directory);
     config.learner.stopping.maxTrials = 12;  // some successes for the models to invert
     window.createSession(directory, config);
     QVERIFY(shown.wait(kTimeout));
