@@ -281,8 +281,8 @@ private:
     }
     m_log.write(c->number, {{"received", protocol::toJson(message)}});
     const std::uint64_t id = protocol::messageId(message).value_or(0);
-    if (!protocol::isRequest(message)) {
-      answer(c, protocol::Error{id, "bad_request",
+    if (!protocol::isRequest(message)) {  // a notice or an error may have no id: the answer's is null then
+      answer(c, protocol::Error{protocol::messageId(message), "bad_request",
                                 "\"" + std::string(protocol::typeName(message)) + "\" is a reply, not a request"});
       return;
     }

@@ -164,6 +164,13 @@ private slots:
     }
     client.send(line(R"({"type":"get_state","id":9007199254740991})"));
     QCOMPARE(std::get<State>(client.read()).id, kMaxMessageId);
+    // A reply type sent as a request: refused, with its id, or null when it has none (a notice, an error).
+    client.send(line(R"({"type":"pong","id":3})"));
+    const Error pong = client.readError();
+    QVERIFY(pong.code == "bad_request" && pong.id == std::optional<std::uint64_t>(3));
+    client.send(line(R"({"type":"notice","event":"estopped","message":"x"})"));
+    const Error notice = client.readError();
+    QVERIFY(notice.code == "bad_request" && !notice.id);
     client.send(line(R"({"type":"ping","id":5,"type":"estop"})"));
     QCOMPARE(client.readError().code, std::string("bad_request"));
     client.send(Ping{6});
