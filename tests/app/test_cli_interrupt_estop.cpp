@@ -197,7 +197,10 @@ private slots:
     std::mt19937 random(2121);
     std::uniform_int_distribution<int> delayMs(0, kLatestMs);
     int abortedRows = 0;
-    for (int k = 0; k < 100; ++k) {
+    // The sanitizer stages (INFOSEARCH_UNDER_SANITIZER, cmake/InfosearchTargets.cmake) run a tenth of the cases: the
+    // same code paths, checked for memory errors and races; the Release stage runs them all.
+    const int instants = qEnvironmentVariableIsSet("INFOSEARCH_UNDER_SANITIZER") ? 10 : 100;
+    for (int k = 0; k < instants; ++k) {
       const int startedBefore = backend.started();
       core::TrainingResult result;
       std::exception_ptr failure;
@@ -247,14 +250,15 @@ private slots:
     int done = 0;
     for (const auto& e : executes) done += e.status == "done";
     const auto trials = jsonLines(directory + "/trials.jsonl");
-    qInfo("in process: 100 Ctrl-C, %d trials logged aborted, %d executes (%d e-stopped during the swing, all aborted; "
+    qInfo("in process: %d Ctrl-C, %d trials logged aborted, %d executes (%d e-stopped during the swing, all aborted; "
           "%d ran to done before their e-stop), %lld trials logged in all, %.1f s",
-          abortedRows, static_cast<int>(executes.size()), interrupted, done, static_cast<long long>(trials.size()),
+          instants, abortedRows, static_cast<int>(executes.size()), interrupted, done, static_cast<long long>(trials.size()),
           wall.elapsed() / 1000.0);
     QVERIFY2(violations.isEmpty(), qPrintable("e-stopped executes that did not end aborted:" + violations));
-    QCOMPARE(abortedRows, 100);
+    QCOMPARE(abortedRows, instants);
     // The instants reach into the swings: most of them are e-stopped while the bridge runs them.
-    QVERIFY2(interrupted >= 50, qPrintable(QString("only %1 of 100 e-stops came during a swing").arg(interrupted)));
+    QVERIFY2(2 * interrupted >= instants,
+             qPrintable(QString("only %1 of %2 e-stops came during a swing").arg(interrupted).arg(instants)));
   }
 
   // The real processes, five times: SIGINT to `infosearch-cli train`/`resume` after the bridge read the execute.

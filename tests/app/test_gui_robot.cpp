@@ -363,7 +363,10 @@ private slots:
     std::mt19937 random(21);
     std::uniform_int_distribution<int> delayMs(0, 120);
     ExecuteCounter executes(log);
-    for (int k = 0; k < 100; ++k) {
+    // The sanitizer stages (INFOSEARCH_UNDER_SANITIZER, cmake/InfosearchTargets.cmake) run a tenth of the cases: the
+    // same code paths, checked for memory errors and races; the Release stage runs them all.
+    const int instants = qEnvironmentVariableIsSet("INFOSEARCH_UNDER_SANITIZER") ? 10 : 100;
+    for (int k = 0; k < instants; ++k) {
       const int sentBefore = executes.count();
       const qsizetype rowsBefore = jsonLines(directory + "/trials.jsonl").size();
       window.startTraining();

@@ -10,12 +10,15 @@ set(_bridge_template_env
   "PYTHONDONTWRITEBYTECODE=1"
   "INFOSEARCH_BRIDGE_TEMPLATE=${PROJECT_SOURCE_DIR}/hardware/bridge-template")
 
+# Python against Python: nothing of ours is instrumented, so the sanitizer stages do not run it again.
+if(NOT INFOSEARCH_SANITIZE_FLAGS)
 add_test(NAME bridge_template_protocol
   COMMAND ${Python3_EXECUTABLE} -B -m unittest discover -v -s ${CMAKE_CURRENT_SOURCE_DIR}
     -t ${CMAKE_CURRENT_SOURCE_DIR} -p test_bridge_template.py
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(bridge_template_protocol PROPERTIES ENVIRONMENT "${_bridge_template_env}" TIMEOUT 600
   LABELS "hardware;bridge_template")
+endif()
 
 # infosearch-cli train --env robot through the template for 10 trials (the studio's client of protocol version 2).
 add_test(NAME bridge_template_train

@@ -80,8 +80,11 @@ private slots:
 
     const auto started = std::chrono::steady_clock::now();
     std::map<std::string, int> counts;
+    // The sanitizer stages (INFOSEARCH_UNDER_SANITIZER, cmake/InfosearchTargets.cmake) run a tenth of the cases: the
+    // same code paths, checked for memory errors and races; the Release stage runs them all.
+    const int repeats = qEnvironmentVariableIsSet("INFOSEARCH_UNDER_SANITIZER") ? 20 : 200;
     for (const int gapMs : {0, 1, 2, 5, 10, 50}) {
-      for (int i = 0; i < 200; ++i) {
+      for (int i = 0; i < repeats; ++i) {
         const std::uint64_t executeId = id++, estopId = id++;
         const std::string execute = encode(Execute{executeId, kSwing});
         const std::string estop = encode(EStop{estopId});
@@ -122,7 +125,7 @@ private slots:
       if (what.ends_with(" done")) done += n;
     }
     qInfo("%d of %d executes ended done; %.1f s", done, total, wall);
-    QCOMPARE(total, 1200);
+    QCOMPARE(total, 6 * repeats);
     QCOMPARE(done, 0);
 
     bridge.terminate();
