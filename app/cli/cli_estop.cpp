@@ -26,7 +26,8 @@ int runEstop(const QStringList& args) {
   const std::string host = verb.value("host").toStdString();
   if (host.empty()) throw UsageError("--host: expected a host name or address, got ''");
   const long long port = verb.integerValue("port", 1);
-  if (port > 65535) throw UsageError("--port expects an integer in [1, 65535], got '" + verb.value("port").toStdString() + "'");
+  if (port > 65535)
+    throw UsageError("--port expects an integer in [1, 65535], got '" + verb.value("port").toStdString() + "'");
   const auto timeout = std::chrono::milliseconds(verb.integerValue("timeout-ms", 1));
   const std::string address = host + ":" + std::to_string(port);
   const bool release = verb.isSet("release");

@@ -143,8 +143,9 @@ int trainOn(core::Session& session, core::Learner& learner, const VerbParser& ve
     QString release;
     if (environment->name() == "robot") {
       const nlohmann::json& options = session.config().environmentOptions;
-      release = QString("the robot is e-stopped: release it with `infosearch-cli estop --release --host %1 --port %2` "
-                        "once it is safe; ")
+      release = QString(
+                    "the robot is e-stopped: release it with `infosearch-cli estop --release --host %1 --port %2` "
+                    "once it is safe; ")
                     .arg(QString::fromStdString(options.value("host", std::string("127.0.0.1"))))
                     .arg(options.value("port", 0));
     }

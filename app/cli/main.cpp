@@ -68,12 +68,24 @@ int main(int argc, char** argv) {
   const QStringList args = QCoreApplication::arguments();
   const QString verb = args.size() > 1 ? args.at(1) : QString();
   const std::map<QString, std::function<int(const QStringList&)>> verbs = {
-      {"envs", runEnvs},         {"strategies", runStrategies}, {"presets", runPresets},
-      {"train", runTrain},       {"resume", runResume},         {"evaluate", runEvaluate},
-      {"test-target", runTestTarget}, {"transfer", runTransfer}, {"export", runExport},
-      {"render", runRender},     {"run-trial", runRunTrial},     {"tabulate", runTabulate},
-      {"sweep", runSweep},       {"sweep-run", runSweepRun},     {"sweep-summary", runSweepSummary},
-      {"report", runReport},     {"calibrate", runCalibrate},   {"track", runTrack},
+      {"envs", runEnvs},
+      {"strategies", runStrategies},
+      {"presets", runPresets},
+      {"train", runTrain},
+      {"resume", runResume},
+      {"evaluate", runEvaluate},
+      {"test-target", runTestTarget},
+      {"transfer", runTransfer},
+      {"export", runExport},
+      {"render", runRender},
+      {"run-trial", runRunTrial},
+      {"tabulate", runTabulate},
+      {"sweep", runSweep},
+      {"sweep-run", runSweepRun},
+      {"sweep-summary", runSweepSummary},
+      {"report", runReport},
+      {"calibrate", runCalibrate},
+      {"track", runTrack},
       {"estop", runEstop},
   };
   QTextStream err(stderr);

@@ -516,8 +516,9 @@ void LearningWorker::runTestSet() {
   } catch (const core::EnvironmentUnavailable& error) {
     m_environment->clearAbort();
     const auto trial = static_cast<qulonglong>(m_learner->countedTrials());
-    const QString incomplete = QString("evaluation at trial %1 incomplete: %2; not logged: run the test set again "
-                                       "when the robot is back")
+    const QString incomplete = QString(
+                                   "evaluation at trial %1 incomplete: %2; not logged: run the test set again "
+                                   "when the robot is back")
                                    .arg(trial)
                                    .arg(unavailableWhy(error.code()));
     emit evaluationIncomplete(trial, incomplete);

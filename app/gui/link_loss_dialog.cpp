@@ -28,9 +28,10 @@ LinkLossDialog::LinkLossDialog(QWidget* parent) : QDialog(parent) {
   setWindowTitle("Robot link lost");
   setWindowModality(Qt::WindowModal);
   auto* layout = new QVBoxLayout(this);
-  auto* heading = new QLabel("Training is paused: the robot bridge cannot be reached. Nothing is logged while this "
-                             "dialog waits.",
-                             this);
+  auto* heading = new QLabel(
+      "Training is paused: the robot bridge cannot be reached. Nothing is logged while this "
+      "dialog waits.",
+      this);
   heading->setWordWrap(true);
   layout->addWidget(heading);
   auto* form = new QFormLayout;
@@ -94,10 +95,20 @@ void LinkLossDialog::showLastContact() {
   m_lastContact->setText(QString("%1 (%2 s ago)").arg(when.toString("HH:mm:ss")).arg(std::max<qint64>(0, ago.count())));
 }
 
-QString LinkLossDialog::addressText() const { return m_address->text(); }
-QString LinkLossDialog::failureText() const { return m_failure->text(); }
-QString LinkLossDialog::lastContactText() const { return m_lastContact->text(); }
-QString LinkLossDialog::attemptsText() const { return m_attempts->text(); }
-QString LinkLossDialog::noteText() const { return m_note->text(); }
+QString LinkLossDialog::addressText() const {
+  return m_address->text();
+}
+QString LinkLossDialog::failureText() const {
+  return m_failure->text();
+}
+QString LinkLossDialog::lastContactText() const {
+  return m_lastContact->text();
+}
+QString LinkLossDialog::attemptsText() const {
+  return m_attempts->text();
+}
+QString LinkLossDialog::noteText() const {
+  return m_note->text();
+}
 
 }  // namespace infosearch::app

@@ -312,7 +312,8 @@ void MainWindow::buildActions() {
   const auto queued = [this](const char* method) {
     return [this, method] { QMetaObject::invokeMethod(m_worker, method, Qt::QueuedConnection); };
   };
-  m_startAction = bar->addAction(style()->standardIcon(QStyle::SP_MediaPlay), "Start", this, &MainWindow::startTraining);
+  m_startAction =
+      bar->addAction(style()->standardIcon(QStyle::SP_MediaPlay), "Start", this, &MainWindow::startTraining);
   m_pauseAction = bar->addAction(style()->standardIcon(QStyle::SP_MediaPause), "Pause", this, queued("pause"));
   m_stepAction = bar->addAction(style()->standardIcon(QStyle::SP_MediaSkipForward), "Step", this, queued("step"));
   m_stopAction = bar->addAction(style()->standardIcon(QStyle::SP_MediaStop), "Stop", this, [this] {

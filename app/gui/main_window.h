@@ -2,9 +2,9 @@
 // panels sharing one slice, a trial scrubber, learning curves, the θ×L test-error map and the trial table. For a
 // robot session the status bar shows the link and the toolbar an E-stop; a link the worker cannot reach shows the
 // link-loss dialog (link_loss_dialog.h), and Start after an e-stop asks before releasing the bridge's latch
-// (docs/robot-protocol.md "E-stop"); the operator environment asks through a dialog (dialog_operator_prompt.h). It owns the learning
-// worker's thread and talks to the worker only through queued calls and signals (learning_worker.h); every view
-// draws immutable snapshots it is sent. GUI thread only.
+// (docs/robot-protocol.md "E-stop"); the operator environment asks through a dialog (dialog_operator_prompt.h). It owns
+// the learning worker's thread and talks to the worker only through queued calls and signals (learning_worker.h); every
+// view draws immutable snapshots it is sent. GUI thread only.
 #pragma once
 
 #include "arena_frame.h"
@@ -193,9 +193,9 @@ private:
   QAction* m_testModeAction = nullptr;
   QAction* m_testSetAction = nullptr;
   QAction* m_estopAction = nullptr;
-  LinkLossDialog* m_linkLoss = nullptr;        // a child, made when first needed
-  QPointer<QMessageBox> m_releaseQuestion;     // "release the e-stop?", while open
-  QPointer<QMessageBox> m_limitsError;         // the bridge's limits refused the session, while open
+  LinkLossDialog* m_linkLoss = nullptr;     // a child, made when first needed
+  QPointer<QMessageBox> m_releaseQuestion;  // "release the e-stop?", while open
+  QPointer<QMessageBox> m_limitsError;      // the bridge's limits refused the session, while open
   bool m_estopLatched = false;
   QString m_incompleteEvaluation;  // the last "evaluation at trial K incomplete" line, until the next start
 };

@@ -42,7 +42,7 @@ public:
 private:
   sim::BimanualScene& m_scene;
   SimRobotBackendOptions m_options;
-  std::atomic<bool> m_estopped{false};  // emergencyStop() until resume(): reset() refuses
+  std::atomic<bool> m_estopped{false};                 // emergencyStop() until resume(): reset() refuses
   std::unique_ptr<sim::OffscreenRenderer> m_renderer;  // made on the backend thread by the first capture()
 };
 

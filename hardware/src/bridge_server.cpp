@@ -305,8 +305,9 @@ private:
       if (m_session == c) {
         answer(c, protocol::Error{id, "bad_request", "hello was already answered on this connection"});
       } else if (m_session) {
-        answer(c, protocol::Error{id, "busy", "another connection holds the robot; only ping and estop are served "
-                                              "here (send hello again later)"});
+        answer(c, protocol::Error{id, "busy",
+                                  "another connection holds the robot; only ping and estop are served "
+                                  "here (send hello again later)"});
       } else {
         m_session = c;  // held from now on; released if the welcome fails
         submit(c, std::move(message), epoch());
@@ -315,7 +316,8 @@ private:
     }
     if (m_session != c) {
       if (m_session) {
-        answer(c, protocol::Error{id, "busy", "another connection holds the robot; only ping and estop are served here"});
+        answer(c,
+               protocol::Error{id, "busy", "another connection holds the robot; only ping and estop are served here"});
       } else {
         answer(c, protocol::Error{id, "no_hello", "no connection holds the robot: send hello first"});
       }
@@ -393,8 +395,9 @@ private:
       std::lock_guard lock(m_latchMutex);
       return m_latched;
     };
-    const protocol::Error refusedLatched{id, "estopped", std::string(protocol::typeName(message)) +
-                                                             ": the e-stop latch is set (send resume to release it)"};
+    const protocol::Error refusedLatched{
+        id, "estopped",
+        std::string(protocol::typeName(message)) + ": the e-stop latch is set (send resume to release it)"};
     try {
       if (std::holds_alternative<protocol::Hello>(message)) return welcome(id);
       if (std::holds_alternative<protocol::StateRequest>(message)) {

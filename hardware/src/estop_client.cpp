@@ -23,20 +23,21 @@ public:
       : m_address(host + ":" + std::to_string(port)), m_deadline(std::chrono::steady_clock::now() + timeout) {
     std::optional<asio::error_code> done;
     tcp::resolver resolver(m_io);
-    resolver.async_resolve(host, std::to_string(port),
-                           [&](const asio::error_code& ec, const tcp::resolver::results_type& endpoints) {
-                             if (ec) {
-                               done = ec;
-                               return;
-                             }
-                             asio::async_connect(m_socket, endpoints,
-                                                 [&](const asio::error_code& error, const tcp::endpoint&) { done = error; });
-                           });
+    resolver.async_resolve(
+        host, std::to_string(port), [&](const asio::error_code& ec, const tcp::resolver::results_type& endpoints) {
+          if (ec) {
+            done = ec;
+            return;
+          }
+          asio::async_connect(m_socket, endpoints,
+                              [&](const asio::error_code& error, const tcp::endpoint&) { done = error; });
+        });
     if (!runUntil(done)) {
       throw LinkError(LinkError::Kind::Unreachable, "cannot connect to the robot at " + m_address + ": timed out");
     }
     if (*done) {
-      throw LinkError(LinkError::Kind::Unreachable, "cannot connect to the robot at " + m_address + ": " + done->message());
+      throw LinkError(LinkError::Kind::Unreachable,
+                      "cannot connect to the robot at " + m_address + ": " + done->message());
     }
   }
 
@@ -55,14 +56,15 @@ public:
     asio::async_write(m_socket, asio::buffer(protocol::encode(request)),
                       [&](const asio::error_code& ec, std::size_t) { written = ec; });
     if (!runUntil(written)) throw timedOut(type);
-    if (*written) throw LinkError(LinkError::Kind::Lost, "sending " + type + " to " + m_address + " failed: " + written->message());
+    if (*written)
+      throw LinkError(LinkError::Kind::Lost, "sending " + type + " to " + m_address + " failed: " + written->message());
     for (;;) {
       const protocol::Message reply = readMessage(type);
       if (const auto* error = std::get_if<protocol::Error>(&reply)) {
         if (error->id == id || !error->id) {
-          throw LinkError(error->code == "estopped" ? LinkError::Kind::EStopped : LinkError::Kind::Refused,
-                          "the robot at " + m_address + " answered " + type + " with error " + error->code + ": " +
-                              error->message);
+          throw LinkError(
+              error->code == "estopped" ? LinkError::Kind::EStopped : LinkError::Kind::Refused,
+              "the robot at " + m_address + " answered " + type + " with error " + error->code + ": " + error->message);
         }
         continue;
       }

@@ -37,7 +37,8 @@ std::optional<protocol::Error> checkExecute(const RobotInfo& welcome, const prot
     if (!request.parameters.contains(name)) {
       return refuse("bad_request", "execute: field \"parameters." + name +
                                        "\": expected a finite number, got nothing (the field is missing; expected "
-                                       "exactly " + names(welcome.parameters) + ")");
+                                       "exactly " +
+                                       names(welcome.parameters) + ")");
     }
   }
   for (const auto& [name, value] : request.parameters) {

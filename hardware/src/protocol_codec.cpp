@@ -150,7 +150,8 @@ BridgeLimits limitsOf(const Fields& fields, const std::vector<std::string>& name
         "limits.parameters." + name);
   }
   const json& swing = member(fields, limits, "limits", "max_swing_s", "a number > 0 (s)");
-  if (!Fields::finite(swing) || !(swing.get<double>() > 0.0)) fields.fail("limits.max_swing_s", "a number > 0 (s)", &swing);
+  if (!Fields::finite(swing) || !(swing.get<double>() > 0.0))
+    fields.fail("limits.max_swing_s", "a number > 0 (s)", &swing);
   out.maxSwingSeconds = swing.get<double>();
   const json& workspace = member(fields, limits, "limits", "workspace", "an object with left and right boxes");
   const std::string box = "a box {\"x\": [lo, hi], \"y\": [lo, hi], \"z\": [lo, hi]}";
@@ -309,9 +310,9 @@ struct ToJson {
 
 // --- decoding -------------------------------------------------------------------------------------------------
 
-const std::array<std::string_view, 18> kTypes = {
-    "hello",  "get_state", "execute", "get_frame",  "reset",    "estop", "ping",    "resume", "welcome",
-    "state",  "result",    "frame",   "reset_done", "estopped", "pong",  "resumed", "notice", "error"};
+const std::array<std::string_view, 18> kTypes = {"hello",      "get_state", "execute", "get_frame", "reset",  "estop",
+                                                 "ping",       "resume",    "welcome", "state",     "result", "frame",
+                                                 "reset_done", "estopped",  "pong",    "resumed",   "notice", "error"};
 
 std::string knownTypes() {
   std::string out;
@@ -352,9 +353,8 @@ std::optional<std::uint64_t> readId(const json& object, std::string_view type, b
   const auto it = object.find("id");
   if (it == object.end() || it->is_null()) {
     if (optional) return std::nullopt;
-    throw ProtocolError(std::string(type) +
-                        ": field \"id\": expected an integer in [0, " + std::to_string(kMaxMessageId) +
-                        "], got nothing (the field is missing)");
+    throw ProtocolError(std::string(type) + ": field \"id\": expected an integer in [0, " +
+                        std::to_string(kMaxMessageId) + "], got nothing (the field is missing)");
   }
   // Only an integer literal within 2^53 - 1 (docs/robot-protocol.md "Ids"): 1e3, 7.0 and 2^64 are JSON floats.
   if (it->is_number_unsigned() && it->get<std::uint64_t>() <= kMaxMessageId) return it->get<std::uint64_t>();
@@ -391,9 +391,9 @@ std::optional<std::uint64_t> idIfReadable(const json& object) {
 Message decodeObject(const json& object) {
   const auto typeIt = object.find("type");
   if (typeIt == object.end()) {
-    throw ProtocolError("message: field \"type\": expected one of " + knownTypes() +
-                            ", got nothing (the field is missing)",
-                        "bad_request", idIfReadable(object));
+    throw ProtocolError(
+        "message: field \"type\": expected one of " + knownTypes() + ", got nothing (the field is missing)",
+        "bad_request", idIfReadable(object));
   }
   if (!typeIt->is_string()) {
     throw ProtocolError("message: field \"type\": expected a string, got " + core::describeJsonValue(*typeIt),

@@ -120,8 +120,8 @@ void RobotEnvironment::checkBridge() {
 }
 
 std::optional<json> RobotEnvironment::implausible(const RobotState& state) const {
-  for (const auto& [hand, position, box] : {std::tuple{"left", state.left, m_bridgeLimits.left},
-                                            std::tuple{"right", state.right, m_bridgeLimits.right}}) {
+  for (const auto& [hand, position, box] :
+       {std::tuple{"left", state.left, m_bridgeLimits.left}, std::tuple{"right", state.right, m_bridgeLimits.right}}) {
     const bool finite = std::isfinite(position[0]) && std::isfinite(position[1]) && std::isfinite(position[2]);
     if (!finite || !box.contains(position)) {
       return json{{"hand", hand},
@@ -151,9 +151,10 @@ void RobotEnvironment::unavailable(const LinkError& error) const {
     const auto colon = health.address.rfind(':');
     const std::string host = colon == std::string::npos ? health.address : health.address.substr(0, colon);
     const std::string port = colon == std::string::npos ? std::string("?") : health.address.substr(colon + 1);
-    throw core::EnvironmentUnavailable("estopped", "the robot at " + health.address + " is e-stopped (" +
-                                                       error.what() + "); release it with infosearch-cli estop "
-                                                       "--release --host " + host + " --port " + port);
+    throw core::EnvironmentUnavailable("estopped", "the robot at " + health.address + " is e-stopped (" + error.what() +
+                                                       "); release it with infosearch-cli estop "
+                                                       "--release --host " +
+                                                       host + " --port " + port);
   }
   throw core::EnvironmentUnavailable("unreachable", error.what());
 }

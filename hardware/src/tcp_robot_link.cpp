@@ -174,7 +174,8 @@ private:
     std::lock_guard call(m_callMutex);
     const std::uint64_t estops = m_estops.load();
     ensureConnected();
-    const bool moves = std::holds_alternative<protocol::Execute>(message) || std::holds_alternative<protocol::Reset>(message);
+    const bool moves =
+        std::holds_alternative<protocol::Execute>(message) || std::holds_alternative<protocol::Reset>(message);
     {
       std::lock_guard lock(m_mutex);
       // The bridge told us it was e-stopped from elsewhere: nothing that moves is sent until resume().
@@ -282,8 +283,8 @@ private:
         m_lastAttempt = Clock::now();
       }
     }
-    const std::string why = "cannot connect to the robot at " + address() + " after " + std::to_string(attempts) +
-                            " attempts: " + last;
+    const std::string why =
+        "cannot connect to the robot at " + address() + " after " + std::to_string(attempts) + " attempts: " + last;
     std::lock_guard lock(m_mutex);
     m_lastError = last;
     throw LinkError(LinkError::Kind::Unreachable, why);
@@ -403,30 +404,33 @@ private:
           m_options.host, std::to_string(m_options.port),
           [this, stop](const asio::error_code& ec, const tcp::resolver::results_type& endpoints) {
             if (ec || stop->done) return finishSideStop(stop);
-            asio::async_connect(stop->socket, endpoints, [this, stop](const asio::error_code& error, const tcp::endpoint&) {
-              if (error || stop->done) return finishSideStop(stop);
-              asio::async_write(stop->socket, asio::buffer(stop->line), [this, stop](const asio::error_code& e, std::size_t) {
-                if (e || stop->done) return finishSideStop(stop);
-                readSideStop(stop);
-              });
-            });
+            asio::async_connect(stop->socket, endpoints,
+                                [this, stop](const asio::error_code& error, const tcp::endpoint&) {
+                                  if (error || stop->done) return finishSideStop(stop);
+                                  asio::async_write(stop->socket, asio::buffer(stop->line),
+                                                    [this, stop](const asio::error_code& e, std::size_t) {
+                                                      if (e || stop->done) return finishSideStop(stop);
+                                                      readSideStop(stop);
+                                                    });
+                                });
           });
     });
   }
 
   void readSideStop(const std::shared_ptr<SideStop>& stop) {
-    asio::async_read_until(stop->socket, stop->buffer, '\n', [this, stop](const asio::error_code& ec, std::size_t length) {
-      if (ec || stop->done) return finishSideStop(stop);
-      const std::string line(asio::buffers_begin(stop->buffer.data()),
-                             asio::buffers_begin(stop->buffer.data()) + static_cast<std::ptrdiff_t>(length));
-      stop->buffer.consume(length);
-      try {
-        if (std::holds_alternative<protocol::EStopped>(protocol::decode(line))) return finishSideStop(stop);
-      } catch (const ProtocolError&) {
-        return finishSideStop(stop);
-      }
-      readSideStop(stop);
-    });
+    asio::async_read_until(
+        stop->socket, stop->buffer, '\n', [this, stop](const asio::error_code& ec, std::size_t length) {
+          if (ec || stop->done) return finishSideStop(stop);
+          const std::string line(asio::buffers_begin(stop->buffer.data()),
+                                 asio::buffers_begin(stop->buffer.data()) + static_cast<std::ptrdiff_t>(length));
+          stop->buffer.consume(length);
+          try {
+            if (std::holds_alternative<protocol::EStopped>(protocol::decode(line))) return finishSideStop(stop);
+          } catch (const ProtocolError&) {
+            return finishSideStop(stop);
+          }
+          readSideStop(stop);
+        });
   }
 
   void finishSideStop(const std::shared_ptr<SideStop>& stop) {
@@ -443,7 +447,6 @@ private:
     }
     m_changed.notify_all();
   }
-
 
   void send(const std::shared_ptr<Connection>& connection, std::string line) {
     asio::post(m_io, [this, connection, line = std::move(line)]() mutable {

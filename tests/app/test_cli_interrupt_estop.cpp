@@ -84,9 +84,9 @@ private:
 // What the audit log says of each execute: was the latch set (an "estop" event) between its receipt and its result,
 // and how did it end.
 struct ExecuteRecord {
-  int line = 0;            // where it was received
+  int line = 0;  // where it was received
   bool estopDuring = false;
-  std::string status;      // of its sent result; empty: none sent
+  std::string status;  // of its sent result; empty: none sent
   std::string reason;
 };
 
@@ -132,7 +132,9 @@ QString abortedViolations(const std::vector<ExecuteRecord>& executes, int* inter
   return violations;
 }
 
-QString describe(const nlohmann::json& row) { return QString::fromStdString(row.dump()); }
+QString describe(const nlohmann::json& row) {
+  return QString::fromStdString(row.dump());
+}
 
 }  // namespace
 
@@ -151,8 +153,8 @@ private slots:
     QElapsedTimer wall;
     wall.start();
     sim::installMujocoErrorHandlers();
-    auto scene = sim::BimanualScene::fromFile(std::filesystem::path(INFOSEARCH_RESOURCE_DIR) / "models" /
-                                              "robot-bimanual.xml");
+    auto scene =
+        sim::BimanualScene::fromFile(std::filesystem::path(INFOSEARCH_RESOURCE_DIR) / "models" / "robot-bimanual.xml");
     scene->setRealTime(true);
     robot_sim::SimRobotBackend simulated(*scene, {320, 240});
     SignallingBackend backend(simulated);
@@ -163,17 +165,16 @@ private slots:
     server.start();
 
     // Short swings (small displacements, some none, full speed): the instants fall at their start, in and after them.
-    const nlohmann::json options = {
-        {"host", "127.0.0.1"},
-        {"port", server.port()},
-        {"calibration", m_calibration.toStdString()},
-        {"space",
-         {{"l_x", {{"lo", -0.04}, {"hi", 0.04}, {"count", 3}}},
-          {"l_y", {{"lo", -0.04}, {"hi", 0.04}, {"count", 3}}},
-          {"r_x", {{"lo", 0.0}, {"hi", 0.06}, {"count", 3}}},
-          {"r_y", {{"lo", 0.0}, {"hi", 0.08}, {"count", 3}}},
-          {"w", {{"lo", -0.2}, {"hi", 0.2}, {"count", 3}}},
-          {"s", {{"lo", 1.0}, {"hi", 1.0}, {"count", 1}}}}}};
+    const nlohmann::json options = {{"host", "127.0.0.1"},
+                                    {"port", server.port()},
+                                    {"calibration", m_calibration.toStdString()},
+                                    {"space",
+                                     {{"l_x", {{"lo", -0.04}, {"hi", 0.04}, {"count", 3}}},
+                                      {"l_y", {{"lo", -0.04}, {"hi", 0.04}, {"count", 3}}},
+                                      {"r_x", {{"lo", 0.0}, {"hi", 0.06}, {"count", 3}}},
+                                      {"r_y", {{"lo", 0.0}, {"hi", 0.08}, {"count", 3}}},
+                                      {"w", {{"lo", -0.2}, {"hi", 0.2}, {"count", 3}}},
+                                      {"s", {{"lo", 1.0}, {"hi", 1.0}, {"count", 1}}}}}};
     auto environment = app::makeSessionEnvironment({"robot", options}, nullptr);
     auto* robot = dynamic_cast<hardware::RobotEnvironment*>(environment.get());
     QVERIFY(robot != nullptr);
@@ -233,9 +234,10 @@ private slots:
       const auto trials = jsonLines(directory + "/trials.jsonl");
       QVERIFY(!trials.isEmpty());
       const auto& last = trials.last();
-      QVERIFY2(last["status"] == "unknown" && last["reason"] == "aborted",
-               qPrintable(QString("Ctrl-C %1 (%2 ms after the swing began): logged %3").arg(k).arg(delay).arg(
-                   describe(last))));
+      QVERIFY2(
+          last["status"] == "unknown" && last["reason"] == "aborted",
+          qPrintable(
+              QString("Ctrl-C %1 (%2 ms after the swing began): logged %3").arg(k).arg(delay).arg(describe(last))));
       ++abortedRows;
       // Released as the operator would before `resume` (infosearch-cli estop --release does the same on its own
       // connection); the environment's abort is the run's, cleared for the next one.
@@ -250,10 +252,11 @@ private slots:
     int done = 0;
     for (const auto& e : executes) done += e.status == "done";
     const auto trials = jsonLines(directory + "/trials.jsonl");
-    qInfo("in process: %d Ctrl-C, %d trials logged aborted, %d executes (%d e-stopped during the swing, all aborted; "
-          "%d ran to done before their e-stop), %lld trials logged in all, %.1f s",
-          instants, abortedRows, static_cast<int>(executes.size()), interrupted, done, static_cast<long long>(trials.size()),
-          wall.elapsed() / 1000.0);
+    qInfo(
+        "in process: %d Ctrl-C, %d trials logged aborted, %d executes (%d e-stopped during the swing, all aborted; "
+        "%d ran to done before their e-stop), %lld trials logged in all, %.1f s",
+        instants, abortedRows, static_cast<int>(executes.size()), interrupted, done,
+        static_cast<long long>(trials.size()), wall.elapsed() / 1000.0);
     QVERIFY2(violations.isEmpty(), qPrintable("e-stopped executes that did not end aborted:" + violations));
     QCOMPARE(abortedRows, instants);
     // The instants reach into the swings: most of them are e-stopped while the bridge runs them.
@@ -278,8 +281,8 @@ private slots:
       QProcess run;
       run.setProgram(INFOSEARCH_CLI);
       run.setArguments(k == 0 ? QStringList{"train", "--env", "robot", "--host", "127.0.0.1", "--port", port,
-                                            "--calibration", m_calibration, "--strategy", "random", "--trials",
-                                            "1000", "--seed", "1", "--quiet", "--out", session}
+                                            "--calibration", m_calibration, "--strategy", "random", "--trials", "1000",
+                                            "--seed", "1", "--quiet", "--out", session}
                               : QStringList{"resume", session, "--quiet"});
       run.start();
       QVERIFY(run.waitForStarted(30000));

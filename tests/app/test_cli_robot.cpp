@@ -188,8 +188,8 @@ private slots:
     took.start();
     const Run lost = cli({"resume", session, "--trials", "8"});
     QCOMPARE(lost.status, 3);
-    QVERIFY2(lost.err.contains(QString("cannot connect to the robot at 127.0.0.1:%1 after 5 attempts")
-                                   .arg(sessionPort(session))),
+    QVERIFY2(lost.err.contains(
+                 QString("cannot connect to the robot at 127.0.0.1:%1 after 5 attempts").arg(sessionPort(session))),
              qPrintable(lost.err));
     QVERIFY2(took.elapsed() >= 1500, qPrintable(QString::number(took.elapsed())));
     const auto afterLoss = jsonLines(session + "/trials.jsonl");
@@ -297,8 +297,8 @@ private slots:
       QCOMPARE(late.port(), port);
       const Run run = cli({"resume", session, "--trials", "4"});
       // A timed-out execute closes the connection; if the swing still ran, the bridge stops the robot and latches
-      // and the run ends, exit 3; otherwise five timeouts in a row end it, exit 1 (unless the random picks reach the budget through the safety guard's refusals first, which need
-      // no reply).
+      // and the run ends, exit 3; otherwise five timeouts in a row end it, exit 1 (unless the random picks reach the
+      // budget through the safety guard's refusals first, which need no reply).
       if (run.status == 3) {
         QVERIFY2(run.err.contains("e-stopped"), qPrintable(run.err));
       } else if (run.status == 1) {  // each result was ready before the connection closed: no stop, five unknowns
@@ -378,7 +378,8 @@ private slots:
     const auto trials = jsonLines(session + "/trials.jsonl");
     int lost = 0;
     for (int i = rowsBefore; i < trials.size(); ++i) lost += trials[i]["status"] == "unknown";
-    QVERIFY2(lost <= 1 && trials.size() - rowsBefore <= 1, qPrintable(QString("%1 rows after the kill").arg(trials.size() - rowsBefore)));
+    QVERIFY2(lost <= 1 && trials.size() - rowsBefore <= 1,
+             qPrintable(QString("%1 rows after the kill").arg(trials.size() - rowsBefore)));
     Bridge restarted(m_dir.filePath("killed2.jsonl"), {}, port);
     QCOMPARE(restarted.port(), port);
     const Run resume = cli({"resume", session, "--trials", QString::number(counted(trials) + 2), "--quiet"});

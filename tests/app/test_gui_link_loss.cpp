@@ -28,11 +28,14 @@ constexpr int kTimeout = 60000;
 
 int receivedExecutes(const QString& log) {
   int n = 0;
-  for (const auto& line : jsonLines(log)) n += line.contains("received") && line["received"].value("type", "") == "execute";
+  for (const auto& line : jsonLines(log))
+    n += line.contains("received") && line["received"].value("type", "") == "execute";
   return n;
 }
 
-int rows(const QString& directory) { return static_cast<int>(jsonLines(directory + "/trials.jsonl").size()); }
+int rows(const QString& directory) {
+  return static_cast<int>(jsonLines(directory + "/trials.jsonl").size());
+}
 
 int unknownRowsFrom(const QString& directory, int first) {
   const auto trials = jsonLines(directory + "/trials.jsonl");
@@ -114,9 +117,9 @@ private slots:
     QTRY_VERIFY_WITH_TIMEOUT(incomplete.size() == 1, kTimeout);
     QVERIFY2(sinceKill.elapsed() < 20000, qPrintable(QString("%1 ms").arg(sinceKill.elapsed())));
     const QString text = incomplete.at(0).at(1).toString();
-    QVERIFY2(text.startsWith(QString("evaluation at trial %1 incomplete: link lost")
-                                 .arg(window.liveSnapshot()->counted)),
-             qPrintable(text));
+    QVERIFY2(
+        text.startsWith(QString("evaluation at trial %1 incomplete: link lost").arg(window.liveSnapshot()->counted)),
+        qPrintable(text));
     QTRY_VERIFY_WITH_TIMEOUT(lost->isVisible(), kTimeout);
     QVERIFY2(lost->noteText() == text, qPrintable(lost->noteText()));
     QVERIFY(jsonLines(directory + "/evaluations.jsonl").isEmpty());

@@ -325,7 +325,8 @@ private slots:
     Session whole = Session::create(base / "whole", makeConfig(plain, 0));
     Learner wholeLearner(whole.config().space, whole.config().learner);
     TrainingLoop(whole, wholeLearner, plain).run();
-    QCOMPARE(indices(Session::open(base / "down").loggedTrials()), indices(Session::open(base / "whole").loggedTrials()));
+    QCOMPARE(indices(Session::open(base / "down").loggedTrials()),
+             indices(Session::open(base / "whole").loggedTrials()));
   }
 
   // Unavailable during an evaluation: the evaluation is not logged, and resuming makes it up.

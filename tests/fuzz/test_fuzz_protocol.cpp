@@ -157,21 +157,23 @@ public:
     const nlohmann::json doc = nlohmann::json::parse(line);
     if (!doc.is_object()) return nullError();
     const auto idField = doc.find("id");
-    const bool idValid = idField != doc.end() && idField->is_number_integer() &&
-                         !(!idField->is_number_unsigned() && idField->get<std::int64_t>() < 0) &&
-                         !(idField->is_number_unsigned() && idField->get<std::uint64_t>() > (std::uint64_t{1} << 53) - 1);
+    const bool idValid =
+        idField != doc.end() && idField->is_number_integer() &&
+        !(!idField->is_number_unsigned() && idField->get<std::int64_t>() < 0) &&
+        !(idField->is_number_unsigned() && idField->get<std::uint64_t>() > (std::uint64_t{1} << 53) - 1);
     // A line refused for its type carries its id when that is readable, else null (docs/robot-protocol.md "Errors").
-    const Expected typeError = idValid ? Expected{{"error:bad_request"}, idField->get<std::uint64_t>(), false, false}
-                                       : nullError();
+    const Expected typeError =
+        idValid ? Expected{{"error:bad_request"}, idField->get<std::uint64_t>(), false, false} : nullError();
     const auto type = doc.find("type");
     if (type == doc.end() || !type->is_string()) return typeError;
     static const std::set<std::string> requests = {"hello", "get_state", "execute", "get_frame",
                                                    "reset", "estop",     "ping",    "resume"};
     const std::string t = type->get<std::string>();
-    static const std::set<std::string> replies = {"welcome", "state",    "result", "frame",  "reset_done",
-                                                  "estopped", "pong",    "resumed", "notice", "error"};
+    static const std::set<std::string> replies = {"welcome",  "state", "result",  "frame",  "reset_done",
+                                                  "estopped", "pong",  "resumed", "notice", "error"};
     if (!requests.contains(t) && !replies.contains(t)) return typeError;  // an unknown type
-    if (!requests.contains(t)) return {{"error:bad_request"}, {}, false, false};  // a reply type: its fields decide the id
+    if (!requests.contains(t))
+      return {{"error:bad_request"}, {}, false, false};  // a reply type: its fields decide the id
     if (!idValid) {
       if (t == "estop") m_latched = true;  // an estop is acted on even when its id is refused
       return nullError();
@@ -212,7 +214,10 @@ public:
       return {{"resumed"}, id, false, false};
     }
     // An estop read later may reach a reset or execute before it is served (docs/robot-protocol.md "E-stop").
-    if (t == "reset") return {m_latched ? std::set<std::string>{"error:estopped"} : std::set<std::string>{"reset_done", "error:estopped"}, id, false, false};
+    if (t == "reset")
+      return {
+          m_latched ? std::set<std::string>{"error:estopped"} : std::set<std::string>{"reset_done", "error:estopped"},
+          id, false, false};
     std::set<std::string> names;
     for (const auto& [name, value] : parameters) names.insert(name);
     if (names != std::set<std::string>(QuietBackend::kNames.begin(), QuietBackend::kNames.end()))

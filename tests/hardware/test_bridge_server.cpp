@@ -471,8 +471,8 @@ private slots:
     QCOMPARE(std::vector<std::string>(events.begin(), events.begin() + 4), head);
     QVERIFY2(events[4].starts_with("1 sent frame <") && events[4].ends_with(" bytes>"), events[4].c_str());
     const std::vector<std::string> tail = {
-        "1 malformed not JSON", "1 sent error",  "2 opened",        "2 received estop", "2 estop request",
-        "2 sent estopped",      "1 sent notice", "1 received resume", "1 resumed",      "1 sent resumed"};
+        "1 malformed not JSON", "1 sent error",  "2 opened",          "2 received estop", "2 estop request",
+        "2 sent estopped",      "1 sent notice", "1 received resume", "1 resumed",        "1 sent resumed"};
     QCOMPARE(std::vector<std::string>(events.begin() + 5, events.begin() + 15), tail);
     // Both closed, in either order.
     std::vector<std::string> closes(events.begin() + 15, events.end());

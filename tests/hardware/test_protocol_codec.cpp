@@ -117,8 +117,10 @@ private slots:
              std::string("unknown message type \"jump\" (known: hello, get_state, execute, get_frame, reset, estop, "
                          "ping, resume, welcome, state, result, frame, reset_done, estopped, pong, resumed, notice, "
                          "error)"));
-    QCOMPARE(errorOf(R"({"type": "ping"})"),
-             std::string("ping: field \"id\": expected an integer in [0, 9007199254740991], got nothing (the field is missing)"));
+    QCOMPARE(
+        errorOf(R"({"type": "ping"})"),
+        std::string(
+            "ping: field \"id\": expected an integer in [0, 9007199254740991], got nothing (the field is missing)"));
     QCOMPARE(errorOf(R"({"type": "ping", "id": -1})"),
              std::string("ping: field \"id\": expected an integer in [0, 9007199254740991], got -1"));
     QCOMPARE(errorOf(R"({"type": "ping", "id": 1.5})"),
@@ -169,8 +171,9 @@ private slots:
              std::string("not JSON: "));
     // 1e308 is JSON and finite; a number too large for uint64 as an id becomes a double and is refused, and so is
     // every id beyond 2^53 - 1, a fraction or an exponent (docs/robot-protocol.md "Ids").
-    QCOMPARE(errorOf(R"({"type": "ping", "id": 18446744073709551616})"),
-             std::string("ping: field \"id\": expected an integer in [0, 9007199254740991], got 1.8446744073709552e+19"));
+    QCOMPARE(
+        errorOf(R"({"type": "ping", "id": 18446744073709551616})"),
+        std::string("ping: field \"id\": expected an integer in [0, 9007199254740991], got 1.8446744073709552e+19"));
     for (const char* id : {"9007199254740992", "1e3", "7.0", "-1"}) {
       QVERIFY2(errorOf(std::string(R"({"type": "ping", "id": )") + id + "}").starts_with("ping: field \"id\""), id);
     }

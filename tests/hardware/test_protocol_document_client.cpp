@@ -52,10 +52,11 @@ private slots:
     server.stop();
     // Lines that could not be decoded are logged as malformed, not received.
     QCOMPARE(test::loggedTypes(log),
-             (std::vector<std::string>{"ping",    "get_state", "hello",   "hello",     "get_state", "reset",   "get_state",
-                                       "get_frame", "execute", "get_frame", "execute", "execute",   "execute", "ping",
-                                       "estop",   "execute",   "reset",   "get_state", "resume",    "estop",   "ping",
-                                       "resume",  "ping",      "get_state", "hello",   "ping"}));
+             (std::vector<std::string>{"ping",      "get_state", "hello",   "hello",     "get_state", "reset",
+                                       "get_state", "get_frame", "execute", "get_frame", "execute",   "execute",
+                                       "execute",   "ping",      "estop",   "execute",   "reset",     "get_state",
+                                       "resume",    "estop",     "ping",    "resume",    "ping",      "get_state",
+                                       "hello",     "ping"}));
   }
 };
 

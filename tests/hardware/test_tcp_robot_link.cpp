@@ -254,8 +254,9 @@ private slots:
     const auto [kind, message] = linkErrorOf([&] { link.state(); });
     const auto first = std::chrono::steady_clock::now() - started;
     QVERIFY(kind == LinkError::Kind::Unreachable);
-    QVERIFY2(contains(message, "cannot connect to the robot at 127.0.0.1:" + std::to_string(port) + " after 3 attempts"),
-             message.c_str());
+    QVERIFY2(
+        contains(message, "cannot connect to the robot at 127.0.0.1:" + std::to_string(port) + " after 3 attempts"),
+        message.c_str());
     QVERIFY(first >= 120ms);  // 40 + 80
     const LinkHealth health = link.health();
     QCOMPARE(health.failedAttempts, 3);

@@ -265,7 +265,7 @@ private slots:
 
   void badOptionsGiveOneLineAndStatusTwo() {
     const QStringList cases[] = {
-        {"--port", "70000"}, {"--puck-mass", "-1"}, {"--frame", "12x"},        {"--what", "1"},
+        {"--port", "70000"}, {"--puck-mass", "-1"},       {"--frame", "12x"},          {"--what", "1"},
         {"--log"},           {"--corrupt-state-at", "0"}, {"--corrupt-state-at", "2x"}};
     const char* expected[] = {"--port '70000': expected a port 0..65535",
                               "--puck-mass '-1': expected a mass in kg, 0.001..100",

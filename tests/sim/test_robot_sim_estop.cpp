@@ -19,7 +19,8 @@ using namespace infosearch::hardware::protocol;
 
 namespace {
 
-const SwingParameters kSwing = {{"l_x", -0.1}, {"l_y", 0.05}, {"r_x", 0.0425}, {"r_y", 0.2}, {"w", -0.426}, {"s", 0.75}};
+const SwingParameters kSwing = {{"l_x", -0.1}, {"l_y", 0.05}, {"r_x", 0.0425},
+                                {"r_y", 0.2},  {"w", -0.426}, {"s", 0.75}};
 
 class LineClient {
 public:

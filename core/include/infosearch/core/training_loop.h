@@ -11,8 +11,8 @@
 // It returns between trials when the StopToken asks for a pause, when `maxSteps` trials have run (a GUI's single
 // step), or when the environment was aborted (the aborted trial is logged as unknown, so resuming repeats it; an
 // evaluation cut short by an abort is not logged), or after TrainingOptions::maxConsecutiveUnknowns unknown outcomes
-// in a row, or when the environment throws EnvironmentUnavailable (nothing is logged for that attempt). A crash loses at
-// most the trial in flight.
+// in a row, or when the environment throws EnvironmentUnavailable (nothing is logged for that attempt). A crash loses
+// at most the trial in flight.
 //
 // Thread rule: run() is called on one thread (the learner's); the StopToken and Environment::abort() may be
 // used from any other thread while it runs.
@@ -55,8 +55,9 @@ struct TrainingResult {
   std::string lastUnknownReason;
 
   // End::Unavailable: the environment's EnvironmentUnavailable (no trial was logged for that attempt).
-  std::string unavailableCode;     // e.g. "unreachable", "estopped"
-  std::string unavailableMessage;  // one line, e.g. "cannot connect to the robot at 127.0.0.1:5555 after 5 attempts: ..."
+  std::string unavailableCode;  // e.g. "unreachable", "estopped"
+  std::string
+      unavailableMessage;  // one line, e.g. "cannot connect to the robot at 127.0.0.1:5555 after 5 attempts: ..."
 
   // "trial budget reached", "paused", "step limit", "aborted", ...
   std::string describe() const;

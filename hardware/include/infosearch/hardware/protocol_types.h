@@ -34,7 +34,9 @@ struct Range {
 // Where one hand can plausibly be, task frame, m.
 struct WorkspaceBox {
   Range x, y, z;
-  bool contains(const std::array<double, 3>& p) const { return x.contains(p[0]) && y.contains(p[1]) && z.contains(p[2]); }
+  bool contains(const std::array<double, 3>& p) const {
+    return x.contains(p[0]) && y.contains(p[1]) && z.contains(p[2]);
+  }
   bool operator==(const WorkspaceBox&) const = default;
 };
 

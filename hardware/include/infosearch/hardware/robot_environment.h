@@ -64,7 +64,7 @@ private:
   core::ParameterSpace m_space;
   RobotEnvironmentOptions m_options;
   FrameObserver m_frameObserver;
-  bool m_checkedLimits = false;              // the first connection's welcome was checked
+  bool m_checkedLimits = false;  // the first connection's welcome was checked
   BridgeLimits m_bridgeLimits;
   std::optional<RobotState> m_lastPlausible;  // the last state believed on this link
 

@@ -18,7 +18,7 @@ namespace infosearch::hardware {
 
 // How the link is, for a status display or a link-loss dialog (docs/robot.md "Link loss").
 struct LinkHealth {
-  std::string address;    // "host:port"
+  std::string address;  // "host:port"
   bool connected = false;
   std::string lastError;  // why the last connection or request failed; empty when none did
   std::optional<std::chrono::system_clock::time_point> lastContact;  // the last reply received, if any
