@@ -164,6 +164,26 @@ QMessageBox* releaseQuestion(MainWindow& window) {
 }
 
 // Counts the bridge's received executes as its command log grows, reading only what was appended.
+// Whether the bridge's last swing had already ended (its result sent) when the first estop after it was read: then
+// the E-STOP came between trials (after a swing the robot refused at once, say) and interrupted none.
+bool lastSwingEndedBeforeTheEstop(const QString& log) {
+  const auto lines = jsonLines(log);
+  const auto is = [&](qsizetype i, const char* key, const char* type) {
+    return lines[i].contains(key) && lines[i][key].value("type", "") == type;
+  };
+  qsizetype execute = -1;
+  for (qsizetype i = 0; i < lines.size(); ++i) {
+    if (is(i, "received", "execute")) execute = i;
+  }
+  if (execute < 0) return true;
+  const std::uint64_t id = lines[execute]["received"].value("id", std::uint64_t{0});
+  for (qsizetype i = execute + 1; i < lines.size(); ++i) {
+    if (is(i, "received", "estop")) return false;
+    if (is(i, "sent", "result") && lines[i]["sent"].value("id", std::uint64_t{0}) == id) return true;
+  }
+  return false;
+}
+
 class ExecuteCounter {
 public:
   explicit ExecuteCounter(const QString& log) : m_file(log) {}
@@ -328,14 +348,16 @@ private slots:
     QVERIFY(trials.size() <= 1);
     if (!trials.isEmpty()) QCOMPARE(trials[0]["reason"].get<std::string>(), std::string("aborted"));
 
-    const int before = silent.lines();
+    const int hellos = sent("hello");
     window.startTraining();
     QMessageBox* question = nullptr;
     QVERIFY(waitFor([&] { return (question = releaseQuestion(window)) != nullptr; }, 5000));
     QCOMPARE(question->text(), QString("The robot is e-stopped. Release the e-stop and move the robot again?"));
     QTest::mouseClick(question->button(QMessageBox::No), Qt::LeftButton);
     QTest::qWait(500);
-    QCOMPARE(silent.lines(), before);  // no resume, no hello
+    // No resume, no new hello (a ping or the E-STOP's own late estop may still arrive: they move nothing).
+    QCOMPARE(sent("resume"), 0);
+    QCOMPARE(sent("hello"), hellos);
     QCOMPARE(window.workerState(), LearningWorker::State::Idle);
     QVERIFY(window.estopLatched());
   }
@@ -367,6 +389,7 @@ private slots:
     // The sanitizer stages (INFOSEARCH_UNDER_SANITIZER, cmake/InfosearchTargets.cmake) run a tenth of the cases: the
     // same code paths, checked for memory errors and races; the Release stage runs them all.
     const int instants = qEnvironmentVariableIsSet("INFOSEARCH_UNDER_SANITIZER") ? 10 : 100;
+    int between = 0;
     for (int k = 0; k < instants; ++k) {
       const int sentBefore = executes.count();
       const qsizetype rowsBefore = jsonLines(directory + "/trials.jsonl").size();
@@ -386,13 +409,20 @@ private slots:
       QVERIFY(waitFor([&] { return jsonLines(directory + "/trials.jsonl").size() > rowsBefore; }, 20000));
       const auto trials = jsonLines(directory + "/trials.jsonl");
       const auto& last = trials.back();
+      // A swing that ended before the E-STOP was read (refused at once, or quicker than the delay) was not
+      // interrupted: its trial stands, and the E-STOP met the worker between trials.
+      if (lastSwingEndedBeforeTheEstop(log)) {
+        ++between;
+        continue;
+      }
       QVERIFY2(last["status"].get<std::string>() == "unknown" && last["reason"].get<std::string>() == "aborted",
                qPrintable(QString("E-stop %1 (%2 ms after the swing was read): logged %3")
                               .arg(k)
                               .arg(delay)
                               .arg(QString::fromStdString(last.dump()))));
     }
-    // No swing the bridge ran ended done.
+    // Most E-STOPs came mid-swing; no swing the bridge ran ended done.
+    QVERIFY2(2 * between <= instants, qPrintable(QString("%1 of %2 E-STOPs came between trials").arg(between).arg(instants)));
     int done = 0;
     for (const auto& line : jsonLines(log)) {
       done += line.contains("sent") && line["sent"].value("type", "") == "result" &&
