@@ -26,6 +26,13 @@ const std::filesystem::path kModel = std::filesystem::path(INFOSEARCH_RESOURCE_D
 constexpr int kWidth = 640;
 constexpr int kHeight = 480;
 
+// Starts the executable with `arguments`; the port of its first stdout line, 0 when it did not start and say one.
+int startRobotSim(QProcess& bridge, const QStringList& arguments) {
+  bridge.start(INFOSEARCH_ROBOT_SIM_EXE, arguments);
+  if (!bridge.waitForStarted(10000) || !bridge.waitForReadyRead(20000)) return 0;
+  return QString::fromUtf8(bridge.readLine()).trimmed().toInt();
+}
+
 SwingParameters swing(double lx, double ly, double rx, double ry, double w, double s) {
   return {{"l_x", lx}, {"l_y", ly}, {"r_x", rx}, {"r_y", ry}, {"w", w}, {"s", s}};
 }
@@ -192,10 +199,7 @@ private slots:
 
   void faultOptionsReachTheServer() {
     QProcess bridge;
-    bridge.start(INFOSEARCH_ROBOT_SIM_EXE, {"--port", "0", "--frame", "64x48", "--drop-at", "1", "--delay-ms", "300"});
-    QVERIFY(bridge.waitForStarted(10000));
-    QVERIFY(bridge.waitForReadyRead(20000));
-    const int port = QString::fromUtf8(bridge.readLine()).trimmed().toInt();
+    const int port = startRobotSim(bridge, {"--port", "0", "--frame", "64x48", "--drop-at", "1", "--delay-ms", "300"});
     QVERIFY(port > 0);
     infosearch::hardware::TcpRobotLink link(linkOptions(static_cast<std::uint16_t>(port)));
     QElapsedTimer timer;
@@ -228,10 +232,7 @@ private slots:
 
   void realTimeSwingTakesItsDurationInWallTime() {
     QProcess bridge;
-    bridge.start(INFOSEARCH_ROBOT_SIM_EXE, {"--port", "0", "--frame", "64x48", "--real-time"});
-    QVERIFY(bridge.waitForStarted(10000));
-    QVERIFY(bridge.waitForReadyRead(20000));
-    const int port = QString::fromUtf8(bridge.readLine()).trimmed().toInt();
+    const int port = startRobotSim(bridge, {"--port", "0", "--frame", "64x48", "--real-time"});
     QVERIFY(port > 0);
     infosearch::hardware::TcpRobotLink link(linkOptions(static_cast<std::uint16_t>(port)));
     // A miss (the blade moves backwards): about 0.3 s of swing, no settling.
