@@ -2,14 +2,19 @@
 // restarted on the same port: after the kill at most one unknown row (the trial in flight), then the worker pauses
 // itself and the link-loss dialog names the bridge, the failure and the last contact; nothing is logged while it
 // waits; Reconnect after the restart trains on; a Run test set the kill cuts short ends at once, marked incomplete,
-// and is not logged; Stop leaves the session open.
+// and is not logged; Stop leaves the session open. Also: five unknown trials in a row stop the worker, a bridge
+// e-stopped from outside makes Start ask before releasing it, and a grid beyond the bridge's limits is an error box.
 #include "gui_robot_support.h"
 #include "robot_bridge_support.h"
 
 #include "link_loss_dialog.h"
 #include "main_window.h"
 
+#include "infosearch/hardware/estop_client.h"
+#include "infosearch/hardware/robot_parameter_space.h"
+
 #include <QLabel>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QStatusBar>
 #include <QTemporaryDir>
@@ -42,6 +47,13 @@ int unknownRowsFrom(const QString& directory, int first) {
   int n = 0;
   for (qsizetype k = first; k < trials.size(); ++k) n += trials[k]["status"].get<std::string>() == "unknown";
   return n;
+}
+
+QMessageBox* visibleBox(MainWindow& window, const char* name) {
+  for (QMessageBox* box : window.findChildren<QMessageBox*>(name)) {
+    if (box->isVisible()) return box;
+  }
+  return nullptr;
 }
 
 }  // namespace
@@ -154,6 +166,48 @@ private slots:
     QCOMPARE(unknownRowsFrom(directory, 0), 5);
     QTest::qWait(1000);
     QCOMPARE(rows(directory), 5);
+  }
+
+  // A bridge e-stopped from outside before Start (infosearch-cli estop, a lab's button): the run ends "estopped" with
+  // nothing logged and Start's question appears; Yes releases it and trains. A grid beyond the bridge's limits is an
+  // error box naming the parameter, and nothing trains.
+  void estoppedFromOutsideAndLimits() {
+    test::RobotBridge bridge(m_dir.filePath("outside.jsonl"));
+    QVERIFY(bridge.port() > 0);
+    const auto port = static_cast<std::uint16_t>(bridge.port());
+    hardware::sendEmergencyStop("127.0.0.1", port, std::chrono::milliseconds(5000));
+    const QString directory = m_dir.filePath("outside-session");
+    MainWindow window;
+    window.show();
+    QSignalSpy shown(&window, &MainWindow::sessionShown);
+    core::SessionConfig config = test::robotConfig(port, m_calibration, directory);
+    config.learner.stopping.maxTrials = 2;
+    window.createSession(directory, config);
+    QVERIFY(shown.wait(kTimeout));
+    window.startTraining();
+    QMessageBox* question = nullptr;
+    QTRY_VERIFY_WITH_TIMEOUT((question = visibleBox(window, "estopReleaseQuestion")) != nullptr, kTimeout);
+    QCOMPARE(rows(directory), 0);
+    QTest::mouseClick(question->button(QMessageBox::Yes), Qt::LeftButton);
+    QTRY_COMPARE_WITH_TIMEOUT(window.workerState(), LearningWorker::State::Finished, kTimeout);
+    QCOMPARE(rows(directory), 2);
+
+    test::RobotBridge narrow(m_dir.filePath("narrow.jsonl"));
+    QVERIFY(narrow.port() > 0);
+    const QString wide = m_dir.filePath("wide-session");
+    core::SessionConfig beyond = test::robotConfig(narrow.port(), m_calibration, wide);
+    beyond.environmentOptions["space"] = {{"w", {{"hi", 0.9}}}};  // the simulated robot allows w up to 0.6
+    beyond.space = hardware::robotParameterSpace(beyond.environmentOptions);
+    QSignalSpy shownWide(&window, &MainWindow::sessionShown);
+    window.createSession(wide, beyond);
+    QVERIFY(shownWide.wait(kTimeout));
+    window.startTraining();
+    QMessageBox* error = nullptr;
+    QTRY_VERIFY_WITH_TIMEOUT((error = visibleBox(window, "robotLimitsError")) != nullptr, kTimeout);
+    QVERIFY2(error->text().startsWith("parameter \"w\": the grid reaches 0.90 but the bridge at"),
+             qPrintable(error->text()));
+    QCOMPARE(rows(wide), 0);
+    QVERIFY(window.workerState() != LearningWorker::State::Running);
   }
 
 private:

@@ -163,7 +163,6 @@ QMessageBox* releaseQuestion(MainWindow& window) {
   return nullptr;
 }
 
-// Counts the bridge's received executes as its command log grows, reading only what was appended.
 // Whether the bridge's last swing had already ended (its result sent) when the first estop after it was read: then
 // the E-STOP came between trials (after a swing the robot refused at once, say) and interrupted none.
 bool lastSwingEndedBeforeTheEstop(const QString& log) {
@@ -184,6 +183,7 @@ bool lastSwingEndedBeforeTheEstop(const QString& log) {
   return false;
 }
 
+// Counts the bridge's received executes as its command log grows, reading only what was appended.
 class ExecuteCounter {
 public:
   explicit ExecuteCounter(const QString& log) : m_file(log) {}
