@@ -18,3 +18,10 @@ install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/packaging/infosearch-studio.metainfo.x
 # Licence and read-me.
 install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/LICENSE ${CMAKE_CURRENT_SOURCE_DIR}/README.md
         DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/infosearch-studio)
+
+# For a lab connecting its own robot: the Python bridge template (docs/robot.md "Connecting your robot") and the
+# protocol it implements.
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/hardware/bridge-template DESTINATION ${CMAKE_INSTALL_DATADIR}/infosearch-studio
+        PATTERN "__pycache__" EXCLUDE)
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/docs/robot-protocol.md ${CMAKE_CURRENT_SOURCE_DIR}/docs/robot.md
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/infosearch-studio)
