@@ -123,6 +123,9 @@ QString abortedViolations(const std::vector<ExecuteRecord>& executes, int* inter
     if (!e.estopDuring) continue;
     ++*interrupted;
     if (e.status == "unknown" && e.reason == "aborted") continue;
+    // Never answered: its client had gone first (the CLI exits at once on Ctrl-C, and a slow bridge, under TSan say,
+    // has not sent the aborted result by then). The robot was stopped and nothing said done.
+    if (e.status.empty()) continue;
     violations += QString(" execute %1 (audit line %2): %3/%4;")
                       .arg(k + 1)
                       .arg(e.line + 1)
