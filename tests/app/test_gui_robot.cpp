@@ -6,6 +6,7 @@
 // The E-stop also reaches a bridge that never answers while the worker waits on it, and at 100 seeded random
 // instants mid-swing (a real-time bridge) every interrupted trial is logged unknown aborted; Start after an E-stop
 // asks before releasing the bridge's latch (docs/robot-protocol.md "E-stop").
+#include "bridge_audit_reading.h"
 #include "gui_robot_support.h"
 #include "robot_bridge_support.h"
 
@@ -163,48 +164,6 @@ QMessageBox* releaseQuestion(MainWindow& window) {
   return nullptr;
 }
 
-// Whether the bridge's last swing had already ended (its result sent) when the first estop after it was read: then
-// the E-STOP came between trials (after a swing the robot refused at once, say) and interrupted none.
-bool lastSwingEndedBeforeTheEstop(const QString& log) {
-  const auto lines = jsonLines(log);
-  const auto is = [&](qsizetype i, const char* key, const char* type) {
-    return lines[i].contains(key) && lines[i][key].value("type", "") == type;
-  };
-  qsizetype execute = -1;
-  for (qsizetype i = 0; i < lines.size(); ++i) {
-    if (is(i, "received", "execute")) execute = i;
-  }
-  if (execute < 0) return true;
-  const std::uint64_t id = lines[execute]["received"].value("id", std::uint64_t{0});
-  for (qsizetype i = execute + 1; i < lines.size(); ++i) {
-    if (is(i, "received", "estop")) return false;
-    if (is(i, "sent", "result") && lines[i]["sent"].value("id", std::uint64_t{0}) == id) return true;
-  }
-  return false;
-}
-
-// Counts the bridge's received executes as its command log grows, reading only what was appended.
-class ExecuteCounter {
-public:
-  explicit ExecuteCounter(const QString& log) : m_file(log) {}
-  int count() {
-    if (!m_file.isOpen() && !m_file.open(QIODevice::ReadOnly)) return 0;
-    m_pending += m_file.readAll();
-    const qsizetype end = m_pending.lastIndexOf('\n');
-    if (end < 0) return m_count;
-    const QByteArray lines = m_pending.left(end + 1);
-    m_pending.remove(0, end + 1);
-    for (const QByteArray& line : lines.split('\n')) {
-      m_count += line.contains("\"received\"") && line.contains("\"type\":\"execute\"");
-    }
-    return m_count;
-  }
-
-private:
-  QFile m_file;
-  QByteArray m_pending;
-  int m_count = 0;
-};
 
 }  // namespace
 
@@ -385,7 +344,7 @@ private slots:
 
     std::mt19937 random(21);
     std::uniform_int_distribution<int> delayMs(0, 120);
-    ExecuteCounter executes(log);
+    test::ExecuteCounter executes(log);
     // The sanitizer stages (INFOSEARCH_UNDER_SANITIZER, cmake/InfosearchTargets.cmake) run a tenth of the cases: the
     // same code paths, checked for memory errors and races; the Release stage runs them all.
     const int instants = qEnvironmentVariableIsSet("INFOSEARCH_UNDER_SANITIZER") ? 10 : 100;
@@ -411,7 +370,7 @@ private slots:
       const auto& last = trials.back();
       // A swing that ended before the E-STOP was read (refused at once, or quicker than the delay) was not
       // interrupted: its trial stands, and the E-STOP met the worker between trials.
-      if (lastSwingEndedBeforeTheEstop(log)) {
+      if (test::lastSwingEndedBeforeTheEstop(log)) {
         ++between;
         continue;
       }
