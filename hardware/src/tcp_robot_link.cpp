@@ -3,6 +3,7 @@
 #include "infosearch/hardware/protocol_codec.h"
 
 #include "reply_slot.h"
+#include "side_estop.h"
 
 #include <asio.hpp>
 
@@ -380,72 +381,15 @@ private:
   }
 
   // --- the io thread ------------------------------------------------------------------------------------------
-  // An estop on a connection of its own, without hello (docs/robot-protocol.md "Sessions and connections"): connect,
-  // send, wait for "estopped" or the connect timeout, close. All on the io thread; the caller does not wait.
-  struct SideStop {
-    explicit SideStop(asio::io_context& io) : resolver(io), socket(io), timer(io) {}
-    tcp::resolver resolver;
-    tcp::socket socket;
-    asio::steady_timer timer;
-    asio::streambuf buffer;
-    std::string line;
-    bool done = false;
-  };
-
+  // The estop on a connection of its own (side_estop.h); resume() and the destructor wait for it.
   void sideStop() {
-    auto stop = std::make_shared<SideStop>(m_io);
-    stop->line = protocol::encode(protocol::EStop{m_nextId.fetch_add(1)});
-    asio::post(m_io, [this, stop] {
-      stop->timer.expires_after(m_options.connectTimeout);
-      stop->timer.async_wait([this, stop](const asio::error_code& ec) {
-        if (!ec) finishSideStop(stop);
-      });
-      stop->resolver.async_resolve(
-          m_options.host, std::to_string(m_options.port),
-          [this, stop](const asio::error_code& ec, const tcp::resolver::results_type& endpoints) {
-            if (ec || stop->done) return finishSideStop(stop);
-            asio::async_connect(stop->socket, endpoints,
-                                [this, stop](const asio::error_code& error, const tcp::endpoint&) {
-                                  if (error || stop->done) return finishSideStop(stop);
-                                  asio::async_write(stop->socket, asio::buffer(stop->line),
-                                                    [this, stop](const asio::error_code& e, std::size_t) {
-                                                      if (e || stop->done) return finishSideStop(stop);
-                                                      readSideStop(stop);
-                                                    });
-                                });
-          });
+    detail::sendSideEstop(m_io, m_options.host, m_options.port, m_nextId.fetch_add(1), m_options.connectTimeout, [this] {
+      {
+        std::lock_guard lock(m_mutex);
+        --m_sideStops;
+      }
+      m_changed.notify_all();
     });
-  }
-
-  void readSideStop(const std::shared_ptr<SideStop>& stop) {
-    asio::async_read_until(
-        stop->socket, stop->buffer, '\n', [this, stop](const asio::error_code& ec, std::size_t length) {
-          if (ec || stop->done) return finishSideStop(stop);
-          const std::string line(asio::buffers_begin(stop->buffer.data()),
-                                 asio::buffers_begin(stop->buffer.data()) + static_cast<std::ptrdiff_t>(length));
-          stop->buffer.consume(length);
-          try {
-            if (std::holds_alternative<protocol::EStopped>(protocol::decode(line))) return finishSideStop(stop);
-          } catch (const ProtocolError&) {
-            return finishSideStop(stop);
-          }
-          readSideStop(stop);
-        });
-  }
-
-  void finishSideStop(const std::shared_ptr<SideStop>& stop) {
-    if (stop->done) return;
-    stop->done = true;
-    asio::error_code ignored;
-    stop->timer.cancel();
-    stop->resolver.cancel();
-    stop->socket.shutdown(tcp::socket::shutdown_both, ignored);
-    stop->socket.close(ignored);
-    {
-      std::lock_guard lock(m_mutex);
-      --m_sideStops;
-    }
-    m_changed.notify_all();
   }
 
   void send(const std::shared_ptr<Connection>& connection, std::string line) {
