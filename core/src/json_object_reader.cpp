@@ -1,11 +1,11 @@
-#include "json_object_reader.h"
+#include "infosearch/core/json_object_reader.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-namespace infosearch::core::detail {
+namespace infosearch::core {
 
 namespace {
 
@@ -156,9 +156,14 @@ long long JsonObjectReader::requiredInteger(std::string_view key, long long min,
 }
 
 std::uint64_t JsonObjectReader::unsignedInteger(std::string_view key, std::uint64_t min, std::uint64_t fallback) {
+  if (!has(key)) return fallback;
+  return requiredUnsigned(key, min);
+}
+
+std::uint64_t JsonObjectReader::requiredUnsigned(std::string_view key, std::uint64_t min) {
   const nlohmann::json* value = raw(key);
-  if (value == nullptr) return fallback;
   const std::string expected = "an integer >= " + std::to_string(min);
+  if (value == nullptr) fail(key, expected);
   if (value->is_number_unsigned()) {
     const auto u = value->get<std::uint64_t>();
     if (u < min) fail(key, expected);
@@ -200,6 +205,16 @@ std::string JsonObjectReader::requiredString(std::string_view key, bool allowEmp
   return text;
 }
 
+std::optional<std::string> JsonObjectReader::nullableString(std::string_view key, bool allowEmpty) {
+  const nlohmann::json* value = raw(key);
+  if (value == nullptr || value->is_null()) return std::nullopt;
+  std::string text = value->is_string() ? value->get<std::string>() : std::string();
+  if (!value->is_string() || (!allowEmpty && text.empty())) {
+    fail(key, allowEmpty ? "a string or null" : "a non-empty string or null");
+  }
+  return text;
+}
+
 JsonObjectReader JsonObjectReader::object(std::string_view key) {
   const nlohmann::json* value = raw(key);
   if (value == nullptr) return JsonObjectReader(emptyObject(), fieldPath(key));
@@ -215,10 +230,6 @@ void JsonObjectReader::rejectUnknownKeys() const {
     }
   }
 }
-
-}  // namespace infosearch::core::detail
-
-namespace infosearch::core {
 
 std::string parseErrorMessage(const nlohmann::json::exception& error) {
   std::string text = error.what();

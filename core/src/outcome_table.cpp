@@ -1,10 +1,10 @@
 // Outcome tables (outcome_table.h, docs/sweeps.md "Outcome tables").
 #include "infosearch/core/outcome_table.h"
 
+#include "infosearch/core/durable_file.h"
 #include "infosearch/core/evaluation.h"
 #include "infosearch/core/session_config.h"
 
-#include "durable_write.h"
 #include "log_records.h"
 
 #include <algorithm>
@@ -157,7 +157,7 @@ void OutcomeTable::save(const std::filesystem::path& path) const {
     out << detail::trialToJson(cellRecord(m_space, i, m_outcomes[i]), m_space).dump() << '\n';
   }
   try {
-    detail::writeFileAtomically(path, out.str());
+    writeFileDurably(path, out.str());
   } catch (const std::exception& e) {
     throw OutcomeTableError(e.what());
   }

@@ -1,13 +1,14 @@
 // Session directories (session.h). Write-side rules, so that nothing recorded is lost or rewritten:
-// - config.json is written whole through a temporary file + fsync + rename (durable_write.h);
+// - config.json is written whole through a temporary file + fsync + rename (durable_file.h);
 // - trials.jsonl and evaluations.jsonl are only ever appended to, one fsync'd write per record
 //   (append_only_file.h); a torn last line from a crash is left in place and marked (jsonl_log.h);
 // - create(force = true) is the one exception: it replaces config.json and starts both logs empty, because the
 //   caller asked for a new session in that directory.
 #include "infosearch/core/session.h"
 
+#include "infosearch/core/durable_file.h"
+
 #include "append_only_file.h"
-#include "durable_write.h"
 #include "json_object_reader.h"
 #include "jsonl_log.h"
 #include "log_records.h"
@@ -23,6 +24,15 @@ namespace {
 constexpr const char* kConfigFile = "config.json";
 constexpr const char* kTrialsFile = "trials.jsonl";
 constexpr const char* kEvaluationsFile = "evaluations.jsonl";
+
+// Session files fail with SessionError, like every other session operation (session.h).
+void writeSessionFile(const std::filesystem::path& path, std::string_view content) {
+  try {
+    writeFileDurably(path, content);
+  } catch (const DurableWriteError& e) {
+    throw SessionError(e.what());
+  }
+}
 
 SessionConfig readConfig(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -138,9 +148,9 @@ Session Session::create(const std::filesystem::path& directory, const SessionCon
   if (force && std::filesystem::exists(directory / kTrialsFile)) detail::AppendOnlyFile probe(directory / kTrialsFile);
   // Empty logs first, the config last: a crash part-way through a forced replace leaves the old config with empty
   // logs (an empty session, which --force was asked to make anyway), never old trials under a new config.
-  detail::writeFileAtomically(directory / kTrialsFile, "");
-  detail::writeFileAtomically(directory / kEvaluationsFile, "");
-  detail::writeFileAtomically(directory / kConfigFile, json.dump(2) + '\n');
+  writeSessionFile(directory / kTrialsFile, "");
+  writeSessionFile(directory / kEvaluationsFile, "");
+  writeSessionFile(directory / kConfigFile, json.dump(2) + '\n');
   state->trialsLog.path = directory / kTrialsFile;
   state->evaluationsLog.path = directory / kEvaluationsFile;
   return Session(std::move(state));
@@ -261,7 +271,7 @@ void Session::setTrialBudget(std::size_t maxTrials) {
   } catch (const std::invalid_argument& e) {
     throw SessionError(path.string() + ": " + e.what());
   }
-  detail::writeFileAtomically(path, json.dump(2) + '\n');
+  writeSessionFile(path, json.dump(2) + '\n');
   m_state->config = std::move(config);
 }
 
