@@ -2,55 +2,17 @@
 
 #include "outcome_tables.h"
 
+#include "infosearch/core/durable_file.h"
+#include "infosearch/core/json_object_reader.h"
 #include "infosearch/core/learner_options.h"
 #include "infosearch/core/preset.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
 
 namespace infosearch::app {
-
-namespace {
-
-[[noreturn]] void fail(const std::string& where, const std::string& field, const std::string& expected) {
-  throw std::runtime_error(where + ": field \"" + field + "\": expected " + expected);
-}
-
-const nlohmann::json& required(const nlohmann::json& object, const char* key, const std::string& where,
-                               const std::string& field, const std::string& expected) {
-  const auto found = object.find(key);
-  if (found == object.end()) fail(where, field, expected);
-  return *found;
-}
-
-std::string requiredString(const nlohmann::json& object, const char* key, const std::string& where,
-                           const std::string& prefix = {}) {
-  const nlohmann::json& value = required(object, key, where, prefix + key, "a string");
-  if (!value.is_string()) fail(where, prefix + key, "a string");
-  return value.get<std::string>();
-}
-
-double requiredNumber(const nlohmann::json& object, const char* key, const std::string& where,
-                      const std::string& prefix) {
-  const nlohmann::json& value = required(object, key, where, prefix + key, "a number");
-  if (!value.is_number()) fail(where, prefix + key, "a number");
-  return value.get<double>();
-}
-
-std::uint64_t requiredCount(const nlohmann::json& object, const char* key, const std::string& where,
-                            const std::string& prefix = {}) {
-  const nlohmann::json& value = required(object, key, where, prefix + key, "a whole number");
-  if (!value.is_number_unsigned()) fail(where, prefix + key, "a whole number");
-  return value.get<std::uint64_t>();
-}
-
-}  // namespace
 
 std::string SweepRun::optionsText() const {
   std::string out;
@@ -117,63 +79,73 @@ nlohmann::json toJson(const SweepPlan& plan) {
           {"runs", runs}};
 }
 
-SweepPlan sweepPlanFromJson(const nlohmann::json& json, const std::string& where) {
-  if (!json.is_object()) throw std::runtime_error(where + ": expected a JSON object");
-  if (json.value("format", 0) != SweepPlan::kFormat) {
-    fail(where, "format", std::to_string(SweepPlan::kFormat) + " (this build reads sweep plans of format 1)");
+namespace {
+
+SweepRun runFromJson(const nlohmann::json& json, const std::string& path) {
+  core::JsonObjectReader reader(json, path);
+  SweepRun run;
+  run.id = reader.requiredString("id", true);
+  run.strategy = reader.requiredString("strategy", true);
+  run.kernel = reader.requiredString("kernel", true);
+  run.lengthscaleSq = reader.requiredNumber("lengthscale_sq", core::NumberRule::Finite);
+  run.cov = reader.requiredNumber("cov", core::NumberRule::Finite);
+  run.seed = reader.requiredUnsigned("seed", 0);
+  if (const nlohmann::json* options = reader.raw("options")) {
+    if (!options->is_object()) reader.fail("options", "an object of option key -> value text");
+    core::JsonObjectReader values(*options, reader.fieldPath("options"));
+    for (const auto& item : options->items()) run.options[item.key()] = values.requiredString(item.key(), true);
+  }
+  return run;
+}
+
+SweepPlan planFromJson(const nlohmann::json& json) {
+  core::JsonObjectReader reader(json, "");
+  const nlohmann::json* format = reader.raw("format");
+  if (format == nullptr || *format != SweepPlan::kFormat) {
+    reader.fail("format", std::to_string(SweepPlan::kFormat) + " (this build reads sweep plans of format 1)");
   }
   SweepPlan plan;
-  plan.environment = requiredString(json, "env", where);
-  if (json.contains("environment_options")) {
-    if (!json.at("environment_options").is_object()) fail(where, "environment_options", "a JSON object");
-    plan.environmentOptions = json.at("environment_options");
+  plan.environment = reader.requiredString("env", true);
+  if (const nlohmann::json* options = reader.raw("environment_options")) {
+    if (!options->is_object()) reader.fail("environment_options", "a JSON object");
+    plan.environmentOptions = *options;
   }
-  plan.profile = json.contains("profile") ? requiredString(json, "profile", where) : plan.profile;
-  if (json.contains("preset") && !json.at("preset").is_null()) plan.preset = requiredString(json, "preset", where);
-  plan.testSet = json.contains("test_set") ? requiredString(json, "test_set", where) : plan.testSet;
-  plan.trials = static_cast<std::size_t>(requiredCount(json, "trials", where));
-  plan.evalSchedule = requiredString(json, "eval_schedule", where);
+  plan.profile = reader.string("profile", plan.profile, true);
+  plan.preset = reader.nullableString("preset", true).value_or("");
+  plan.testSet = reader.string("test_set", plan.testSet, true);
+  plan.trials = static_cast<std::size_t>(reader.requiredUnsigned("trials", 0));
+  plan.evalSchedule = reader.requiredString("eval_schedule", true);
   try {
     (void)core::EvalSchedule::parse(plan.evalSchedule);
   } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(where + ": field \"eval_schedule\": " + e.what());
+    throw std::invalid_argument("field \"" + reader.fieldPath("eval_schedule") + "\": " + e.what());
   }
-  if (json.contains("rows_at") && !json.at("rows_at").is_null()) {
-    std::vector<std::size_t> rows;
-    for (const nlohmann::json& item : json.at("rows_at")) {
-      if (!item.is_number_unsigned()) fail(where, "rows_at", "an array of whole numbers or null");
-      rows.push_back(item.get<std::size_t>());
+  if (const nlohmann::json* rows = reader.raw("rows_at"); rows != nullptr && !rows->is_null()) {
+    const auto wholeNumber = [](const nlohmann::json& item) { return item.is_number_unsigned(); };
+    if (!rows->is_array() || !std::all_of(rows->begin(), rows->end(), wholeNumber)) {
+      reader.fail("rows_at", "an array of whole numbers or null");
     }
-    plan.rowsAt = rows;
+    plan.rowsAt = rows->get<std::vector<std::size_t>>();
   }
-  if (json.contains("outcome_table") && !json.at("outcome_table").is_null()) {
-    plan.outcomeTable = requiredString(json, "outcome_table", where);
-  }
-  if (json.contains("flags")) plan.flags = json.at("flags");
-  const nlohmann::json& runs = required(json, "runs", where, "runs", "an array of runs");
-  if (!runs.is_array()) fail(where, "runs", "an array of runs");
-  for (std::size_t k = 0; k < runs.size(); ++k) {
-    const std::string prefix = "runs[" + std::to_string(k) + "].";
-    const nlohmann::json& item = runs[k];
-    if (!item.is_object()) fail(where, "runs[" + std::to_string(k) + "]", "a JSON object");
-    SweepRun run;
-    run.id = requiredString(item, "id", where, prefix);
-    run.strategy = requiredString(item, "strategy", where, prefix);
-    run.kernel = requiredString(item, "kernel", where, prefix);
-    run.lengthscaleSq = requiredNumber(item, "lengthscale_sq", where, prefix);
-    run.cov = requiredNumber(item, "cov", where, prefix);
-    run.seed = requiredCount(item, "seed", where, prefix);
-    if (item.contains("options")) {
-      const nlohmann::json& options = item.at("options");
-      if (!options.is_object()) fail(where, prefix + "options", "an object of option key -> value text");
-      for (const auto& [key, value] : options.items()) {
-        if (!value.is_string()) fail(where, prefix + "options." + key, "a string");
-        run.options[key] = value.get<std::string>();
-      }
-    }
-    plan.runs.push_back(std::move(run));
+  plan.outcomeTable = reader.nullableString("outcome_table", true);
+  if (const nlohmann::json* flags = reader.raw("flags")) plan.flags = *flags;
+  const nlohmann::json* runs = reader.raw("runs");
+  if (runs == nullptr || !runs->is_array()) reader.fail("runs", "an array of runs");
+  for (std::size_t k = 0; k < runs->size(); ++k) {
+    plan.runs.push_back(runFromJson((*runs)[k], reader.fieldPath("runs") + "[" + std::to_string(k) + "]"));
   }
   return plan;
+}
+
+}  // namespace
+
+SweepPlan sweepPlanFromJson(const nlohmann::json& json, const std::string& where) {
+  // The reader's messages name the field, the value and what was expected; the file is named here.
+  try {
+    return planFromJson(json);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(where + ": " + e.what());
+  }
 }
 
 std::filesystem::path sweepPlanPath(const std::filesystem::path& dir) { return dir / "sweep.json"; }
@@ -193,42 +165,15 @@ SweepPlan loadSweepPlan(const std::filesystem::path& dir) {
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   nlohmann::json json;
   try {
-    json = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error&) {
-    throw std::runtime_error(path.string() + ": not valid JSON");
+    json = core::parseJsonDocument(text);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(path.string() + ": not valid JSON: " + e.what());
   }
   return sweepPlanFromJson(json, path.string());
 }
 
 void saveSweepPlan(const std::filesystem::path& dir, const SweepPlan& plan) {
-  writeTextAtomically(sweepPlanPath(dir), toJson(plan).dump(2) + '\n');
-}
-
-void writeTextAtomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path temporary = path.string() + ".tmp." + std::to_string(::getpid());
-  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error(temporary.string() + ": cannot create: " + std::strerror(errno));
-  std::size_t written = 0;
-  while (written < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      const int error = errno;
-      ::close(fd);
-      ::unlink(temporary.c_str());
-      throw std::runtime_error(temporary.string() + ": cannot write: " + std::strerror(error));
-    }
-    written += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    ::unlink(temporary.c_str());
-    throw std::runtime_error(temporary.string() + ": cannot sync: " + std::strerror(errno));
-  }
-  if (::rename(temporary.c_str(), path.c_str()) != 0) {
-    const int error = errno;
-    ::unlink(temporary.c_str());
-    throw std::runtime_error(path.string() + ": cannot replace: " + std::strerror(error));
-  }
+  core::writeFileDurably(sweepPlanPath(dir), toJson(plan).dump(2) + '\n');
 }
 
 }  // namespace infosearch::app

@@ -59,7 +59,7 @@ struct SweepPlan {
 };
 
 nlohmann::json toJson(const SweepPlan& plan);
-// Throws std::runtime_error "<file>: field <f>: expected ...".
+// Throws std::runtime_error "<file>: field "<f>": expected ..., got ..." (core/json_object_reader.h).
 SweepPlan sweepPlanFromJson(const nlohmann::json& json, const std::string& where);
 
 std::filesystem::path sweepPlanPath(const std::filesystem::path& dir);
@@ -67,9 +67,7 @@ std::filesystem::path sweepTablePath(const std::filesystem::path& dir, const std
 std::filesystem::path sweepRunDirectory(const std::filesystem::path& dir, const SweepRun& run);
 // Throws std::runtime_error naming the file when it is missing or malformed.
 SweepPlan loadSweepPlan(const std::filesystem::path& dir);
-// Atomically (temporary file, fsync, rename).
+// Durably (core/durable_file.h); throws core::DurableWriteError naming the file and the OS reason.
 void saveSweepPlan(const std::filesystem::path& dir, const SweepPlan& plan);
-// Writes `text` to `path` atomically (temporary file in the same directory, fsync, rename).
-void writeTextAtomically(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace infosearch::app

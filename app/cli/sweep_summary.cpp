@@ -1,6 +1,7 @@
 #include "sweep_summary.h"
 
 #include "infosearch/core/coverage_error.h"
+#include "infosearch/core/durable_file.h"
 #include "infosearch/core/learner_options.h"
 #include "infosearch/core/session.h"
 #include "infosearch/core/test_set.h"
@@ -76,7 +77,7 @@ std::string sweepSummaryText(const SweepPlan& plan, const std::filesystem::path&
 
 std::size_t writeSweepSummary(const SweepPlan& plan, const std::filesystem::path& dir) {
   const std::string text = sweepSummaryText(plan, dir);
-  writeTextAtomically(dir / "summary.csv", text);
+  core::writeFileDurably(dir / "summary.csv", text);
   return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) - 1;
 }
 
