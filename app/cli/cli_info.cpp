@@ -27,11 +27,12 @@ int runStrategies(const QStringList& args) {
   VerbParser verb("strategies", "List the trial-selection strategies.");
   if (!verb.parse(args)) return 0;
   QTextStream out(stdout);
-  out << "informed     selection = penalisation goodness x model uncertainty (Informed Search)\n"
-      << "random       uniform over untried grid points, without replacement\n"
-      << "uncertainty  model uncertainty only (the ablation)\n"
-      << "entropy      entropy of the model posterior (same picks as uncertainty under arg-max)\n"
-      << "bo           modified Bayesian optimisation on the uncertainty decrease, with a feasibility model\n";
+  out << "informed       selection = penalisation goodness x model uncertainty (Informed Search)\n"
+      << "random         uniform over untried grid points, without replacement\n"
+      << "uncertainty    model uncertainty only (the ablation)\n"
+      << "entropy        entropy of the model posterior (same picks as uncertainty under arg-max)\n"
+      << "bo             modified Bayesian optimisation on the uncertainty decrease, with a feasibility model\n"
+      << "goal-babbling  random goals in the achieved outcomes' box, a Gaussian step from the nearest success\n";
   return 0;
 }
 

@@ -35,7 +35,17 @@ private slots:
       QVERIFY2(envs.out.contains(QRegularExpression(QString("^%1 ").arg(name), QRegularExpression::MultilineOption)),
                name);
     }
-    QVERIFY(cli({"strategies"}).out.contains("informed"));
+    // Every strategy `--strategy` accepts (its refusal lists them) is listed, each on a line of its own.
+    const QString strategies = cli({"strategies"}).out;
+    const Run refused = cli({"train", "--strategy", "nope", "--out", "unused"});
+    QCOMPARE(refused.status, 2);
+    const QString accepted = refused.err.section("expected one of ", 1).section(", got", 0, 0);
+    QVERIFY2(accepted.count('\'') >= 12, qPrintable(refused.err));
+    for (QString name : accepted.split(", ")) {
+      name.remove('\'');
+      QVERIFY2(strategies.contains(QRegularExpression(QString("^%1 ").arg(name), QRegularExpression::MultilineOption)),
+               qPrintable(name));
+    }
     const QString presets = cli({"presets"}).out;
     QVERIFY(presets.contains("paper-2link"));
     // Every field a preset sets is listed, the profile and the width's unit and the success bumps included.

@@ -65,12 +65,11 @@ public:
   // Called after every record(), on the learner's thread.
   void setObserver(std::function<void(const TrialRecord&)> observer);
 
-  // --- additions beyond the first agreed API ---
   // Degenerate selections (docs/method.md "Penalisation": the selection function had no mass on untried points, so the
   // pick fell back to the highest uncertainty): how many so far, and whether the latest selectNext() was one.
   std::size_t degenerateSelections() const;
   bool lastSelectionDegenerate() const;
-  // Receives one human-readable line per notable event (currently: each degenerate selection), on the
+  // Receives one human-readable line per notable event (each degenerate selection), on the
   // learner's thread. Empty by default.
   void setLogSink(std::function<void(const std::string&)> sink);
   // The penalty P over the grid (Penalisation, penalisation.h), or nullopt if this learner keeps none

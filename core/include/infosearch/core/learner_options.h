@@ -86,7 +86,7 @@ const LearnerOption& learnerOption(std::string_view key);
 // By CLI flag ("lengthscale-sq"); nullptr if no option has that flag.
 const LearnerOption* learnerOptionByFlag(std::string_view flag);
 
-// A rule between options that one option's range cannot express (today: inverse.epsilon_max >= epsilon).
+// A rule between options that one option's range cannot express (the one such rule: inverse.epsilon_max >= epsilon).
 struct LearnerOptionProblem {
   const LearnerOption* option = nullptr;  // the option to change
   std::string expected;                   // "a number >= epsilon (0.1)"
