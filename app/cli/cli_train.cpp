@@ -10,6 +10,7 @@
 #include "training_run.h"
 #include "verb_parser.h"
 
+#include "infosearch/core/config_builder.h"
 #include "infosearch/core/eval_schedule.h"
 #include "infosearch/core/learner_options.h"
 #include "infosearch/core/preset.h"
@@ -27,48 +28,44 @@ namespace infosearch::app {
 
 namespace {
 
-// One learner flag of `train` applied through the option table (learner_options.h); a bad value names the flag.
-void applyLearnerFlag(const VerbParser& verb, const core::LearnerOption& option, core::LearnerConfig& config) {
-  const QString flag = QString::fromStdString(option.cliFlag);
-  if (flag.isEmpty() || !verb.isSet(flag)) return;
-  const std::string text = !option.cliFlagIsSwitch()       ? verb.value(flag).toStdString()
-                           : option.cliFlagSets.empty() ? std::string("true")
-                                                        : option.cliFlagSets;
-  try {
-    option.setFromText(config, text);
-  } catch (const std::invalid_argument&) {
-    throw std::invalid_argument("--" + option.cliFlag + ": expected " + option.expected() + ", got '" + text + "'");
-  }
-}
-
-core::LearnerConfig learnerConfigFrom(const VerbParser& verb, std::optional<core::Preset> preset) {
-  // The profile first (every other default follows it), then the preset, then the other flags over both. A new
-  // session that names no profile gets kNewSessionProfile (studio); config.json always records the one chosen.
+// The learner flags of `train` and --set as overrides of the config builder (core/config_builder.h: the profile,
+// then the preset, then these); a bad value names the flag.
+core::ConfigBuilder configBuilderFrom(const VerbParser& verb) {
+  core::ConfigBuilder builder;
+  if (verb.isSet("preset")) builder.preset(verb.value("preset").toStdString());
   const core::LearnerOption& profile = core::learnerOption("profile");
-  core::LearnerConfig config;
-  config.profile = preset && preset->profile ? *preset->profile : core::kNewSessionProfile;
-  applyLearnerFlag(verb, profile, config);
-  config = core::LearnerConfig::forProfile(config.profile);
-  if (preset) preset->applyTo(config);
   for (const core::LearnerOption& option : core::learnerOptions()) {
-    if (&option != &profile) applyLearnerFlag(verb, option, config);
+    const QString flag = QString::fromStdString(option.cliFlag);
+    if (flag.isEmpty() || !verb.isSet(flag)) continue;
+    const std::string text = !option.cliFlagIsSwitch()    ? verb.value(flag).toStdString()
+                             : option.cliFlagSets.empty() ? std::string("true")
+                                                          : option.cliFlagSets;
+    std::optional<core::OptionValue> value = option.parse(text);
+    if (!value) {
+      throw std::invalid_argument("--" + option.cliFlag + ": expected " + option.expected() + ", got '" + text + "'");
+    }
+    // --profile is the builder's explicit profile (the defaults follow it), not an override of one field.
+    if (&option == &profile) {
+      builder.profile(core::profileFromString(std::get<std::string>(*value)));
+    } else {
+      builder.set(option, std::move(*value));
+    }
   }
   // --set key=value (repeatable) reaches every option of the table, also those without a flag of their own.
   for (const QString& assignment : verb.values("set")) {
     const qsizetype equals = assignment.indexOf('=');
     if (equals <= 0) throw std::invalid_argument("--set: expected key=value, got '" + assignment.toStdString() + "'");
-    const std::string key = assignment.left(equals).trimmed().toStdString();
-    const std::string value = assignment.mid(equals + 1).toStdString();
-    core::learnerOption(key).setFromText(config, value);  // both throw naming the key and the value
+    // Both throw naming the key and the value.
+    builder.set(assignment.left(equals).trimmed().toStdString(), assignment.mid(equals + 1).toStdString());
   }
-  return config;
+  return builder;
 }
 
 // The learner flags of `train`, one per table entry that has a flag, with the table's help, range and default.
 void addLearnerFlags(VerbParser& verb) {
   for (const core::LearnerOption& option : core::learnerOptions()) {
     if (option.cliFlag.empty()) continue;
-    // A new session's profile is not the one an absent config.json field reads as (learnerConfigFrom).
+    // A new session's profile is not the one an absent config.json field reads as (core::ConfigBuilder).
     const std::string fallback = option.key() == "profile"
                                      ? core::toString(core::kNewSessionProfile) + ", or the preset's"
                                      : option.defaultText();
@@ -197,20 +194,19 @@ int runTrain(const QStringList& args) {
   addTrainingOptions(verb);
   if (!verb.parse(args)) return kExitOk;
 
-  std::optional<core::Preset> preset;
+  core::ConfigBuilder builder;
   core::SessionConfig config;
   try {
-    if (verb.isSet("preset")) preset = core::presetByName(verb.value("preset").toStdString());
-    config.learner = learnerConfigFrom(verb, preset);
+    builder = configBuilderFrom(verb);
+    config.learner = builder.learnerConfig();
   } catch (const std::invalid_argument& error) {
     throw UsageError(error.what());
   }
   config.evalSchedule = evalScheduleFrom(verb);
   if (verb.isSet("eval-rows-at")) config.evalRowsAt = rowsAtFrom(verb.value("eval-rows-at"), "--eval-rows-at");
 
-  EnvironmentChoice choice =
-      environmentChoiceFromFlags(verb.value("env").toStdString(), verb.value("env-file").toStdString(),
-                                 preset ? preset->environment : std::string());
+  EnvironmentChoice choice = environmentChoiceFromFlags(
+      verb.value("env").toStdString(), verb.value("env-file").toStdString(), builder.environmentName());
   const bool robot = isRobotEnvironmentName(choice.name);
   if (robot) {
     if (verb.isSet("resolution")) {
@@ -218,10 +214,9 @@ int runTrain(const QStringList& args) {
                        "\"space\" (docs/robot.md \"Parameters\")");
     }
     choice = withRobotFlags(verb, std::move(choice));
-  } else if (verb.isSet("resolution")) {
-    choice = withResolutionFlag(verb, std::move(choice));
-  } else if (preset) {
-    choice.options["resolution"] = nlohmann::json::array({preset->resolution});
+  } else {
+    if (verb.isSet("resolution")) builder.resolution(withResolutionFlag(verb, {}).options.at("resolution"));
+    choice.options.update(builder.environmentOptions());
   }
   try {
     config.testSet = verb.isSet("test-set") ? verb.value("test-set").toStdString()

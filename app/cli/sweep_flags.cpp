@@ -3,7 +3,9 @@
 #include "cli_error.h"
 #include "count_list.h"
 #include "environment_flags.h"
+#include "session_environment_names.h"
 
+#include "infosearch/core/config_builder.h"
 #include "infosearch/core/eval_schedule.h"
 #include "infosearch/core/learner_options.h"
 #include "infosearch/core/preset.h"
@@ -169,43 +171,48 @@ bool anySweepPlanFlag(const VerbParser& verb) {
 SweepPlan sweepPlanFromFlags(const VerbParser& verb) {
   SweepPlan plan;
   nlohmann::json& flags = plan.flags;
-  std::optional<core::Preset> preset;
+  // Every run's learner is built by core::ConfigBuilder (docs/method.md "Presets"): the profile, then the preset,
+  // then the fixed options and the run's own values. A preset means what it means to `train`: its environment and
+  // profile unless --env / --profile say otherwise. A sweep naming neither a profile nor a preset keeps the profile
+  // its plans have always meant, reference (docs/sweeps.md).
+  core::ConfigBuilder builder;
+  builder.fallbackProfile(core::Profile::Reference);
   try {
-    if (verb.isSet("preset")) preset = core::presetByName(verb.value("preset").toStdString());
+    if (verb.isSet("preset")) builder.preset(verb.value("preset").toStdString());
   } catch (const std::invalid_argument& error) {
     throw UsageError(std::string("--preset: ") + error.what());
   }
-  // A preset means what it means to `train`: its environment and its profile, unless the flags say otherwise
-  // (profile, then preset, then the other flags: docs/sweeps.md).
-  if (verb.isSet("env") && !verb.value("env").isEmpty()) {
-    plan.environment = verb.value("env").toStdString();
-  } else if (preset) {
-    plan.environment = preset->environment;
-  } else {
-    throw UsageError("--env is required (or a --preset, which names its environment)");
+  const core::Preset* preset = builder.chosenPreset();
+  if (verb.isSet("env")) builder.environment(verb.value("env").toStdString());
+  plan.environment = builder.environmentName();
+  if (plan.environment.empty()) throw UsageError("--env is required (or a --preset, which names its environment)");
+  const bool presetsEnvironment = preset != nullptr && preset->environment == plan.environment;
+  if (presetsEnvironment && isRobotEnvironmentName(plan.environment)) {
+    throw UsageError("--preset " + preset->name + ": its environment '" + plan.environment +
+                     "' is a robot, and a "
+                     "sweep runs simulations only (docs/sweeps.md); give --env NAME for the learner on a simulation");
   }
   flags["env"] = plan.environment;
-  if (preset) {
+  if (preset != nullptr) {
     plan.preset = preset->name;
     flags["preset"] = plan.preset;
-    if (preset->profile) plan.profile = core::toString(*preset->profile);
   }
   if (verb.isSet("resolution")) {
     nlohmann::json list = nlohmann::json::array();
     for (std::size_t n : parseCountList(verb.value("resolution"), "--resolution", false, 1)) list.push_back(n);
-    plan.environmentOptions["resolution"] = list;
+    builder.resolution(list);
     flags["resolution"] = list.dump();
-  } else if (preset) {
-    plan.environmentOptions["resolution"] = nlohmann::json::array({preset->resolution});
   }
+  plan.environmentOptions = builder.environmentOptions();
   if (verb.isSet("profile")) {
     const std::string text = verb.value("profile").toStdString();
     if (!core::learnerOption("profile").parse(text)) {
       throw UsageError("--profile: '" + text + "' is not " + core::learnerOption("profile").expected());
     }
-    plan.profile = text;
+    builder.profile(core::profileFromString(text));
     flags["profile"] = text;
   }
+  plan.profile = core::toString(builder.chosenProfile());
   if (verb.isSet("test-set")) {
     plan.testSet = verb.value("test-set").toStdString();
     try {
@@ -252,9 +259,8 @@ SweepPlan sweepPlanFromFlags(const VerbParser& verb) {
   }
 
   // The base learner: profile, preset, fixed options. Lists that are not given take its values.
-  core::LearnerConfig base = core::LearnerConfig::forProfile(core::profileFromString(plan.profile));
-  if (preset) preset->applyTo(base);
-  for (const auto& [key, value] : fixed) core::learnerOption(key).setFromText(base, value);
+  for (const auto& [key, value] : fixed) builder.set(key, value);
+  const core::LearnerConfig base = builder.learnerConfig();
   const std::vector<std::string> strategies =
       verb.isSet("strategies") ? enumList(verb, "strategies", "strategy")
                                : std::vector<std::string>{core::learnerOption("strategy").valueText(base)};

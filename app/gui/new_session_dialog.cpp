@@ -3,6 +3,7 @@
 #include "session_environment_factory.h"
 #include "session_environment_names.h"
 
+#include "infosearch/core/config_builder.h"
 #include "infosearch/core/learner.h"
 #include "infosearch/core/preset.h"
 #include "infosearch/core/session_config.h"
@@ -25,6 +26,7 @@
 #include <QRegularExpression>
 #include <QScrollArea>
 #include <QSpinBox>
+#include <QStringList>
 #include <QVBoxLayout>
 
 #include <filesystem>
@@ -230,18 +232,27 @@ void NewSessionDialog::applyPreset() {
   describePreset();
   const QString name = m_preset->currentData().toString();
   if (name.isEmpty()) return;
-  const core::Preset& preset = core::presetByName(name.toStdString());
+  // The form shows what `train --preset` builds (core/config_builder.h): the preset's profile, then the preset. A
+  // preset that names no profile keeps the form's.
+  core::ConfigBuilder builder;
+  builder.preset(name.toStdString());
+  const core::Preset& preset = *builder.chosenPreset();
   QString ignored;
-  core::LearnerConfig config = m_form->config(&ignored).value_or(core::LearnerConfig{});
-  if (preset.profile) config = core::LearnerConfig::forProfile(*preset.profile);  // a preset made for a profile
-  preset.applyTo(config);
-  m_form->setConfig(config);
+  if (!preset.profile) {
+    if (const auto shown = m_form->config(&ignored)) builder.profile(shown->profile);
+  }
   // A robot preset chosen for the operator (or the robot) keeps it: both have the robot's parameter space.
   const std::string current = m_environment->currentData().toString().toStdString();
-  if (!(isRobotEnvironmentName(preset.environment) && isRobotEnvironmentName(current))) {
-    m_environment->setCurrentIndex(m_environment->findData(QString::fromStdString(preset.environment)));
+  if (isRobotEnvironmentName(preset.environment) && isRobotEnvironmentName(current)) builder.environment(current);
+  m_form->setConfig(builder.learnerConfig());
+  const std::string environment = builder.environmentName();
+  m_environment->setCurrentIndex(m_environment->findData(QString::fromStdString(environment)));
+  const nlohmann::json options = builder.environmentOptions(isRobotEnvironmentName(environment));
+  if (options.contains("resolution")) {
+    QStringList counts;
+    for (const nlohmann::json& count : options.at("resolution")) counts << QString::number(count.get<int>());
+    m_resolution->setText(counts.join(','));
   }
-  if (!isRobotEnvironmentName(preset.environment)) m_resolution->setText(QString::number(preset.resolution));
 }
 
 QString NewSessionDialog::errorText() const {

@@ -1,6 +1,7 @@
 // JSON form of LearnerConfig (learner_config.h), read and written through the option table (learner_options.h):
 // each option's path, kind and range are stated there once, and the names of enum values come from the toString
 // functions in learner_config.cpp / kernel.cpp.
+#include "infosearch/core/config_builder.h"
 #include "infosearch/core/learner_config.h"
 #include "infosearch/core/learner_options.h"
 
@@ -9,6 +10,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace infosearch::core {
@@ -118,16 +120,19 @@ nlohmann::json toJson(const LearnerConfig& config) {
 
 LearnerConfig learnerConfigFromJson(const nlohmann::json& json) {
   NestedReaders readers(json);
-  // The profile comes first: every field that is absent takes the profile's value.
+  // The profile comes first: every field that is absent takes the profile's value (config_builder.h, with no
+  // preset; an absent profile reads as reference), the fields present override it.
   const LearnerOption& profileOption = learnerOption("profile");
-  LearnerConfig out;
-  if (auto value = readOption(readers.parentOf(profileOption), profileOption)) profileOption.set(out, *value);
-  out = LearnerConfig::forProfile(out.profile);
-
+  ConfigBuilder builder;
+  builder.fallbackProfile(Profile::Reference);
+  if (auto value = readOption(readers.parentOf(profileOption), profileOption)) {
+    builder.profile(profileFromString(std::get<std::string>(*value)));
+  }
   for (const LearnerOption& option : learnerOptions()) {
     if (&option == &profileOption) continue;
-    if (auto value = readOption(readers.parentOf(option), option)) option.set(out, *value);
+    if (auto value = readOption(readers.parentOf(option), option)) builder.set(option, std::move(*value));
   }
+  const LearnerConfig out = builder.learnerConfig();
   if (auto problem = crossOptionProblem(out)) {
     readers.parentOf(*problem->option).fail(problem->option->path.back(), problem->expected);
   }

@@ -137,3 +137,10 @@ infosearch_add_qtest(app_test_operator_dialog GUI SOURCES test_operator_dialog.c
 # Ctrl+Q through xdotool and resumes the session it leaves with infosearch-cli.
 target_compile_definitions(app_test_gui_xcb PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>")
 add_dependencies(app_test_gui_xcb infosearch-cli)
+
+# A preset means one thing to every verb: `train --preset`, `sweep --preset` and File ▸ New give each preset's
+# byte-identical learner config (the real infosearch-cli and the dialog, offscreen).
+infosearch_add_qtest(app_test_preset_configs GUI SOURCES test_preset_configs.cpp
+  LIBS infosearch::studio nlohmann_json::nlohmann_json LABELS app TIMEOUT 600)
+target_compile_definitions(app_test_preset_configs PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>")
+add_dependencies(app_test_preset_configs infosearch-cli)

@@ -31,13 +31,15 @@ struct Preset {
   std::optional<double> successCovScale;
 
   // Writes the preset's strategy, kernel, cov (and its unit), success bump scale if set and trial budget into
-  // `config` (everything else untouched). A preset with a profile is applied to forProfile(profile) by its callers.
+  // `config` (everything else untouched): step 2 of core::ConfigBuilder (config_builder.h), which every verb builds
+  // through, over the defaults of the profile it chose (this preset's, unless one is given).
   void applyTo(LearnerConfig& config) const;
 };
 
-// The profile of a new session that names none (`train` without --profile or a preset that sets one, the
-// New-session form): studio, the readings docs/RESULTS.md found best. A config.json without "profile" still reads
-// as reference (learnerConfigFromJson), so every session keeps the profile it recorded (docs/sessions.md).
+// The profile of a new session that names none (ConfigBuilder's default fallback: `train` without --profile or a
+// preset that sets one, the New-session form): studio, the readings docs/RESULTS.md found best. A config.json without
+// "profile" still reads as reference (learnerConfigFromJson), so every session keeps the profile it recorded
+// (docs/sessions.md).
 inline constexpr Profile kNewSessionProfile = Profile::Studio;
 
 const std::vector<Preset>& presets();
