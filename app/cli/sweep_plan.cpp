@@ -2,10 +2,10 @@
 
 #include "outcome_tables.h"
 
+#include "infosearch/core/config_builder.h"
 #include "infosearch/core/durable_file.h"
 #include "infosearch/core/json_object_reader.h"
 #include "infosearch/core/learner_options.h"
-#include "infosearch/core/preset.h"
 
 #include <algorithm>
 #include <fstream>
@@ -40,16 +40,19 @@ core::SessionConfig SweepPlan::sessionConfig(const SweepRun& run, const core::Pa
   config.testSet = testSet;
   config.evalSchedule = core::EvalSchedule::parse(evalSchedule);
   config.evalRowsAt = rowsAt;
-  // The profile first (the other defaults follow it), then the preset, then the run's own values.
-  config.learner = core::LearnerConfig::forProfile(core::profileFromString(profile));
-  if (!preset.empty()) core::presetByName(preset).applyTo(config.learner);
-  for (const auto& [key, value] : run.options) core::learnerOption(key).setFromText(config.learner, value);
-  core::learnerOption("strategy").setFromText(config.learner, run.strategy);
-  core::learnerOption("kernel.type").setFromText(config.learner, run.kernel);
-  config.learner.kernel.lengthscaleSq = run.lengthscaleSq;
-  config.learner.penalisation.cov = run.cov;
-  config.learner.seed = run.seed;
-  config.learner.stopping.maxTrials = trials;
+  // core::ConfigBuilder (docs/method.md "Presets"): the profile the plan records (explicit, so every run of a plan
+  // is learned as it was planned), then the preset, then the run's own values.
+  core::ConfigBuilder builder;
+  builder.profile(core::profileFromString(profile));
+  if (!preset.empty()) builder.preset(preset);
+  for (const auto& [key, value] : run.options) builder.set(key, value);
+  builder.set("strategy", run.strategy)
+      .set("kernel.type", run.kernel)
+      .set(core::learnerOption("kernel.lengthscale_sq"), core::OptionValue(run.lengthscaleSq))
+      .set(core::learnerOption("penalisation.cov"), core::OptionValue(run.cov))
+      .set(core::learnerOption("seed"), core::OptionValue(run.seed))
+      .set(core::learnerOption("stopping.max_trials"), core::OptionValue(static_cast<std::uint64_t>(trials)));
+  config.learner = builder.learnerConfig();
   core::checkCrossOptionRules(config.learner);
   return config;
 }
