@@ -17,6 +17,7 @@
 #include "sweep_plan.h"
 #include "verb_parser.h"
 
+#include "infosearch/core/durable_file.h"
 #include "infosearch/core/session.h"
 #include "infosearch/core/snapshot.h"
 #include "infosearch/core/test_set.h"
@@ -25,7 +26,6 @@
 #include <QDir>
 #include <QFile>
 #include <QRegularExpression>
-#include <QSaveFile>
 #include <QTextStream>
 
 #include <algorithm>
@@ -90,12 +90,9 @@ std::string quoted(const QString& arg) {
   return ("'" + escaped + "'").toStdString();
 }
 
+// Durably (core/durable_file.h): a report rewritten in place is the old one or the new one, whole.
 void writeText(const QString& path, const std::string& text, QTextStream& log) {
-  QSaveFile file(path);
-  if (!file.open(QIODevice::WriteOnly) || file.write(text.data(), static_cast<qint64>(text.size())) < 0 ||
-      !file.commit()) {
-    throw std::runtime_error("cannot write " + path.toStdString() + ": " + file.errorString().toStdString());
-  }
+  core::writeFileDurably(path.toStdString(), text);
   log << "report: " << path << '\n';
 }
 

@@ -2,8 +2,9 @@
 
 #include "infosearch/hardware/calibration_error.h"
 
+#include "infosearch/core/durable_file.h"
+
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -264,17 +265,10 @@ json visionConfigToJson(const VisionConfig& config) {
 }
 
 void saveVisionConfig(const VisionConfig& config, const std::string& path) {
-  const std::string temp = path + ".tmp";
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw CalibrationError(path + ": cannot write the calibration file");
-    out << visionConfigToJson(config).dump(2) << '\n';
-    out.flush();
-    if (!out) throw CalibrationError(path + ": cannot write the calibration file");
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    std::remove(temp.c_str());
-    throw CalibrationError(path + ": cannot replace the calibration file");
+  try {
+    core::writeFileDurably(path, visionConfigToJson(config).dump(2) + '\n');
+  } catch (const core::DurableWriteError& e) {
+    throw CalibrationError(path + ": cannot write the calibration file: " + e.reason().message());
   }
 }
 

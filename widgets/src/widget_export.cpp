@@ -1,5 +1,7 @@
 #include "infosearch/widgets/widget_export.h"
 
+#include "infosearch/core/durable_file.h"
+
 #include <QBuffer>
 #include <QCoreApplication>
 #include <QGraphicsObject>
@@ -7,7 +9,6 @@
 #include <QGraphicsView>
 #include <QPainter>
 #include <QRegularExpression>
-#include <QSaveFile>
 #include <QSvgGenerator>
 #include <QWidget>
 
@@ -47,6 +48,17 @@ std::string describe(const QString& file, const QString& reason) {
   return QStringLiteral("cannot write '%1': %2").arg(file, reason).toStdString();
 }
 
+// The encoded bytes go to disk through core's durable write (core/durable_file.h), so an exported figure is the old
+// file or the new one, whole, and a failed export leaves no temporary file.
+void writeBytes(const QString& file, const QByteArray& bytes) {
+  try {
+    core::writeFileDurably(file.toStdString(),
+                           std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
+  } catch (const core::DurableWriteError& e) {
+    throw std::runtime_error(describe(file, QString::fromStdString(e.reason().message())));
+  }
+}
+
 }  // namespace
 
 QImage renderWidget(QWidget& w, double scale) {
@@ -67,13 +79,11 @@ QImage renderWidget(QWidget& w, double scale) {
 
 void savePng(QWidget& w, const QString& file, double scale) {
   const QImage image = renderWidget(w, scale);
-  QSaveFile out(file);
-  if (!out.open(QIODevice::WriteOnly)) throw std::runtime_error(describe(file, out.errorString()));
-  if (!image.save(&out, "PNG")) {
-    out.cancelWriting();
-    throw std::runtime_error(describe(file, QStringLiteral("PNG encoding failed")));
-  }
-  if (!out.commit()) throw std::runtime_error(describe(file, out.errorString()));
+  QByteArray png;
+  QBuffer buffer(&png);
+  buffer.open(QIODevice::WriteOnly);
+  if (!image.save(&buffer, "PNG")) throw std::runtime_error(describe(file, QStringLiteral("PNG encoding failed")));
+  writeBytes(file, png);
 }
 
 void saveSvg(QWidget& w, const QString& file, const QString& title) {
@@ -110,13 +120,7 @@ void saveSvg(QWidget& w, const QString& file, const QString& title) {
     svg.replace(prefix.size(), match.captured().toUtf8().size(), replaced);
   }
 
-  QSaveFile out(file);
-  if (!out.open(QIODevice::WriteOnly)) throw std::runtime_error(describe(file, out.errorString()));
-  if (out.write(svg) != svg.size()) {
-    out.cancelWriting();
-    throw std::runtime_error(describe(file, out.errorString()));
-  }
-  if (!out.commit()) throw std::runtime_error(describe(file, out.errorString()));
+  writeBytes(file, svg);
 }
 
 }  // namespace infosearch::widgets

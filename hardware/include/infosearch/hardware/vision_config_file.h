@@ -18,7 +18,8 @@ VisionConfig parseVisionConfig(const nlohmann::json& document, const std::string
 VisionConfig loadVisionConfig(const std::string& path);
 
 nlohmann::json visionConfigToJson(const VisionConfig& config);
-// Written to PATH.tmp, then renamed over PATH, so a crash never leaves half a calibration.
+// Written durably (core/durable_file.h: a temporary file beside PATH, fsync'd and renamed over it), so a crash never
+// leaves half a calibration; a failure throws CalibrationError naming PATH and the OS reason, PATH unchanged.
 void saveVisionConfig(const VisionConfig& config, const std::string& path);
 
 }  // namespace infosearch::hardware
