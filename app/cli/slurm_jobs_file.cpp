@@ -1,12 +1,9 @@
 #include "slurm_jobs_file.h"
 
+#include "infosearch/core/durable_file.h"
+
 #include <nlohmann/json.hpp>
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -23,27 +20,6 @@ std::string fieldString(const nlohmann::json& object, const char* key, const std
     throw std::runtime_error(where + "." + key + ": expected a string");
   }
   return found->get<std::string>();
-}
-
-void writeDurably(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path temp = path.string() + ".tmp";
-  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error(temp.string() + ": cannot create: " + std::strerror(errno));
-  std::size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      const int error = errno;
-      ::close(fd);
-      throw std::runtime_error(temp.string() + ": cannot write: " + std::strerror(error));
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    throw std::runtime_error(temp.string() + ": cannot flush: " + std::strerror(errno));
-  }
-  std::filesystem::rename(temp, path);
 }
 
 }  // namespace
@@ -94,7 +70,7 @@ void SlurmJobsFile::save(const std::filesystem::path& sweepDir, const std::vecto
                     {"script", job.script}});
   }
   const nlohmann::json root = {{"format", kFormat}, {"jobs", list}};
-  writeDurably(pathIn(sweepDir), root.dump(2) + "\n");
+  core::writeFileDurably(pathIn(sweepDir), root.dump(2) + "\n");
 }
 
 }  // namespace infosearch::app

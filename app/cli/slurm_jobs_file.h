@@ -25,7 +25,8 @@ public:
   // An absent file is an empty list; a malformed one throws std::runtime_error naming the file and field.
   static std::vector<SlurmJobRecord> load(const std::filesystem::path& sweepDir);
 
-  // Writes the whole list (temp file, fsync, rename).
+  // Writes the whole list durably (core/durable_file.h): on failure the old file stays and no temporary is left;
+  // throws core::DurableWriteError naming the file and the OS reason.
   static void save(const std::filesystem::path& sweepDir, const std::vector<SlurmJobRecord>& jobs);
 };
 
