@@ -12,19 +12,6 @@
 
 using namespace infosearch::core;
 
-namespace {
-
-std::string messageOf(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const std::invalid_argument& error) {
-    return error.what();
-  }
-  return "(nothing thrown)";
-}
-
-}  // namespace
-
 class TestConfigBuilder : public QObject {
   Q_OBJECT
 private slots:
@@ -107,11 +94,11 @@ private slots:
   }
 
   void badKeysValuesAndPresetsAreRefusedByName() {
-    QCOMPARE(messageOf([] { ConfigBuilder().set("penalisation.cov", "-1"); }),
+    QCOMPARE(refusal([] { ConfigBuilder().set("penalisation.cov", "-1"); }),
              std::string("learner.penalisation.cov: expected a number > 0, got '-1'"));
-    QVERIFY(messageOf([] { ConfigBuilder().set("penalisation.width", "1"); }).find("penalisation.width") !=
+    QVERIFY(refusal([] { ConfigBuilder().set("penalisation.width", "1"); }).find("penalisation.width") !=
             std::string::npos);
-    const std::string preset = messageOf([] { ConfigBuilder().preset("studio-3link"); });
+    const std::string preset = refusal([] { ConfigBuilder().preset("studio-3link"); });
     QVERIFY2(preset.find("studio-3link") != std::string::npos && preset.find("paper-2link") != std::string::npos,
              preset.c_str());
   }
@@ -143,6 +130,18 @@ private slots:
     // Given explicitly it is passed on, for the environment to refuse.
     robot.resolution(nlohmann::json::array({5}));
     QCOMPARE(robot.environmentOptions(true), nlohmann::json({{"resolution", {5}}}));
+  }
+
+private:
+  // What the std::invalid_argument `action` throws says ("" if it throws none, which fails the comparison).
+  static std::string refusal(const std::function<void()>& action) {
+    std::string what;
+    try {
+      action();
+    } catch (const std::invalid_argument& error) {
+      what = error.what();
+    }
+    return what;
   }
 };
 
