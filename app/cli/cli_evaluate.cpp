@@ -8,6 +8,7 @@
 
 #include "infosearch/core/coverage_error.h"
 #include "infosearch/core/evaluation.h"
+#include "infosearch/core/learner_options.h"
 #include "infosearch/core/test_set.h"
 
 #include <QTextStream>
@@ -34,6 +35,28 @@ QString failedTestBreakdown(const core::EvaluationSummary& summary, const core::
   return text + QString("; %1 with no qualifying grid point").arg(modelUnreachable);
 }
 
+// The session's logged trials recorded into a learner under changed options (an evaluation depends only on the
+// recorded trials, so the selection is not re-run; docs/method.md "Inverting the model").
+std::unique_ptr<core::Learner> recordWithOptions(const core::Session& session, std::optional<std::size_t> upTo,
+                                                 const QStringList& assignments) {
+  core::LearnerConfig config = session.config().learner;
+  for (const QString& assignment : assignments) {
+    const qsizetype equals = assignment.indexOf('=');
+    if (equals <= 0) throw UsageError("--set: expected key=value, got '" + assignment.toStdString() + "'");
+    try {
+      core::learnerOption(assignment.left(equals).trimmed().toStdString())
+          .setFromText(config, assignment.mid(equals + 1).toStdString());
+    } catch (const std::invalid_argument& error) {
+      throw UsageError(error.what());
+    }
+  }
+  const std::vector<core::TrialRecord>& logged = session.loggedTrials();
+  if (upTo && *upTo > logged.size()) throw UsageError("--at-trial is beyond the log");
+  auto learner = std::make_unique<core::Learner>(session.config().space, config);
+  for (std::size_t i = 0; i < (upTo ? *upTo : logged.size()); ++i) learner->record(logged[i].index, logged[i].outcome);
+  return learner;
+}
+
 QString formatParams(const std::vector<double>& values) {
   QStringList parts;
   for (double v : values) parts << QString::number(v, 'g', 6);
@@ -48,6 +71,10 @@ int runEvaluate(const QStringList& args) {
   verb.addValue("targets", "A custom test set: a CSV file of 'angle,distance' lines (degrees, cm).", "FILE.csv");
   verb.addValue("threads", "Threads for executing the tests (default 2).", "N", "2");
   verb.addFlag("rows", "Print one line per target.");
+  verb.addValue("set",
+                "Evaluate under another learner option, e.g. --set inverse.fitted=true (docs/sessions.md; "
+                "repeatable). Evaluation only: the logged trials replay as recorded, never re-selected.",
+                "KEY=VALUE");
   verb.addFlag("save", "Append the result to the session's evaluations.jsonl, with its test set's name (one on "
                        "another set stays out of the session's curves and summaries).");
   if (!verb.parse(args)) return kExitOk;
@@ -63,7 +90,10 @@ int runEvaluate(const QStringList& args) {
   } catch (const std::invalid_argument& error) {
     throw UsageError(error.what());
   }
-  auto learner = replaySession(session, upTo);
+  if (verb.isSet("set") && verb.isSet("save"))
+    throw UsageError("--save records the session's own reading: not with --set");
+  std::unique_ptr<core::Learner> learner =
+      verb.isSet("set") ? recordWithOptions(session, upTo, verb.values("set")) : replaySession(session, upTo);
   auto environment = createTrialEnvironment(session.config(), session.directory());
   const auto summary =
       core::evaluate(*learner, *environment, tests, static_cast<int>(verb.integerValue("threads", 1)));
@@ -72,6 +102,7 @@ int runEvaluate(const QStringList& args) {
     for (const core::TestRow& row : summary.rows) {
       out << QString("target angle %1 distance %2: %3").arg(row.target.angle).arg(row.target.distance)
                  .arg(QString::fromStdString(row.status));
+      if (row.choice.reachable) out << QString(" (cell %1)").arg(row.choice.index);
       if (!row.failed) out << QString(" error %1 cm").arg(row.error, 0, 'f', 2);
       out << '\n';
     }

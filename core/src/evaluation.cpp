@@ -1,6 +1,7 @@
 // Test-set evaluation (evaluation.h, docs/method.md "Evaluation").
 #include "infosearch/core/evaluation.h"
 
+#include "infosearch/core/fitted_inversion.h"
 #include "infosearch/core/learner.h"
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include <limits>
 #include <mutex>
 #include <numbers>
+#include <optional>
 #include <thread>
 
 namespace infosearch::core {
@@ -23,10 +25,11 @@ void toCartesian(double angleDeg, double distance, double& x, double& y) {
   y = distance * std::cos(radians);
 }
 
-TestRow evaluateTarget(const Learner& learner, Environment& environment, const Target& target) {
+TestRow evaluateTarget(const Learner& learner, const FittedInversion* fitted, Environment& environment,
+                       const Target& target) {
   TestRow row;
   row.target = target;
-  row.choice = learner.invert(target);
+  row.choice = fitted ? fitted->invert(target) : learner.invert(target);
   if (!row.choice.reachable) {
     row.unreachable = true;
     row.failed = true;
@@ -59,6 +62,13 @@ EvaluationSummary evaluate(const Learner& learner, Environment& environment, con
   summary.trial = learner.countedTrials();
   summary.testSet = tests.name;
   summary.rows.resize(tests.targets.size());
+  // inverse.fitted: one ML-II fit per evaluation, shared by every target (docs/method.md "Inverting the model").
+  std::optional<FittedInversion> fitted;
+  if (learner.config().inverse.fitted) {
+    const std::optional<std::span<const double>> penalty = learner.penalty();
+    fitted.emplace(learner.space(), learner.trials(), penalty ? *penalty : std::span<const double>{},
+                   learner.config().inverse);
+  }
 
   // Each row depends only on its own target (the environment is deterministic and the learner is read-only
   // here), so the rows — and everything summed from them in order below — are the same for any thread count.
@@ -68,7 +78,7 @@ EvaluationSummary evaluate(const Learner& learner, Environment& environment, con
           : 1;
   if (workers <= 1) {
     for (std::size_t i = 0; i < tests.targets.size(); ++i) {
-      summary.rows[i] = evaluateTarget(learner, environment, tests.targets[i]);
+      summary.rows[i] = evaluateTarget(learner, fitted ? &*fitted : nullptr, environment, tests.targets[i]);
     }
   } else {
     std::atomic<std::size_t> next{0};
@@ -77,7 +87,7 @@ EvaluationSummary evaluate(const Learner& learner, Environment& environment, con
     const auto work = [&] {
       for (std::size_t i = next++; i < tests.targets.size(); i = next++) {
         try {
-          summary.rows[i] = evaluateTarget(learner, environment, tests.targets[i]);
+          summary.rows[i] = evaluateTarget(learner, fitted ? &*fitted : nullptr, environment, tests.targets[i]);
         } catch (...) {
           const std::lock_guard lock(errorMutex);
           if (!error) error = std::current_exception();

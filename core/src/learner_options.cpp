@@ -230,6 +230,34 @@ std::vector<LearnerOption> buildTable() {
                "between the predicted and the target puck position (the test error).",
        .advanced = true},
       enum_names::valuesOf(enum_names::kInverseCriterion), [](auto& c) -> auto& { return c.inverse.criterion; }));
+  t.push_back(boolean(
+      {.path = {"inverse", "fitted"},
+       .label = "Inverse fitted model",
+       .help = "At test time invert a GP over the successes' puck positions fitted by maximum marginal likelihood, "
+               "choosing the cell of lowest expected squared error (a tried success, or an untried cell under "
+               "epsilon).",
+       .advanced = true},
+      [](auto& c) -> auto& { return c.inverse.fitted; }));
+  t.push_back(real(
+      {.path = {"inverse", "fitted_risk"},
+       .label = "Inverse fitted risk",
+       .help = "Weight of the fitted model's predictive variance in a cell's expected squared error.",
+       .advanced = true},
+      RealRule::NonNegative, [](auto& c) -> auto& { return c.inverse.fittedRisk; }));
+  t.push_back(real(
+      {.path = {"inverse", "fitted_feasibility"},
+       .label = "Inverse fitted feasibility",
+       .help = "An untried cell qualifies only if a fitted GP of the success indicator predicts success by at least "
+               "this many standard deviations (0: no check).",
+       .advanced = true},
+      RealRule::NonNegative, [](auto& c) -> auto& { return c.inverse.fittedFeasibility; }));
+  t.push_back(boolean(
+      {.path = {"inverse", "fitted_interpolate"},
+       .label = "Inverse fitted interpolates",
+       .help = "An untried cell qualifies only if its predicted puck position lies inside the convex hull of the "
+               "positions successes reached.",
+       .advanced = true},
+      [](auto& c) -> auto& { return c.inverse.fittedInterpolate; }));
   t.push_back(unsignedInteger(
       {.path = {"stopping", "max_trials"},
        .flag = "trials",

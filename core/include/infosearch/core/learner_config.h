@@ -90,6 +90,17 @@ struct InverseConfig {
   // must not hide it. Off: the penalty threshold applies to it as to any cell (the reference's reading).
   bool trustSuccesses = false;
   InverseCriterion criterion = InverseCriterion::Weighted;
+  // At test time, invert a GP over the successes' puck positions whose hyperparameters are fitted by ML-II instead
+  // of the task models, choosing the cell of lowest posterior expected squared error (docs/method.md "Inverting
+  // the model", fitted_inversion.h). Off: the task models, as above.
+  bool fitted = false;
+  double fittedRisk = 1.0;  // κ ≥ 0: the weight of the fitted model's predictive variance in the expected error
+  // z ≥ 0: an untried cell qualifies only if a GP of the success indicator (+1/−1, all tried cells, fitted by ML-II)
+  // predicts success by at least z posterior standard deviations; 0 leaves that check out.
+  double fittedFeasibility = 2.0;
+  // An untried cell qualifies only if its predicted puck position lies inside the convex hull of the achieved ones
+  // (the model interpolates between successes, never beyond them).
+  bool fittedInterpolate = true;
 };
 
 // The goal-babbling baseline (docs/method.md "Baselines"): random goals in the box of the outcomes achieved so far,
