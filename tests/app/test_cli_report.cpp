@@ -440,7 +440,7 @@ private slots:
     QVERIFY(QDir().mkpath(broken));
     QFile::copy(m_sweep + "/summary.csv", broken + "/summary.csv");
     writeFile(broken + "/sweep.json", "{\"format\": 1, \"env\": \"reacher2\", \"eval_schedule\": \"5\", \"runs\": []}");
-    const QString expected = broken + "/sweep.json: field \"trials\": expected a whole number\n";
+    const QString expected = broken + "/sweep.json: field \"trials\": expected an integer >= 0, got nothing (the field is missing)\n";
     const Run report = cli({"report", broken, "--out", m_out});
     QCOMPARE(report.err, "infosearch-cli report: " + expected);
     QCOMPARE(report.status, 2);
