@@ -4,7 +4,9 @@
 // around it, a target beyond the achieved outcomes) fall back to the nearest tried success; determinism.
 #include "infosearch/core/fitted_inversion.h"
 
+#include "infosearch/core/environment.h"
 #include "infosearch/core/evaluation.h"
+#include "infosearch/core/learner.h"
 
 #include <QtTest>
 
@@ -44,6 +46,18 @@ double trueError(std::size_t index, const Target& target) {
   const Target o = outcomeOf(index / 11, index % 11);
   return polarDistance(o.angle, o.distance, target.angle, target.distance);
 }
+
+// The grid's known outcome as an environment.
+class KnownOutcomes : public Environment {
+public:
+  std::string name() const override { return "known"; }
+  const ParameterSpace& space() const override { return kSpace; }
+  Outcome execute(std::span<const double> parameters, std::optional<Target>) override {
+    const Target o = outcomeOf(static_cast<std::size_t>(std::lround(parameters[0] * 10.0)),
+                               static_cast<std::size_t>(std::lround(parameters[1] * 10.0)));
+    return Outcome::success(o.angle, o.distance);
+  }
+};
 
 }  // namespace
 
@@ -97,6 +111,29 @@ private slots:
     InverseConfig unchecked = fittedConfig();
     unchecked.fittedFeasibility = 0.0;
     QCOMPARE(FittedInversion(kSpace, trials, open, unchecked).invert(outcomeOf(3, 3)).index, std::size_t{3 * 11 + 3});
+  }
+
+  void evaluationUsesItOnlyWhenOn() {
+    // A learner that recorded the lattice: with inverse.fitted its evaluation chooses what FittedInversion does
+    // over the learner's own penalty; off, what the task models' inversion does.
+    const TestSet tests = TestSet::grid("two", {-8.0, 12.0}, {16.0, 24.0});
+    for (const bool on : {false, true}) {
+      LearnerConfig config;
+      config.inverse.fitted = on;
+      Learner learner(kSpace, config);
+      for (const TrialRecord& trial : lattice()) learner.record(trial.index, trial.outcome);
+      KnownOutcomes environment;
+      const EvaluationSummary summary = evaluate(learner, environment, tests);
+      const FittedInversion fitted(kSpace, learner.trials(), *learner.penalty(), config.inverse);
+      bool differs = false;  // so the comparison tells the two inversions apart
+      for (const TestRow& row : summary.rows) {
+        const InverseResult expected = on ? fitted.invert(row.target) : learner.invert(row.target);
+        QCOMPARE(row.choice.index, expected.index);
+        differs = differs || fitted.invert(row.target).index != learner.invert(row.target).index;
+      }
+      QVERIFY(differs);
+      if (on) QVERIFY(summary.meanError < 1.0);  // between the lattice's successes, 4–5 cm away
+    }
   }
 
   void noSuccessIsUnreachable() {
