@@ -40,6 +40,10 @@ LearnerConfig everyOptionChanged() {
   c.penalisation.covUnit = CovUnit::Cells;
   c.inverse.trustSuccesses = true;
   c.inverse.criterion = InverseCriterion::Euclidean;
+  c.inverse.fitted = true;
+  c.inverse.fittedRisk = 0.25 + 0.2;
+  c.inverse.fittedFeasibility = 1.3 + 0.01;
+  c.inverse.fittedInterpolate = false;
   c.degenerateFallback = DegenerateFallback::LeastPenalised;
   c.taskPriorMean = TaskPriorMean::Successes;
   c.goalBabbling = {0.1 + 0.2, 0.35, 4};
