@@ -7,6 +7,7 @@
 #include <numbers>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 
 namespace infosearch::core {
 
@@ -60,6 +61,19 @@ bool insideHull(const std::vector<std::array<double, 2>>& hull, const std::array
   return true;
 }
 
+// The open cells' indices and their points in range units, one after another: the posterior's query points.
+std::pair<std::vector<std::size_t>, std::vector<double>> openCells(const ParameterSpace& space,
+                                                                   const std::vector<unsigned char>& open) {
+  std::pair<std::vector<std::size_t>, std::vector<double>> out;
+  std::vector<double> u(space.dimensions());
+  for (std::size_t i = 0; i < open.size(); ++i) {
+    if (!open[i]) continue;
+    out.first.push_back(i);
+    rangeUnits(space, i, u.data());
+    out.second.insert(out.second.end(), u.begin(), u.end());
+  }
+  return out;
+}
 }  // namespace
 
 FittedInversion::FittedInversion(const ParameterSpace& space, const std::vector<TrialRecord>& trials,
@@ -107,14 +121,7 @@ FittedInversion::FittedInversion(const ParameterSpace& space, const std::vector<
   if (!anyOpen) return;
 
   // The posterior only where an untried cell may be chosen.
-  std::vector<std::size_t> cells;
-  std::vector<double> queries;
-  for (std::size_t i = 0; i < m; ++i) {
-    if (!m_open[i]) continue;
-    cells.push_back(i);
-    rangeUnits(space, i, u.data());
-    queries.insert(queries.end(), u.begin(), u.end());
-  }
+  const auto [cells, queries] = openCells(space, m_open);
   m_spread.assign(m, std::numeric_limits<double>::infinity());
   for (std::size_t o = 0; o < 2; ++o) {
     m_mean[o].assign(m, 0.0);
@@ -149,14 +156,7 @@ bool FittedInversion::keepFeasible(const ParameterSpace& space, const std::vecto
     labels.targets.push_back(succeeded[i] ? 1.0 : -1.0);
   }
   m_feasibilityFit = fitHyperparameters(labels);
-  std::vector<std::size_t> cells;
-  std::vector<double> queries;
-  for (std::size_t i = 0; i < m; ++i) {
-    if (!m_open[i]) continue;
-    cells.push_back(i);
-    rangeUnits(space, i, u.data());
-    queries.insert(queries.end(), u.begin(), u.end());
-  }
+  const auto [cells, queries] = openCells(space, m_open);
   const GpPrediction prediction = gpPosterior(labels, m_feasibilityFit, queries);
   bool any = false;
   for (std::size_t c = 0; c < cells.size(); ++c) {
