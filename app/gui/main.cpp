@@ -79,7 +79,8 @@ int main(int argc, char** argv) {
   if (parser.isSet(atTrial)) {
     bool ok = false;
     scrubTrial = parser.value(atTrial).toInt(&ok);
-    if (!ok || *scrubTrial < 0) return fail("--at-trial: expected a trial number >= 0, got '" + parser.value(atTrial) + "'");
+    if (!ok || *scrubTrial < 0)
+      return fail("--at-trial: expected a trial number >= 0, got '" + parser.value(atTrial) + "'");
   }
   std::optional<std::pair<double, double>> target;
   if (parser.isSet(test)) {
@@ -110,7 +111,7 @@ int main(int argc, char** argv) {
   }
   if (parser.isSet(train)) {
     QObject::connect(&window, &MainWindow::sessionShown, &window, [&window] {
-      QMetaObject::invokeMethod(window.worker(), "start", Qt::QueuedConnection);
+      QMetaObject::invokeMethod(window.worker(), &infosearch::app::LearningWorker::start, Qt::QueuedConnection);
     });
   }
   if (!parser.isSet(screenshot)) return QApplication::exec();
@@ -139,8 +140,10 @@ int main(int argc, char** argv) {
     if (stage == 1) {
       stage = 2;
       if (target) {
-        QMetaObject::invokeMethod(window.worker(), "testTarget", Qt::QueuedConnection, Q_ARG(double, target->first),
-                                  Q_ARG(double, target->second));
+        infosearch::app::LearningWorker* worker = window.worker();
+        QMetaObject::invokeMethod(
+            worker, [worker, angle = target->first, distance = target->second] { worker->testTarget(angle, distance); },
+            Qt::QueuedConnection);
         return;
       }
     }

@@ -41,9 +41,11 @@ namespace infosearch::app {
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle("Informed Search Studio");
   m_worker = new LearningWorker;
-  m_operatorPrompt = new DialogOperatorPrompt(this);
-  // Not owned by the worker: the window outlives it (shutdownWorker joins its thread).
-  m_worker->setOperatorPrompt(std::shared_ptr<hardware::OperatorPrompt>(m_operatorPrompt, [](auto*) {}));
+  // Shared by the window and the operator environment; the window's share goes last (shutdownWorker joins the
+  // worker's thread first), on the GUI thread the prompt lives in.
+  m_operatorPrompt = std::make_shared<DialogOperatorPrompt>(this);
+  m_operatorPrompt->setParent(nullptr);  // owned by the shared_ptr, not by the window's children
+  m_worker->setOperatorPrompt(m_operatorPrompt);
   m_worker->moveToThread(&m_thread);
   connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
   connect(m_worker, &LearningWorker::sessionOpened, this, &MainWindow::onSessionOpened);
@@ -91,7 +93,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   resize(1600, 1000);
 }
 
-MainWindow::~MainWindow() { shutdownWorker(); }
+MainWindow::~MainWindow() {
+  shutdownWorker();
+}
 
 void MainWindow::toWorker(std::function<void(LearningWorker&)> call) {
   if (m_closing) return;  // the worker may already be scheduled for deletion (docs/ARCHITECTURE.md "Threads")
@@ -142,8 +146,9 @@ void MainWindow::buildLayout() {
   auto* scenes = new QSplitter(Qt::Vertical, left);
   m_arena = new widgets::ArenaView(scenes);
   m_arena->setMinimumSize(200, 150);
-  m_arena->setToolTip("The scene, rendered offscreen, or the robot's camera. In test mode, click where the puck "
-                      "should go.");
+  m_arena->setToolTip(
+      "The scene, rendered offscreen, or the robot's camera. In test mode, click where the puck "
+      "should go.");
   m_outcomeMap = new widgets::OutcomeMapView(scenes);
   m_outcomeMap->setToolTip(
       "The table from above: every success's puck, the test targets, the model's prediction "
@@ -209,8 +214,9 @@ void MainWindow::buildLayout() {
   auto* scrubRow = new QHBoxLayout;
   m_scrubber = new QSlider(Qt::Horizontal, top);
   m_scrubber->setRange(0, 0);
-  m_scrubber->setToolTip("The window's clock: every view as it was after trial k (← / → move it when it has the "
-                         "focus; Live returns to the present)");
+  m_scrubber->setToolTip(
+      "The window's clock: every view as it was after trial k (← / → move it when it has the "
+      "focus; Live returns to the present)");
   m_scrubLabel = new QLabel("live", top);
   m_scrubLabel->setMinimumWidth(170);
   auto* liveButton = new QPushButton("Live", top);
@@ -437,7 +443,10 @@ void MainWindow::scrubTo(int trial) {
     return;
   }
   m_scrubPending = trial;
-  { const QSignalBlocker block(m_scrubber); m_scrubber->setValue(trial); }
+  {
+    const QSignalBlocker block(m_scrubber);
+    m_scrubber->setValue(trial);
+  }
   toWorker([trial](LearningWorker& worker) { worker.scrubTo(trial); });
 }
 
@@ -553,10 +562,10 @@ void MainWindow::selectIndex(std::size_t index) {
   if (!m_info || index >= m_info->config.space.size()) return;
   m_selected = index;
   const bool tried = m_live && m_live->tried[index];
-  m_selectionLabel->setText(QString("selected grid point %1: %2%3")
-                                .arg(index)
-                                .arg(describeParameters(m_info->config.space, m_info->config.space.values(index)),
-                                     tried ? " (tried)" : ""));
+  m_selectionLabel->setText(
+      QString("selected grid point %1: %2%3")
+          .arg(index)
+          .arg(describeParameters(m_info->config.space, m_info->config.space.values(index)), tried ? " (tried)" : ""));
   m_runSelected->setEnabled(!tried);
   refreshPanels();
 }

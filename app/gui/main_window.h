@@ -93,7 +93,7 @@ public:
   QAction* emergencyStopAction() const;
   RunControls* controls() const { return m_controls; }
   QLabel* linkStatusLabel() const;
-  DialogOperatorPrompt* operatorPrompt() const { return m_operatorPrompt; }
+  DialogOperatorPrompt* operatorPrompt() const { return m_operatorPrompt.get(); }
   // The link-loss dialog (null until the link was first lost; hidden once answered).
   LinkLossDialog* linkLossDialog() const;
   // Whether the window believes the bridge's e-stop latch is set (after E-STOP, or a loop that ended "estopped"):
@@ -140,8 +140,8 @@ private:
   void emergencyStop();
 
   QThread m_thread;
-  LearningWorker* m_worker = nullptr;  // lives in m_thread; deleted when the thread finishes
-  DialogOperatorPrompt* m_operatorPrompt = nullptr;  // a child; outlives the worker
+  LearningWorker* m_worker = nullptr;                      // lives in m_thread; deleted when the thread finishes
+  std::shared_ptr<DialogOperatorPrompt> m_operatorPrompt;  // outlives the worker
   LearningWorker::State m_state = LearningWorker::State::NoSession;
 
   std::optional<SessionInfo> m_info;

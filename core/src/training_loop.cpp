@@ -1,6 +1,7 @@
 #include "infosearch/core/training_loop.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace infosearch::core {
 
@@ -60,8 +61,7 @@ TrainingLoop::TrainingLoop(Session& session, Learner& learner, Environment& envi
       m_environment(environment),
       m_tests(TestSet::preset(session.config().testSet)) {}
 
-bool TrainingLoop::evaluateAndLog(const Learner& learner, const TrainingOptions& options,
-                                  TrainingObserver* observer) {
+bool TrainingLoop::evaluateAndLog(const Learner& learner, const TrainingOptions& options, TrainingObserver* observer) {
   const EvaluationSummary summary = evaluate(learner, m_environment, m_tests, options.threads);
   if (m_environment.abortRequested()) return false;  // its test trials were cut short: not a result worth keeping
   // The observer hears the whole summary; the log keeps the rows only where the config asks for them.
@@ -78,8 +78,8 @@ bool TrainingLoop::makeUpEvaluations(const TrainingOptions& options, TrainingObs
     std::string list;
     for (std::size_t trial : missing) list += (list.empty() ? "" : ", ") + std::to_string(trial);
     observer->message("making up " + std::to_string(missing.size()) + " missed evaluation" +
-                      (missing.size() == 1 ? "" : "s") + " (after trial" + (missing.size() == 1 ? " " : "s ") +
-                      list + ")");
+                      (missing.size() == 1 ? "" : "s") + " (after trial" + (missing.size() == 1 ? " " : "s ") + list +
+                      ")");
   }
   for (std::size_t trial : missing) {
     if (stop != nullptr && stop->pauseRequested()) return true;  // the next run() goes on with the rest
@@ -92,7 +92,6 @@ bool TrainingLoop::makeUpEvaluations(const TrainingOptions& options, TrainingObs
 }
 
 TrainingResult TrainingLoop::run(const TrainingOptions& options, TrainingObserver* observer, const StopToken* stop) {
-  const EvalSchedule& schedule = m_session.config().evalSchedule;
   TrainingResult result;
   // A degenerate selection (no selection mass on untried points) is reported once per run, then only counted.
   bool degenerateReported = false;
@@ -136,9 +135,7 @@ TrainingResult TrainingLoop::run(const TrainingOptions& options, TrainingObserve
         result.lastUnknownReason = record.outcome.reason;
         break;
       }
-      const std::size_t counted = m_learner.countedTrials();
-      if (!record.outcome.isUnknown() && schedule.isDue(counted) && !isLogged(m_session, counted) &&
-          !evaluateAndLog(m_learner, options, observer)) {
+      if (!evaluateIfDue(record, options, observer)) {
         result.end = TrainingResult::End::Aborted;
         break;
       }
@@ -149,14 +146,61 @@ TrainingResult TrainingLoop::run(const TrainingOptions& options, TrainingObserve
     result.unavailableMessage = error.what();
   }
   m_learner.setLogSink({});
-  result.stopReason = m_learner.stopReason();
   result.degenerateSelections = m_learner.degenerateSelections() - degenerateBefore;
+  fillCounts(result);
+  return result;
+}
+
+bool TrainingLoop::evaluateIfDue(const TrialRecord& record, const TrainingOptions& options,
+                                 TrainingObserver* observer) {
+  const std::size_t counted = m_learner.countedTrials();
+  if (record.outcome.isUnknown() || !m_session.config().evalSchedule.isDue(counted) || isLogged(m_session, counted)) {
+    return true;
+  }
+  return evaluateAndLog(m_learner, options, observer);
+}
+
+void TrainingLoop::fillCounts(TrainingResult& result) const {
+  result.stopReason = m_learner.stopReason();
   result.counted = m_learner.countedTrials();
   for (const auto& record : m_learner.trials()) {
     result.successes += record.outcome.isSuccess() ? 1 : 0;
     result.failures += record.outcome.isFailure() ? 1 : 0;
   }
+}
+
+TrainingResult TrainingLoop::runManualTrial(std::size_t index, const TrainingOptions& options,
+                                            TrainingObserver* observer) {
+  if (index >= m_learner.space().size()) throw std::invalid_argument("grid index out of range");
+  TrainingResult result;
+  result.end = TrainingResult::End::StepLimit;
+  try {
+    Outcome outcome = m_environment.execute(m_learner.space().values(index));
+    outcome.extras[Session::kManualTrialExtra] = true;
+    const TrialRecord record = m_learner.record(index, outcome);
+    m_session.appendTrial(record);
+    result.steps = 1;
+    if (observer != nullptr) observer->trialRecorded(record, m_learner);
+    if (!evaluateIfDue(record, options, observer)) {
+      result.end = TrainingResult::End::Aborted;
+    } else if (m_learner.stopReason()) {
+      result.end = TrainingResult::End::StopRule;
+    }
+  } catch (const EnvironmentUnavailable& error) {
+    result.end = TrainingResult::End::Unavailable;
+    result.unavailableCode = error.code();
+    result.unavailableMessage = error.what();
+  }
+  fillCounts(result);
   return result;
+}
+
+std::optional<EvaluationSummary> TrainingLoop::evaluateNow(const TrainingOptions& options, TrainingObserver* observer) {
+  const EvaluationSummary summary = evaluate(m_learner, m_environment, m_tests, options.threads);
+  if (m_environment.abortRequested()) return std::nullopt;  // cut short: not a result worth keeping
+  if (!isLogged(m_session, summary.trial)) m_session.appendEvaluation(summary);
+  if (observer != nullptr) observer->evaluationRecorded(summary);
+  return summary;
 }
 
 }  // namespace infosearch::core

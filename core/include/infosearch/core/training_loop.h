@@ -34,8 +34,8 @@
 namespace infosearch::core {
 
 struct TrainingOptions {
-  int threads = 1;                       // for test-set evaluation
-  std::optional<std::size_t> maxSteps;   // return after this many trials (unknown ones included)
+  int threads = 1;                      // for test-set evaluation
+  std::optional<std::size_t> maxSteps;  // return after this many trials (unknown ones included)
   // Return after this many unknown outcomes in a row (e.g. the robot link is down and stays down): every one is
   // logged and resuming repeats the trial, but a run does not spin against an environment that answers nothing.
   std::size_t maxConsecutiveUnknowns = 5;
@@ -51,7 +51,7 @@ struct TrainingResult {
   std::size_t failures = 0;
   std::size_t degenerateSelections = 0;  // in this call (docs/method.md, degenerate selection)
 
-  std::size_t unknownsInARow = 0;        // End::NoAnswers: how many, and the last one's reason (e.g. "link_lost")
+  std::size_t unknownsInARow = 0;  // End::NoAnswers: how many, and the last one's reason (e.g. "link_lost")
   std::string lastUnknownReason;
 
   // End::Unavailable: the environment's EnvironmentUnavailable (no trial was logged for that attempt).
@@ -74,10 +74,30 @@ public:
   TrainingResult run(const TrainingOptions& options = {}, TrainingObserver* observer = nullptr,
                      const StopToken* stop = nullptr);
 
+  // One trial at grid point `index`, chosen by a person instead of the learner (docs/sessions.md "trials.jsonl",
+  // extras "manual"): executed, marked manual, appended (fsync'd) and, when its counted trial is due, followed by
+  // the scheduled evaluation, as a trial of run() is. Throws std::invalid_argument for an index outside the space.
+  // result.steps is 1 unless the environment was unavailable (End::Unavailable, nothing logged); End::Aborted when
+  // the evaluation after it was cut short (not logged; made up by a fresh loop); End::StopRule when a rule fired,
+  // else End::StepLimit (an aborted manual trial is logged as unknown and not repeated).
+  TrainingResult runManualTrial(std::size_t index, const TrainingOptions& options = {},
+                                TrainingObserver* observer = nullptr);
+
+  // The test set evaluated now on the learner as it is (the GUI's Run test set). Appended to evaluations.jsonl,
+  // with its rows, unless that counted trial's evaluation is already logged; the observer hears it either way.
+  // nullopt, nothing logged nor heard, when the environment was aborted during it. EnvironmentUnavailable passes
+  // through (nothing logged).
+  std::optional<EvaluationSummary> evaluateNow(const TrainingOptions& options = {},
+                                               TrainingObserver* observer = nullptr);
+
 private:
   // Returns false if the environment was aborted during one (that evaluation is not logged).
   bool makeUpEvaluations(const TrainingOptions& options, TrainingObserver* observer, const StopToken* stop);
   bool evaluateAndLog(const Learner& learner, const TrainingOptions& options, TrainingObserver* observer);
+  // The scheduled evaluation after a trial of this loop's learner, when due and not logged; false if aborted.
+  bool evaluateIfDue(const TrialRecord& record, const TrainingOptions& options, TrainingObserver* observer);
+  // result's counts and stop reason, from the learner as it is now.
+  void fillCounts(TrainingResult& result) const;
 
   Session& m_session;
   Learner& m_learner;
