@@ -1,5 +1,8 @@
 #include "session_environment_factory.h"
 
+#include "robot_session_environment.h"
+#include "scene_session_environment.h"
+
 #include "infosearch/hardware/camera_puck_observer.h"
 #include "infosearch/hardware/operator_environment.h"
 #include "infosearch/hardware/robot_environment_config.h"
@@ -13,7 +16,7 @@ namespace infosearch::app {
 
 namespace {
 
-std::unique_ptr<core::Environment> makeRobot(const nlohmann::json& options) {
+std::unique_ptr<hardware::RobotEnvironment> makeRobot(const nlohmann::json& options) {
   const hardware::RobotEnvironmentConfig config = hardware::RobotEnvironmentConfig::fromJson(options);
   const auto calibration = options.find(kCalibrationOption);
   if (calibration == options.end() || !calibration->is_string()) {
@@ -21,8 +24,8 @@ std::unique_ptr<core::Environment> makeRobot(const nlohmann::json& options) {
                                 "\": expected the camera's calibration file (--calibration FILE), got " +
                                 (calibration == options.end() ? std::string("nothing") : calibration->dump()));
   }
-  auto observer = std::make_shared<const hardware::CameraPuckObserver>(
-      hardware::loadVisionConfig(calibration->get<std::string>()));
+  auto observer =
+      std::make_shared<const hardware::CameraPuckObserver>(hardware::loadVisionConfig(calibration->get<std::string>()));
   return hardware::makeRobotEnvironment(config, std::move(observer));
 }
 
@@ -30,13 +33,27 @@ std::unique_ptr<core::Environment> makeRobot(const nlohmann::json& options) {
 
 std::unique_ptr<core::Environment> makeSessionEnvironment(const sim::EnvironmentChoice& choice,
                                                           std::shared_ptr<hardware::OperatorPrompt> operatorPrompt) {
-  if (choice.name == kRobotEnvironment) return makeRobot(choice.options);
-  if (choice.name == kOperatorEnvironment) {
+  return makeViewedSessionEnvironment(choice, std::move(operatorPrompt)).environment;
+}
+
+ViewedSessionEnvironment makeViewedSessionEnvironment(const sim::EnvironmentChoice& choice,
+                                                      std::shared_ptr<hardware::OperatorPrompt> operatorPrompt) {
+  ViewedSessionEnvironment made;
+  if (choice.name == kRobotEnvironment) {
+    std::unique_ptr<hardware::RobotEnvironment> robot = makeRobot(choice.options);
+    made.view = std::make_unique<RobotSessionEnvironment>(*robot);
+    made.environment = std::move(robot);
+  } else if (choice.name == kOperatorEnvironment) {
     if (!operatorPrompt) throw std::invalid_argument("the operator environment needs a way to ask the operator");
-    return std::make_unique<hardware::OperatorEnvironment>(hardware::robotParameterSpace(choice.options),
-                                                           std::move(operatorPrompt));
+    made.environment = std::make_unique<hardware::OperatorEnvironment>(hardware::robotParameterSpace(choice.options),
+                                                                       std::move(operatorPrompt));
+    made.view = std::make_unique<SessionEnvironment>(*made.environment);
+  } else {
+    std::unique_ptr<sim::StrikerEnvironment> striker = sim::EnvironmentFactory::create(choice);
+    made.view = std::make_unique<SceneSessionEnvironment>(*striker);
+    made.environment = std::move(striker);
   }
-  return sim::EnvironmentFactory::create(choice);
+  return made;
 }
 
 }  // namespace infosearch::app

@@ -4,6 +4,7 @@
 // person, docs/robot-vision.md "Operator environment").
 #pragma once
 
+#include "session_environment.h"
 #include "session_environment_names.h"
 
 #include "infosearch/core/environment.h"
@@ -19,5 +20,14 @@ namespace infosearch::app {
 // hardware::CalibrationError (names its file) or sim::EnvironmentError.
 std::unique_ptr<core::Environment> makeSessionEnvironment(const sim::EnvironmentChoice& choice,
                                                           std::shared_ptr<hardware::OperatorPrompt> operatorPrompt);
+
+// The same environment with what the desktop application shows of it (session_environment.h): `view` is over
+// `environment`, which must outlive it. Throws as makeSessionEnvironment() does.
+struct ViewedSessionEnvironment {
+  std::unique_ptr<core::Environment> environment;
+  std::unique_ptr<SessionEnvironment> view;
+};
+ViewedSessionEnvironment makeViewedSessionEnvironment(const sim::EnvironmentChoice& choice,
+                                                      std::shared_ptr<hardware::OperatorPrompt> operatorPrompt);
 
 }  // namespace infosearch::app

@@ -2,13 +2,13 @@
 
 #include "abort_latch_environment.h"
 #include "robot_outage.h"
+#include "session_arena.h"
 #include "session_environment_factory.h"
 #include "session_loader.h"
 #include "session_transfer.h"
 #include "training_events.h"
 
 #include "infosearch/core/test_set.h"
-#include "infosearch/hardware/robot_environment.h"
 #include "infosearch/sim/rollout.h"
 #include "infosearch/sim/striker_environment.h"
 
@@ -17,6 +17,18 @@
 #include <algorithm>
 
 namespace infosearch::app {
+
+namespace {
+
+// What every loop call of the worker uses: two threads for evaluations.
+core::TrainingOptions loopOptions(std::optional<std::size_t> maxSteps = std::nullopt) {
+  core::TrainingOptions options;
+  options.maxSteps = maxSteps;
+  options.threads = 2;
+  return options;
+}
+
+}  // namespace
 
 LearningWorker::LearningWorker(QObject* parent)
     : QObject(parent), m_observer(std::make_unique<TrainingEvents>(*this)), m_nextTrial(new QTimer(this)) {
@@ -43,7 +55,9 @@ void LearningWorker::requestSnapshot() {
   QMetaObject::invokeMethod(this, &LearningWorker::publishPending, Qt::QueuedConnection);
 }
 
-void LearningWorker::requestFrame() { m_frameWanted.store(true); }
+void LearningWorker::requestFrame() {
+  m_frameWanted.store(true);
+}
 
 void LearningWorker::abortTrial() {
   const std::lock_guard lock(m_abortMutex);
@@ -68,20 +82,16 @@ bool LearningWorker::shuttingDown() {
   return true;
 }
 
-void LearningWorker::setOperatorPrompt(std::shared_ptr<hardware::OperatorPrompt> prompt) {
-  m_operatorPrompt = std::move(prompt);
+std::unique_ptr<core::Environment> LearningWorker::makeEnvironment(const core::SessionConfig& config,
+                                                                   std::unique_ptr<SessionEnvironment>& view) const {
+  ViewedSessionEnvironment made =
+      makeViewedSessionEnvironment({config.environment, config.environmentOptions}, m_operatorPrompt);
+  view = std::move(made.view);
+  return std::move(made.environment);
 }
 
-std::unique_ptr<core::Environment> LearningWorker::makeEnvironment(const core::SessionConfig& config) const {
-  return makeSessionEnvironment({config.environment, config.environmentOptions}, m_operatorPrompt);
-}
-
-void LearningWorker::showCameraFrame(const hardware::EncodedFrame& frame, bool afterSwing) {
-  if (shuttingDown()) return;
-  const std::size_t trial = m_learner ? m_learner->trials().size() + 1 : 0;
-  if (auto shown = RobotLinkStatus::cameraFrame(frame, afterSwing, trial, m_cameraTarget, m_geometry.get())) {
-    emit framesReady({*shown});
-  }
+void LearningWorker::sendFrames(const QVector<ArenaFrame>& frames) {
+  if (!shuttingDown()) emit framesReady(frames);
 }
 
 void LearningWorker::setState(State state, const QString& message) {
@@ -106,14 +116,14 @@ bool LearningWorker::requireSession() {
 }
 
 void LearningWorker::adopt(core::Session session, std::unique_ptr<core::Learner> learner,
-                           std::unique_ptr<core::Environment> environment) {
+                           std::unique_ptr<core::Environment> environment, std::unique_ptr<SessionEnvironment> view) {
   closeSession();
   m_session.emplace(std::move(session));
   m_learner = std::move(learner);
   m_environment = std::move(environment);
+  m_view = std::move(view);
   m_latch = std::make_unique<AbortLatchEnvironment>(*m_environment);
-  m_striker = dynamic_cast<sim::StrikerEnvironment*>(m_environment.get());
-  m_robot = dynamic_cast<hardware::RobotEnvironment*>(m_environment.get());
+  m_striker = m_view->scene();
   {
     const std::lock_guard lock(m_abortMutex);
     m_abortTarget = m_latch.get();
@@ -121,36 +131,18 @@ void LearningWorker::adopt(core::Session session, std::unique_ptr<core::Learner>
   m_loop = std::make_unique<core::TrainingLoop>(*m_session, *m_learner, *m_latch);
   m_started = false;
   m_estopIntent.store(false);
-  m_geometry.reset();
-  if (m_striker && m_striker->spec().topCamera() >= 0) {
-    m_arena = std::make_unique<ArenaRenderer>(*m_striker);
-    m_geometry = m_arena->geometry();
-  }
-  if (m_robot) {
-    // The file was read when the environment was made; a click on the camera image maps through it.
-    m_geometry = RobotLinkStatus::cameraGeometry(m_session->config());
-    m_robot->setFrameObserver(
-        [this](const hardware::EncodedFrame& frame, bool afterSwing) { showCameraFrame(frame, afterSwing); });
-    m_link.set(m_robot->sharedLink());
-  }
-  SessionInfo info;
-  info.directory = QString::fromStdString(m_session->directory().string());
-  info.config = m_session->config();
-  info.evaluations = m_session->loggedEvaluations();
-  info.loggedTrials = m_session->loggedTrials().size();
-  info.counts = TrialCounts::of(m_session->loggedTrials(), m_session->config().learner.stopping.maxTrials);
-  info.geometry = m_geometry;
-  for (const auto& warning : m_session->warnings()) info.warnings << QString::fromStdString(warning);
+  m_arena = std::make_unique<SessionArena>(
+      *m_view, m_session->config(), [this](const QVector<ArenaFrame>& frames) { sendFrames(frames); },
+      [this] { return m_learner ? m_learner->trials().size() + 1 : 0; });
+  m_link.set(m_view->link());
+  const SessionInfo info = SessionInfo::of(*m_session, m_arena->geometry());
   if (shuttingDown()) return;
   emit sessionOpened(info);
   publishSnapshot();
   m_history.add(m_learner->snapshot());  // a new session's state before its first trial
   // The arena shows the scene at rest until a trial runs.
-  if (m_arena) {
-    emit framesReady(m_arena->still(
-        std::nullopt,
-        QString("%1 · %2 logged").arg(QString::fromStdString(m_environment->name())).arg(info.counts.describe())));
-  }
+  m_arena->showAtRest(
+      QString("%1 · %2 logged").arg(QString::fromStdString(m_environment->name())).arg(info.counts.describe()));
   setState(m_learner->stopReason() ? State::Finished : State::Idle,
            m_learner->stopReason() ? QString::fromStdString(core::toString(*m_learner->stopReason())) : "ready");
 }
@@ -164,10 +156,11 @@ void LearningWorker::openSession(const QString& directory) {
       return;
     }
     SnapshotHistory history;
+    std::unique_ptr<SessionEnvironment> view;
     auto loaded = SessionLoader::open(
-        directory, [this](const auto& config) { return makeEnvironment(config); },
+        directory, [this, &view](const auto& config) { return makeEnvironment(config, view); },
         [&history](const core::Learner& learner) { history.add(learner.snapshot()); });
-    adopt(std::move(loaded.session), std::move(loaded.learner), std::move(loaded.environment));
+    adopt(std::move(loaded.session), std::move(loaded.learner), std::move(loaded.environment), std::move(view));
     m_history = std::move(history);
   } catch (const std::exception& error) {
     fail(QString("cannot open %1: %2").arg(directory, error.what()));
@@ -188,9 +181,10 @@ void LearningWorker::repairAndOpen(const QString& directory) {
 void LearningWorker::createSession(const QString& directory, const core::SessionConfig& requested) {
   if (shuttingDown()) return;
   try {
-    auto loaded =
-        SessionLoader::create(directory, requested, [this](const auto& config) { return makeEnvironment(config); });
-    adopt(std::move(loaded.session), std::move(loaded.learner), std::move(loaded.environment));
+    std::unique_ptr<SessionEnvironment> view;
+    auto loaded = SessionLoader::create(directory, requested,
+                                        [this, &view](const auto& config) { return makeEnvironment(config, view); });
+    adopt(std::move(loaded.session), std::move(loaded.learner), std::move(loaded.environment), std::move(view));
   } catch (const std::exception& error) {
     fail(QString("cannot create a session in %1: %2").arg(directory, error.what()));
   }
@@ -199,19 +193,17 @@ void LearningWorker::createSession(const QString& directory, const core::Session
 void LearningWorker::closeSession() {
   m_running = false;
   m_publishedTrials = static_cast<std::size_t>(-1);
-  if (m_striker) m_striker->setRolloutObserver({});
-  if (m_robot) m_robot->setFrameObserver({});
+  m_arena.reset();  // removes its observers; its renderer's model copy belongs to this environment
   m_link.reset();
   {
     const std::lock_guard lock(m_abortMutex);
     m_abortTarget = nullptr;
   }
   m_striker = nullptr;
-  m_robot = nullptr;
   m_loop.reset();
   m_learner.reset();
-  m_arena.reset();  // its renderer's model copy belongs to this environment
   m_latch.reset();
+  m_view.reset();
   m_environment.reset();
   m_session.reset();  // releases the log's lock; every finished trial is already fsync'd
   m_history.clear();
@@ -221,13 +213,13 @@ void LearningWorker::closeSession() {
 void LearningWorker::start() {
   if (!requireSession() || m_running) return;
   if (m_learner->stopReason()) {
-    setState(State::Finished, QString::fromStdString(core::toString(*m_learner->stopReason())) +
-                                  ": raise the trial budget to go on");
+    setState(State::Finished,
+             QString::fromStdString(core::toString(*m_learner->stopReason())) + ": raise the trial budget to go on");
     return;
   }
   m_running = true;
   m_started = true;
-  m_unknownsInARow = 0;
+  m_loopEnd.reset();
   m_estopIntent.store(false);
   m_stop.reset();
   m_latch->clearBoth();
@@ -261,9 +253,9 @@ void LearningWorker::stop() {
 
 void LearningWorker::releaseEstopAndStart() {
   if (!requireSession() || m_running) return;
-  if (m_robot) {
+  if (m_view->link()) {
     try {
-      m_robot->link().resume();
+      m_view->releaseEstop();
     } catch (const hardware::LinkError& error) {
       if (error.kind() == hardware::LinkError::Kind::Unreachable) {
         pauseUnavailable("unreachable", error.what());
@@ -283,7 +275,9 @@ void LearningWorker::reset() {
   createSession(QString::fromStdString(SessionLoader::freshBeside(m_session->directory()).string()), config);
 }
 
-void LearningWorker::setSpeed(Speed speed) { m_speed = speed; }
+void LearningWorker::setSpeed(Speed speed) {
+  m_speed = speed;
+}
 
 void LearningWorker::setTrialBudget(int trials) {
   if (!requireSession() || trials < 1) return;
@@ -315,18 +309,16 @@ void LearningWorker::runNext() {
 }
 
 void LearningWorker::runOneTrial() {
-  core::TrainingOptions options;
-  options.maxSteps = 1;
-  options.threads = 2;
+  const core::TrainingOptions options = loopOptions(1);
   try {
-    installRolloutObserver();  // removed again once the trial is recorded (TrainingEvents::trialRecorded)
+    m_arena->beginCapture();  // ended once the trial is recorded (TrainingEvents::trialRecorded)
     afterTrial(m_loop->run(options, m_observer.get(), &m_stop));
   } catch (const core::EnvironmentUnavailable& error) {
     // The loop returns End::Unavailable for this; a loop that lets it through is handled alike.
-    if (m_striker) m_striker->setRolloutObserver({});
+    m_arena->endCapture();
     pauseUnavailable(error.code(), error.what());
   } catch (const std::exception& error) {
-    if (m_striker) m_striker->setRolloutObserver({});
+    m_arena->endCapture();
     const bool wasRunning = m_running;
     m_running = false;
     if (shuttingDown()) return;
@@ -343,64 +335,30 @@ void LearningWorker::afterTrial(const core::TrainingResult& result) {
   int animationMs = 0;
   if (result.steps > 0) {
     m_history.add(m_learner->snapshot());
-    std::unique_ptr<sim::Rollout> rollout;
-    {
-      const std::lock_guard lock(m_rolloutMutex);
-      rollout = std::move(m_lastRollout);
-    }
-    const bool animate = m_speed == Speed::RealTime;
-    if (rollout && m_arena && (animate || m_frameWanted.exchange(false))) {
-      const core::TrialRecord& record = m_learner->trials().back();
-      QVector<ArenaFrame> frames = m_arena->frames(*rollout, std::nullopt, ArenaRenderer::captionOf(record), animate,
-                                                   ArenaRenderer::duringTrial(record.trial));
-      for (const auto& frame : frames) animationMs += frame.intervalMs;
-      emit framesReady(frames);
-    }
+    animationMs = m_arena->showTrialRun(m_learner->trials().back(), m_speed == Speed::RealTime,
+                                        [this] { return m_frameWanted.exchange(false); });
     publishPending();
   }
-  // The loop runs one trial per call here, so its own limit on unknowns in a row never fires: the worker keeps
-  // the count, so that a robot that answers nothing (every execute timing out, say) does not log a row per trial
-  // forever (docs/robot.md "Link loss").
-  if (result.end == core::TrainingResult::End::StepLimit && result.steps > 0) {
-    const core::Outcome& last = m_learner->trials().back().outcome;
-    m_unknownsInARow = last.isUnknown() ? m_unknownsInARow + 1 : 0;
-    if (m_unknownsInARow >= core::TrainingOptions{}.maxConsecutiveUnknowns) {
-      m_running = false;
-      publishIfNew();
-      setState(State::Stopped, QString("stopped: no outcome in %1 trials in a row (%2); every trial is logged, start "
-                                       "again to repeat the last one")
-                                   .arg(m_unknownsInARow)
-                                   .arg(QString::fromStdString(last.reason)));
-      m_unknownsInARow = 0;
+  const LoopEnd::Verdict end = m_loopEnd.after(result, *m_learner);
+  switch (end.next) {
+    case LoopEnd::Next::Unavailable:
+      pauseUnavailable(result.unavailableCode, result.unavailableMessage);
       return;
-    }
-  }
-  switch (result.end) {
-    case core::TrainingResult::End::StopRule:
-      m_running = false;
-      publishIfNew();
-      setState(State::Finished, QString::fromStdString(result.describe()));
-      return;
-    case core::TrainingResult::End::Aborted:
+    case LoopEnd::Next::Aborted:
       m_running = false;
       m_latch->clearBoth();
       // A fresh loop makes up an evaluation the abort cut short on its first run (training_loop.h).
       m_loop = std::make_unique<core::TrainingLoop>(*m_session, *m_learner, *m_latch);
       publishIfNew();
-      setState(stoppedState(), QString("%1: the trial in flight is logged as unknown and will be repeated")
-                                   .arg(m_estopIntent.load() ? "e-stopped" : "stopped"));
+      setState(stoppedState(), QString("%1: %2").arg(m_estopIntent.load() ? "e-stopped" : "stopped", end.message));
       return;
-    case core::TrainingResult::End::NoAnswers:
+    case LoopEnd::Next::Finished:
+    case LoopEnd::Next::Stopped:
       m_running = false;
       publishIfNew();
-      setState(State::Stopped, QString::fromStdString("stopped: " + result.describe() +
-                                                      "; every trial is logged, start again to repeat the last one"));
+      setState(end.next == LoopEnd::Next::Finished ? State::Finished : State::Stopped, end.message);
       return;
-    case core::TrainingResult::End::Unavailable:
-      pauseUnavailable(result.unavailableCode, result.unavailableMessage);
-      return;
-    case core::TrainingResult::End::Paused:
-    case core::TrainingResult::End::StepLimit:
+    case LoopEnd::Next::GoOn:
       break;
   }
   if (m_running) {
@@ -445,42 +403,24 @@ void LearningWorker::publishSnapshot() {
   emit snapshotReady(m_learner->snapshot());
 }
 
-int LearningWorker::frameStride() const {
-  return m_arena ? m_arena->frameStride() : 1;
-}
-
-void LearningWorker::installRolloutObserver() {
-  if (!m_striker) return;
-  m_striker->setRolloutObserver(
-      [this](const sim::Rollout& rollout) {
-        const std::lock_guard lock(m_rolloutMutex);
-        m_lastRollout = std::make_unique<sim::Rollout>(rollout);
-      },
-      frameStride());
-}
-
 void LearningWorker::runTestSet() {
   if (!requireSession()) return;
   try {
     setState(m_state, "running the test set …");
     m_latch->clearBoth();
-    const core::EvaluationSummary summary =
-        core::evaluate(*m_learner, *m_latch, core::TestSet::preset(m_session->config().testSet), 2);
+    // The loop appends it unless that trial's evaluation is logged, and the observer sends it (training_loop.h).
+    const std::optional<core::EvaluationSummary> summary = m_loop->evaluateNow(loopOptions(), m_observer.get());
     // Cut short (Stop, E-STOP, an operator's "Abort run", the window closing): neither saved nor sent.
-    if (m_latch->abortRequested()) {
+    if (!summary) {
       m_latch->clearBoth();
       if (!shuttingDown()) setState(m_state, "test set stopped: not saved");
       return;
     }
     if (shuttingDown()) return;
-    bool logged = false;
-    for (const auto& e : m_session->loggedEvaluations()) logged = logged || e.trial == summary.trial;
-    if (!logged) m_session->appendEvaluation(summary);
-    emit evaluationReady(summary);
     setState(m_state, QString("test set after %1 trials: mean error %2 cm, %3 failed tests")
-                          .arg(summary.trial)
-                          .arg(summary.meanError, 0, 'f', 2)
-                          .arg(summary.failed));
+                          .arg(summary->trial)
+                          .arg(summary->meanError, 0, 'f', 2)
+                          .arg(summary->failed));
   } catch (const core::EnvironmentUnavailable& error) {
     m_latch->clearBoth();
     const std::size_t trial = m_learner->countedTrials();
@@ -499,24 +439,19 @@ void LearningWorker::testTarget(double angleDeg, double distanceCm) {
     // models did not change since the last one). A robot shows its camera's frames with the target marked.
     const core::Target target{angleDeg, distanceCm};
     sim::Rollout rollout;
-    m_cameraTarget = target;
+    m_arena->setTestTarget(target);
     const TestReport report =
-        TestReport::run(*m_learner->snapshot(), target, *m_latch, m_striker, frameStride(), rollout);
-    m_cameraTarget.reset();
+        TestReport::run(*m_learner->snapshot(), target, *m_latch, m_view->scene(), m_arena->frameStride(), rollout);
+    m_arena->setTestTarget(std::nullopt);
     m_latch->clearBoth();
     if (shuttingDown()) return;
     emit testDone(report);
-    if (!m_arena) return;
-    const bool animate = m_speed == Speed::RealTime;
-    const QString during =
-        QString("test θ %1°, L %2 cm · swinging …").arg(angleDeg, 0, 'f', 1).arg(distanceCm, 0, 'f', 1);
-    emit framesReady(rollout.frames.empty() ? m_arena->still(target, report.describe())
-                                            : m_arena->frames(rollout, target, report.describe(), animate, during));
+    m_arena->showTest(rollout, target, report.describe(), m_speed == Speed::RealTime);
   } catch (const core::EnvironmentUnavailable& error) {
-    m_cameraTarget.reset();
+    m_arena->setTestTarget(std::nullopt);
     pauseUnavailable(error.code(), error.what());
   } catch (const std::exception& error) {
-    m_cameraTarget.reset();
+    m_arena->setTestTarget(std::nullopt);
     fail(QString("test target: %1").arg(error.what()));
   }
 }
@@ -524,7 +459,6 @@ void LearningWorker::testTarget(double angleDeg, double distanceCm) {
 void LearningWorker::runTrial(qulonglong index) {
   if (!requireSession()) return;
   try {
-    if (index >= m_learner->space().size()) throw std::invalid_argument("grid index out of range");
     const auto& trials = m_learner->trials();
     if (std::any_of(trials.begin(), trials.end(),
                     [&](const core::TrialRecord& t) { return t.index == index && !t.outcome.isUnknown(); })) {
@@ -533,21 +467,11 @@ void LearningWorker::runTrial(qulonglong index) {
     }
     m_started = true;
     m_latch->clearBoth();
-    installRolloutObserver();
-    core::Outcome outcome = m_latch->execute(m_learner->space().values(index));
-    if (m_striker) m_striker->setRolloutObserver({});
-    outcome.extras[core::Session::kManualTrialExtra] = true;
-    const core::TrialRecord record = m_learner->record(index, outcome);
-    m_session->appendTrial(record);
-    core::TrainingResult result;
-    result.end = m_learner->stopReason() ? core::TrainingResult::End::StopRule : core::TrainingResult::End::StepLimit;
-    result.stopReason = m_learner->stopReason();
-    result.steps = 1;
-    afterTrial(result);
-  } catch (const core::EnvironmentUnavailable& error) {
-    if (m_striker) m_striker->setRolloutObserver({});
-    pauseUnavailable(error.code(), error.what());
+    m_arena->beginCapture();  // ended once the trial is recorded (TrainingEvents::trialRecorded)
+    // The loop's path: the trial is marked manual, appended (fsync'd) and followed by a due evaluation.
+    afterTrial(m_loop->runManualTrial(index, loopOptions(), m_observer.get()));
   } catch (const std::exception& error) {
+    m_arena->endCapture();
     fail(QString("run trial: %1").arg(error.what()));
   }
 }
@@ -560,22 +484,17 @@ void LearningWorker::scrubTo(int trial) {
     core::SnapshotPtr snapshot = m_history.at(static_cast<std::size_t>(k));
     emit scrubbed(snapshot ? snapshot : m_session->replay(static_cast<std::size_t>(k))->snapshot(), k);
     // After the snapshot, so the heat maps are not kept waiting for a render: the arena shows trial k at rest.
-    if (!m_arena) return;
-    if (k == 0) {
-      emit framesReady(m_arena->still(std::nullopt, "before trial 1"));
-    } else {
-      emit framesReady(m_arena->trial(logged[static_cast<std::size_t>(k - 1)], false));
-    }
+    m_arena->showLogged(k == 0 ? nullptr : &logged[static_cast<std::size_t>(k - 1)], false);
   } catch (const std::exception& error) {
     fail(QString("scrub: %1").arg(error.what()));
   }
 }
 
 void LearningWorker::showTrial(int trial) {
-  if (!requireSession() || !m_arena) return;
+  if (!requireSession()) return;
   const auto& trials = m_learner->trials();
   if (trial < 1 || trial > static_cast<int>(trials.size())) return;
-  emit framesReady(m_arena->trial(trials[static_cast<std::size_t>(trial - 1)], m_speed == Speed::RealTime));
+  m_arena->showLogged(&trials[static_cast<std::size_t>(trial - 1)], m_speed == Speed::RealTime);
 }
 
 void LearningWorker::transferTo(const QString& environment, const QString& directory) {

@@ -13,9 +13,11 @@
 // trials without an outcome); EStopped (emergencyStop(), or the robot reports its e-stop latched); LinkLost (the
 // robot cannot be reached); Finished (a stop rule fired; raising the budget leaves it). stop() works in every state.
 //
-// The environment is whatever the session names (session_environment_factory.h). A MuJoCo scene also gives the
-// arena its rendered frames and click-to-test geometry; a robot gives its camera's frames (before and after each
-// swing) and a link status; the operator environment asks through the prompt set with setOperatorPrompt().
+// The environment is whatever the session names, behind one interface (session_environment.h, made by
+// makeViewedSessionEnvironment): what the arena shows of it (session_arena.h: a MuJoCo scene's rendered frames and
+// click-to-test geometry, a robot camera's frames before and after each swing), its link status and the e-stop
+// release; the operator environment asks through the prompt set with setOperatorPrompt(). Manual trials and Run
+// test set go through the one TrainingLoop (training_loop.h), as trained trials do.
 //
 // When the robot cannot be used at all (core::EnvironmentUnavailable: unreachable, e-stopped, outside the bridge's
 // limits) nothing is logged for that attempt: the worker pauses itself (LinkLost / EStopped / Paused, the message
@@ -36,8 +38,9 @@
 #include "arena_frame.h"
 #include "arena_geometry.h"
 #include "arena_renderer.h"
+#include "loop_end.h"
 #include "robot_link_status.h"
-#include "scene_arena_geometry.h"
+#include "session_info.h"
 #include "session_transfer.h"
 #include "snapshot_history.h"
 #include "test_report.h"
@@ -62,31 +65,18 @@
 
 namespace infosearch::hardware {
 class OperatorPrompt;
-class RobotEnvironment;
-class RobotLink;
-struct EncodedFrame;
 }  // namespace infosearch::hardware
 
 namespace infosearch::sim {
 class StrikerEnvironment;
-struct Rollout;
 }  // namespace infosearch::sim
 
 namespace infosearch::app {
 
 class AbortLatchEnvironment;
+class SessionArena;
+class SessionEnvironment;
 class TrainingEvents;
-
-// What the GUI needs to know of a session it opened.
-struct SessionInfo {
-  QString directory;
-  core::SessionConfig config;
-  std::vector<core::EvaluationSummary> evaluations;  // as logged
-  std::size_t loggedTrials = 0;
-  TrialCounts counts;                             // of the logged trials (one definition: trial_counts.h)
-  std::shared_ptr<const ArenaGeometry> geometry;  // null when neither a top camera nor a calibrated camera
-  QStringList warnings;                           // e.g. a torn last line skipped
-};
 
 class LearningWorker : public QObject {
   Q_OBJECT
@@ -131,7 +121,7 @@ public:
   std::optional<hardware::LinkHealth> linkHealth() const { return m_link.health(); }
 
   // How the operator environment asks its questions (the application's dialog). Call before the thread starts.
-  void setOperatorPrompt(std::shared_ptr<hardware::OperatorPrompt> prompt);
+  void setOperatorPrompt(std::shared_ptr<hardware::OperatorPrompt> prompt) { m_operatorPrompt = std::move(prompt); }
 
 public slots:
   // A session whose log ends in a damaged line (core::Session::damage(): torn or garbage) is not opened: the worker
@@ -195,11 +185,11 @@ private:
   void publishPending();
   void publishIfNew();  // when the GUI has not yet been sent the latest trial
   void adopt(core::Session session, std::unique_ptr<core::Learner> learner,
-             std::unique_ptr<core::Environment> environment);
-  std::unique_ptr<core::Environment> makeEnvironment(const core::SessionConfig& config) const;
-  void showCameraFrame(const hardware::EncodedFrame& frame, bool afterSwing);
-  int frameStride() const;
-  void installRolloutObserver();
+             std::unique_ptr<core::Environment> environment, std::unique_ptr<SessionEnvironment> view);
+  // For SessionLoader: the environment `config` names; its view is kept in `view` for adopt().
+  std::unique_ptr<core::Environment> makeEnvironment(const core::SessionConfig& config,
+                                                     std::unique_ptr<SessionEnvironment>& view) const;
+  void sendFrames(const QVector<ArenaFrame>& frames);  // framesReady(), unless shutting down
   void setState(State state, const QString& message);
   // The state a paused or stopped session reads (never Idle once started).
   State stoppedState() const;
@@ -211,29 +201,26 @@ private:
   std::optional<core::Session> m_session;
   std::unique_ptr<core::Learner> m_learner;
   std::unique_ptr<core::Environment> m_environment;
+  std::unique_ptr<SessionEnvironment> m_view;      // over m_environment: what the application shows of it
   std::unique_ptr<AbortLatchEnvironment> m_latch;  // over m_environment: what the loop and evaluations run on
-  sim::StrikerEnvironment* m_striker = nullptr;    // m_environment when it is a MuJoCo scene
-  hardware::RobotEnvironment* m_robot = nullptr;   // m_environment when it is a robot
+  std::unique_ptr<SessionArena> m_arena;           // over m_view
+  // m_view's scene(), read by TrainingEvents (which ends a trial's rollout capture through it).
+  sim::StrikerEnvironment* m_striker = nullptr;
   std::shared_ptr<hardware::OperatorPrompt> m_operatorPrompt;
   std::unique_ptr<core::TrainingLoop> m_loop;
   std::unique_ptr<TrainingEvents> m_observer;
-  QTimer* m_nextTrial;                              // a child: it moves to the worker's thread with it
-  std::unique_ptr<ArenaRenderer> m_arena;           // a MuJoCo scene with a top camera
-  std::shared_ptr<const ArenaGeometry> m_geometry;  // the arena's: m_arena's, or a robot camera's
-  std::optional<core::Target> m_cameraTarget;       // shown on the robot camera's frames during a test
+  QTimer* m_nextTrial;  // a child: it moves to the worker's thread with it
   core::StopToken m_stop;
   bool m_running = false;
-  bool m_started = false;            // start() or step() since the session was opened (Idle until then)
-  std::size_t m_unknownsInARow = 0;  // trials in a row without an outcome, since start()
+  bool m_started = false;  // start() or step() since the session was opened (Idle until then)
+  LoopEnd m_loopEnd;       // counts trials in a row without an outcome, since start()
   Speed m_speed = Speed::Fast;
   State m_state = State::NoSession;
 
   std::atomic<bool> m_snapshotWanted{false};
   std::size_t m_publishedTrials = static_cast<std::size_t>(-1);  // trials in the last snapshot sent
   std::atomic<bool> m_frameWanted{false};
-  std::mutex m_rolloutMutex;
-  std::unique_ptr<sim::Rollout> m_lastRollout;  // the environment's last execute(), from its rollout observer
-  std::mutex m_abortMutex;                      // guards m_abortTarget's use from other threads against closeSession()
+  std::mutex m_abortMutex;  // guards m_abortTarget's use from other threads against closeSession()
   AbortLatchEnvironment* m_abortTarget = nullptr;  // m_latch
   std::atomic<bool> m_estopIntent{false};
   std::atomic<bool> m_shutdown{false};
