@@ -1,10 +1,11 @@
 #include "main_window.h"
 
-#include "about_dialog.h"
+#include "arena_column.h"
 #include "dialog_operator_prompt.h"
 #include "export_menu.h"
 #include "file_menu.h"
 #include "heatmap_panel.h"
+#include "help_menu.h"
 #include "outcome_map_content.h"
 #include "recent_sessions_menu.h"
 #include "result_tabs.h"
@@ -12,9 +13,9 @@
 #include "run_controls.h"
 #include "session_environment_names.h"
 #include "session_test_set.h"
-#include "shortcuts_dialog.h"
+#include "space_column.h"
+#include "status_line.h"
 #include "test_target_box.h"
-#include "trial_counts.h"
 
 #include "infosearch/widgets/arena_view.h"
 #include "infosearch/widgets/learning_curve_chart.h"
@@ -25,16 +26,11 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
-#include <QFileInfo>
-#include <QHBoxLayout>
 #include <QLabel>
-#include <QMenuBar>
 #include <QMessageBox>
-#include <QPushButton>
 #include <QSlider>
 #include <QSplitter>
 #include <QStatusBar>
-#include <QVBoxLayout>
 
 namespace infosearch::app {
 
@@ -139,42 +135,17 @@ void MainWindow::buildLayout() {
   auto* splitter = new QSplitter(Qt::Horizontal, this);
 
   // Left: the arena and the test controls.
-  auto* left = new QWidget(splitter);
-  auto* leftLayout = new QVBoxLayout(left);
-  leftLayout->setContentsMargins(4, 4, 4, 4);
-  // The scene in perspective above the table seen from above (where the pucks land): docs/gui.md "The window".
-  auto* scenes = new QSplitter(Qt::Vertical, left);
-  m_arena = new widgets::ArenaView(scenes);
-  m_arena->setMinimumSize(200, 150);
-  m_arena->setToolTip(
-      "The scene, rendered offscreen, or the robot's camera. In test mode, click where the puck "
-      "should go.");
-  m_outcomeMap = new widgets::OutcomeMapView(scenes);
-  m_outcomeMap->setToolTip(
-      "The table from above: every success's puck, the test targets, the model's prediction "
-      "for each and, after an evaluation, where each test landed");
-  m_outcomeContent = new OutcomeMapContent(m_outcomeMap, this);
+  auto* left = new ArenaColumn(splitter);
+  m_left = left;
+  m_arena = left->arena();
+  m_outcomeMap = left->outcomeMap();
+  m_outcomeContent = left->outcomeContent();
+  m_testBox = left->testBox();
   connect(m_outcomeContent, &OutcomeMapContent::updated, this, [this] {
     if (m_displayed && settled()) emit snapshotShown(m_displayed->sequence);
   });
-  scenes->addWidget(m_arena);
-  scenes->addWidget(m_outcomeMap);
-  scenes->setStretchFactor(0, 1);
-  scenes->setStretchFactor(1, 1);
-  leftLayout->addWidget(scenes, 1);
-  m_testBox = new TestTargetBox(left);
   connect(m_testBox, &TestTargetBox::testRequested, this, &MainWindow::requestTest);
-  leftLayout->addWidget(m_testBox);
-  auto* selectionRow = new QHBoxLayout;
-  m_selectionLabel = new QLabel("No cell selected: click a heat-map cell or a trial.", left);
-  m_selectionLabel->setWordWrap(true);
-  m_runSelected = new QPushButton("Run this trial", left);
-  m_runSelected->setEnabled(false);
-  m_runSelected->setToolTip("Execute the selected grid point as a manual trial (logged as such)");
-  selectionRow->addWidget(m_selectionLabel, 1);
-  selectionRow->addWidget(m_runSelected);
-  leftLayout->addLayout(selectionRow);
-  connect(m_runSelected, &QPushButton::clicked, this, [this] {
+  connect(left, &ArenaColumn::runSelected, this, [this] {
     if (!m_selected) return;
     const qulonglong index = *m_selected;
     toWorker([index](LearningWorker& worker) { worker.runTrial(index); });
@@ -190,43 +161,19 @@ void MainWindow::buildLayout() {
 
   // Right: slice controls, three panels, the scrubber, and the tabs.
   auto* right = new QSplitter(Qt::Vertical, splitter);
-  auto* top = new QWidget(right);
-  auto* topLayout = new QVBoxLayout(top);
-  topLayout->setContentsMargins(0, 0, 0, 0);
-  m_sliceHost = new QWidget(top);
-  auto* sliceLayout = new QHBoxLayout(m_sliceHost);
-  sliceLayout->setContentsMargins(0, 0, 0, 0);
-  topLayout->addWidget(m_sliceHost);
-  auto* panels = new QHBoxLayout;
-  const core::GridFunction defaults[3] = {core::GridFunction::Penalisation, core::GridFunction::Uncertainty,
-                                          core::GridFunction::Selection};
-  for (int i = 0; i < 3; ++i) {
-    m_panels[i] = new HeatmapPanel(defaults[i], top);
-    m_panels[i]->setMinimumSize(200, 200);
-    panels->addWidget(m_panels[i], 1);
-    connect(m_panels[i], &HeatmapPanel::cellChosen, this, &MainWindow::selectIndex);
-    connect(m_panels[i], &HeatmapPanel::updated, this, [this] {
+  auto* top = new SpaceColumn(right);
+  m_space = top;
+  m_panels = top->panels();
+  m_scrubber = top->scrubber();
+  m_scrubLabel = top->scrubLabel();
+  for (HeatmapPanel* panel : m_panels) {
+    connect(panel, &HeatmapPanel::cellChosen, this, &MainWindow::selectIndex);
+    connect(panel, &HeatmapPanel::updated, this, [this] {
       if (m_displayed && !settled()) return;
       if (m_displayed) emit snapshotShown(m_displayed->sequence);
     });
   }
-  topLayout->addLayout(panels, 1);
-  auto* scrubRow = new QHBoxLayout;
-  m_scrubber = new QSlider(Qt::Horizontal, top);
-  m_scrubber->setRange(0, 0);
-  m_scrubber->setToolTip(
-      "The window's clock: every view as it was after trial k (← / → move it when it has the "
-      "focus; Live returns to the present)");
-  m_scrubLabel = new QLabel("live", top);
-  m_scrubLabel->setMinimumWidth(170);
-  auto* liveButton = new QPushButton("Live", top);
-  scrubRow->addWidget(new QLabel("After trial", top));
-  scrubRow->addWidget(m_scrubber, 1);
-  scrubRow->addWidget(m_scrubLabel);
-  scrubRow->addWidget(liveButton);
-  topLayout->addLayout(scrubRow);
   connect(m_scrubber, &QSlider::valueChanged, this, [this] { m_scrubTimer.start(); });
-  connect(liveButton, &QPushButton::clicked, this, [this] { m_scrubber->setValue(m_scrubber->maximum()); });
 
   m_tabs = new ResultTabs(right);
   connect(m_tabs, &ResultTabs::trialActivated, this, [this](const core::TrialRecord& record) {
@@ -291,16 +238,7 @@ void MainWindow::buildActions() {
   });
   connect(m_controls->emergencyStop(), &QAction::triggered, this, &MainWindow::emergencyStop);
 
-  QMenu* help = menuBar()->addMenu("&Help");
-  help->addAction("&Keyboard shortcuts…", this, [this] {
-    // The toolbar's actions, then every menu action with a shortcut: read from the actions, so never stale.
-    QList<QAction*> actions = m_controls->actions();
-    for (QAction* action : menuBar()->findChildren<QAction*>()) {
-      if (!action->shortcut().isEmpty() && !actions.contains(action)) actions << action;
-    }
-    ShortcutsDialog(actions, this).exec();
-  });
-  help->addAction("&About Informed Search Studio…", this, [this] { AboutDialog(this).exec(); });
+  new HelpMenu(this, m_controls);
 }
 
 void MainWindow::emergencyStop() {
@@ -354,9 +292,7 @@ void MainWindow::createSession(const QString& directory, const core::SessionConf
 }
 
 void MainWindow::buildSliceControls(const core::ParameterSpace& space) {
-  delete m_sliceControls;
-  m_sliceControls = new widgets::SliceControls(space, m_sliceHost);
-  m_sliceHost->layout()->addWidget(m_sliceControls);
+  m_sliceControls = m_space->showSpace(space);
   m_spec = m_sliceControls->spec();
   connect(m_sliceControls, &widgets::SliceControls::sliceChanged, this, [this](const core::SliceSpec& spec) {
     m_spec = spec;
@@ -400,8 +336,7 @@ void MainWindow::resetViews(const SessionInfo& info) {
                                    ? m_geometry->regionOfInterest(reach.outline(), QSizeF(LearningWorker::kArenaWidth,
                                                                                           LearningWorker::kArenaHeight))
                                    : std::nullopt);
-  m_selectionLabel->setText("No cell selected: click a heat-map cell or a trial.");
-  m_runSelected->setEnabled(false);
+  m_left->clearSelection();
   m_scrubLabel->setText("live");
   {
     const QSignalBlocker block(m_scrubber);
@@ -562,11 +497,11 @@ void MainWindow::selectIndex(std::size_t index) {
   if (!m_info || index >= m_info->config.space.size()) return;
   m_selected = index;
   const bool tried = m_live && m_live->tried[index];
-  m_selectionLabel->setText(
+  m_left->showSelection(
       QString("selected grid point %1: %2%3")
           .arg(index)
-          .arg(describeParameters(m_info->config.space, m_info->config.space.values(index)), tried ? " (tried)" : ""));
-  m_runSelected->setEnabled(!tried);
+          .arg(describeParameters(m_info->config.space, m_info->config.space.values(index)), tried ? " (tried)" : ""),
+      !tried);
   refreshPanels();
 }
 
@@ -583,20 +518,8 @@ void MainWindow::onState(LearningWorker::State state, const QString& message) {
 }
 
 void MainWindow::updateStatus() {
-  if (!m_live || !m_info) {
-    m_statusLabel->setText("no session: File ▸ New or File ▸ Open");
-    return;
-  }
-  // One count everywhere (trial_counts.h): "trial k" is the k-th logged trial; trials without an outcome are shown
-  // apart, and only counted trials use the budget.
-  const TrialCounts counts = TrialCounts::of(*m_live);
-  m_statusLabel->setText(QString("%1 · %2 · %3 · %4 · %5 successes · %6 failures · mean uncertainty %7")
-                             .arg(QFileInfo(m_info->directory).fileName(), RunControls::stateName(m_state),
-                                  counts.describe(), counts.progress())
-                             .arg(m_live->successes)
-                             .arg(m_live->failures)
-                             .arg(m_live->meanUncertainty, 0, 'g', 4));
-  m_statusLabel->setToolTip(m_info->directory);
+  m_statusLabel->setText(StatusLine::text(m_info ? &*m_info : nullptr, m_live.get(), m_state));
+  if (m_live && m_info) m_statusLabel->setToolTip(m_info->directory);
 }
 
 }  // namespace infosearch::app

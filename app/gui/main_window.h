@@ -44,6 +44,8 @@ class TrialTableModel;
 
 namespace infosearch::app {
 
+class ArenaColumn;
+class SpaceColumn;
 class DialogOperatorPrompt;
 class HeatmapPanel;
 class LinkLossDialog;
@@ -159,7 +161,8 @@ private:
 
   std::array<HeatmapPanel*, 3> m_panels{};
   widgets::SliceControls* m_sliceControls = nullptr;
-  QWidget* m_sliceHost = nullptr;
+  SpaceColumn* m_space = nullptr;  // the slice controls, the panels and the scrubber
+  ArenaColumn* m_left = nullptr;   // the arena, the outcome map, the test box and the selection's line
   widgets::ArenaView* m_arena = nullptr;
   widgets::OutcomeMapView* m_outcomeMap = nullptr;
   OutcomeMapContent* m_outcomeContent = nullptr;
@@ -167,8 +170,6 @@ private:
   ResultTabs* m_tabs = nullptr;
   QSlider* m_scrubber = nullptr;
   QLabel* m_scrubLabel = nullptr;
-  QLabel* m_selectionLabel = nullptr;
-  QPushButton* m_runSelected = nullptr;
   TestTargetBox* m_testBox = nullptr;
   QLabel* m_statusLabel = nullptr;
   RunControls* m_controls = nullptr;
