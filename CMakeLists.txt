@@ -28,6 +28,7 @@ include(CTest) # provides BUILD_TESTING
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(InfosearchTargets)
 include(InfosearchCcache) # the precompiled headers' ccache settings
+include(InfosearchLinker) # lld or gold rather than GNU ld
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)

@@ -175,6 +175,18 @@ function(_infosearch_test_moc target source)
   target_include_directories(${target} PRIVATE ${dir})
 endfunction()
 
+# Gives test <name> its COST from INFOSEARCH_TEST_COSTS (tests/CMakeLists.txt: name, seconds, name, seconds, ...).
+# CTest starts the costliest tests first when it has no timings of its own yet (a fresh clone), so a long test does
+# not start last while the other jobs have nothing left to run.
+function(infosearch_set_test_cost name)
+  list(FIND INFOSEARCH_TEST_COSTS ${name} at)
+  if(at GREATER_EQUAL 0)
+    math(EXPR at "${at} + 1")
+    list(GET INFOSEARCH_TEST_COSTS ${at} seconds)
+    set_tests_properties(${name} PROPERTIES COST ${seconds})
+  endif()
+endfunction()
+
 # infosearch_add_qtest(<name> SOURCES ... LIBS ... [GUI] [LABELS ...] [TIMEOUT s])
 # One QTest executable registered with CTest. GUI tests run on the offscreen platform; every test knows
 # where resources/ is through INFOSEARCH_RESOURCE_DIR.
@@ -210,4 +222,5 @@ function(infosearch_add_qtest name)
     list(APPEND ARG_LABELS threaded)
   endif()
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "${env}" TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}")
+  infosearch_set_test_cost(${name})
 endfunction()

@@ -18,6 +18,7 @@ add_test(NAME bridge_template_protocol
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(bridge_template_protocol PROPERTIES ENVIRONMENT "${_bridge_template_env}" TIMEOUT 600
   LABELS "hardware;bridge_template")
+infosearch_set_test_cost(bridge_template_protocol)
 endif()
 
 # infosearch-cli train --env robot through the template for 10 trials (the studio's client of protocol version 2).

@@ -14,3 +14,4 @@ add_test(NAME slurm_test_sweep_on_cluster
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_on_cluster.sh $<TARGET_FILE:infosearch-cli>
           ${PROJECT_SOURCE_DIR}/scripts/slurm-cluster)
 set_tests_properties(slurm_test_sweep_on_cluster PROPERTIES LABELS slurm TIMEOUT 300)
+infosearch_set_test_cost(slurm_test_sweep_on_cluster)

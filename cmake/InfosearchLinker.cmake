@@ -1,0 +1,30 @@
+# The linker for every target: lld where the compiler can use it, else gold, else the compiler's default (GNU ld).
+# Each test executable links all of our static libraries it uses; GNU ld took about 1.7 s of CPU for one Release GUI
+# test, lld and gold about 0.2 s, and there are over a hundred such executables per build (docs/ARCHITECTURE.md
+# "Build helpers"). INFOSEARCH_LINKER=default keeps GNU ld; lld or gold insist on that one.
+set(INFOSEARCH_LINKER auto CACHE STRING "Linker: auto (lld, else gold, else the default), lld, gold or default")
+set_property(CACHE INFOSEARCH_LINKER PROPERTY STRINGS auto lld gold default)
+include(CheckLinkerFlag)
+set(_infosearch_linker "")
+if(INFOSEARCH_LINKER STREQUAL "auto")
+  foreach(_infosearch_candidate lld gold)
+    check_linker_flag(CXX -fuse-ld=${_infosearch_candidate} INFOSEARCH_LINKER_HAS_${_infosearch_candidate})
+    if(INFOSEARCH_LINKER_HAS_${_infosearch_candidate})
+      set(_infosearch_linker ${_infosearch_candidate})
+      break()
+    endif()
+  endforeach()
+elseif(INFOSEARCH_LINKER STREQUAL "lld" OR INFOSEARCH_LINKER STREQUAL "gold")
+  check_linker_flag(CXX -fuse-ld=${INFOSEARCH_LINKER} INFOSEARCH_LINKER_HAS_${INFOSEARCH_LINKER})
+  if(NOT INFOSEARCH_LINKER_HAS_${INFOSEARCH_LINKER})
+    message(FATAL_ERROR
+      "INFOSEARCH_LINKER=${INFOSEARCH_LINKER}: ${CMAKE_CXX_COMPILER} cannot link with -fuse-ld=${INFOSEARCH_LINKER}")
+  endif()
+  set(_infosearch_linker ${INFOSEARCH_LINKER})
+elseif(NOT INFOSEARCH_LINKER STREQUAL "default")
+  message(FATAL_ERROR "INFOSEARCH_LINKER: expected auto, lld, gold or default, got '${INFOSEARCH_LINKER}'")
+endif()
+if(_infosearch_linker)
+  add_link_options(-fuse-ld=${_infosearch_linker})
+  message(STATUS "Linker: ${_infosearch_linker}")
+endif()
