@@ -247,34 +247,8 @@ void MainWindow::emergencyStop() {
   m_robot->emergencyStop();
 }
 
-QAction* MainWindow::emergencyStopAction() const {
-  return m_controls->emergencyStop();
-}
-widgets::LearningCurveChart* MainWindow::curves() const {
-  return m_tabs->curves();
-}
-widgets::HeatmapView* MainWindow::testErrorMap() const {
-  return m_tabs->testMap();
-}
-widgets::TrialTableModel* MainWindow::trialModel() const {
-  return m_tabs->trialModel();
-}
-const std::vector<core::EvaluationSummary>& MainWindow::evaluations() const {
-  return m_tabs->evaluations();
-}
-
 void MainWindow::startTraining() {
   if (!m_closing) m_robot->start();
-}
-
-bool MainWindow::estopLatched() const {
-  return m_robot->latched();
-}
-LinkLossDialog* MainWindow::linkLossDialog() const {
-  return m_robot->linkLossDialog();
-}
-QLabel* MainWindow::linkStatusLabel() const {
-  return m_robot->linkLabel();
 }
 
 void MainWindow::setSpeed(LearningWorker::Speed speed) {

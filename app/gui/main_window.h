@@ -10,6 +10,9 @@
 #include "arena_frame.h"
 #include "arena_geometry.h"
 #include "learning_worker.h"
+#include "result_tabs.h"
+#include "robot_safety.h"
+#include "run_controls.h"
 #include "test_report.h"
 
 #include "infosearch/core/evaluation.h"
@@ -50,11 +53,8 @@ class DialogOperatorPrompt;
 class HeatmapPanel;
 class LinkLossDialog;
 class FileMenu;
-class ResultTabs;
 class OutcomeMapContent;
-class RobotSafety;
 class TestTargetBox;
-class RunControls;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -83,24 +83,24 @@ public:
   widgets::SliceControls* sliceControls() const { return m_sliceControls; }
   widgets::ArenaView* arena() const { return m_arena; }
   widgets::OutcomeMapView* outcomeMap() const { return m_outcomeMap; }
-  widgets::LearningCurveChart* curves() const;
-  widgets::HeatmapView* testErrorMap() const;
-  widgets::TrialTableModel* trialModel() const;
+  widgets::LearningCurveChart* curves() const { return m_tabs->curves(); }
+  widgets::HeatmapView* testErrorMap() const { return m_tabs->testMap(); }
+  widgets::TrialTableModel* trialModel() const { return m_tabs->trialModel(); }
   ResultTabs* results() const { return m_tabs; }
   QSlider* scrubber() const { return m_scrubber; }
   const std::optional<TestReport>& lastTest() const { return m_lastTest; }
   TestTargetBox* testBox() const { return m_testBox; }
   const std::shared_ptr<const ArenaGeometry>& geometry() const { return m_geometry; }
-  const std::vector<core::EvaluationSummary>& evaluations() const;
-  QAction* emergencyStopAction() const;
+  const std::vector<core::EvaluationSummary>& evaluations() const { return m_tabs->evaluations(); }
+  QAction* emergencyStopAction() const { return m_controls->emergencyStop(); }
   RunControls* controls() const { return m_controls; }
-  QLabel* linkStatusLabel() const;
+  QLabel* linkStatusLabel() const { return m_robot->linkLabel(); }
   DialogOperatorPrompt* operatorPrompt() const { return m_operatorPrompt.get(); }
   // The link-loss dialog (null until the link was first lost; hidden once answered).
-  LinkLossDialog* linkLossDialog() const;
+  LinkLossDialog* linkLossDialog() const { return m_robot->linkLossDialog(); }
   // Whether the window believes the bridge's e-stop latch is set (after E-STOP, or a loop that ended "estopped"):
   // Start then asks before releasing it.
-  bool estopLatched() const;
+  bool estopLatched() const { return m_robot->latched(); }
   // What Start does (the toolbar's action and Space).
   void startTraining();
   // Queues a test of the target under arena image pixel `pixel` (what a click in test mode does).
