@@ -55,10 +55,6 @@ void LearningWorker::requestSnapshot() {
   QMetaObject::invokeMethod(this, &LearningWorker::publishPending, Qt::QueuedConnection);
 }
 
-void LearningWorker::requestFrame() {
-  m_frameWanted.store(true);
-}
-
 void LearningWorker::abortTrial() {
   const std::lock_guard lock(m_abortMutex);
   if (m_abortTarget) m_abortTarget->abort();
@@ -273,10 +269,6 @@ void LearningWorker::reset() {
   if (!requireSession()) return;
   const core::SessionConfig config = m_session->config();
   createSession(QString::fromStdString(SessionLoader::freshBeside(m_session->directory()).string()), config);
-}
-
-void LearningWorker::setSpeed(Speed speed) {
-  m_speed = speed;
 }
 
 void LearningWorker::setTrialBudget(int trials) {

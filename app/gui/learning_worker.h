@@ -96,7 +96,7 @@ public:
   // Thread-safe. The next snapshot is published after the trial in flight, or at once when idle.
   void requestSnapshot();
   // Thread-safe. In fast mode, the next trial's last frame is rendered and sent (real-time mode sends every frame).
-  void requestFrame();
+  void requestFrame() { m_frameWanted.store(true); }
   // Thread-safe: cuts the trial in flight short (it is logged as unknown and repeated on resume). On a robot this
   // is the emergency stop: the link sends estop at once, whatever the worker is doing.
   void abortTrial();
@@ -140,7 +140,7 @@ public slots:
   void releaseEstopAndStart();
   // Starts over: a new session with the same config in a new directory beside this one (nothing is deleted).
   void reset();
-  void setSpeed(infosearch::app::LearningWorker::Speed speed);
+  void setSpeed(infosearch::app::LearningWorker::Speed speed) { m_speed = speed; }
   // Saved in the session's config.json (core::Session::setTrialBudget), so reopening keeps it.
   void setTrialBudget(int trials);
   void runTestSet();
