@@ -119,7 +119,6 @@ void LearningWorker::adopt(core::Session session, std::unique_ptr<core::Learner>
   m_environment = std::move(environment);
   m_view = std::move(view);
   m_latch = std::make_unique<AbortLatchEnvironment>(*m_environment);
-  m_striker = m_view->scene();
   {
     const std::lock_guard lock(m_abortMutex);
     m_abortTarget = m_latch.get();
@@ -195,7 +194,6 @@ void LearningWorker::closeSession() {
     const std::lock_guard lock(m_abortMutex);
     m_abortTarget = nullptr;
   }
-  m_striker = nullptr;
   m_loop.reset();
   m_learner.reset();
   m_latch.reset();

@@ -67,10 +67,6 @@ namespace infosearch::hardware {
 class OperatorPrompt;
 }  // namespace infosearch::hardware
 
-namespace infosearch::sim {
-class StrikerEnvironment;
-}  // namespace infosearch::sim
-
 namespace infosearch::app {
 
 class AbortLatchEnvironment;
@@ -205,7 +201,6 @@ private:
   std::unique_ptr<AbortLatchEnvironment> m_latch;  // over m_environment: what the loop and evaluations run on
   std::unique_ptr<SessionArena> m_arena;           // over m_view
   // m_view's scene(), read by TrainingEvents (which ends a trial's rollout capture through it).
-  sim::StrikerEnvironment* m_striker = nullptr;
   std::shared_ptr<hardware::OperatorPrompt> m_operatorPrompt;
   std::unique_ptr<core::TrainingLoop> m_loop;
   std::unique_ptr<TrainingEvents> m_observer;

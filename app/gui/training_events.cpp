@@ -1,15 +1,14 @@
 #include "training_events.h"
 
 #include "learning_worker.h"
-
-#include "infosearch/sim/striker_environment.h"
+#include "session_arena.h"
 
 namespace infosearch::app {
 
 void TrainingEvents::trialRecorded(const core::TrialRecord& record, const core::Learner& learner) {
   (void)record;
   (void)learner;
-  if (m_worker.m_striker) m_worker.m_striker->setRolloutObserver({});
+  if (m_worker.m_arena) m_worker.m_arena->endCapture();
 }
 
 void TrainingEvents::evaluationRecorded(const core::EvaluationSummary& summary) {
