@@ -286,14 +286,15 @@ private slots:
     }
     const auto before = jsonLines(session + "/trials.jsonl");
     QCOMPARE(counted(before), std::size_t{1});
-    // Every reply 800 ms late, the execute timeout 300 ms (the other requests keep their seconds-long defaults).
+    // Every reply 400 ms late, the execute timeout 150 ms: no execute's reply can come in time, whatever the load
+    // (the other requests keep their seconds-long defaults).
     QVERIFY(editEnvironmentOptions(session, [](nlohmann::json& options) {
-      options["link"] = {{"execute_timeout_ms", 300}};
+      options["link"] = {{"execute_timeout_ms", 150}};
     }));
     const int port = sessionPort(session);
     const QString lateLog = m_dir.filePath("late2.jsonl");
     {
-      Bridge late(lateLog, {"--delay-ms", "800"}, port);
+      Bridge late(lateLog, {"--delay-ms", "400"}, port);
       QCOMPARE(late.port(), port);
       const Run run = cli({"resume", session, "--trials", "4"});
       // A timed-out execute closes the connection; if the swing still ran, the bridge stops the robot and latches
@@ -311,7 +312,7 @@ private slots:
     for (int i = 0; i < before.size(); ++i) QCOMPARE(afterLate[i], before[i]);
     int timeouts = 0;
     nlohmann::json lastUnknown;
-    const QString expected = QString("no reply to execute from 127.0.0.1:%1 within 300 ms").arg(port);
+    const QString expected = QString("no reply to execute from 127.0.0.1:%1 within 150 ms").arg(port);
     for (int i = before.size(); i < afterLate.size(); ++i) {
       const auto& t = afterLate[i];
       if (t["status"] == "unknown") {

@@ -97,15 +97,18 @@ public:
     m_port = ntohs(address.sin_port);
     m_thread = std::thread([this] { serve(); });
   }
-  ~SilentBridge() {
-    m_stop = true;
-    if (m_thread.joinable()) m_thread.join();
-    if (m_listener >= 0) ::close(m_listener);
-  }
+  ~SilentBridge() { close(); }
   SilentBridge(const SilentBridge&) = delete;
   SilentBridge& operator=(const SilentBridge&) = delete;
 
   int port() const { return m_port; }
+  // Closes the listener and every connection: a request still waiting for its answer fails at once.
+  void close() {
+    m_stop = true;
+    if (m_thread.joinable()) m_thread.join();
+    if (m_listener >= 0) ::close(m_listener);
+    m_listener = -1;
+  }
   // Lines read so far, and those of one message type.
   int lines() const {
     const std::lock_guard lock(m_mutex);
@@ -320,6 +323,9 @@ private slots:
     QCOMPARE(sent("hello"), hellos);
     QCOMPARE(window.workerState(), LearningWorker::State::EStopped);
     QVERIFY(window.estopLatched());
+    // The bridge goes before the window: the worker's hello, still unanswered, then fails at once instead of after
+    // its 30 s timeout, which the window's destructor would otherwise wait out.
+    silent.close();
   }
 
   // E-STOP at 100 seeded random instants within 120 ms of the bridge reading a swing (real time: the swing is still
