@@ -32,7 +32,11 @@ namespace {
 // then the preset, then these); a bad value names the flag.
 core::ConfigBuilder configBuilderFrom(const VerbParser& verb) {
   core::ConfigBuilder builder;
-  if (verb.isSet("preset")) builder.preset(verb.value("preset").toStdString());
+  try {
+    if (verb.isSet("preset")) builder.preset(verb.value("preset").toStdString());
+  } catch (const std::invalid_argument& error) {
+    throw UsageError(error.what());
+  }
   const core::LearnerOption& profile = core::learnerOption("profile");
   for (const core::LearnerOption& option : core::learnerOptions()) {
     const QString flag = QString::fromStdString(option.cliFlag);
@@ -42,7 +46,7 @@ core::ConfigBuilder configBuilderFrom(const VerbParser& verb) {
                                                           : option.cliFlagSets;
     std::optional<core::OptionValue> value = option.parse(text);
     if (!value) {
-      throw std::invalid_argument("--" + option.cliFlag + ": expected " + option.expected() + ", got '" + text + "'");
+      throw UsageError("--" + option.cliFlag + ": expected " + option.expected() + ", got '" + text + "'");
     }
     // --profile is the builder's explicit profile (the defaults follow it), not an override of one field.
     if (&option == &profile) {
@@ -54,8 +58,8 @@ core::ConfigBuilder configBuilderFrom(const VerbParser& verb) {
   // --set key=value (repeatable) reaches every option of the table, also those without a flag of their own.
   for (const QString& assignment : verb.values("set")) {
     const qsizetype equals = assignment.indexOf('=');
-    if (equals <= 0) throw std::invalid_argument("--set: expected key=value, got '" + assignment.toStdString() + "'");
-    // Both throw naming the key and the value.
+    if (equals <= 0) throw UsageError("--set: expected key=value, got '" + assignment.toStdString() + "'");
+    // Both throw core::InvalidOption naming the key and the value (main.cpp maps it to the usage status).
     builder.set(assignment.left(equals).trimmed().toStdString(), assignment.mid(equals + 1).toStdString());
   }
   return builder;
@@ -194,14 +198,9 @@ int runTrain(const QStringList& args) {
   addTrainingOptions(verb);
   if (!verb.parse(args)) return kExitOk;
 
-  core::ConfigBuilder builder;
+  core::ConfigBuilder builder = configBuilderFrom(verb);
   core::SessionConfig config;
-  try {
-    builder = configBuilderFrom(verb);
-    config.learner = builder.learnerConfig();
-  } catch (const std::invalid_argument& error) {
-    throw UsageError(error.what());
-  }
+  config.learner = builder.learnerConfig();
   config.evalSchedule = evalScheduleFrom(verb);
   if (verb.isSet("eval-rows-at")) config.evalRowsAt = rowsAtFrom(verb.value("eval-rows-at"), "--eval-rows-at");
 
@@ -239,12 +238,7 @@ int runTrain(const QStringList& args) {
   config.environmentOptions = choice.options;
   config.space = environment->space();
   // The learner checks every option; build it before the session so an invalid one leaves no directory behind.
-  std::unique_ptr<core::Learner> learner;
-  try {
-    learner = std::make_unique<core::Learner>(config.space, config.learner);
-  } catch (const std::invalid_argument& error) {
-    throw UsageError(error.what());
-  }
+  auto learner = std::make_unique<core::Learner>(config.space, config.learner);
   core::Session session = [&] {
     try {
       return core::Session::create(out.toStdString(), config, verb.isSet("force"));

@@ -2,6 +2,8 @@
 #include "cli_error.h"
 #include "cli_verbs.h"
 
+#include "infosearch/core/invalid_option.h"
+
 #include <QApplication>
 #include <QCoreApplication>
 #include <QTextStream>
@@ -106,6 +108,10 @@ int main(int argc, char** argv) {
   try {
     return found->second(args.mid(2));
   } catch (const UsageError& error) {
+    err << "infosearch-cli " << verb << ": " << error.what() << '\n';
+    return kExitUsage;
+  } catch (const infosearch::core::InvalidOption& error) {
+    // A learner option out of range, from any verb: bad input, so the usage status (core/invalid_option.h).
     err << "infosearch-cli " << verb << ": " << error.what() << '\n';
     return kExitUsage;
   } catch (const std::exception& error) {

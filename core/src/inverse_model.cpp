@@ -8,6 +8,7 @@
 #include "infosearch/core/inverse_model.h"
 
 #include "infosearch/core/evaluation.h"
+#include "infosearch/core/learner_validation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -20,26 +21,9 @@ namespace infosearch::core {
 
 namespace {
 
+// The option table's ranges and the inverse cross rules (learner_validation.h), as the learner checks them.
 void validate(const InverseConfig& config) {
-  if (!(config.delta >= 0.0 && config.delta <= 1.0)) {
-    throw std::invalid_argument("learner.inverse.delta: must be in [0, 1], got " + std::to_string(config.delta));
-  }
-  if (!(config.epsilon > 0.0)) {
-    throw std::invalid_argument("learner.inverse.epsilon: must be > 0, got " + std::to_string(config.epsilon));
-  }
-  // At most 1e15 levels: beyond 2^53 a level counter k would stop changing under k += 1 and the walk never end.
-  if (!(config.epsilonStep > 0.0) || (config.epsilonMax - config.epsilon) / config.epsilonStep > 1e15) {
-    throw std::invalid_argument("learner.inverse.epsilon_step: must be > 0 and at least (epsilon_max - epsilon)/1e15, "
-                                "got " + std::to_string(config.epsilonStep));
-  }
-  if (!(config.epsilonMax >= config.epsilon)) {
-    throw std::invalid_argument("learner.inverse.epsilon_max: must be >= epsilon, got " +
-                                std::to_string(config.epsilonMax));
-  }
-  if (!(config.maxVarianceRatio > 0.0 && config.maxVarianceRatio <= 1.0)) {
-    throw std::invalid_argument("learner.inverse.max_variance_ratio: must be in (0, 1], got " +
-                                std::to_string(config.maxVarianceRatio));
-  }
+  validateInverseConfig(config);
 }
 
 // The first threshold level at which a point with penalty `lowest` qualifies, if any.

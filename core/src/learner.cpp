@@ -3,6 +3,7 @@
 
 #include "infosearch/core/grid_gp.h"
 #include "infosearch/core/kernel.h"
+#include "infosearch/core/learner_validation.h"
 #include "infosearch/core/penalisation.h"
 #include "infosearch/core/random_draw.h"
 #include "infosearch/core/selection_function.h"
@@ -47,29 +48,9 @@ std::size_t leastPenalisedUntried(std::span<const double> penalty, std::span<con
   return argMaxUntried(masked, tried, rng);
 }
 
+// Every option through the one validator (learner_validation.h): the option table's ranges and cross rules.
 LearnerConfig validated(LearnerConfig config) {
-  if (config.stopping.meanUncertaintyBelow && !(*config.stopping.meanUncertaintyBelow > 0.0)) {
-    throw std::invalid_argument("learner.stopping.mean_uncertainty_below: must be > 0, got " +
-                                std::to_string(*config.stopping.meanUncertaintyBelow));
-  }
-  if (!(config.boUndecidedBand >= 0.0)) {
-    throw std::invalid_argument("learner.bo_undecided_band: must be >= 0, got " +
-                                std::to_string(config.boUndecidedBand));
-  }
-  const InverseConfig& inv = config.inverse;
-  if (!(inv.delta >= 0.0 && inv.delta <= 1.0)) throw std::invalid_argument("learner.inverse.delta: must be in [0, 1]");
-  if (!(inv.epsilon > 0.0)) throw std::invalid_argument("learner.inverse.epsilon: must be > 0");
-  if (!(inv.epsilonStep > 0.0)) throw std::invalid_argument("learner.inverse.epsilon_step: must be > 0");
-  if (!(inv.epsilonMax >= inv.epsilon)) throw std::invalid_argument("learner.inverse.epsilon_max: must be >= epsilon");
-  if (!(std::isfinite(config.selectionNovelty.weight) && config.selectionNovelty.weight >= 0.0)) {
-    throw std::invalid_argument("learner.selection_novelty.weight: must be >= 0, got " +
-                                std::to_string(config.selectionNovelty.weight));
-  }
-  if (config.uncertaintyLengthscaleSq && config.uncertaintyInputs != UncertaintyInputs::AllTrials) {
-    throw std::invalid_argument(
-        "learner.uncertainty.lengthscale_sq: only an uncertainty trained on all trials has its own kernel "
-        "(uncertainty.inputs is " + toString(config.uncertaintyInputs) + ")");
-  }
+  validateLearnerConfig(config);
   return config;
 }
 
@@ -98,8 +79,6 @@ struct Learner::State {
     }
     if (strategy->usesPenalisation() || config.constrainBaselines) {
       penalisation.emplace(space, config.penalisation);
-    } else {
-      Penalisation::validate(config.penalisation);  // rejected even when this strategy keeps none
     }
     if (config.taskPriorMean == TaskPriorMean::Successes) {
       for (auto& field : priorMeanField) field.assign(space.size(), 0.0);

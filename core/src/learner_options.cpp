@@ -2,6 +2,8 @@
 // goal-babbling rows are in goal_babbling_options.cpp.
 #include "infosearch/core/learner_options.h"
 
+#include "infosearch/core/invalid_option.h"
+
 #include "enum_names.h"
 #include "learner_option_builders.h"
 
@@ -456,7 +458,7 @@ bool LearnerOption::valid(const OptionValue& value) const {
 void LearnerOption::setFromText(LearnerConfig& config, std::string_view text) const {
   const std::optional<OptionValue> value = parse(text);
   if (!value) {
-    throw std::invalid_argument(jsonPath() + ": expected " + expected() + ", got '" + std::string(text) + "'");
+    throw InvalidOption(jsonPath() + ": expected " + expected() + ", got '" + std::string(text) + "'");
   }
   set(config, *value);
 }
@@ -493,7 +495,7 @@ const LearnerOption& learnerOption(std::string_view key) {
   for (const LearnerOption& option : learnerOptions()) {
     if (option.key() == key) return option;
   }
-  throw std::invalid_argument("unknown learner option '" + std::string(key) + "'");
+  throw InvalidOption("unknown learner option '" + std::string(key) + "'");
 }
 
 const LearnerOption* learnerOptionByFlag(std::string_view flag) {
@@ -510,6 +512,12 @@ std::optional<LearnerOptionProblem> crossOptionProblem(const LearnerConfig& conf
     return LearnerOptionProblem{&learnerOption("inverse.epsilon_max"),
                                 "a number >= epsilon (" + shortestRealText(config.inverse.epsilon) + ")"};
   }
+  // At most 1e15 threshold levels: beyond 2^53 a level counter would stop changing and the walk never end.
+  const double span = config.inverse.epsilonMax - config.inverse.epsilon;
+  if (config.inverse.epsilonStep > 0.0 && span / config.inverse.epsilonStep > 1e15) {
+    return LearnerOptionProblem{&learnerOption("inverse.epsilon_step"),
+                                "a number >= (epsilon_max - epsilon) / 1e15 (" + shortestRealText(span / 1e15) + ")"};
+  }
   // A ratio of 0 would admit no cell at all: every target unreachable.
   if (!(config.inverse.maxVarianceRatio > 0.0)) {
     return LearnerOptionProblem{&learnerOption("inverse.max_variance_ratio"), "a number in (0, 1]"};
@@ -519,8 +527,8 @@ std::optional<LearnerOptionProblem> crossOptionProblem(const LearnerConfig& conf
 
 void checkCrossOptionRules(const LearnerConfig& config) {
   if (auto problem = crossOptionProblem(config)) {
-    throw std::invalid_argument(problem->option->jsonPath() + ": expected " + problem->expected + ", got '" +
-                                problem->option->valueText(config) + "'");
+    throw InvalidOption(problem->option->jsonPath() + ": expected " + problem->expected + ", got '" +
+                        problem->option->valueText(config) + "'");
   }
 }
 

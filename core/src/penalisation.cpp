@@ -1,5 +1,7 @@
 #include "infosearch/core/penalisation.h"
 
+#include "infosearch/core/learner_validation.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -7,18 +9,9 @@
 
 namespace infosearch::core {
 
+// The option table's ranges (learner_validation.h), so the message matches the learner's.
 void Penalisation::validate(const PenalisationConfig& config) {
-  if (!(config.cov > 0.0) || !std::isfinite(config.cov)) {
-    throw std::invalid_argument("learner.penalisation.cov: must be > 0, got " + std::to_string(config.cov));
-  }
-  if (!(config.successCovScale > 0.0) || !std::isfinite(config.successCovScale)) {
-    throw std::invalid_argument("learner.penalisation.success_cov_scale: must be > 0, got " +
-                                std::to_string(config.successCovScale));
-  }
-  if (!(config.initialPenalty >= 0.0 && config.initialPenalty <= 1.0)) {
-    throw std::invalid_argument("learner.penalisation.initial_penalty: must be in [0, 1], got " +
-                                std::to_string(config.initialPenalty));
-  }
+  validatePenalisationConfig(config);
 }
 
 Penalisation::Penalisation(const ParameterSpace& space, PenalisationConfig config)

@@ -243,6 +243,11 @@ private slots:
          "infosearch-cli train: --noise: expected a number >= 0, got '-1'"},
         {{"train", "--env", "reacher2", "--set", "inverse.max_variance_ratio=2", "--out", x},
          "infosearch-cli train: learner.inverse.max_variance_ratio: expected a number in [0, 1], got '2'"},
+        // A cross-option rule the learner checks: core::InvalidOption, mapped to exit 2 in main.cpp alone.
+        {{"train", "--env", "reacher2", "--set", "uncertainty.inputs=successes_only", "--set",
+          "uncertainty.lengthscale_sq=0.5", "--out", x},
+         "infosearch-cli train: learner.uncertainty.lengthscale_sq: expected 'none' unless uncertainty.inputs is "
+         "'all_trials' (it is 'successes_only'), got '0.5'"},
         {{"train", "--env", "reacher2", "--set", "nonsense", "--out", x},
          "infosearch-cli train: --set: expected key=value, got 'nonsense'"},
     };

@@ -66,7 +66,7 @@ struct LearnerOption {
   std::string textOf(const OptionValue& value) const;
   // nullopt if `text` is not a valid value (surrounding blanks are ignored; "none" or "" unsets an optional).
   std::optional<OptionValue> parse(std::string_view text) const;
-  // Throws std::invalid_argument "<jsonPath>: expected <expected>, got '<text>'".
+  // Throws InvalidOption (invalid_option.h) "<jsonPath>: expected <expected>, got '<text>'".
   void setFromText(LearnerConfig& config, std::string_view text) const;
   // Whether `value` is of the option's kind and in range.
   bool valid(const OptionValue& value) const;
@@ -81,18 +81,20 @@ struct LearnerOption {
 
 // Every option, in the order of config.json's learner object (profile first: the others default from it).
 const std::vector<LearnerOption>& learnerOptions();
-// By key ("kernel.lengthscale_sq"); throws std::invalid_argument if unknown.
+// By key ("kernel.lengthscale_sq"); throws InvalidOption if unknown.
 const LearnerOption& learnerOption(std::string_view key);
 // By CLI flag ("lengthscale-sq"); nullptr if no option has that flag.
 const LearnerOption* learnerOptionByFlag(std::string_view flag);
 
-// A rule between options that one option's range cannot express (the one such rule: inverse.epsilon_max >= epsilon).
+// A rule between options that one option's range cannot express (inverse.epsilon_max >= epsilon, at most 1e15
+// threshold levels, inverse.max_variance_ratio > 0). learnerOptionProblem (learner_validation.h) checks these
+// after every option's own range, and the learner's own rules after them.
 struct LearnerOptionProblem {
   const LearnerOption* option = nullptr;  // the option to change
   std::string expected;                   // "a number >= epsilon (0.1)"
 };
 std::optional<LearnerOptionProblem> crossOptionProblem(const LearnerConfig& config);
-// Throws std::invalid_argument "<jsonPath>: expected <expected>, got '<value>'" for the first problem.
+// Throws InvalidOption "<jsonPath>: expected <expected>, got '<value>'" for the first problem.
 void checkCrossOptionRules(const LearnerConfig& config);
 
 // The shortest decimal text that reads back to exactly `value` ("0.001", "5e-05", "0.30000000000000004").
