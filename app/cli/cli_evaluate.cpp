@@ -43,12 +43,9 @@ std::unique_ptr<core::Learner> recordWithOptions(const core::Session& session, s
   for (const QString& assignment : assignments) {
     const qsizetype equals = assignment.indexOf('=');
     if (equals <= 0) throw UsageError("--set: expected key=value, got '" + assignment.toStdString() + "'");
-    try {
-      core::learnerOption(assignment.left(equals).trimmed().toStdString())
-          .setFromText(config, assignment.mid(equals + 1).toStdString());
-    } catch (const std::invalid_argument& error) {
-      throw UsageError(error.what());
-    }
+    // Throws core::InvalidOption naming the key and the value (main.cpp maps it to the usage status).
+    core::learnerOption(assignment.left(equals).trimmed().toStdString())
+        .setFromText(config, assignment.mid(equals + 1).toStdString());
   }
   const std::vector<core::TrialRecord>& logged = session.loggedTrials();
   if (upTo && *upTo > logged.size()) throw UsageError("--at-trial is beyond the log");

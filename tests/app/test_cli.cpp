@@ -248,6 +248,8 @@ private slots:
           "uncertainty.lengthscale_sq=0.5", "--out", x},
          "infosearch-cli train: learner.uncertainty.lengthscale_sq: expected 'none' unless uncertainty.inputs is "
          "'all_trials' (it is 'successes_only'), got '0.5'"},
+        {{"evaluate", session, "--set", "bo.undecided_band=2"},
+         "infosearch-cli evaluate: learner.bo.undecided_band: expected a number in [0, 1], got '2'"},
         {{"train", "--env", "reacher2", "--set", "nonsense", "--out", x},
          "infosearch-cli train: --set: expected key=value, got 'nonsense'"},
     };
