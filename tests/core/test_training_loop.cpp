@@ -2,6 +2,7 @@
 // pause between trials vs abort of the trial in flight, single steps, and that stopping and resuming in any of
 // these ways gives the same log as one uninterrupted run.
 #include "analytic_striker.h"
+#include "training_loop_config.h"
 
 #include "infosearch/core/training_loop.h"
 
@@ -20,15 +21,7 @@ namespace fs = std::filesystem;
 namespace {
 
 SessionConfig makeConfig(const Environment& environment, std::size_t evalEvery = 5) {
-  SessionConfig config;
-  config.environment = environment.name();
-  config.space = environment.space();
-  config.learner.kernel.lengthscaleSq = 0.05;
-  config.learner.penalisation.cov = 0.1;
-  config.learner.stopping.maxTrials = 20;
-  config.learner.seed = 7;
-  config.evalSchedule = EvalSchedule::every(evalEvery);
-  return config;
+  return test::trainingLoopConfig(environment, evalEvery, 20);
 }
 
 std::vector<std::size_t> indices(const std::vector<TrialRecord>& trials) {

@@ -2,6 +2,7 @@
 // goes through the same append and evaluation schedule as a trial of run(), and "evaluate now" appends the test
 // set's evaluation once.
 #include "analytic_striker.h"
+#include "training_loop_config.h"
 
 #include "infosearch/core/training_loop.h"
 
@@ -21,16 +22,23 @@ namespace fs = std::filesystem;
 namespace {
 
 SessionConfig makeConfig(const Environment& environment, std::size_t evalEvery) {
-  SessionConfig config;
-  config.environment = environment.name();
-  config.space = environment.space();
-  config.learner.kernel.lengthscaleSq = 0.05;
-  config.learner.penalisation.cov = 0.1;
-  config.learner.stopping.maxTrials = 4;
-  config.learner.seed = 7;
-  config.evalSchedule = EvalSchedule::every(evalEvery);
-  return config;
+  return test::trainingLoopConfig(environment, evalEvery, 4);
 }
+
+// A fresh session of the analytic striker in a temporary directory, its learner and its loop.
+struct LoopFixture {
+  explicit LoopFixture(std::size_t evalEvery)
+      : dir(fs::path(tmp.path().toStdString()) / "s"),
+        session(Session::create(dir, makeConfig(environment, evalEvery))),
+        learner(session.config().space, session.config().learner),
+        loop(session, learner, environment) {}
+  QTemporaryDir tmp;
+  fs::path dir;
+  test::AnalyticStriker environment;
+  Session session;
+  Learner learner;
+  TrainingLoop loop;
+};
 
 std::size_t lineCount(const fs::path& path) {
   std::ifstream in(path);
@@ -108,20 +116,15 @@ private slots:
   // The trial is logged at the index asked for, marked manual, fsync'd before the call returns (a fresh open reads
   // it) and replays; the observer hears it as a trial of run().
   void aManualTrialIsLoggedAsManualAtItsIndex() {
-    QTemporaryDir tmp;
-    const fs::path dir = fs::path(tmp.path().toStdString()) / "s";
-    test::AnalyticStriker environment;
-    Session session = Session::create(dir, makeConfig(environment, 100));
-    Learner learner(session.config().space, session.config().learner);
-    TrainingLoop loop(session, learner, environment);
-    const std::size_t index = session.config().space.size() / 3;
+    LoopFixture f(100);
+    const std::size_t index = f.session.config().space.size() / 3;
     Recorder recorder;
-    const TrainingResult result = loop.runManualTrial(index, {}, &recorder);
+    const TrainingResult result = f.loop.runManualTrial(index, {}, &recorder);
     QVERIFY(result.end == TrainingResult::End::StepLimit);
     QCOMPARE(result.steps, std::size_t{1});
     QCOMPARE(result.counted, std::size_t{1});
     QCOMPARE(recorder.trials, std::vector<std::size_t>{index});
-    const Session reread = Session::open(dir);
+    const Session reread = Session::open(f.dir);
     QCOMPARE(reread.loggedTrials().size(), std::size_t{1});
     QCOMPARE(reread.loggedTrials()[0].index, index);
     QCOMPARE(reread.loggedTrials()[0].outcome.extras.value(Session::kManualTrialExtra, false), true);
@@ -129,32 +132,27 @@ private slots:
     // The learner goes on from it: run() picks the next point and logs it after the manual one.
     TrainingOptions one;
     one.maxSteps = 1;
-    QCOMPARE(loop.run(one).steps, std::size_t{1});
-    QCOMPARE(Session::open(dir).loggedTrials().size(), std::size_t{2});
-    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, loop.runManualTrial(session.config().space.size()));
+    QCOMPARE(f.loop.run(one).steps, std::size_t{1});
+    QCOMPARE(Session::open(f.dir).loggedTrials().size(), std::size_t{2});
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, f.loop.runManualTrial(f.session.config().space.size()));
   }
 
   // A manual trial that makes a scheduled count is followed by that evaluation, as in run(); the trial that
   // reaches the budget ends StopRule.
   void aManualTrialFollowsTheSchedule() {
-    QTemporaryDir tmp;
-    const fs::path dir = fs::path(tmp.path().toStdString()) / "s";
-    test::AnalyticStriker environment;
-    Session session = Session::create(dir, makeConfig(environment, 2));
-    Learner learner(session.config().space, session.config().learner);
-    TrainingLoop loop(session, learner, environment);
+    LoopFixture f(2);
     Recorder recorder;
-    QVERIFY(loop.runManualTrial(0, {}, &recorder).end == TrainingResult::End::StepLimit);
+    QVERIFY(f.loop.runManualTrial(0, {}, &recorder).end == TrainingResult::End::StepLimit);
     QVERIFY(recorder.evaluations.empty());
-    QVERIFY(loop.runManualTrial(1, {}, &recorder).end == TrainingResult::End::StepLimit);
+    QVERIFY(f.loop.runManualTrial(1, {}, &recorder).end == TrainingResult::End::StepLimit);
     QCOMPARE(recorder.evaluations, std::vector<std::size_t>{2});
-    QCOMPARE(Session::open(dir).loggedEvaluations().size(), std::size_t{1});
-    QVERIFY(loop.runManualTrial(2, {}, &recorder).end == TrainingResult::End::StepLimit);
-    const TrainingResult last = loop.runManualTrial(3, {}, &recorder);
+    QCOMPARE(Session::open(f.dir).loggedEvaluations().size(), std::size_t{1});
+    QVERIFY(f.loop.runManualTrial(2, {}, &recorder).end == TrainingResult::End::StepLimit);
+    const TrainingResult last = f.loop.runManualTrial(3, {}, &recorder);
     QVERIFY(last.end == TrainingResult::End::StopRule);
     QVERIFY(last.stopReason == StopReason::TrialBudget);
     QCOMPARE(recorder.evaluations, (std::vector<std::size_t>{2, 4}));
-    QCOMPARE(lineCount(dir / "evaluations.jsonl"), std::size_t{2});
+    QCOMPARE(lineCount(f.dir / "evaluations.jsonl"), std::size_t{2});
   }
 
   // Aborted during its execution: logged as unknown (and manual); the evaluation after a trial cut short by an abort
@@ -207,31 +205,26 @@ private slots:
   // Evaluate now: appended once for a counted trial (a second request is heard but not appended again), with the
   // same numbers a direct evaluate() gives; an aborted one is neither logged nor heard.
   void evaluateNowAppendsOnce() {
-    QTemporaryDir tmp;
-    const fs::path dir = fs::path(tmp.path().toStdString()) / "s";
-    test::AnalyticStriker environment;
-    Session session = Session::create(dir, makeConfig(environment, 100));
-    Learner learner(session.config().space, session.config().learner);
-    TrainingLoop loop(session, learner, environment);
+    LoopFixture f(100);
     TrainingOptions two;
     two.maxSteps = 2;
-    QCOMPARE(loop.run(two).steps, std::size_t{2});
+    QCOMPARE(f.loop.run(two).steps, std::size_t{2});
     Recorder recorder;
-    const std::optional<EvaluationSummary> first = loop.evaluateNow({}, &recorder);
+    const std::optional<EvaluationSummary> first = f.loop.evaluateNow({}, &recorder);
     QVERIFY(first.has_value());
     QCOMPARE(first->trial, std::size_t{2});
-    const EvaluationSummary direct = evaluate(learner, environment, TestSet::preset(session.config().testSet), 1);
+    const EvaluationSummary direct = evaluate(f.learner, f.environment, TestSet::preset(f.session.config().testSet), 1);
     QCOMPARE(first->meanError, direct.meanError);
     QCOMPARE(first->failed, direct.failed);
-    QVERIFY(loop.evaluateNow({}, &recorder).has_value());
+    QVERIFY(f.loop.evaluateNow({}, &recorder).has_value());
     QCOMPARE(recorder.evaluations, (std::vector<std::size_t>{2, 2}));
-    QCOMPARE(lineCount(dir / "evaluations.jsonl"), std::size_t{1});
-    QCOMPARE(Session::open(dir).loggedEvaluations().front().trial, std::size_t{2});
+    QCOMPARE(lineCount(f.dir / "evaluations.jsonl"), std::size_t{1});
+    QCOMPARE(Session::open(f.dir).loggedEvaluations().front().trial, std::size_t{2});
 
     AbortingStriker aborting;
     SessionConfig config = makeConfig(aborting, 100);
     config.learner.stopping.maxTrials = 40;
-    Session other = Session::create(fs::path(tmp.path().toStdString()) / "t", config);
+    Session other = Session::create(f.dir.parent_path() / "t", config);
     Learner otherLearner(other.config().space, other.config().learner);
     TrainingLoop otherLoop(other, otherLearner, aborting);
     QVERIFY(trainToASuccess(otherLoop, otherLearner));
@@ -239,7 +232,7 @@ private slots:
     Recorder silent;
     QVERIFY(!otherLoop.evaluateNow({}, &silent).has_value());
     QVERIFY(silent.evaluations.empty());
-    QCOMPARE(Session::open(fs::path(tmp.path().toStdString()) / "t").loggedEvaluations().size(), std::size_t{0});
+    QCOMPARE(Session::open(f.dir.parent_path() / "t").loggedEvaluations().size(), std::size_t{0});
   }
 };
 
