@@ -144,3 +144,9 @@ infosearch_add_qtest(app_test_preset_configs GUI SOURCES test_preset_configs.cpp
   LIBS infosearch::studio nlohmann_json::nlohmann_json LABELS app TIMEOUT 600)
 target_compile_definitions(app_test_preset_configs PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>")
 add_dependencies(app_test_preset_configs infosearch-cli)
+
+# scripts/reevaluate-sweep on a small recorded sweep: rows re-read under the runs' own options equal the recorded
+# ones, under another option each equals what `evaluate --set` says, and `report` reads the result.
+add_test(NAME app_test_reevaluate_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_reevaluate_sweep.sh
+         $<TARGET_FILE:infosearch-cli> ${PROJECT_SOURCE_DIR}/scripts/reevaluate-sweep)
+set_tests_properties(app_test_reevaluate_sweep PROPERTIES LABELS app TIMEOUT 600)
