@@ -102,6 +102,11 @@ function(_infosearch_test_flags target)
   # -O1 takes std::string's inlined copies for out-of-bounds writes (false positives in libstdc++'s
   # char_traits; -Warray-bounds and -Wstringop-overflow); the ASan stage checks the tests' bounds at run time instead.
   target_compile_options(${target} PRIVATE "$<$<CONFIG:Release>:-O1;-Wno-array-bounds;-Wno-stringop-overflow>")
+  # Under a sanitizer the tests' own code is compiled at -Og rather than the libraries' -O1 (the later option wins):
+  # the instrumented test sources were about half of the ASan build, and -Og compiled them in about 40% less time.
+  if(INFOSEARCH_SANITIZE_FLAGS)
+    target_compile_options(${target} PRIVATE -Og)
+  endif()
 endfunction()
 
 # Sets <out> to core, gui or widgets: the Qt modules among <libs> and what they link, transitively.
