@@ -6,6 +6,8 @@ set -euo pipefail
 PACKAGES=(
   # toolchain
   g++ cmake make pkg-config
+  # faster builds: Ninja for new build directories (scripts/build), lld as the linker (cmake/InfosearchLinker.cmake)
+  ninja-build lld
   # Qt 6: Widgets, Gui, Test, Concurrent, Network (qt6-base-dev), Charts, Svg, OpenGL
   qt6-base-dev qt6-charts-dev qt6-svg-dev libqt6opengl6-dev
   # math and data
