@@ -19,7 +19,7 @@ option(INFOSEARCH_BUILD_BENCHMARKS "Build the benchmarks in tests/bench" ON)
 # The libraries and executables compile their sources a batch per translation unit (docs/ARCHITECTURE.md "Build
 # helpers"): the same third-party headers and template instantiations once per batch, not once per file. OFF builds
 # each file alone, the check that each includes what it uses. The tests are one file per executable: not batched.
-# Sanitized builds too: an ASan build of them takes 572 s of CPU batched against 908 s file by file.
+# Sanitized builds too (docs/build-notes.md has what batching saves).
 option(INFOSEARCH_UNITY_BUILD "Compile the libraries' and executables' sources in batches (unity build)" ON)
 set(CMAKE_UNITY_BUILD ${INFOSEARCH_UNITY_BUILD})
 set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)

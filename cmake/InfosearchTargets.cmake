@@ -15,8 +15,7 @@ endfunction()
 
 # INFOSEARCH_SANITIZE: "address" = ASan + UBSan, undefined behaviour fatal (-fno-sanitize-recover=all) so a test
 # that hits it fails; "thread" = TSan. -O1 keeps the suite fast enough for CI; -g1 (line tables only) still gives
-# stacks with file:line at a fraction of full debug info's compile time. ON is taken as "address" (the option used
-# to be a boolean).
+# stacks with file:line at a fraction of full debug info's compile time. ON is taken as "address".
 if(INFOSEARCH_SANITIZE STREQUAL "address" OR INFOSEARCH_SANITIZE STREQUAL "ON")
   set(INFOSEARCH_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all)
 elseif(INFOSEARCH_SANITIZE STREQUAL "thread")

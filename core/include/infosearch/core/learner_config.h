@@ -51,7 +51,7 @@ enum class BoReading { Standard, Reference };
 enum class CovUnit { Raw, Range, Cells };
 
 // What selection does when the selection function has no mass on untried points (docs/method.md "Degenerate
-// selection"): the highest uncertainty (today's default), a uniformly random untried point (what the reference
+// selection"): the highest uncertainty (the default), a uniformly random untried point (what the reference
 // implementation does), or the least-penalised untried point (ties by the highest uncertainty).
 enum class DegenerateFallback { Uncertainty, Random, LeastPenalised };
 // The task models' prior mean (docs/method.md "Task model"): 0 (the reference), or the mean of the successful
@@ -83,7 +83,7 @@ struct InverseConfig {
   double epsilonStep = 0.05;   // relaxation step when nothing qualifies
   double epsilonMax = 1.0;     // beyond this the target is unreachable (1.0 = unconstrained)
   // Candidates need a task-model variance below maxVarianceRatio·σ_f²: a cell the models know nothing about
-  // predicts the prior (0°, 0 cm), which is no prediction at all. 1 admits every cell (the old behaviour).
+  // predicts the prior (0°, 0 cm), which is no prediction at all. 1 admits every cell (no variance rule).
   double maxVarianceRatio = 0.5;
   bool excludeFailed = true;   // never choose a cell already tried and failed
   // A cell tried and succeeded qualifies whatever its penalty: the log says it works, and failure bumps around it
