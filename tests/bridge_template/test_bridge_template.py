@@ -477,11 +477,11 @@ class TestEStop(BridgeTestCase):
         self.bridge.wait_for_log(lambda r: "received" in r and r["received"]["type"] == "execute")
         time.sleep(0.1)
         client.close()
-        records = self.bridge.wait_for_log(lambda r: r.get("estop") == "connection lost during execute")
+        self.bridge.wait_for_log(lambda r: r.get("estop") == "connection lost during execute")
+        # The bridge records the stop while it releases the connection and "closed" just after: wait for both.
+        records = self.bridge.wait_for_log(lambda r: "closed" in r and r["connection"] == 1)
         estop = next(i for i, r in enumerate(records) if r.get("estop") == "connection lost during execute")
         self.assertEqual(records[estop]["connection"], 1)
-        closed = [i for i, r in enumerate(records) if "closed" in r and r["connection"] == 1]
-        self.assertTrue(closed)
         self.assertFalse(any(r.get("sent", {}).get("type") == "result" for r in records))
         _, welcome = self.reconnect()
         self.assertIs(welcome["estopped"], True)
