@@ -2,7 +2,7 @@
 
 #include "infosearch/core/session.h"
 
-#include "json_object_reader.h"
+#include "infosearch/core/json_object_reader.h"
 
 #include <fstream>
 #include <iterator>

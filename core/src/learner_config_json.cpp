@@ -5,7 +5,7 @@
 #include "infosearch/core/learner_config.h"
 #include "infosearch/core/learner_options.h"
 
-#include "json_object_reader.h"
+#include "infosearch/core/json_object_reader.h"
 
 #include <map>
 #include <stdexcept>
@@ -16,9 +16,6 @@
 namespace infosearch::core {
 
 namespace {
-
-using detail::JsonObjectReader;
-using detail::NumberRule;
 
 NumberRule numberRule(RealRule rule) {
   switch (rule) {

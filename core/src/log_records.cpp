@@ -1,6 +1,6 @@
 #include "log_records.h"
 
-#include "json_object_reader.h"
+#include "infosearch/core/json_object_reader.h"
 
 #include <cmath>
 #include <limits>

@@ -9,7 +9,7 @@
 #include "infosearch/core/durable_file.h"
 
 #include "append_only_file.h"
-#include "json_object_reader.h"
+#include "infosearch/core/json_object_reader.h"
 #include "jsonl_log.h"
 #include "log_records.h"
 
@@ -40,7 +40,7 @@ SessionConfig readConfig(const std::filesystem::path& path) {
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   nlohmann::json json;
   try {
-    json = detail::parseJsonDocument(text);
+    json = parseJsonDocument(text);
   } catch (const std::invalid_argument& e) {
     throw SessionError(path.string() + ": not valid JSON: " + e.what());
   }
@@ -259,7 +259,7 @@ void Session::setTrialBudget(std::size_t maxTrials) {
   if (!in) throw SessionError(path.string() + ": cannot open");
   nlohmann::json json;
   try {
-    json = detail::parseJsonDocument(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()));
+    json = parseJsonDocument(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()));
   } catch (const std::invalid_argument& e) {
     throw SessionError(path.string() + ": not valid JSON: " + e.what());
   }

@@ -6,7 +6,7 @@
 //    "transfer": {"source_directory", "source_environment", "source_successes"}   (transferred sessions only)}
 #include "infosearch/core/session_config.h"
 
-#include "json_object_reader.h"
+#include "infosearch/core/json_object_reader.h"
 
 #include <algorithm>
 #include <limits>
@@ -15,9 +15,6 @@
 namespace infosearch::core {
 
 namespace {
-
-using detail::JsonObjectReader;
-using detail::NumberRule;
 
 constexpr const char* kSpaceRoot = "parameter_space";
 
@@ -130,7 +127,7 @@ SessionConfig sessionConfigFromJson(const nlohmann::json& json) {
   if (version == nullptr || !version->is_number_integer()) reader.fail("format_version", "an integer");
   const long long number = version->get<long long>();
   if (number < SessionConfig::kOldestFormatVersion || number > SessionConfig::kFormatVersion) {
-    throw std::invalid_argument("field \"format_version\": version " + detail::describeJsonValue(*version) +
+    throw std::invalid_argument("field \"format_version\": version " + describeJsonValue(*version) +
                                 " is not supported (this build reads versions " +
                                 std::to_string(SessionConfig::kOldestFormatVersion) + " to " +
                                 std::to_string(SessionConfig::kFormatVersion) + ")");

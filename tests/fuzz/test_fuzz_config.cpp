@@ -6,7 +6,7 @@
 #include "infosearch/core/session_config.h"
 
 #include "fuzz_support.h"
-#include "json_object_reader.h"  // core/src: the JSON reader of session files
+#include "infosearch/core/json_object_reader.h"  // the JSON reader of session files
 #include "mutator.h"
 
 #include <QtTest/QtTest>
@@ -52,7 +52,7 @@ private slots:
       const std::string where = "case " + std::to_string(i) + " (" + kinds + ")";
       nlohmann::json json;
       try {
-        json = detail::parseJsonDocument(text);  // the reader Session::open uses
+        json = parseJsonDocument(text);         // the reader Session::open uses
       } catch (const std::invalid_argument&) {  // a syntax error, a number like 1e400, too deep
         ++notJson;  // Session::open reports these; see the next test
         continue;
