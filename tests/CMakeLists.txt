@@ -22,7 +22,7 @@ set(INFOSEARCH_TEST_COSTS
   app_test_gui_window_states 12 fuzz_test_fuzz_protocol 12 app_test_default_session 11 fuzz_test_fuzz_config 10)
 add_subdirectory(smoke)
 add_subdirectory(bridge_template)
-foreach(area core sim app widgets hardware slurm fuzz crash)
+foreach(area core sim app widgets hardware experiments slurm fuzz crash)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
