@@ -6,12 +6,12 @@ target_link_libraries(infosearch_session_environments PUBLIC infosearch::core in
 infosearch_set_warnings(infosearch_session_environments)
 infosearch_set_sanitizers(infosearch_session_environments)
 
-# infosearch-cli: `render` draws with MuJoCo on EGL surfaceless; `export` draws the GUI's panels (the studio library's
-# PanelContent in a widgets::HeatmapView / LearningCurveChart) on Qt's offscreen platform.
+# infosearch-cli: `render` draws with MuJoCo on EGL surfaceless; `export` draws the GUI's panels (widgets::PanelContent
+# in a widgets::HeatmapView / LearningCurveChart) on Qt's offscreen platform. It links no GUI library (app/gui).
 file(GLOB INFOSEARCH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 infosearch_executable(infosearch-cli
   SOURCES ${INFOSEARCH_CLI_SOURCES}
-  LIBS infosearch::core infosearch::sim infosearch::hardware infosearch::session_environments infosearch::studio Qt6::Core Qt6::Gui Qt6::Widgets)
+  LIBS infosearch::core infosearch::sim infosearch::hardware infosearch::session_environments infosearch::widgets infosearch::experiments Qt6::Core Qt6::Gui Qt6::Widgets)
 target_compile_definitions(infosearch-cli PRIVATE
   INFOSEARCH_VERSION="${PROJECT_VERSION}"
   INFOSEARCH_RESOURCE_DIR="${INFOSEARCH_RESOURCE_DIR}")
@@ -27,7 +27,7 @@ add_library(infosearch_studio STATIC ${INFOSEARCH_STUDIO_SOURCES})
 add_library(infosearch::studio ALIAS infosearch_studio)
 target_include_directories(infosearch_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gui)
 target_link_libraries(infosearch_studio PUBLIC infosearch::core infosearch::sim infosearch::session_environments infosearch::widgets
-  Qt6::Widgets Qt6::Charts Qt6::Svg Qt6::Concurrent)
+  infosearch::experiments Qt6::Widgets Qt6::Charts Qt6::Svg Qt6::Concurrent)
 set_target_properties(infosearch_studio PROPERTIES AUTOMOC ON)
 target_precompile_headers(infosearch_studio PRIVATE <nlohmann/json.hpp> <QWidget> <QPainter>)
 infosearch_set_warnings(infosearch_studio)

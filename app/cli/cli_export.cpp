@@ -6,7 +6,7 @@
 #include "session_access.h"
 #include "verb_parser.h"
 
-#include "panel_content.h"
+#include "infosearch/widgets/panel_content.h"
 
 #include "infosearch/core/grid_slice.h"
 #include "infosearch/core/snapshot.h"

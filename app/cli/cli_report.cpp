@@ -4,7 +4,7 @@
 #include "bootstrap_interval.h"
 #include "cli_error.h"
 #include "cli_verbs.h"
-#include "error_map.h"
+#include "infosearch/experiments/error_map.h"
 #include "report_aggregate.h"
 #include "report_early_trials.h"
 #include "report_figures.h"

@@ -1,6 +1,6 @@
 #include "report_figures.h"
 
-#include "panel_content.h"
+#include "infosearch/widgets/panel_content.h"
 
 #include "infosearch/core/grid_slice.h"
 #include "infosearch/widgets/heatmap_view.h"

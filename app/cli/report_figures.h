@@ -3,8 +3,8 @@
 // the parameter-space panels (the same PanelContent `export` and the GUI draw).
 #pragma once
 
+#include "infosearch/experiments/error_map.h"
 #include "report_aggregate.h"
-#include "error_map.h"
 
 #include "infosearch/core/snapshot.h"
 

@@ -3,7 +3,7 @@
 // a 1000×1000 grid never stalls the GUI. Clicking a cell reports its grid index. GUI thread only.
 #pragma once
 
-#include "panel_content.h"
+#include "infosearch/widgets/panel_content.h"
 
 #include "infosearch/core/snapshot.h"
 #include "infosearch/widgets/heatmap_view.h"

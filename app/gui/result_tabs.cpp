@@ -1,6 +1,6 @@
 #include "result_tabs.h"
 
-#include "error_map.h"
+#include "infosearch/experiments/error_map.h"
 
 #include "infosearch/widgets/heatmap_view.h"
 #include "infosearch/widgets/learning_curve_chart.h"

@@ -4,7 +4,7 @@
 // same panel (title, axes, markers), which the test builds itself from the session.
 #include "cli_test_support.h"
 
-#include "panel_content.h"
+#include "infosearch/widgets/panel_content.h"
 
 #include "infosearch/core/grid_slice.h"
 #include "infosearch/core/session.h"

@@ -3,7 +3,7 @@
 // projections (issue 22, point 5: in Max mode the subtitle said constant while the cells showed a full gradient);
 // a field with a real range keeps its gradient in every mode; a panel fits a 1024 × 700 window's third.
 #include "heatmap_panel.h"
-#include "panel_content.h"
+#include "infosearch/widgets/panel_content.h"
 
 #include "infosearch/core/grid_slice.h"
 #include "infosearch/core/snapshot.h"

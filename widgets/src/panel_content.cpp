@@ -1,30 +1,30 @@
-#include "panel_content.h"
+#include "infosearch/widgets/panel_content.h"
 
 #include "infosearch/widgets/colour_map.h"
 
-namespace infosearch::app {
+namespace infosearch::widgets {
 
 namespace {
 
-widgets::HeatmapAxis axisOf(const core::ParameterSpace& space, std::size_t d) {
+HeatmapAxis axisOf(const core::ParameterSpace& space, std::size_t d) {
   const core::Dimension& dim = space.dimension(d);
   return {QString::fromStdString(dim.name), QString::fromStdString(dim.unit), dim.lo, dim.hi, dim.count};
 }
 
-widgets::HeatmapMarker place(const core::ParameterSpace& space, const core::SliceSpec& spec, std::size_t index,
-                             widgets::HeatmapMarker::Kind kind) {
+HeatmapMarker place(const core::ParameterSpace& space, const core::SliceSpec& spec, std::size_t index,
+                    HeatmapMarker::Kind kind) {
   const core::SlicePlacement at = core::placeInSlice(space, spec, index);
   return {at.column, at.row, kind, !at.inCut};
 }
 
 }  // namespace
 
-std::vector<widgets::HeatmapMarker> PanelContent::markersFor(const core::Snapshot& snapshot, const core::SliceSpec& spec,
-                                                          std::optional<std::size_t> selected,
-                                                          const std::vector<std::size_t>& tests) {
-  using Kind = widgets::HeatmapMarker::Kind;
+std::vector<HeatmapMarker> PanelContent::markersFor(const core::Snapshot& snapshot, const core::SliceSpec& spec,
+                                                    std::optional<std::size_t> selected,
+                                                    const std::vector<std::size_t>& tests) {
+  using Kind = HeatmapMarker::Kind;
   const core::ParameterSpace& space = *snapshot.space;
-  std::vector<widgets::HeatmapMarker> out;
+  std::vector<HeatmapMarker> out;
   out.reserve(snapshot.trials.size() + tests.size() + 2);
   for (const core::TrialRecord& trial : snapshot.trials) {
     if (trial.outcome.isUnknown()) continue;
@@ -43,8 +43,8 @@ PanelContent PanelContent::compute(const core::Snapshot& snapshot, core::GridFun
   PanelContent out;
   const core::SliceShape shape = core::sliceShape(space, spec);
   out.x = axisOf(space, spec.xDim);
-  out.y = space.dimensions() > 1 ? axisOf(space, spec.yDim) : widgets::HeatmapAxis{"", "", 0.0, 0.0, 1};
-  const char* mode = spec.mode == core::SliceMode::Max ? " · max over the others"
+  out.y = space.dimensions() > 1 ? axisOf(space, spec.yDim) : HeatmapAxis{"", "", 0.0, 0.0, 1};
+  const char* mode = spec.mode == core::SliceMode::Max    ? " · max over the others"
                      : spec.mode == core::SliceMode::Mean ? " · mean over the others"
                                                           : "";
   out.title = QString::fromStdString(core::describe(function)) +
@@ -63,7 +63,7 @@ PanelContent PanelContent::compute(const core::Snapshot& snapshot, core::GridFun
     out.lo = range->lo;
     out.hi = range->hi;
   }
-  out.image = widgets::ColourMap::image(out.values, shape.columns, shape.rows, out.lo, out.hi);
+  out.image = ColourMap::image(out.values, shape.columns, shape.rows, out.lo, out.hi);
   return out;
 }
 
@@ -75,4 +75,4 @@ std::size_t PanelContent::indexOf(const core::ParameterSpace& space, const core:
   return space.index(multi);
 }
 
-}  // namespace infosearch::app
+}  // namespace infosearch::widgets

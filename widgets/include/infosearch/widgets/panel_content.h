@@ -14,29 +14,34 @@
 #include <optional>
 #include <vector>
 
-namespace infosearch::app {
+namespace infosearch::widgets {
 
 struct PanelContent {
   QImage image;
   std::vector<double> values;
   double lo = 0.0;
   double hi = 1.0;
-  widgets::HeatmapAxis x;
-  widgets::HeatmapAxis y;
+  HeatmapAxis x;
+  HeatmapAxis y;
   QString title;
   QString valueName;
-  std::vector<widgets::HeatmapMarker> markers;
+  std::vector<HeatmapMarker> markers;
   bool empty = false;  // the snapshot has no such function (e.g. no penalisation for a baseline)
 
   // `selected`: a cell the user picked (trial table, click); `tests`: grid points chosen by tests.
   static PanelContent compute(const core::Snapshot& snapshot, core::GridFunction function, const core::SliceSpec& spec,
                               std::optional<std::size_t> selected, const std::vector<std::size_t>& tests);
   // The markers only (cheap): for a change of selection without re-slicing.
-  static std::vector<widgets::HeatmapMarker> markersFor(const core::Snapshot& snapshot, const core::SliceSpec& spec,
-                                                     std::optional<std::size_t> selected,
-                                                     const std::vector<std::size_t>& tests);
+  static std::vector<HeatmapMarker> markersFor(const core::Snapshot& snapshot, const core::SliceSpec& spec,
+                                               std::optional<std::size_t> selected,
+                                               const std::vector<std::size_t>& tests);
   // The grid point of a cell: the cut's fixed values for the other dimensions.
   static std::size_t indexOf(const core::ParameterSpace& space, const core::SliceSpec& spec, int column, int row);
 };
 
+}  // namespace infosearch::widgets
+
+// The name the GUI, the CLI and their tests use.
+namespace infosearch::app {
+using widgets::PanelContent;
 }  // namespace infosearch::app

@@ -1,4 +1,4 @@
-#include "error_map.h"
+#include "infosearch/experiments/error_map.h"
 
 #include <algorithm>
 #include <cmath>
