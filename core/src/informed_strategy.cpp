@@ -1,10 +1,26 @@
+// Informed search (informed_strategy.h, docs/method.md "Selection", "Goal-directed steps").
 #include "infosearch/core/informed_strategy.h"
 
 #include "infosearch/core/penalisation.h"
+#include "infosearch/core/selection_function.h"
 
+#include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace infosearch::core {
+
+InformedStrategy::InformedStrategy(GoalDirectedConfig goalDirected, double goalMargin)
+    : m_goalDirected(goalDirected), m_goalMargin(goalMargin) {
+  if (!(std::isfinite(m_goalDirected.width) && m_goalDirected.width > 0.0)) {
+    throw std::invalid_argument("learner.goal_directed.width: must be a number > 0, got " +
+                                std::to_string(m_goalDirected.width));
+  }
+  if (!(std::isfinite(m_goalMargin) && m_goalMargin >= 0.0)) {
+    throw std::invalid_argument("learner.goal_babbling.goal_margin: must be a number >= 0, got " +
+                                std::to_string(m_goalMargin));
+  }
+}
 
 void InformedStrategy::fillScores(const SelectionContext& context, std::span<double> out) const {
   if (context.penalisation == nullptr) throw std::logic_error("informed strategy: no penalisation maintained");
@@ -15,6 +31,57 @@ void InformedStrategy::fillScores(const SelectionContext& context, std::span<dou
   if (!context.novelty.empty()) {
     if (context.novelty.size() != out.size()) throw std::logic_error("informed strategy: novelty field size mismatch");
     for (std::size_t i = 0; i < out.size(); ++i) out[i] *= context.novelty[i];
+  }
+}
+
+bool InformedStrategy::goalStepNext() const {
+  return m_goalDirected.every > 0 && !m_achieved.empty() && (m_counted + 1) % m_goalDirected.every == 0;
+}
+
+std::size_t InformedStrategy::pick(const SelectionContext& context, std::span<const double> scores, Rng& rng) const {
+  if (!goalStepNext()) return Strategy::pick(context, scores, rng);
+  const GoalBox box = *GoalBabblingStrategy::boxOf(m_achieved, m_goalMargin);
+  const Target goal = GoalBabblingStrategy::drawGoal(box, rng);
+  const AchievedOutcome& nearest = m_achieved[GoalBabblingStrategy::nearestAchieved(m_achieved, goal)];
+  std::vector<double> weighted(scores.size());
+  weightByProximity(context.space, nearest.index, m_goalDirected.width, scores, weighted);
+  // A Gaussian that underflows on every untried cell leaves nothing to aim at: the plain pick (docs/method.md).
+  if (!hasUntriedMass(weighted, context.tried)) return Strategy::pick(context, scores, rng);
+  return Strategy::pick(context, weighted, rng);
+}
+
+void InformedStrategy::observe(const TrialFeedback& feedback) {
+  ++m_counted;
+  if (m_goalDirected.every > 0 && feedback.succeeded) {
+    m_achieved.push_back(AchievedOutcome{feedback.index, feedback.angle, feedback.distance});
+  }
+}
+
+void InformedStrategy::weightByProximity(const ParameterSpace& space, std::size_t centre, double width,
+                                         std::span<const double> scores, std::span<double> out) {
+  if (scores.size() != space.size() || out.size() != space.size()) {
+    throw std::invalid_argument("informed strategy: the scores and the grid differ in size");
+  }
+  // Per dimension and value index the squared scaled step from the centre, so a cell's exponent is one sum.
+  const std::size_t dimensions = space.dimensions();
+  const std::vector<int> c = space.multiIndex(centre);
+  std::vector<std::vector<double>> squared(dimensions);
+  for (std::size_t d = 0; d < dimensions; ++d) {
+    const Dimension& dim = space.dimension(d);
+    const double range = dim.hi - dim.lo;
+    squared[d].resize(static_cast<std::size_t>(dim.count));
+    for (int k = 0; k < dim.count; ++k) {
+      // A dimension without extent adds nothing to the distance.
+      const double z = range > 0.0 ? (dim.value(k) - dim.value(c[d])) / (width * range) : 0.0;
+      squared[d][static_cast<std::size_t>(k)] = z * z;
+    }
+  }
+  std::vector<int> k(dimensions);
+  for (std::size_t i = 0; i < space.size(); ++i) {
+    space.multiIndex(i, k);
+    double q = 0.0;
+    for (std::size_t d = 0; d < dimensions; ++d) q += squared[d][static_cast<std::size_t>(k[d])];
+    out[i] = scores[i] * std::exp(-0.5 * q);
   }
 }
 

@@ -182,6 +182,20 @@ std::vector<LearnerOption> buildTable() {
        .help = "Informed search: the novelty factor is 1 + weight x confidence x novelty / its maximum.",
        .advanced = true},
       RealRule::NonNegative, [](auto& c) -> auto& { return c.selectionNovelty.weight; }));
+  t.push_back(unsignedInteger(
+      {.path = {"goal_directed", "every"},
+       .label = "Goal-directed steps, every",
+       .help = "Informed search: every this many trials (once one succeeded) aim at a random goal in the achieved "
+               "outcomes' box, picking the best-scoring cell near the success nearest the goal (0: never).",
+       .advanced = true},
+      0, [](auto& c) -> auto& { return c.goalDirected.every; }));
+  t.push_back(real(
+      {.path = {"goal_directed", "width"},
+       .label = "Goal-directed width",
+       .help = "Informed search's goal steps: the width of the Gaussian around the success nearest the goal, as a "
+               "fraction of each dimension's range.",
+       .advanced = true},
+      RealRule::Positive, [](auto& c) -> auto& { return c.goalDirected.width; }));
   t.push_back(real(
       {.path = {"inverse", "delta"},
        .label = "Inverse δ",

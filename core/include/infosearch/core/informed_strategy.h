@@ -1,16 +1,52 @@
 // Informed search (docs/method.md "Selection"): selection = goodness × uncertainty = (1 − P)·UIDF.
+//
+// With goal-directed steps (GoalDirectedConfig, docs/method.md "Goal-directed steps") every `every`-th counted trial,
+// once a trial has succeeded, is picked differently: a goal drawn uniformly in the box of the achieved outcomes (goal
+// babbling's box, GoalBabblingStrategy::boxOf/drawGoal: two uniformUnit draws), the success whose outcome lies
+// nearest it (GoalBabblingStrategy::nearestAchieved), and the pick by the configured rule from the scores times
+// exp(−½ Σ_d ((x_d − c_d) / (width·range_d))²) around that success's parameters c. The goal is no target of the
+// task: it is drawn at random in what has been achieved, so nothing is optimised towards a test set. If the weighted
+// scores have no mass on untried cells (the Gaussian underflows), the pick is the plain one.
+//
+// Thread rule: used by the learner's thread only.
 #pragma once
 
+#include "infosearch/core/goal_babbling_strategy.h"
 #include "infosearch/core/strategy.h"
+
+#include <cstddef>
+#include <span>
+#include <vector>
 
 namespace infosearch::core {
 
 class InformedStrategy final : public Strategy {
 public:
+  // No goal-directed steps: the selection function's own picks.
+  InformedStrategy() = default;
+  // Throws std::invalid_argument for a width that is not finite and > 0 or a margin that is not finite and >= 0.
+  InformedStrategy(GoalDirectedConfig goalDirected, double goalMargin);
+
   StrategyKind kind() const override { return StrategyKind::Informed; }
   bool usesPenalisation() const override { return true; }
   // Throws std::logic_error if the context carries no penalisation.
   void fillScores(const SelectionContext& context, std::span<double> out) const override;
+  std::size_t pick(const SelectionContext& context, std::span<const double> scores, Rng& rng) const override;
+  void observe(const TrialFeedback& feedback) override;
+
+  // Whether the next pick is a goal-directed step.
+  bool goalStepNext() const;
+  const std::vector<AchievedOutcome>& achieved() const { return m_achieved; }
+
+  // The scores times the Gaussian of `width` (range fraction per dimension) around the parameters of `centre`.
+  static void weightByProximity(const ParameterSpace& space, std::size_t centre, double width,
+                                std::span<const double> scores, std::span<double> out);
+
+private:
+  GoalDirectedConfig m_goalDirected;
+  double m_goalMargin = 0.0;
+  std::size_t m_counted = 0;
+  std::vector<AchievedOutcome> m_achieved;  // the successes in trial order, kept only with goal-directed steps
 };
 
 }  // namespace infosearch::core

@@ -119,6 +119,16 @@ struct SelectionNoveltyConfig {
   double weight = 1.0;  // w ≥ 0
 };
 
+// Goal-directed steps in informed search's selection (docs/method.md "Selection"): on every `every`-th counted
+// trial, once a trial has succeeded, a random goal is drawn in the achieved outcomes' box (goal babbling's box and
+// margin, GoalBabblingConfig::goalMargin), and the pick is the arg-max of the selection function times a Gaussian of
+// width `width` (a fraction of each dimension's range) around the success nearest that goal. 0: never (default;
+// the picks stay bit-identical).
+struct GoalDirectedConfig {
+  std::size_t every = 0;
+  double width = 0.1;  // > 0
+};
+
 struct StoppingConfig {
   std::size_t maxTrials = 150;                     // counted trials (unknown outcomes do not count)
   std::optional<double> meanUncertaintyBelow;      // stop when mean uncertainty falls below this
@@ -146,6 +156,7 @@ struct LearnerConfig {
   double boUndecidedBand = 0.1;      // b: add σ_F where |μ_F − 0.5| < b
   GoalBabblingConfig goalBabbling;
   SelectionNoveltyConfig selectionNovelty;
+  GoalDirectedConfig goalDirected;
   InverseConfig inverse;
   StoppingConfig stopping;
   std::uint64_t seed = 1;
