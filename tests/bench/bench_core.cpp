@@ -104,6 +104,7 @@ void runCase(const Case& c) {
     report(c.name, "trial_mean", mean * 1e3, "ms");
     report(c.name, "trial_last", perTrial.back() * 1e3, "ms");
     report(c.name, "peak_memory", peakMemoryMiB(), "MiB");
+    report(c.name, "peak_memory_per_cell", peakMemoryMiB() * double(1 << 20) / double(space.size()), "B");
     if (c.invert) {
       std::vector<Target> targets;
       for (int angle = -65; angle <= 30; angle += 5) {
@@ -218,17 +219,42 @@ int main(int argc, char** argv) {
   const std::vector<Dimension> robot{{"l_x", "m", -0.30, 0.10, 5}, {"l_y", "m", -0.10, 0.10, 5},
                                      {"r_x", "m", 0.0, 0.17, 5},   {"r_y", "m", -0.10, 0.50, 5},
                                      {"w", "rad", -0.97, 0.40, 6}, {"s", "", 0.5, 1.0, 5}};
+  // The fine grids (docs/method.md "Rows recomputed instead of stored"): the 5-link preset at 25 values per
+  // dimension (9.8 × 10⁶ cells) and the robot's space at 15 (1.1 × 10⁷ cells).
+  std::vector<Dimension> fiveLink25{{"q1", "rad", -1.57, 1.57, 25}};
+  for (int d = 2; d <= 5; ++d) fiveLink25.push_back({std::string("q").append(std::to_string(d)), "rad", -3.14, 3.14, 25});
+  std::vector<Dimension> robot15 = robot;
+  for (Dimension& dimension : robot15) dimension.count = 15;
   // In increasing order of memory; each in its own process anyway.
   const std::vector<Case> cases{
       {"d_robot_18750_se_0.01", robot, KernelType::SquaredExponential, 0.01, 0.1, 100, 0, false},
       {"a_2link_150x150_se_0.001", twoLink, KernelType::SquaredExponential, 0.001, 10.0, 150, 1, true},
       {"b_5link_7^5_rq_0.01", fiveLink, KernelType::RationalQuadratic, 0.01, 5.0, 300, 5, false},
       {"c_2link_1000x1000_se_0.001", big, KernelType::SquaredExponential, 0.001, 10.0, 300, 0, false},
+      {"e_5link_25^5_rq_0.01", fiveLink25, KernelType::RationalQuadratic, 0.01, 5.0, 300, 0, false},
+      {"f_robot_15^6_se_0.01", robot15, KernelType::SquaredExponential, 0.01, 0.1, 300, 0, false},
   };
+  // Usage: bench_core [case-prefix [trials]]; trials overrides every selected case's count (the fine grids' stored
+  // rows take about 80 MB per trial and GP).
   const std::string only = argc > 1 ? argv[1] : "";
-  if (only.empty()) printMachineBandwidth();
-  for (const Case& c : cases) {
+  const std::size_t trialsOverride = argc > 2 ? std::stoul(argv[2]) : 0;
+  if (only.empty()) {
+    // In a child of its own too: its 512 MiB would otherwise count in every case's VmHWM (forked children inherit
+    // the parent's peak).
+    const pid_t child = fork();
+    if (child == 0) {
+      printMachineBandwidth();
+      std::fflush(stdout);
+      _exit(0);
+    }
+    int status = 0;
+    waitpid(child, &status, 0);
+  }
+  if (only.empty()) std::printf("bench: the fine grids (e_, f_) run only when named: bench_core e_ [trials]\n");
+  for (Case c : cases) {
     if (!only.empty() && c.name.rfind(only, 0) != 0) continue;
+    if (only.empty() && (c.name[0] == 'e' || c.name[0] == 'f')) continue;
+    if (trialsOverride > 0) c.trials = trialsOverride;
     std::fflush(stdout);
     const pid_t child = fork();
     if (child == 0) {
