@@ -17,3 +17,6 @@ infosearch_library(hardware
   PRIVATE_LIBS infosearch_asio)
 # What most sources parse through the public headers, once (docs/ARCHITECTURE.md "Build helpers").
 target_precompile_headers(infosearch_hardware PRIVATE <nlohmann/json.hpp> <opencv2/core.hpp>)
+
+# infosearch-ros-bridge (docs/ros.md), only where ROS 1 is installed.
+add_subdirectory(ros)

@@ -18,3 +18,8 @@ if(TARGET hardware_test_protocol_document_client)
   target_compile_definitions(hardware_test_protocol_document_client PRIVATE
     INFOSEARCH_PYTHON3="${INFOSEARCH_PYTHON3}" INFOSEARCH_PROTOCOL_CLIENT="${CMAKE_CURRENT_SOURCE_DIR}/protocol_client.py")
 endif()
+
+# infosearch-ros-bridge on a ROS 1 graph (docs/ros.md), where ROS 1 is installed.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ros/CMakeLists.txt)
+  add_subdirectory(ros)
+endif()
