@@ -9,6 +9,11 @@ if(NOT (roscpp_FOUND AND std_msgs_FOUND AND sensor_msgs_FOUND AND geometry_msgs_
   message(STATUS "ROS 1 (roscpp, std_msgs, sensor_msgs, geometry_msgs) not found: infosearch-ros-bridge is not built")
   return()
 endif()
+# The sanitizer builds leave it out: CI builds and tests it once, in the Release stage (docs/ros.md "Tests").
+if(INFOSEARCH_SANITIZE_FLAGS)
+  message(STATUS "ROS 1 found, but infosearch-ros-bridge is built only without sanitizers")
+  return()
+endif()
 message(STATUS "ROS 1 found: building infosearch-ros-bridge")
 
 # The only sources that include ROS headers, in C++17: Debian's generated ROS 1 messages use
@@ -20,7 +25,6 @@ target_include_directories(infosearch_ros_graph SYSTEM PRIVATE ${roscpp_INCLUDE_
   ${sensor_msgs_INCLUDE_DIRS} ${geometry_msgs_INCLUDE_DIRS})
 target_link_libraries(infosearch_ros_graph PRIVATE ${roscpp_LIBRARIES})
 infosearch_set_warnings(infosearch_ros_graph)
-infosearch_set_sanitizers(infosearch_ros_graph)
 
 infosearch_executable(infosearch-ros-bridge
   SOURCES main.cpp ros_bridge_config.cpp ros_image_png.cpp ros_robot_backend.cpp

@@ -18,8 +18,7 @@ if(NOT (INFOSEARCH_ROS_PYTHON AND _ros_python_status EQUAL 0 AND INFOSEARCH_ROSM
   return()
 endif()
 
-# Processes and sockets only, nothing of ours instrumented in the Python: the sanitizer stages run it too (the bridge
-# is ours).
+# The bridge is not built in the sanitizer stages (hardware/ros/CMakeLists.txt), so this runs in Release only.
 add_test(NAME hardware_ros_bridge
   COMMAND ${INFOSEARCH_ROS_PYTHON} -B -m unittest -v test_ros_bridge
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

@@ -163,7 +163,7 @@ class TestRosBridge(unittest.TestCase):
         trials = trials_of(graph.path("session/trials.jsonl"))
         self.assertEqual([t["trial"] for t in trials], list(range(1, len(trials) + 1)))
         self.assertEqual(trials[-1]["status"], "unknown", trials)
-        self.assertEqual(trials[-1]["extras"].get("reason", trials[-1].get("reason")), "aborted", trials[-1])
+        self.assertEqual(trials[-1].get("reason"), "aborted", trials[-1])
         self.assertEqual(sum(1 for t in trials if t["status"] != "unknown"), 2)
         self.assertEqual(graph.stop(bridge, signal.SIGTERM), 0)
 
@@ -187,7 +187,9 @@ class TestRosBridge(unittest.TestCase):
         trials = trials_of(graph.path("session/trials.jsonl"))
         self.assertEqual([t["trial"] for t in trials], list(range(1, len(trials) + 1)))
         self.assertEqual(sum(1 for t in trials if t["status"] != "unknown"), 2, trials)
-        self.assertEqual(trials[-1]["status"], "unknown", trials)
+        # The swing in flight: the learner lost its link, as to a bridge that went away (docs/robot.md "Link loss").
+        self.assertEqual((trials[-1]["status"], trials[-1].get("reason")), ("unknown", "link_lost"), trials[-1])
+        self.assertEqual(trials[-1]["extras"].get("step"), "execute", trials[-1])
 
 
 if __name__ == "__main__":
