@@ -27,5 +27,5 @@ target_link_libraries(infosearch_ros_graph PRIVATE ${roscpp_LIBRARIES})
 infosearch_set_warnings(infosearch_ros_graph)
 
 infosearch_executable(infosearch-ros-bridge
-  SOURCES main.cpp ros_bridge_config.cpp ros_image_png.cpp ros_robot_backend.cpp
+  SOURCES main.cpp bag_recorder.cpp ros_bridge_config.cpp ros_image_png.cpp ros_robot_backend.cpp
   LIBS infosearch::hardware infosearch_ros_graph)

@@ -2,6 +2,7 @@
 // (docs/ros.md). The learner connects over TCP as to any bridge; the robot sees standard ROS messages only.
 // Prints the port on stdout's first line; SIGINT/SIGTERM stop it (status 0); a robot that leaves the graph stops it
 // with status 3 after publishing the e-stop (docs/ros.md "Link loss").
+#include "bag_recorder.h"
 #include "ros_bridge_config.h"
 #include "ros_node.h"
 #include "ros_robot_backend.h"
@@ -13,6 +14,7 @@
 #include <chrono>
 #include <csignal>
 #include <ctime>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -22,9 +24,10 @@
 namespace {
 
 const char* const kUsage =
-    "usage: infosearch-ros-bridge [--host H] [--port P] [--log FILE] [ROS remappings name:=name ...]\n"
+    "usage: infosearch-ros-bridge [--host H] [--port P] [--log FILE] [--bag FILE] [ROS remappings name:=name ...]\n"
     "Serves the robot protocol on H:P (default 127.0.0.1, a free port printed on stdout's first line) for the robot\n"
-    "on the ROS graph of ROS_MASTER_URI. Topics, parameters and timeouts: docs/ros.md.\n";
+    "on the ROS graph of ROS_MASTER_URI. --bag records the session's topics with rosbag. Topics, parameters and\n"
+    "timeouts: docs/ros.md.\n";
 
 }  // namespace
 
@@ -46,6 +49,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   hardware::BridgeServerOptions serverOptions;
+  std::filesystem::path bagFile;
   const std::vector<std::string> args(argv + 1, argv + argc);
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
@@ -64,6 +68,8 @@ int main(int argc, char** argv) {
       serverOptions.port = static_cast<std::uint16_t>(port);
     } else if (arg == "--log" && hasValue) {
       serverOptions.commandLog = args[++i];
+    } else if (arg == "--bag" && hasValue) {
+      bagFile = args[++i];
     } else {
       std::cerr << "infosearch-ros-bridge: unknown argument \"" << arg << "\"\n" << kUsage;
       return 2;
@@ -73,6 +79,20 @@ int main(int argc, char** argv) {
     const auto config = ros_bridge::RosBridgeConfig::fromParameters(*rosNode);
     std::atomic<bool> robotLost{false};
     ros_bridge::RosRobotBackend backend(config, [&] { robotLost.store(true); });
+    std::optional<ros_bridge::BagRecorder> bag;
+    if (!bagFile.empty()) {
+      using Topic = ros_bridge::RosGraph::Topic;
+      const auto& graph = backend.graph();
+      bag.emplace(bagFile, std::vector<std::string>{graph.name(Topic::Swing), graph.name(Topic::Reset),
+                                                    graph.name(Topic::Result), graph.name(Topic::Estop),
+                                                    graph.name(Topic::Frames)});
+      // Serve only once rosbag listens, so that the first swing is in the bag too.
+      const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+      while (graph.frameSubscribers() == 0) {
+        if (std::chrono::steady_clock::now() >= deadline) throw std::runtime_error("--bag: rosbag did not subscribe");
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      }
+    }
     hardware::BridgeServer server(backend, serverOptions);
     server.start();
     std::cout << server.port() << std::endl;
@@ -84,6 +104,7 @@ int main(int argc, char** argv) {
       if (received > 0) {
         std::cerr << "infosearch-ros-bridge: signal " << received << ", stopping\n";
         server.stop();
+        if (bag) bag->stop();
         break;
       }
       if (robotLost.load()) {
@@ -94,6 +115,7 @@ int main(int argc, char** argv) {
         std::this_thread::sleep_for(std::chrono::milliseconds(200));
         backend.releaseHeldCall();
         stopping.join();
+        if (bag) bag->stop();
         return 3;
       }
     }

@@ -20,6 +20,7 @@ public:
     swing = node.advertise<sensor_msgs::JointState>("swing", 4);
     reset = node.advertise<std_msgs::UInt64>("reset", 4);
     estop = node.advertise<std_msgs::Bool>("estop", 1, /*latch=*/true);
+    frames = node.advertise<sensor_msgs::Image>("frames", 4);
     result = node.subscribe<std_msgs::String>("result", 16, [this](const std_msgs::String::ConstPtr& m) {
       if (this->callbacks.result) this->callbacks.result(m->data);
     });
@@ -49,7 +50,7 @@ public:
 
   RosGraphCallbacks callbacks;
   ros::NodeHandle node;
-  ros::Publisher swing, reset, estop;
+  ros::Publisher swing, reset, estop, frames;
   ros::Subscriber result, image, left, right, joints;
 };
 
@@ -79,6 +80,23 @@ void RosGraph::publishEstop(bool stopped) {
   m_impl->estop.publish(message);
 }
 
+void RosGraph::publishFrame(const RosImage& image) {
+  if (m_impl->frames.getNumSubscribers() == 0) return;  // the copy is the cost: only when someone listens
+  sensor_msgs::Image message;
+  message.header.stamp = ros::Time::now();
+  message.header.frame_id = "camera";
+  message.encoding = image.encoding;
+  message.width = image.width;
+  message.height = image.height;
+  message.step = image.step;
+  message.data = image.data;
+  m_impl->frames.publish(message);
+}
+
+int RosGraph::frameSubscribers() const {
+  return static_cast<int>(m_impl->frames.getNumSubscribers());
+}
+
 bool RosGraph::robotConnected() const {
   return m_impl->swing.getNumSubscribers() > 0 && m_impl->reset.getNumSubscribers() > 0 &&
          m_impl->result.getNumPublishers() > 0;
@@ -102,6 +120,8 @@ std::string RosGraph::name(Topic topic) const {
       return m_impl->right.getTopic();
     case Topic::Joints:
       return m_impl->joints.getTopic();
+    case Topic::Frames:
+      return m_impl->frames.getTopic();
   }
   return {};
 }

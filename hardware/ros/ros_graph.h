@@ -43,10 +43,14 @@ public:
   void publishReset(std::uint64_t id);
   // std_msgs/Bool on "estop", latched: true = stop now and stay stopped, false = released. Any thread.
   void publishEstop(bool stopped);
+  // sensor_msgs/Image on "frames": a camera image exactly as handed to the learner (for --bag).
+  void publishFrame(const RosImage& image);
+  // Subscribers of "frames" (a recorder is listening).
+  int frameSubscribers() const;
   // The robot subscribes to "swing" and "reset" and publishes "result" (TCPROS connections up).
   bool robotConnected() const;
 
-  enum class Topic { Swing, Reset, Estop, Result, Image, LeftHand, RightHand, Joints };
+  enum class Topic { Swing, Reset, Estop, Result, Image, LeftHand, RightHand, Joints, Frames };
   // The resolved name, after remapping (for messages).
   std::string name(Topic topic) const;
 

@@ -202,6 +202,7 @@ hardware::EncodedFrame RosRobotBackend::capture() {
     }
     image = m_lastImage;
   }
+  m_graph->publishFrame(*image);
   return pngFromImage(*image);
 }
 

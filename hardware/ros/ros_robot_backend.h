@@ -44,6 +44,9 @@ public:
   // holding its reply back (so that the learner sees the link lost, not a reply; docs/ros.md "Link loss").
   void releaseHeldCall();
 
+  // The graph's resolved topic names, and whether a recorder listens to "frames" (for --bag).
+  const RosGraph& graph() const { return *m_graph; }
+
 private:
   using Clock = std::chrono::steady_clock;
   struct Answer {

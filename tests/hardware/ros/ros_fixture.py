@@ -108,13 +108,13 @@ class RosGraph:
         args = [PYTHON, "-B", FAKE_ROBOT, "__name:=" + name, "_hang_at:=%d" % hang_at, "_log:=" + log] + list(remaps)
         return self.start(name, args), log
 
-    def start_bridge(self, remaps=(), name="infosearch_ros_bridge"):
+    def start_bridge(self, remaps=(), name="infosearch_ros_bridge", extra=()):
         """The bridge with the launch file's limits as its private parameters; returns (process, port, audit log)."""
         self.set_param("/%s/limits" % name, LIMITS)
         audit = self.path("bridge-audit.jsonl")
         out = open(self.path("bridge.out"), "wb")
-        process = self.start("bridge", [BRIDGE, "--port", "0", "--log", audit, "__name:=" + name] + list(remaps),
-                             stdout=out)
+        process = self.start("bridge", [BRIDGE, "--port", "0", "--log", audit] + list(extra) + ["__name:=" + name] +
+                             list(remaps), stdout=out)
         port = wait_for(lambda: self._first_line("bridge.out") or process.poll() is not None and -1, 30,
                         "the bridge's port line")
         assert port > 0, "the bridge exited: " + self.text("bridge")

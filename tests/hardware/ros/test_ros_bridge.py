@@ -7,6 +7,8 @@
 - An e-stop mid-swing (docs/robot.md "Ctrl-C in the CLI"): the robot hangs in its 3rd swing, the CLI gets SIGINT; the
   latched e-stop reaches a subscriber that was there and one that subscribes afterwards; the robot saw it while
   hanging; the session keeps every trial recorded before, then the aborted one.
+- --bag (docs/ros.md "Recording"): 3 trials; the bag holds each swing, reset and result, the before and after frames
+  the learner was given (as images the tracker reads the same), and no e-stop.
 - A killed robot (docs/ros.md "Link loss"): SIGKILL to the fake robot mid-swing; the bridge publishes the e-stop,
   stops serving and exits 3; the CLI ends with status 3 (unreachable) and an intact log.
 
@@ -123,13 +125,48 @@ class TestRosBridge(unittest.TestCase):
         # roslaunch stops its nodes on SIGINT (required="true" on the bridge).
         self.assertEqual(graph.stop(launch), 0)
 
-    def start_direct(self, hang_at):
+    def start_direct(self, hang_at, extra=()):
         graph = self.graph
         watch = graph.watch_estop("/robot/estop")
         _, robot_log = graph.start_fake_robot(REMAPS, hang_at=hang_at)
         wait_for(lambda: any(r.get("event") == "started" for r in read_jsonl(robot_log)), 30, "the fake robot")
-        bridge, port, audit = graph.start_bridge(REMAPS)
+        bridge, port, audit = graph.start_bridge(REMAPS, extra=extra)
         return watch, robot_log, bridge, port, audit
+
+    def test_bag_records_the_session(self):
+        graph = self.graph
+        calibration, _ = graph.calibration()
+        bag_file = graph.path("session.bag")
+        _, robot_log, bridge, port, _ = self.start_direct(hang_at=0, extra=["--bag", bag_file])
+        status = self.wait_cli(graph.train(port, calibration, trials=3))
+        self.assertEqual(status, 0, graph.text("cli"))
+        self.assertEqual(graph.stop(bridge, signal.SIGTERM), 0, graph.text("bridge"))
+        self.assertTrue(os.path.exists(bag_file), os.listdir(graph.dir))  # closed: no longer FILE.active
+
+        import rosbag  # Debian's python3-rosbag (this runs under /usr/bin/python3)
+        topics = {}
+        with rosbag.Bag(bag_file) as bag:
+            for topic, message, _ in bag.read_messages():
+                topics.setdefault(topic, []).append(message)
+        events = read_jsonl(robot_log)
+        swings = [e for e in events if e["event"] == "swing"]
+        results = [e for e in events if e["event"] == "result"]
+        trials = trials_of(graph.path("session/trials.jsonl"))
+        self.assertEqual(len(trials), 3)
+        self.assertEqual([int(m.header.frame_id) for m in topics.get("/robot/swing_command", [])],
+                         [e["id"] for e in swings])
+        for message, event in zip(topics["/robot/swing_command"], swings):
+            self.assertEqual(dict(zip(message.name, message.position)), event["parameters"])
+        self.assertEqual([json.loads(m.data)["id"] for m in topics["/robot/command_result"]],
+                         [e["id"] for e in results])
+        self.assertEqual(len(topics["/robot/reset_command"]), sum(e["event"] == "reset" for e in events))
+        # A frame before each swing and one after each done swing (the toy's failures are decided before moving,
+        # so the learner asks no "after" frame then).
+        done = sum(1 for t in trials if t["status"] == "success")
+        frames = topics.get("/frames", [])
+        self.assertEqual(len(frames), len(swings) + done, sorted(topics))
+        self.assertTrue(all(f.encoding == "rgb8" and f.width == 640 and f.height == 480 for f in frames))
+        self.assertNotIn("/robot/estop", topics)
 
     def test_estop_mid_swing(self):
         graph = self.graph
