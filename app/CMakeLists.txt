@@ -6,12 +6,14 @@ target_link_libraries(infosearch_session_environments PUBLIC infosearch::core in
 infosearch_set_warnings(infosearch_session_environments)
 infosearch_set_sanitizers(infosearch_session_environments)
 
-# infosearch-cli: `render` draws with MuJoCo on EGL surfaceless; `export` draws the GUI's panels (widgets::PanelContent
-# in a widgets::HeatmapView / LearningCurveChart) on Qt's offscreen platform. It links no GUI library (app/gui).
+# infosearch-cli: the verbs (app/cli: flags → the experiments library and core → output). `render` draws with MuJoCo
+# on EGL surfaceless; `export` draws the GUI's panels (widgets::PanelContent in a widgets::HeatmapView /
+# LearningCurveChart) on Qt's offscreen platform. It links no GUI library (app/gui).
 file(GLOB INFOSEARCH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 infosearch_executable(infosearch-cli
   SOURCES ${INFOSEARCH_CLI_SOURCES}
-  LIBS infosearch::core infosearch::sim infosearch::hardware infosearch::session_environments infosearch::widgets infosearch::experiments Qt6::Core Qt6::Gui Qt6::Widgets)
+  LIBS infosearch::experiments infosearch::core infosearch::sim infosearch::hardware infosearch::session_environments
+    infosearch::widgets Qt6::Core Qt6::Gui Qt6::Widgets)
 target_compile_definitions(infosearch-cli PRIVATE
   INFOSEARCH_VERSION="${PROJECT_VERSION}"
   INFOSEARCH_RESOURCE_DIR="${INFOSEARCH_RESOURCE_DIR}")

@@ -2,7 +2,6 @@
 #include "cli_error.h"
 #include "cli_verbs.h"
 #include "environment_flags.h"
-#include "outcome_tables.h"
 #include "session_access.h"
 #include "verb_parser.h"
 
@@ -10,6 +9,7 @@
 #include "infosearch/core/evaluation.h"
 #include "infosearch/core/learner_options.h"
 #include "infosearch/core/test_set.h"
+#include "infosearch/experiments/outcome_tables.h"
 
 #include <QTextStream>
 

@@ -6,12 +6,11 @@
 #include "session_access.h"
 #include "verb_parser.h"
 
-#include "infosearch/widgets/panel_content.h"
-
 #include "infosearch/core/grid_slice.h"
 #include "infosearch/core/snapshot.h"
 #include "infosearch/widgets/heatmap_view.h"
 #include "infosearch/widgets/learning_curve_chart.h"
+#include "infosearch/widgets/panel_content.h"
 #include "infosearch/widgets/widget_export.h"
 
 #include <QApplication>

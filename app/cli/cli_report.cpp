@@ -1,26 +1,26 @@
 // `report`: the paper's figures and table from a sweep directory (docs/sessions.md "Sweep directory"): settings
 // chosen per strategy on the selection seeds, everything shown measured on the report seeds (report_selection.h),
 // figures drawn with the project's widgets (report_figures.h), results.md and README.md (report_markdown.h).
-#include "bootstrap_interval.h"
 #include "cli_error.h"
 #include "cli_verbs.h"
-#include "infosearch/experiments/error_map.h"
-#include "report_aggregate.h"
-#include "report_early_trials.h"
-#include "report_figures.h"
-#include "report_floor.h"
-#include "report_markdown.h"
-#include "report_reevaluation.h"
-#include "report_selection.h"
-#include "report_summary.h"
 #include "session_access.h"
-#include "sweep_plan.h"
 #include "verb_parser.h"
 
 #include "infosearch/core/durable_file.h"
 #include "infosearch/core/session.h"
 #include "infosearch/core/snapshot.h"
 #include "infosearch/core/test_set.h"
+#include "infosearch/experiments/bootstrap_interval.h"
+#include "infosearch/experiments/error_map.h"
+#include "infosearch/experiments/report_aggregate.h"
+#include "infosearch/experiments/report_early_trials.h"
+#include "infosearch/experiments/report_figures.h"
+#include "infosearch/experiments/report_floor.h"
+#include "infosearch/experiments/report_markdown.h"
+#include "infosearch/experiments/report_reevaluation.h"
+#include "infosearch/experiments/report_selection.h"
+#include "infosearch/experiments/report_summary.h"
+#include "infosearch/experiments/sweep_plan.h"
 
 #include <QApplication>
 #include <QDir>

@@ -5,14 +5,16 @@
 #include "cli_error.h"
 #include "cli_verbs.h"
 #include "environment_flags.h"
-#include "outcome_tables.h"
+#include "progress_reporter.h"
 #include "sweep_flags.h"
-#include "sweep_local.h"
-#include "sweep_plan.h"
-#include "sweep_slurm.h"
-#include "sweep_status.h"
-#include "sweep_summary.h"
 #include "verb_parser.h"
+
+#include "infosearch/experiments/outcome_tables.h"
+#include "infosearch/experiments/sweep_local.h"
+#include "infosearch/experiments/sweep_plan.h"
+#include "infosearch/experiments/sweep_slurm.h"
+#include "infosearch/experiments/sweep_status.h"
+#include "infosearch/experiments/sweep_summary.h"
 
 #include <QTextStream>
 
@@ -54,7 +56,7 @@ int runSweep(const QStringList& args) {
   verb.addValue("jobs", "Runs at a time, each in its own worker process (default 1).", "N", "1");
   verb.addValue("threads-per-run", "Test-set evaluation threads of each run (default 1).", "T", "1");
   verb.addValue("scheduler", "local (default): worker processes here; slurm: submit to Slurm.", "NAME", "local");
-  addSlurmFlags(verb);  // --partition, --time, --sbatch-arg, --wait (sweep_slurm.h)
+  addSlurmFlags(verb);  // --partition, --time, --sbatch-arg, --wait (sweep_flags.h)
   verb.addValue("status", "Print how far the sweep in DIR has got, and nothing else.", "DIR");
   verb.addFlag("quiet", "Print nothing but errors and the final line.");
   if (!verb.parse(args)) return kExitOk;
@@ -106,12 +108,22 @@ int runSweep(const QStringList& args) {
     SlurmSubmitOptions options = slurmOptions;
     options.threadsPerRun = threadsPerRun;
     options.quiet = verb.isSet("quiet");
-    return submitSweepToSlurm(plan, dir, options);
+    return submitSweepToSlurm(plan, dir, options) ? kExitOk : kExitRuntime;
   }
   LocalSweepOptions options;
   options.jobs = jobs;
   options.threadsPerRun = threadsPerRun;
-  options.mode = ProgressReporter::detectMode(verb.isSet("quiet"));
+  switch (ProgressReporter::detectMode(verb.isSet("quiet"))) {
+    case ProgressReporter::Mode::Terminal:
+      options.mode = SweepOutput::Terminal;
+      break;
+    case ProgressReporter::Mode::Lines:
+      options.mode = SweepOutput::Lines;
+      break;
+    case ProgressReporter::Mode::Quiet:
+      options.mode = SweepOutput::Quiet;
+      break;
+  }
   const LocalSweepResult result = runSweepLocally(plan, dir, options);
   // A run whose log cannot be read has already been reported by its worker: the final line says why no summary.
   QString summary;

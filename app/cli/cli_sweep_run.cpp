@@ -5,15 +5,15 @@
 #include "cli_verbs.h"
 #include "environment_flags.h"
 #include "interrupt_guard.h"
-#include "outcome_tables.h"
 #include "progress_reporter.h"
 #include "session_access.h"
-#include "sweep_plan.h"
 #include "training_run.h"
 #include "verb_parser.h"
 
 #include "infosearch/core/session.h"
 #include "infosearch/core/training_loop.h"
+#include "infosearch/experiments/outcome_tables.h"
+#include "infosearch/experiments/sweep_plan.h"
 
 #include <QTextStream>
 

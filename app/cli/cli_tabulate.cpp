@@ -3,8 +3,9 @@
 #include "cli_error.h"
 #include "cli_verbs.h"
 #include "environment_flags.h"
-#include "outcome_tables.h"
 #include "verb_parser.h"
+
+#include "infosearch/experiments/outcome_tables.h"
 
 #include <QTextStream>
 

@@ -4,9 +4,7 @@
 #include "count_list.h"
 #include "environment_flags.h"
 #include "interrupt_guard.h"
-#include "outcome_tables.h"
 #include "session_access.h"
-#include "session_environments.h"
 #include "training_run.h"
 #include "verb_parser.h"
 
@@ -17,6 +15,8 @@
 #include "infosearch/core/session.h"
 #include "infosearch/core/test_set.h"
 #include "infosearch/core/training_loop.h"
+#include "infosearch/experiments/outcome_tables.h"
+#include "infosearch/experiments/session_environments.h"
 
 #include <QTextStream>
 

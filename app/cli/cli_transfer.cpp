@@ -3,10 +3,10 @@
 #include "cli_verbs.h"
 #include "environment_flags.h"
 #include "session_access.h"
-#include "session_environments.h"
 #include "verb_parser.h"
 
 #include "infosearch/core/transfer.h"
+#include "infosearch/experiments/session_environments.h"
 
 #include <QTextStream>
 

@@ -1,6 +1,7 @@
 #include "environment_flags.h"
 
 #include "cli_error.h"
+#include "session_environment_names.h"
 
 #include "infosearch/sim/environment_catalog.h"
 
@@ -43,21 +44,24 @@ std::vector<std::pair<std::string, std::string>> environmentCatalog() {
   return out;
 }
 
-std::unique_ptr<sim::StrikerEnvironment> createEnvironment(const EnvironmentChoice& choice) {
-  try {
-    return sim::EnvironmentFactory::create(choice);
-  } catch (const sim::EnvironmentError& error) {
-    throw UsageError(error.what());
-  }
+void addRobotFlags(VerbParser& verb) {
+  verb.addValue("host", "--env robot: the robot bridge's host (default 127.0.0.1; docs/robot.md).", "HOST");
+  verb.addValue("port", "--env robot: the robot bridge's TCP port.", "PORT");
+  verb.addValue("calibration", "--env robot: the camera's calibration file (`calibrate`; docs/robot-vision.md).",
+                "FILE");
 }
 
-std::unique_ptr<sim::StrikerEnvironment> createEnvironment(const core::SessionConfig& config,
-                                                           const std::filesystem::path& sessionDirectory) {
-  try {
-    return sim::EnvironmentFactory::create(EnvironmentChoice{config.environment, config.environmentOptions});
-  } catch (const sim::EnvironmentError& error) {
-    throw UsageError((sessionDirectory / "config.json").string() + ": " + error.what());
+EnvironmentChoice withRobotFlags(const VerbParser& verb, EnvironmentChoice choice) {
+  if (choice.name != kRobotEnvironment) return choice;
+  if (verb.isSet("host")) choice.options["host"] = verb.value("host").toStdString();
+  if (verb.isSet("port")) choice.options["port"] = verb.integerValue("port", 1);
+  if (verb.isSet("calibration")) {
+    choice.options[kCalibrationOption] = std::filesystem::absolute(verb.value("calibration").toStdString()).string();
   }
+  if (!choice.options.contains(kCalibrationOption)) {
+    throw UsageError("--env robot needs --calibration FILE (see `calibrate`)");
+  }
+  return choice;
 }
 
 }  // namespace infosearch::app

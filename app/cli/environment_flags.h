@@ -1,11 +1,12 @@
-// The CLI's side of environments: --env / --env-file flags → sim::EnvironmentChoice, and creation with errors as
-// UsageError (exit 2). The factory itself is sim::EnvironmentFactory, shared with the GUI.
+// The CLI's side of environments: --env / --env-file / --resolution and the robot's flags → sim::EnvironmentChoice.
+// Creating the environment (errors as UsageError, exit 2) is the experiments library's session_environments.h.
 #pragma once
 
-#include "infosearch/core/session_config.h"
-#include "infosearch/sim/environment_factory.h"
-
 #include "verb_parser.h"
+
+#include "infosearch/core/session_config.h"
+#include "infosearch/experiments/session_environments.h"
+#include "infosearch/sim/environment_factory.h"
 
 #include <filesystem>
 #include <memory>
@@ -29,10 +30,10 @@ EnvironmentChoice withResolutionFlag(const VerbParser& verb, EnvironmentChoice c
 // (name, one-line description) of every environment that can be created by name.
 std::vector<std::pair<std::string, std::string>> environmentCatalog();
 
-// sim::EnvironmentFactory::create with its errors as UsageError.
-std::unique_ptr<sim::StrikerEnvironment> createEnvironment(const EnvironmentChoice& choice);
-// The environment a session's config.json names; a UsageError names that config.json.
-std::unique_ptr<sim::StrikerEnvironment> createEnvironment(const core::SessionConfig& config,
-                                                           const std::filesystem::path& sessionDirectory);
+// --host, --port, --calibration (docs/robot.md "Configuration").
+void addRobotFlags(VerbParser& verb);
+// `choice` with those flags written into its environment_options (the calibration as an absolute path, so the
+// session finds it from anywhere); a robot must end up with a calibration. Other environments: unchanged.
+EnvironmentChoice withRobotFlags(const VerbParser& verb, EnvironmentChoice choice);
 
 }  // namespace infosearch::app

@@ -373,4 +373,30 @@ void checkSameSweepPlan(const SweepPlan& existing, const SweepPlan& requested, c
   }
 }
 
+void addSlurmFlags(VerbParser& verb) {
+  verb.addValue("partition", "With --scheduler slurm: the partition to submit to (default: the cluster's).", "NAME");
+  verb.addValue("time", "With --scheduler slurm: each array task's time limit (sbatch --time).", "LIMIT");
+  verb.parser().addOption(QCommandLineOption(
+      "sbatch-arg",
+      "With --scheduler slurm: one more sbatch option for the array job, e.g. --sbatch-arg=--mem=2G; "
+      "repeatable.",
+      "OPTION"));
+  verb.addFlag("wait", "With --scheduler slurm: block until the array job ends, then write summary.csv.");
+}
+
+SlurmSubmitOptions slurmSubmitOptionsFrom(VerbParser& verb, bool slurmScheduler) {
+  if (!slurmScheduler) {
+    for (const char* flag : {"partition", "time", "sbatch-arg", "wait"}) {
+      if (verb.isSet(flag)) throw UsageError(std::string("--") + flag + ": only with --scheduler slurm");
+    }
+    return {};
+  }
+  SlurmSubmitOptions options;
+  options.wait = verb.isSet("wait");
+  options.partition = verb.value("partition").toStdString();
+  options.timeLimit = verb.value("time").toStdString();
+  for (const QString& arg : verb.parser().values("sbatch-arg")) options.sbatchArgs.push_back(arg.toStdString());
+  return options;
+}
+
 }  // namespace infosearch::app

@@ -31,12 +31,9 @@ infosearch_add_qtest(app_test_cli_report SOURCES test_cli_report.cpp
 target_compile_definitions(app_test_cli_report PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>")
 add_dependencies(app_test_cli_report infosearch-cli)
 
-# The report's statistics (bootstrap intervals, early trials) and summary.csv's two formats, from their sources alone.
-infosearch_add_qtest(app_test_bootstrap_interval SOURCES test_bootstrap_interval.cpp
-  ${PROJECT_SOURCE_DIR}/app/cli/bootstrap_interval.cpp ${PROJECT_SOURCE_DIR}/app/cli/report_aggregate.cpp
-  ${PROJECT_SOURCE_DIR}/app/cli/report_early_trials.cpp ${PROJECT_SOURCE_DIR}/app/cli/report_summary.cpp
-  LIBS Qt6::Core LABELS app)
-target_include_directories(app_test_bootstrap_interval PRIVATE ${PROJECT_SOURCE_DIR}/app/cli)
+# The report's statistics (bootstrap intervals, early trials) and summary.csv's two formats (the experiments library).
+infosearch_add_qtest(app_test_bootstrap_interval SOURCES test_bootstrap_interval.cpp LIBS infosearch::experiments
+  LABELS app)
 
 # Damaged session files, test sets and outcome tables: the exact one-line message each gets.
 infosearch_add_qtest(app_test_cli_bad_files SOURCES test_cli_bad_files.cpp LIBS Qt6::Core nlohmann_json::nlohmann_json

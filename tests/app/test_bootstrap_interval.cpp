@@ -3,10 +3,10 @@
 // carry more than 2.5 % of the resampling distribution, a ratio, runs without a mean, the index draw against the
 // value the C++ standard fixes for std::mt19937_64, determinism; summary.csv with and without the coverage columns;
 // the early-trials distribution.
-#include "bootstrap_interval.h"
-#include "report_aggregate.h"
-#include "report_early_trials.h"
-#include "report_summary.h"
+#include "infosearch/experiments/bootstrap_interval.h"
+#include "infosearch/experiments/report_aggregate.h"
+#include "infosearch/experiments/report_early_trials.h"
+#include "infosearch/experiments/report_summary.h"
 
 #include <QTemporaryDir>
 #include <QtTest>

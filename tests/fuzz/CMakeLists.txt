@@ -7,10 +7,10 @@ foreach(name test_fuzz_config test_fuzz_logs)
   target_include_directories(fuzz_${name} PRIVATE ${fuzz_support_dir} ${PROJECT_SOURCE_DIR}/core/src)
 endforeach()
 
-# The CLI's parameter-line parser is compiled in (it is app/cli's own source, not a library), and the executable is
-# fed mutated lines through `run-trial --params -`.
+# The CLI's parameter-line parser is compiled in (it is app/cli's own source, not a library; its UsageError is the
+# experiments library's), and the executable is fed mutated lines through `run-trial --params -`.
 infosearch_add_qtest(fuzz_test_fuzz_params SOURCES test_fuzz_params.cpp ${PROJECT_SOURCE_DIR}/app/cli/verb_parser.cpp
-  LIBS Qt6::Core nlohmann_json::nlohmann_json LABELS fuzz TIMEOUT 600)
+  LIBS infosearch::experiments Qt6::Core nlohmann_json::nlohmann_json LABELS fuzz TIMEOUT 600)
 target_include_directories(fuzz_test_fuzz_params PRIVATE ${fuzz_support_dir} ${PROJECT_SOURCE_DIR}/app/cli)
 target_compile_definitions(fuzz_test_fuzz_params PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>")
 add_dependencies(fuzz_test_fuzz_params infosearch-cli)

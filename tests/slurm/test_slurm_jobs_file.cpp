@@ -1,6 +1,6 @@
 // DIR/slurm/jobs.json (slurm_jobs_file.h) written through core's durable write: a failed save leaves no temporary
 // file in DIR/slurm/ and the jobs list as it was, so `sweep --status` still reads the earlier submissions.
-#include "slurm_jobs_file.h"
+#include "infosearch/experiments/slurm_jobs_file.h"
 
 #include <QTemporaryDir>
 #include <QtTest>

@@ -1,8 +1,8 @@
 // The pieces of `sweep --scheduler slurm` that need no cluster: the --array list, the sbatch script,
 // squeue/sacct parsing and DIR/slurm/jobs.json (docs/sweeps.md "Running a sweep on Slurm").
-#include "slurm_array_script.h"
-#include "slurm_client.h"
-#include "slurm_jobs_file.h"
+#include "infosearch/experiments/slurm_array_script.h"
+#include "infosearch/experiments/slurm_client.h"
+#include "infosearch/experiments/slurm_jobs_file.h"
 
 #include <QTemporaryDir>
 #include <QTest>
