@@ -151,6 +151,28 @@ private slots:
     QVERIFY(a == byHand);
   }
 
+  // On, through the learner (the strategy factory passes goal_directed): the same seed gives the same trials, and
+  // the goal steps change them against off.
+  void learnerRunDeterministicAndDifferent() {
+    LearnerConfig config = LearnerConfig::forProfile(Profile::Studio);
+    config.kernel.lengthscaleSq = 0.05;
+    config.stopping.maxTrials = 30;
+    config.seed = 3;
+    const auto run = [](const LearnerConfig& c) {
+      infosearch::test::AnalyticStriker environment(20, 20);
+      Learner learner(environment.space(), c);
+      while (!learner.stopReason()) learner.step(environment);
+      std::vector<std::size_t> picked;
+      for (const TrialRecord& t : learner.trials()) picked.push_back(t.index);
+      return picked;
+    };
+    const std::vector<std::size_t> off = run(config);
+    config.goalDirected = {3, 0.1};
+    const std::vector<std::size_t> first = run(config);
+    QCOMPARE(run(config), first);
+    QVERIFY(first != off);
+  }
+
   // Off (the default, every = 0): a studio run on the analytic striker picks exactly the recorded cells.
   void offMatchesRecordedRun() {
     LearnerConfig config = LearnerConfig::forProfile(Profile::Studio);

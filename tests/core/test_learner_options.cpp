@@ -73,6 +73,7 @@ std::vector<LearnerConfig> sampleConfigs() {
   other.boUndecidedBand = 0.6;
   other.goalBabbling = {0.02, 0.0, 0};
   other.selectionNovelty = {SelectionNovelty::Off, 2.5};
+  other.goalDirected = {4, 0.3};
   other.inverse = {0.77, 0.3, 0.02, 0.3, 0.61, true};
   other.stopping.maxTrials = 7;
   other.stopping.meanUncertaintyBelow.reset();
