@@ -2,9 +2,12 @@
 
 #include "grid_box.h"
 #include "kernel_formula.h"
+#include "kernel_row_sum.h"
+#include "parallel_for.h"
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -40,6 +43,13 @@ struct GridGp::State {
   std::vector<std::vector<double>> coords; // coords[d][i] = value i of dimension d
   double tolerance;                        // kRowTolerance · σ_f
 
+  GridGpOptions options;
+  unsigned threads;
+  bool storing;                         // rows of A stored; false: recomputed (rowSum)
+  std::vector<double> cholesky;         // L, packed by rows: row i holds i + 1 entries from i(i+1)/2
+  std::vector<std::vector<int>> cells;  // the training points' cells
+  std::optional<detail::KernelRowSum> rowSum;
+
   std::vector<Row> rows;
   std::vector<std::vector<double>> z;      // z[o] = L⁻¹ y_o, one entry per training point
   std::vector<std::size_t> training;
@@ -51,14 +61,22 @@ struct GridGp::State {
 
   // Scratch reused by add() (not state in the mathematical sense).
   std::vector<double> l;
-  std::vector<double> a;
+  std::vector<double> newRow;
   std::vector<std::vector<double>> factors;
   std::vector<double> runScratch;
 
-  State(const ParameterSpace& s, const Kernel& k, std::size_t outs)
-      : space(s), kernel(k), formula(k.config(), s.dimensions()), outputs(outs),
-        tolerance(kRowTolerance * std::sqrt(k.config().signalVariance)), z(outs),
-        variance(s.size(), k.config().signalVariance), means(outs, std::vector<double>(s.size(), 0.0)),
+  State(const ParameterSpace& s, const Kernel& k, std::size_t outs, GridGpOptions opts)
+      : space(s),
+        kernel(k),
+        formula(k.config(), s.dimensions()),
+        outputs(outs),
+        tolerance(kRowTolerance * std::sqrt(k.config().signalVariance)),
+        options(opts),
+        threads(opts.threads > 0 ? opts.threads : detail::defaultThreadCount()),
+        storing(opts.storedRowBudget > 0),
+        z(outs),
+        variance(s.size(), k.config().signalVariance),
+        means(outs, std::vector<double>(s.size(), 0.0)),
         varianceSum(k.config().signalVariance * static_cast<double>(s.size())) {
     const std::size_t dims = s.dimensions();
     grid.lo.assign(dims, 0);
@@ -74,6 +92,7 @@ struct GridGp::State {
       const double cells = dim.step() > 0.0 ? cutoff / dim.step() : 0.0;
       halfWidth[d] = cells >= dim.count ? dim.count : static_cast<int>(cells);
     }
+    if (!storing) rowSum.emplace(formula, coords);
   }
 
   detail::GridBox kernelBox(std::span<const int> cell) const {
@@ -86,6 +105,11 @@ struct GridGp::State {
   }
 
   void fillKernelRow(const detail::GridBox& box, std::span<const int> cell, double* out);
+  void addStored(std::span<const int> cell, std::span<const double> targets);
+  void addRecomputed(std::span<const int> cell, std::span<const double> targets);
+  void appendCholeskyRow(std::span<const double> row, double pivot);
+  // z_new = (y − l·z) / pivot for each output.
+  std::vector<double> nextZ(std::span<const double> targets, double inverse) const;
   detail::GridBox shrink(const detail::GridBox& box, const double* values) const;
 };
 
@@ -160,8 +184,8 @@ detail::GridBox GridGp::State::shrink(const detail::GridBox& box, const double* 
   return out;
 }
 
-GridGp::GridGp(const ParameterSpace& space, const Kernel& kernel, std::size_t outputs)
-    : m_state(std::make_unique<State>(space, kernel, outputs)) {
+GridGp::GridGp(const ParameterSpace& space, const Kernel& kernel, std::size_t outputs, GridGpOptions options)
+    : m_state(std::make_unique<State>(space, kernel, outputs, options)) {
   if (kernel.dimensions() != space.dimensions()) {
     throw std::invalid_argument("GridGp: kernel has " + std::to_string(kernel.dimensions()) +
                                 " dimensions, parameter space " + std::to_string(space.dimensions()));
@@ -188,48 +212,58 @@ void GridGp::add(std::size_t gridIndex, std::span<const double> targets) {
                                 std::to_string(s.outputs) + " outputs expected");
   }
   const std::vector<int> cell = s.space.multiIndex(gridIndex);
-  const std::size_t n = s.rows.size();
+  if (s.storing) {
+    s.addStored(cell, targets);
+  } else {
+    s.addRecomputed(cell, targets);
+  }
+  s.cells.push_back(cell);
+  s.training.push_back(gridIndex);
+}
+
+void GridGp::State::addStored(std::span<const int> cell, std::span<const double> targets) {
+  const std::size_t n = rows.size();
 
   // New row of L: l = L⁻¹ k(train, x) is column x of A, i.e. entry x of every stored row (0 outside its box).
-  s.l.assign(n, 0.0);
+  l.assign(n, 0.0);
   double lDotL = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    const Row& row = s.rows[i];
+    const Row& row = rows[i];
     if (row.box.contains(cell)) {
-      s.l[i] = row.values[row.box.offsetOf(cell)];
-      lDotL += s.l[i] * s.l[i];
+      l[i] = row.values[row.box.offsetOf(cell)];
+      lDotL += l[i] * l[i];
     }
   }
-  const KernelConfig& config = s.kernel.config();
+  const KernelConfig& config = kernel.config();
   const double prior = config.signalVariance + config.noise;
   const double pivot = std::sqrt(std::max(prior - lDotL, kPivotFloor * prior));
 
   // The new row lives on the new point's kernel box plus the boxes of the rows it mixes in.
-  detail::GridBox box = s.kernelBox(cell);
+  detail::GridBox box = kernelBox(cell);
   std::vector<std::size_t> active;
   for (std::size_t i = 0; i < n; ++i) {
-    if (std::abs(s.l[i]) * s.rows[i].maxAbs >= s.tolerance) {
+    if (std::abs(l[i]) * rows[i].maxAbs >= tolerance) {
       active.push_back(i);
-      box.merge(s.rows[i].box);
+      box.merge(rows[i].box);
     }
   }
-  s.a.resize(box.volume());
-  double* a = s.a.data();
-  s.fillKernelRow(box, cell, a);
-  s.work.rowValuesRead = 0;
-  s.work.newRowValues = s.a.size();
+  newRow.resize(box.volume());
+  double* a = newRow.data();
+  fillKernelRow(box, cell, a);
+  work.rowValuesRead = 0;
+  work.newRowValues = newRow.size();
   // a −= Σ l_i A_i. Rows sharing one box (the rule for wide kernels, where every row spans the grid) go four at
   // a time, so the accumulator is read and written once per four rows and the pass stays bound by reading A.
   for (std::size_t k = 0; k < active.size();) {
-    const Row& first = s.rows[active[k]];
+    const Row& first = rows[active[k]];
     std::size_t end = k + 1;
-    while (end < active.size() && end - k < 4 && s.rows[active[end]].box == first.box) ++end;
+    while (end < active.size() && end - k < 4 && rows[active[end]].box == first.box) ++end;
     if (end - k == 4) {
-      const double l0 = s.l[active[k]], l1 = s.l[active[k + 1]], l2 = s.l[active[k + 2]], l3 = s.l[active[k + 3]];
+      const double l0 = l[active[k]], l1 = l[active[k + 1]], l2 = l[active[k + 2]], l3 = l[active[k + 3]];
       const double* r0 = first.values.data();
-      const double* r1 = s.rows[active[k + 1]].values.data();
-      const double* r2 = s.rows[active[k + 2]].values.data();
-      const double* r3 = s.rows[active[k + 3]].values.data();
+      const double* r1 = rows[active[k + 1]].values.data();
+      const double* r2 = rows[active[k + 2]].values.data();
+      const double* r3 = rows[active[k + 3]].values.data();
       detail::forEachRun(box, first.box, [&](std::size_t offset, std::size_t sub, std::size_t length) {
         double* dst = a + offset;
         for (std::size_t j = 0; j < length; ++j) {
@@ -239,9 +273,9 @@ void GridGp::add(std::size_t gridIndex, std::span<const double> targets) {
       });
     } else {
       for (std::size_t q = k; q < end; ++q) {
-        const double li = s.l[active[q]];
-        const double* src = s.rows[active[q]].values.data();
-        detail::forEachRun(box, s.rows[active[q]].box, [&](std::size_t offset, std::size_t sub, std::size_t length) {
+        const double li = l[active[q]];
+        const double* src = rows[active[q]].values.data();
+        detail::forEachRun(box, rows[active[q]].box, [&](std::size_t offset, std::size_t sub, std::size_t length) {
           double* dst = a + offset;
           const double* in = src + sub;
           for (std::size_t j = 0; j < length; ++j) dst[j] -= li * in[j];
@@ -249,24 +283,19 @@ void GridGp::add(std::size_t gridIndex, std::span<const double> targets) {
         });
       }
     }
-    for (std::size_t q = k; q < end; ++q) s.work.rowValuesRead += s.rows[active[q]].values.size();
+    for (std::size_t q = k; q < end; ++q) work.rowValuesRead += rows[active[q]].values.size();
     k = end;
   }
   const double inverse = 1.0 / pivot;
-  for (std::size_t j = 0; j < s.a.size(); ++j) a[j] *= inverse;
+  for (std::size_t j = 0; j < newRow.size(); ++j) a[j] *= inverse;
 
   // z_new = (y − l·z) / pivot for each output; then var −= a², mean += z_new · a over the box.
-  std::vector<double> zNew(s.outputs);
-  for (std::size_t o = 0; o < s.outputs; ++o) {
-    double dot = 0.0;
-    for (std::size_t i = 0; i < n; ++i) dot += s.l[i] * s.z[o][i];
-    zNew[o] = (targets[o] - dot) * inverse;
-  }
+  const std::vector<double> zNew = nextZ(targets, inverse);
   double varianceChange = 0.0;
-  s.changedRuns.clear();
-  detail::forEachRun(s.grid, box, [&](std::size_t offset, std::size_t subOffset, std::size_t length) {
-    s.changedRuns.push_back(IndexRun{offset, length});
-    double* var = s.variance.data() + offset;
+  changedRuns.clear();
+  detail::forEachRun(grid, box, [&](std::size_t offset, std::size_t subOffset, std::size_t length) {
+    changedRuns.push_back(IndexRun{offset, length});
+    double* var = variance.data() + offset;
     const double* in = a + subOffset;
     double change = 0.0;
     for (std::size_t j = 0; j < length; ++j) {
@@ -275,20 +304,23 @@ void GridGp::add(std::size_t gridIndex, std::span<const double> targets) {
       var[j] = updated;
     }
     varianceChange += change;
-    for (std::size_t o = 0; o < s.outputs; ++o) {
-      double* mean = s.means[o].data() + offset;
+    for (std::size_t o = 0; o < outputs; ++o) {
+      double* mean = means[o].data() + offset;
       const double zo = zNew[o];
       for (std::size_t j = 0; j < length; ++j) mean[j] += zo * in[j];
     }
     return true;
   });
-  s.varianceSum += varianceChange;
+  varianceSum += varianceChange;
 
-  // Store the row over the box of its non-negligible entries only.
+  appendCholeskyRow(l, pivot);
+  for (std::size_t o = 0; o < outputs; ++o) z[o].push_back(zNew[o]);
+
+  // Store the row over the box of its non-negligible entries only, or, past the budget, no row any more.
   Row row;
-  row.box = s.shrink(box, a);
+  row.box = shrink(box, a);
   if (row.box == box) {
-    row.values.assign(a, a + s.a.size());
+    row.values.assign(a, a + newRow.size());
   } else {
     row.values.resize(row.box.volume());
     detail::forEachRun(box, row.box, [&](std::size_t offset, std::size_t subOffset, std::size_t length) {
@@ -296,11 +328,105 @@ void GridGp::add(std::size_t gridIndex, std::span<const double> targets) {
       return true;
     });
   }
+  if ((work.storedValues + row.values.size()) * sizeof(double) > options.storedRowBudget) {
+    rows.clear();
+    rows.shrink_to_fit();
+    newRow.clear();
+    newRow.shrink_to_fit();
+    work.storedValues = 0;
+    storing = false;
+    rowSum.emplace(formula, coords);
+    return;
+  }
   for (const double v : row.values) row.maxAbs = std::max(row.maxAbs, std::abs(v));
-  s.work.storedValues += row.values.size();
-  s.rows.push_back(std::move(row));
-  for (std::size_t o = 0; o < s.outputs; ++o) s.z[o].push_back(zNew[o]);
-  s.training.push_back(gridIndex);
+  work.storedValues += row.values.size();
+  rows.push_back(std::move(row));
+}
+
+// The same update with the new row of A computed from the kernel (docs/method.md "Rows recomputed instead of
+// stored"): l = L⁻¹ k(train, x) by forward substitution, the new row of L⁻¹ is c = (−L⁻ᵀ l, 1) / pivot, and
+// a_new = Σ_j c_j k(x_j, ·) is formed a run at a time and applied to variance and means at once.
+void GridGp::State::addRecomputed(std::span<const int> cell, std::span<const double> targets) {
+  const std::size_t n = training.size();
+  l.assign(n, 0.0);
+  double lDotL = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    double sum = rowSum->between(cells[i], cell);
+    const double* li = cholesky.data() + i * (i + 1) / 2;
+    for (std::size_t k = 0; k < i; ++k) sum -= li[k] * l[k];
+    l[i] = sum / li[i];
+    lDotL += l[i] * l[i];
+  }
+  const KernelConfig& config = kernel.config();
+  const double prior = config.signalVariance + config.noise;
+  const double pivot = std::sqrt(std::max(prior - lDotL, kPivotFloor * prior));
+  const double inverse = 1.0 / pivot;
+
+  // Lᵀ u = l by back substitution, over the rows of the packed factor (column i of L is spread over rows ≥ i).
+  std::vector<double> coefficients(l.begin(), l.end());
+  for (std::size_t i = n; i > 0; --i) {
+    const std::size_t row = i - 1;
+    const double* lr = cholesky.data() + row * (row + 1) / 2;
+    coefficients[row] /= lr[row];
+    for (std::size_t k = 0; k < row; ++k) coefficients[k] -= lr[k] * coefficients[row];
+  }
+  for (double& c : coefficients) c *= -inverse;
+  coefficients.push_back(inverse);
+  cells.emplace_back(cell.begin(), cell.end());
+
+  const std::vector<double> zNew = nextZ(targets, inverse);
+  const double varianceChange =
+      rowSum->apply(cells, coefficients, threads, [&](std::size_t offset, const double* in, std::size_t length) {
+        // Four running sums of the change (by position mod 4), so the loop is not bound by one addition chain.
+        double* var = variance.data() + offset;
+        double change[4] = {0.0, 0.0, 0.0, 0.0};
+        std::size_t j = 0;
+        for (; j + 4 <= length; j += 4) {
+          for (std::size_t q = 0; q < 4; ++q) {
+            const double updated = std::max(var[j + q] - in[j + q] * in[j + q], 0.0);
+            change[q] += updated - var[j + q];
+            var[j + q] = updated;
+          }
+        }
+        for (; j < length; ++j) {
+          const double updated = std::max(var[j] - in[j] * in[j], 0.0);
+          change[0] += updated - var[j];
+          var[j] = updated;
+        }
+        for (std::size_t o = 0; o < outputs; ++o) {
+          double* mean = means[o].data() + offset;
+          const double zo = zNew[o];
+          for (std::size_t k = 0; k < length; ++k) mean[k] += zo * in[k];
+        }
+        return (change[0] + change[1]) + (change[2] + change[3]);
+      });
+  cells.pop_back();  // add() appends it for both paths
+  varianceSum += varianceChange;
+  changedRuns.assign(1, IndexRun{0, space.size()});
+  work.rowValuesRead = 0;
+  work.newRowValues = space.size();
+  work.storedValues = 0;
+  appendCholeskyRow(l, pivot);
+  for (std::size_t o = 0; o < outputs; ++o) z[o].push_back(zNew[o]);
+}
+
+void GridGp::State::appendCholeskyRow(std::span<const double> row, double pivot) {
+  cholesky.insert(cholesky.end(), row.begin(), row.end());
+  cholesky.push_back(pivot);
+}
+
+std::vector<double> GridGp::State::nextZ(std::span<const double> targets, double inverse) const {
+  std::vector<double> zNew(outputs);
+  for (std::size_t o = 0; o < outputs; ++o) {
+    double dot = 0.0;
+    for (std::size_t i = 0; i < l.size(); ++i) dot += l[i] * z[o][i];
+    zNew[o] = (targets[o] - dot) * inverse;
+  }
+  return zNew;
+}
+
+bool GridGp::rowsStored() const {
+  return m_state->storing;
 }
 
 std::size_t GridGp::size() const { return m_state->training.size(); }

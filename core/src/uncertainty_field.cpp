@@ -1,9 +1,13 @@
 #include "uncertainty_field.h"
 
+#include "parallel_for.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace infosearch::core::detail {
+
+UncertaintyField::UncertaintyField(unsigned threads) : m_threads(threads > 0 ? threads : defaultThreadCount()) {}
 
 void UncertaintyField::reset(std::span<const double> variance, UncertaintyMeasure measure) {
   m_measure = measure;
@@ -15,14 +19,19 @@ void UncertaintyField::reset(std::span<const double> variance, UncertaintyMeasur
 
 void UncertaintyField::refresh(std::span<const double> variance, std::span<const GridGp::IndexRun> runs) {
   const bool standardDeviation = m_measure == UncertaintyMeasure::StandardDeviation;
-  for (const GridGp::IndexRun& run : runs) {
+  const auto convert = [&](const GridGp::IndexRun& run, std::size_t from, std::size_t to) {
     const double* in = variance.data() + run.offset;
     double* out = m_values.data() + run.offset;
     if (standardDeviation) {
-      for (std::size_t j = 0; j < run.length; ++j) out[j] = std::sqrt(std::max(in[j], 0.0));
+      for (std::size_t j = from; j < to; ++j) out[j] = std::sqrt(std::max(in[j], 0.0));
     } else {
-      std::copy(in, in + run.length, out);
+      std::copy(in + from, in + to, out + from);
     }
+  };
+  for (const GridGp::IndexRun& run : runs) {
+    // Each value depends on its own variance only, so long runs split over threads give the same bits.
+    const unsigned threads = run.length >= kParallelRun ? m_threads : 1;
+    parallelFor(run.length, threads, [&](std::size_t from, std::size_t to) { convert(run, from, to); });
   }
   // The sum only changes from the first changed cell on: resume from the checkpoint before it.
   for (const GridGp::IndexRun& run : runs) {

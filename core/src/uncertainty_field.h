@@ -21,6 +21,12 @@ namespace infosearch::core::detail {
 class UncertaintyField {
 public:
   static constexpr std::size_t kBlock = 256;
+  // Runs at least this long have their values computed on several threads (docs/method.md "Rows recomputed
+  // instead of stored"); the mean's sum stays one left-to-right pass.
+  static constexpr std::size_t kParallelRun = std::size_t{1} << 16;
+
+  // `threads` for long runs; 0: the machine's cores (at most 8).
+  explicit UncertaintyField(unsigned threads = 0);
 
   // Computes every value from `variance` (a GP's posterior variance over the grid).
   void reset(std::span<const double> variance, UncertaintyMeasure measure);
@@ -40,6 +46,7 @@ private:
   std::vector<double> m_values;
   std::vector<double> m_checkpoints;  // m_checkpoints[b]: sum of the values before cell b·kBlock
   double m_mean = 0.0;
+  unsigned m_threads = 1;
 };
 
 }  // namespace infosearch::core::detail

@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <numeric>
 #include <random>
@@ -28,6 +29,12 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// CPU time of the whole process (every thread), for figures on a machine other jobs share: wall time there
+// counts the waits for a core too.
+double cpuSeconds() {
+  return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
 }
 
 void report(const std::string& name, const std::string& metric, double value, const char* unit) {
@@ -89,20 +96,24 @@ void runCase(const Case& c) {
   // 1. The Learner: select + record (penalisation, uncertainty GP, task-model GP, selection state).
   std::vector<Trial> trials;
   std::vector<double> perTrial;
+  double trialCpu = 0.0;
   {
     Learner learner(space, config);
     for (std::size_t t = 0; t < c.trials; ++t) {
       const bool success = succeeds(rng);
+      const double cpuStart = cpuSeconds();  // outside the wall time: reading it is a system call
       const auto start = Clock::now();
       const std::size_t index = learner.selectNext();
       const Outcome outcome = success ? outcomeAt(space, index) : Outcome::failure(failure::kCollision);
       learner.record(index, outcome);
       perTrial.push_back(secondsSince(start));
+      trialCpu += cpuSeconds() - cpuStart;
       trials.push_back({index, outcome});
     }
     const double mean = std::accumulate(perTrial.begin(), perTrial.end(), 0.0) / static_cast<double>(c.trials);
     report(c.name, "trial_mean", mean * 1e3, "ms");
     report(c.name, "trial_last", perTrial.back() * 1e3, "ms");
+    report(c.name, "trial_cpu_mean", trialCpu / static_cast<double>(c.trials) * 1e3, "ms");
     report(c.name, "peak_memory", peakMemoryMiB(), "MiB");
     report(c.name, "peak_memory_per_cell", peakMemoryMiB() * double(1 << 20) / double(space.size()), "B");
     if (c.invert) {
@@ -125,6 +136,7 @@ void runCase(const Case& c) {
   //    row written, and the grid vectors (variance, each output's mean) read and written over its box.
   const Kernel kernel(config.kernel, space.dimensions());
   double gpSeconds = 0.0;
+  double gpCpu = 0.0;
   double lastGpSeconds = 0.0;
   double bytes = 0.0;
   std::size_t stored = 0;
@@ -132,6 +144,7 @@ void runCase(const Case& c) {
     GridGp all(space, kernel, 0);
     GridGp task(space, kernel, 2);
     for (const Trial& trial : trials) {
+      const double cpuStart = cpuSeconds();
       const auto start = Clock::now();
       all.add(trial.index, {});
       if (trial.outcome.isSuccess()) {
@@ -139,6 +152,7 @@ void runCase(const Case& c) {
         task.add(trial.index, y);
       }
       lastGpSeconds = secondsSince(start);
+      gpCpu += cpuSeconds() - cpuStart;
       gpSeconds += lastGpSeconds;
       const auto count = [&](const GridGp& gp, std::size_t outputs) {
         const GridGp::Work w = gp.lastAddWork();
@@ -151,6 +165,7 @@ void runCase(const Case& c) {
   }
   report(c.name, "gp_update_mean", gpSeconds / static_cast<double>(trials.size()) * 1e3, "ms");
   report(c.name, "gp_update_last", lastGpSeconds * 1e3, "ms");
+  report(c.name, "gp_update_cpu_mean", gpCpu / static_cast<double>(trials.size()) * 1e3, "ms");
   report(c.name, "gp_bandwidth", bytes / gpSeconds / 1e9, "GB/s");
   report(c.name, "gp_stored_rows", double(stored) * 8.0 / double(1 << 20), "MiB");
   report(c.name, "gp_dense_rows_equivalent", double(trials.size()) * 1.3 * double(space.size()) * 8.0 / double(1 << 20),
@@ -222,7 +237,9 @@ int main(int argc, char** argv) {
   // The fine grids (docs/method.md "Rows recomputed instead of stored"): the 5-link preset at 25 values per
   // dimension (9.8 × 10⁶ cells) and the robot's space at 15 (1.1 × 10⁷ cells).
   std::vector<Dimension> fiveLink25{{"q1", "rad", -1.57, 1.57, 25}};
-  for (int d = 2; d <= 5; ++d) fiveLink25.push_back({std::string("q").append(std::to_string(d)), "rad", -3.14, 3.14, 25});
+  for (int d = 2; d <= 5; ++d) {
+    fiveLink25.push_back({std::string("q").append(std::to_string(d)), "rad", -3.14, 3.14, 25});
+  }
   std::vector<Dimension> robot15 = robot;
   for (Dimension& dimension : robot15) dimension.count = 15;
   // In increasing order of memory; each in its own process anyway.

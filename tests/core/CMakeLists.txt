@@ -11,3 +11,5 @@ foreach(source ${core_tests})
 endforeach()
 # The GP oracle checks KernelFormula's batch path, which is private to core/src.
 target_include_directories(core_test_gp_oracle PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+# The recomputed-rows test checks the UIDF field's threads, which is private to core/src.
+target_include_directories(core_test_grid_gp_rows PRIVATE ${PROJECT_SOURCE_DIR}/core/src)

@@ -3,8 +3,13 @@
 //
 // State: the Cholesky factor L of K(train, train) + σ_ε² I and A = L⁻¹ K(train, grid) (one row of M values per
 // training point). add() extends L by one row, computes the new row of A in one pass over A (O(N·M)), then
-// variance −= a_new² and each output's mean += a_new · (L⁻¹y)_new — O(M) each. Memory O(N·M); never an M×M
-// matrix. Zero prior mean. Posterior variances are clamped at 0; a non-positive Cholesky pivot is guarded.
+// variance −= a_new² and each output's mean += a_new · (L⁻¹y)_new — O(M) each. Never an M×M matrix. Zero prior
+// mean. Posterior variances are clamped at 0; a non-positive Cholesky pivot is guarded.
+//
+// Rows of A are stored while they fit a memory budget (GridGpOptions); beyond it the GP drops them and computes
+// each new row from the kernel, a_new = Σ_j (L⁻¹)_new,j k(x_j, ·), which needs O(M + N²) memory whatever N
+// (docs/method.md "Rows recomputed instead of stored"). That pass uses several threads with results bit-identical
+// to one thread.
 //
 // Not thread-safe for writing; const methods may be called concurrently when no add() runs.
 #pragma once
@@ -19,10 +24,18 @@
 
 namespace infosearch::core {
 
+struct GridGpOptions {
+  // Bytes the stored rows of A may take. The add() whose row would exceed it switches the GP, for good, to
+  // recomputing rows (deterministically: the same trials switch at the same add). 0: recompute from the start.
+  std::size_t storedRowBudget = std::size_t{128} << 20;
+  // Threads of the recomputed rows' pass; 0: the machine's cores (at most 8).
+  unsigned threads = 0;
+};
+
 class GridGp {
 public:
   // `outputs` is the number of regressed outputs (0 for a variance-only GP such as the uncertainty model).
-  GridGp(const ParameterSpace& space, const Kernel& kernel, std::size_t outputs);
+  GridGp(const ParameterSpace& space, const Kernel& kernel, std::size_t outputs, GridGpOptions options = {});
   ~GridGp();
   GridGp(GridGp&&) noexcept;
   GridGp& operator=(GridGp&&) noexcept;
@@ -51,6 +64,8 @@ public:
     std::size_t storedValues = 0;   // entries of A held after the add
   };
   Work lastAddWork() const;
+  // Whether rows of A are still stored (false once the budget made the GP recompute them).
+  bool rowsStored() const;
 
   // The cells whose variance and means the last add() changed, as contiguous runs of flat grid indices in
   // increasing order (empty before any add()). Lets callers refresh values derived from variance() over the

@@ -1,0 +1,266 @@
+#include "kernel_row_sum.h"
+
+#include "parallel_for.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <utility>
+
+namespace infosearch::core::detail {
+
+namespace {
+
+// Cells per inner run: a few kB per operand, so that one run of every block being combined stays in L1/L2.
+constexpr std::size_t kChunk = 256;
+
+std::size_t chunksOf(std::size_t length) {
+  return (length + kChunk - 1) / kChunk;
+}
+
+// dst[r] = Σ_k w[k] · src[k][r] (or dst[r] += that), four sources per pass so that dst is read and written once
+// per four: the sums are bound by arithmetic, not by the accumulator's loads and stores. The grouping depends only
+// on `count`, so every caller's values are the same whatever thread computes them.
+// Where the compiler can, also compiled for AVX2 and picked at load time: four doubles per instruction instead of
+// two, with the same multiplications and additions in the same order (AVX2 without FMA), hence the same bits.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void combine(double* dst, bool overwrite, const double* const* src, const double* w, std::size_t count,
+             std::size_t length) {
+  std::size_t k = 0;
+  if (overwrite) {
+    if (count == 0) {
+      std::fill(dst, dst + length, 0.0);
+      return;
+    }
+    const double* s0 = src[0];
+    const double w0 = w[0];
+    for (std::size_t r = 0; r < length; ++r) dst[r] = w0 * s0[r];
+    k = 1;
+  }
+  for (; k + 4 <= count; k += 4) {
+    const double* s0 = src[k];
+    const double* s1 = src[k + 1];
+    const double* s2 = src[k + 2];
+    const double* s3 = src[k + 3];
+    const double w0 = w[k], w1 = w[k + 1], w2 = w[k + 2], w3 = w[k + 3];
+    for (std::size_t r = 0; r < length; ++r) dst[r] += (w0 * s0[r] + w1 * s1[r]) + (w2 * s2[r] + w3 * s3[r]);
+  }
+  for (; k < count; ++k) {
+    const double* s0 = src[k];
+    const double w0 = w[k];
+    for (std::size_t r = 0; r < length; ++r) dst[r] += w0 * s0[r];
+  }
+}
+
+// acc[g] += c · k(prefix + last[g]) for one training cell along one run; compiled for AVX2 too, like combine().
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void accumulateKernel(const KernelFormula& formula, double prefix, const double* last, double c, double* squared,
+                      double* value, double* acc, std::size_t length) {
+  for (std::size_t g = 0; g < length; ++g) squared[g] = prefix + last[g];
+  formula.evaluate(squared, value, length);
+  for (std::size_t g = 0; g < length; ++g) acc[g] += c * value[g];
+}
+
+}  // namespace
+
+KernelRowSum::KernelRowSum(const KernelFormula& formula, std::vector<std::vector<double>> coords)
+    : m_formula(formula), m_coords(std::move(coords)) {
+  const std::size_t dims = m_coords.size();
+  m_counts.resize(dims);
+  m_stride.assign(dims + 1, 1);
+  m_factor.resize(dims);
+  for (std::size_t d = 0; d < dims; ++d) m_counts[d] = m_coords[d].size();
+  for (std::size_t d = dims; d > 0; --d) m_stride[d - 1] = m_stride[d] * m_counts[d - 1];
+  const bool separable = m_formula.type == KernelType::SquaredExponential;
+  for (std::size_t d = 0; d < dims; ++d) {
+    const std::size_t n = m_counts[d];
+    std::vector<double>& f = m_factor[d];
+    f.resize(n * n);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t v = 0; v < n; ++v) {
+        // The same expressions as the stored-row path's kernel rows (grid_gp.cpp, fillKernelRow).
+        const double diff = m_coords[d][i] - m_coords[d][v];
+        double value = separable ? std::exp(-diff * diff * m_formula.seScale) : diff * diff;
+        if (separable && d == 0) value *= m_formula.signalVariance;
+        f[i * n + v] = value;
+      }
+    }
+  }
+}
+
+KernelRowSum::KernelRowSum(const KernelRowSum& other)
+    : m_formula(other.m_formula),
+      m_coords(other.m_coords),
+      m_counts(other.m_counts),
+      m_stride(other.m_stride),
+      m_factor(other.m_factor) {}
+
+KernelRowSum& KernelRowSum::operator=(const KernelRowSum& other) {
+  if (this != &other) *this = KernelRowSum(other);
+  return *this;
+}
+
+double KernelRowSum::between(std::span<const int> a, std::span<const int> b) const {
+  const std::size_t dims = m_counts.size();
+  const auto term = [&](std::size_t d) {
+    return m_factor[d][static_cast<std::size_t>(a[d]) * m_counts[d] + static_cast<std::size_t>(b[d])];
+  };
+  if (m_formula.type == KernelType::SquaredExponential) {
+    double prefix = 1.0;
+    for (std::size_t d = 0; d + 1 < dims; ++d) prefix *= term(d);
+    return prefix * term(dims - 1);
+  }
+  double prefix = 0.0;
+  for (std::size_t d = 0; d + 1 < dims; ++d) prefix += term(d);
+  const double squaredDistance = prefix + term(dims - 1);
+  double value = 0.0;
+  m_formula.evaluate(&squaredDistance, &value, 1);
+  return value;
+}
+
+double KernelRowSum::apply(std::span<const std::vector<int>> cells, std::span<const double> coefficients,
+                           unsigned threads, const Visitor& visit) {
+  if (m_formula.type == KernelType::SquaredExponential) return applyProduct(cells, coefficients, threads, visit);
+  return applyDirect(cells, coefficients, threads, visit);
+}
+
+// Level L holds one block per distinct prefix (t_0 … t_{L−1}) of the training cells: the sum over the cells with
+// that prefix of c_j Π_{d ≥ L} e_d(·, t_jd), over dimensions L … D−1 (Π_{d ≥ L} n_d values). Level D is the
+// coefficients themselves (cells sorted by flat index, repeats summed); a block of level L−1 is the sum over its
+// children v of e_{L−1}(·, v) ⊗ child. Level 0 would be the whole row: it is formed a run at a time and handed to
+// the visitor instead of being stored.
+double KernelRowSum::applyProduct(std::span<const std::vector<int>> cells, std::span<const double> coefficients,
+                                  unsigned threads, const Visitor& visit) {
+  const std::size_t dims = m_counts.size();
+  std::vector<std::size_t> flat(cells.size());
+  for (std::size_t j = 0; j < cells.size(); ++j) {
+    std::size_t index = 0;
+    for (std::size_t d = 0; d < dims; ++d) index = index * m_counts[d] + static_cast<std::size_t>(cells[j][d]);
+    flat[j] = index;
+  }
+  std::vector<std::size_t> order(cells.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return flat[a] != flat[b] ? flat[a] < flat[b] : a < b; });
+  std::vector<std::size_t> keys;  // the current level's prefixes as flat indices over dimensions 0 … L−1
+  std::vector<double>& current = m_levelA;
+  current.clear();
+  for (const std::size_t j : order) {
+    if (keys.empty() || keys.back() != flat[j]) {
+      keys.push_back(flat[j]);
+      current.push_back(coefficients[j]);
+    } else {
+      current.back() += coefficients[j];
+    }
+  }
+
+  std::size_t block = 1;  // Π_{d ≥ L} n_d
+  for (std::size_t level = dims; level >= 2; --level) {
+    const std::size_t dim = level - 1;
+    const std::size_t n = m_counts[dim];
+    std::vector<std::size_t> parentKeys;
+    std::vector<std::size_t> firstChild;
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+      if (parentKeys.empty() || parentKeys.back() != keys[k] / n) {
+        parentKeys.push_back(keys[k] / n);
+        firstChild.push_back(k);
+      }
+    }
+    firstChild.push_back(keys.size());
+    const std::size_t parentBlock = n * block;
+    std::vector<double>& next = m_levelB;
+    next.resize(parentKeys.size() * parentBlock);
+    const std::size_t chunks = chunksOf(block);
+    const double* factor = m_factor[dim].data();
+    const double* in = current.data();
+    double* out = next.data();
+    parallelFor(parentKeys.size() * chunks, threads, [&](std::size_t begin, std::size_t end) {
+      std::vector<const double*> sources;
+      std::vector<double> weights;
+      for (std::size_t task = begin; task < end; ++task) {
+        const std::size_t parent = task / chunks;
+        const std::size_t lo = (task % chunks) * kChunk;
+        const std::size_t length = std::min(kChunk, block - lo);
+        sources.clear();
+        for (std::size_t child = firstChild[parent]; child < firstChild[parent + 1]; ++child) {
+          sources.push_back(in + child * block + lo);
+        }
+        weights.resize(sources.size());
+        for (std::size_t i = 0; i < n; ++i) {
+          for (std::size_t child = firstChild[parent]; child < firstChild[parent + 1]; ++child) {
+            weights[child - firstChild[parent]] = factor[i * n + keys[child] % n];
+          }
+          combine(out + parent * parentBlock + i * block + lo, true, sources.data(), weights.data(), sources.size(),
+                  length);
+        }
+      }
+    });
+    std::swap(m_levelA, m_levelB);
+    keys = std::move(parentKeys);
+    block = parentBlock;
+  }
+
+  // Level 0, a run of kChunk cells at a time for every value of dimension 0: its partial results go in slots
+  // ordered by (run, value), summed in that order at the end.
+  const std::size_t n0 = m_counts[0];
+  const std::size_t chunks = chunksOf(block);
+  std::vector<double> partial(chunks * n0, 0.0);
+  const double* factor = m_factor[0].data();
+  const double* in = m_levelA.data();
+  parallelFor(chunks, threads, [&](std::size_t begin, std::size_t end) {
+    std::vector<double> values(kChunk);
+    std::vector<const double*> sources(keys.size());
+    std::vector<double> weights(keys.size());
+    for (std::size_t chunk = begin; chunk < end; ++chunk) {
+      const std::size_t lo = chunk * kChunk;
+      const std::size_t length = std::min(kChunk, block - lo);
+      for (std::size_t k = 0; k < keys.size(); ++k) sources[k] = in + k * block + lo;
+      for (std::size_t i = 0; i < n0; ++i) {
+        for (std::size_t k = 0; k < keys.size(); ++k) weights[k] = factor[i * n0 + keys[k]];
+        combine(values.data(), true, sources.data(), weights.data(), keys.size(), length);
+        partial[chunk * n0 + i] = visit(i * block + lo, values.data(), length);
+      }
+    }
+  });
+  return std::accumulate(partial.begin(), partial.end(), 0.0);
+}
+
+// Each run along the last dimension sums the N kernel rows there: the squared distance is the prefix over the
+// other dimensions plus the last dimension's term, evaluated a run at a time by the batch formula.
+double KernelRowSum::applyDirect(std::span<const std::vector<int>> cells, std::span<const double> coefficients,
+                                 unsigned threads, const Visitor& visit) {
+  const std::size_t dims = m_counts.size();
+  const std::size_t nLast = m_counts[dims - 1];
+  const std::size_t runs = m_stride[0] / nLast;
+  std::vector<double> partial(runs, 0.0);
+  parallelFor(runs, threads, [&](std::size_t begin, std::size_t end) {
+    std::vector<double> acc(nLast);
+    std::vector<double> squared(nLast);
+    std::vector<double> value(nLast);
+    std::vector<std::size_t> index(dims, 0);  // the run's cell in dimensions 0 … D−2
+    for (std::size_t run = begin; run < end; ++run) {
+      std::size_t rest = run;
+      for (std::size_t d = dims - 1; d > 0; --d) {
+        index[d - 1] = rest % m_counts[d - 1];
+        rest /= m_counts[d - 1];
+      }
+      std::fill(acc.begin(), acc.end(), 0.0);
+      for (std::size_t j = 0; j < cells.size(); ++j) {
+        double prefix = 0.0;
+        for (std::size_t d = 0; d + 1 < dims; ++d) {
+          prefix += m_factor[d][index[d] * m_counts[d] + static_cast<std::size_t>(cells[j][d])];
+        }
+        const double* last = m_factor[dims - 1].data() + static_cast<std::size_t>(cells[j][dims - 1]) * nLast;
+        accumulateKernel(m_formula, prefix, last, coefficients[j], squared.data(), value.data(), acc.data(), nLast);
+      }
+      partial[run] = visit(run * nLast, acc.data(), nLast);
+    }
+  });
+  return std::accumulate(partial.begin(), partial.end(), 0.0);
+}
+
+}  // namespace infosearch::core::detail
