@@ -9,20 +9,17 @@
 #include <algorithm>
 #include <cctype>
 #include <stdexcept>
+#include <utility>
 
 namespace infosearch::app {
 
 namespace {
 
-struct CommandResult {
-  std::string out;
-  std::string err;
-  int exitCode = 0;
-};
+using CommandResult = SlurmCommandResult;
 
-// Runs one Slurm client command; throws std::runtime_error when it cannot start, hangs or crashes.
-// A non-zero exit is returned for the caller to judge.
-CommandResult runCommand(const QString& program, const QStringList& args, int timeoutMs) {
+// Runs one Slurm client command as a child process; throws std::runtime_error when it cannot start, hangs or
+// crashes. A non-zero exit is returned for the caller to judge.
+CommandResult runChildProcess(const QString& program, const QStringList& args, int timeoutMs) {
   QProcess process;
   process.start(program, args);
   if (!process.waitForStarted(10000)) {
@@ -45,6 +42,18 @@ CommandResult runCommand(const QString& program, const QStringList& args, int ti
   }
   result.exitCode = process.exitCode();
   return result;
+}
+
+SlurmCommandRunner& commandRunner() {
+  static SlurmCommandRunner runner;
+  return runner;
+}
+
+CommandResult runCommand(const std::string& program, const std::vector<std::string>& args) {
+  if (const SlurmCommandRunner& runner = commandRunner()) return runner(program, args);
+  QStringList list;
+  for (const std::string& arg : args) list << QString::fromStdString(arg);
+  return runChildProcess(QString::fromStdString(program), list, 60000);
 }
 
 std::string trimmed(std::string_view text) {
@@ -83,10 +92,10 @@ bool parseIndex(std::string_view text, std::size_t& value) {
   return true;
 }
 
-QString joinedIds(const std::set<std::string>& jobIds) {
-  QStringList ids;
-  for (const std::string& id : jobIds) ids << QString::fromStdString(id);
-  return ids.join(',');
+std::string joinedIds(const std::set<std::string>& jobIds) {
+  std::string ids;
+  for (const std::string& id : jobIds) ids += (ids.empty() ? "" : ",") + id;
+  return ids;
 }
 
 }  // namespace
@@ -101,8 +110,12 @@ std::string SlurmClient::parseJobId(std::string_view parsableOutput) {
   return id;
 }
 
+SlurmCommandRunner SlurmClient::setCommandRunner(SlurmCommandRunner runner) {
+  return std::exchange(commandRunner(), std::move(runner));
+}
+
 std::string SlurmClient::submit(const std::filesystem::path& script) {
-  const CommandResult result = runCommand("sbatch", {"--parsable", QString::fromStdString(script.string())}, 60000);
+  const CommandResult result = runCommand("sbatch", {"--parsable", script.string()});
   if (result.exitCode != 0) {
     throw std::runtime_error("sbatch refused " + script.string() + " (exit status " + std::to_string(result.exitCode) +
                              "): " + oneLine(result.err));
@@ -123,7 +136,7 @@ std::optional<std::size_t> SlurmClient::parseMaxArraySize(std::string_view confi
 std::size_t SlurmClient::maxArraySize() {
   constexpr std::size_t kSlurmDefault = 1001;
   try {
-    const CommandResult result = runCommand("scontrol", {"show", "config"}, 60000);
+    const CommandResult result = runCommand("scontrol", {"show", "config"});
     if (result.exitCode == 0) return parseMaxArraySize(result.out).value_or(kSlurmDefault);
   } catch (const std::runtime_error&) {
   }
@@ -171,7 +184,7 @@ std::vector<SlurmTaskState> SlurmClient::parseSacct(std::string_view text, const
 std::vector<SlurmTaskState> SlurmClient::queuedTasks(const std::set<std::string>& jobIds) {
   if (jobIds.empty()) return {};
   // All states, so tasks that just ended are still seen; not `-j`, which fails once a job has been purged.
-  const CommandResult result = runCommand("squeue", {"--me", "-h", "-r", "-t", "all", "-o", "%F|%K|%T"}, 60000);
+  const CommandResult result = runCommand("squeue", {"--me", "-h", "-r", "-t", "all", "-o", "%F|%K|%T"});
   if (result.exitCode != 0) {
     throw std::runtime_error("squeue failed (exit status " + std::to_string(result.exitCode) +
                              "): " + oneLine(result.err));
@@ -182,8 +195,7 @@ std::vector<SlurmTaskState> SlurmClient::queuedTasks(const std::set<std::string>
 std::optional<std::vector<SlurmTaskState>> SlurmClient::accountedTasks(const std::set<std::string>& jobIds) {
   if (jobIds.empty()) return std::vector<SlurmTaskState>{};
   try {
-    const CommandResult result =
-        runCommand("sacct", {"-n", "-P", "-X", "-j", joinedIds(jobIds), "-o", "JobID,State"}, 60000);
+    const CommandResult result = runCommand("sacct", {"-n", "-P", "-X", "-j", joinedIds(jobIds), "-o", "JobID,State"});
     if (result.exitCode != 0) return std::nullopt;  // e.g. "Slurm accounting storage is disabled"
     return parseSacct(result.out, jobIds);
   } catch (const std::runtime_error&) {

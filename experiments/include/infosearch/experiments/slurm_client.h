@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -21,8 +22,24 @@ struct SlurmTaskState {
   std::string state;
 };
 
+// What one Slurm client command printed and its exit status.
+struct SlurmCommandResult {
+  std::string out;
+  std::string err;
+  int exitCode = 0;
+};
+
+// Runs `program` with `args` (no shell) and returns its output; throws std::runtime_error when it cannot start,
+// hangs or crashes. The default starts a child process with a 60 s limit.
+using SlurmCommandRunner =
+    std::function<SlurmCommandResult(const std::string& program, const std::vector<std::string>& args)>;
+
 class SlurmClient {
 public:
+  // Every command below goes through the runner: the unit tests hand in one that answers as a cluster would.
+  // An empty runner restores the child processes. Returns the previous runner (empty for the default).
+  static SlurmCommandRunner setCommandRunner(SlurmCommandRunner runner);
+
   // Submits `script` with `sbatch --parsable`; returns the job id. Throws std::runtime_error when sbatch is
   // missing, times out or refuses (its stderr in the message).
   static std::string submit(const std::filesystem::path& script);
