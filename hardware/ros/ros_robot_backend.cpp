@@ -149,6 +149,7 @@ hardware::SwingResult RosRobotBackend::execute(const hardware::SwingParameters& 
   // The id goes in header.frame_id and the result echoes it (docs/ros.md "Swings").
   std::vector<double> values;
   for (const auto& name : m_config.parameters) values.push_back(parameters.at(name));
+  m_drove.store(true);
   m_graph->publishSwing(id, m_config.parameters, values);
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(m_config.limits.maxSwingSeconds));
@@ -219,6 +220,7 @@ void RosRobotBackend::reset() {
     throw std::runtime_error("reset: the robot is lost");
   }
   const std::uint64_t id = ++m_nextId;
+  m_drove.store(true);
   m_graph->publishReset(id);
   Answer answer;
   switch (waitAnswer(id, Clock::now() + m_config.resetTimeout, answer)) {
@@ -241,6 +243,16 @@ void RosRobotBackend::emergencyStop() {
   m_estopped.store(true);
   m_graph->publishEstop(true);
   m_changed.notify_all();
+}
+
+bool RosRobotBackend::sessionClosed() {
+  // A learner that drove the robot and is gone cannot stop it any more, idle or not; a connection that only released
+  // the latch or read the state leaves the robot as it is, or the operator's own release would latch again.
+  if (!m_drove.exchange(false)) return false;
+  emergencyStop();
+  std::cerr << "infosearch-ros-bridge: the learner's session ended: e-stop published and latched (release it with "
+               "infosearch-cli estop --release)\n";
+  return true;
 }
 
 void RosRobotBackend::resume() {

@@ -4,8 +4,8 @@
 // e-stop is a latched std_msgs/Bool ("estop"), published the moment emergencyStop() is called. All names are relative
 // to the node's namespace, so a launch file remaps them.
 //
-// Threads (bridge_backend.h): the server's backend thread calls everything but emergencyStop(); ROS callbacks run on
-// the node's spinner threads and only store what arrived.
+// Threads (bridge_backend.h): the server's backend thread calls everything but emergencyStop() (and sessionClosed()
+// when the server stops); ROS callbacks run on the node's spinner threads and only store what arrived.
 #pragma once
 
 #include "ros_bridge_config.h"
@@ -39,6 +39,9 @@ public:
   void reset() override;
   void emergencyStop() override;
   void resume() override;
+  // The learner's session ended, the robot idle or not: if the session drove the robot (a swing or a reset went out),
+  // publishes the e-stop and latches, as emergencyStop() does (docs/ros.md "Link loss").
+  bool sessionClosed() override;
 
   // Called by the node once the server's connections are closed after onRobotLost: releases the call that was
   // holding its reply back (so that the learner sees the link lost, not a reply; docs/ros.md "Link loss").
@@ -75,7 +78,8 @@ private:
   std::atomic<bool> m_estopped{false};
   std::atomic<bool> m_lost{false};
   std::atomic<bool> m_released{false};
-  std::uint64_t m_nextId = 0;  // the bridge's own request counter: the "id" a result answers
+  std::atomic<bool> m_drove{false};  // a swing or reset went out since the last session ended
+  std::uint64_t m_nextId = 0;        // the bridge's own request counter: the "id" a result answers
 
   mutable std::mutex m_mutex;
   std::condition_variable m_changed;

@@ -3,20 +3,19 @@
 #include "infosearch/hardware/protocol_codec.h"
 
 #include "bridge_audit_log.h"
+#include "bridge_connection.h"
 #include "estop_latch.h"
 #include "execute_check.h"
+#include "owed_session_ends.h"
 #include "reply_slot.h"
 #include "serial_job_thread.h"
 
 #include <asio.hpp>
 
-#include <algorithm>
 #include <atomic>
 #include <condition_variable>
-#include <deque>
 #include <mutex>
 #include <optional>
-#include <set>
 #include <thread>
 
 namespace infosearch::hardware {
@@ -90,6 +89,9 @@ public:
       closed->wait();
     }
     m_worker.stop();
+    // The sessions whose end the stopped worker did not get to (bridge_backend.h).
+    while (serveSessionClosed()) {
+    }
     m_io.stop();
     if (m_ioThread.joinable()) m_ioThread.join();
     m_stoppedChanged.notify_all();
@@ -114,24 +116,7 @@ public:
   std::size_t connectionsServed() const { return m_served.load(); }
 
 private:
-  struct Connection {
-    Connection(tcp::socket s, std::size_t maxLine) : socket(std::move(s)), buffer(maxLine + 1) {}
-    tcp::socket socket;
-    asio::streambuf buffer;
-    std::size_t number = 0;
-    std::string peer;
-    // io thread only
-    std::deque<std::string> writes;
-    bool writing = false;
-    bool open = true;
-    std::optional<std::string> closeWhenWritten;  // why, once a reply that ends the connection is queued
-    std::set<std::uint64_t> usedIds;
-    std::size_t pending = 0;  // jobs of this connection on the worker whose answer has not come back
-    // Shared with the worker thread.
-    std::mutex jobMutex;
-    bool alive = true;       // false once closed: its queued requests are skipped
-    bool executing = false;  // the worker is in the backend's execute() for it
-  };
+  using Connection = detail::BridgeConnection;
   using ConnectionPtr = std::shared_ptr<Connection>;
 
   BridgeFaults faults() {
@@ -186,7 +171,12 @@ private:
       }
     }
     m_log.write(c->number, {{"closed", why}});
-    if (m_session == c) m_session.reset();
+    if (m_session == c) {
+      m_session.reset();
+      // The backend hears of it on its own thread, behind the session's last request (bridge_backend.h).
+      m_owedSessionEnds.add(c->number);
+      m_worker.post([this] { serveSessionClosed(); });
+    }
     std::erase(m_connections, c);
     asio::error_code ignored;
     c->socket.shutdown(tcp::socket::shutdown_both, ignored);
@@ -198,6 +188,22 @@ private:
     m_latch.set();
     m_log.write(from ? from->number : 0, {{"estop", why}});
     m_backend.emergencyStop();
+  }
+
+  // The backend's sessionClosed() for the oldest session owed one; false if none is. A backend that latches on a lost
+  // session (docs/robot-protocol.md "E-stop") sets the server's latch too, so the next welcome says so.
+  bool serveSessionClosed() {
+    const std::optional<std::size_t> connection = m_owedSessionEnds.take();
+    if (!connection) return false;
+    try {
+      if (m_backend.sessionClosed() && !m_latch.latched()) {
+        m_latch.set();
+        m_log.write(*connection, {{"estop", "session lost"}});
+      }
+    } catch (const std::exception& e) {
+      m_log.write(*connection, {{"error", std::string("sessionClosed failed: ") + e.what()}});
+    }
+    return true;
   }
 
   // --- reading ------------------------------------------------------------------------------------------------
@@ -219,7 +225,7 @@ private:
       }
       // Every complete line already received is handled in this one handler, so an estop written together with an
       // execute is read before the execute's answer can be sent (the answer comes back in a later handler).
-      for (std::size_t n = length; n > 0 && c->open && !c->closeWhenWritten; n = bufferedLine(*c)) {
+      for (std::size_t n = length; n > 0 && c->open && !c->closeWhenWritten; n = c->bufferedLine()) {
         std::string line(asio::buffers_begin(c->buffer.data()),
                          asio::buffers_begin(c->buffer.data()) + static_cast<std::ptrdiff_t>(n));
         c->buffer.consume(n);
@@ -227,14 +233,6 @@ private:
       }
       if (c->open && !c->closeWhenWritten) read(c);
     });
-  }
-
-  // The length of the next complete line in the connection's buffer, '\n' included; 0 if none.
-  static std::size_t bufferedLine(Connection& c) {
-    const auto begin = asio::buffers_begin(c.buffer.data());
-    const auto end = asio::buffers_end(c.buffer.data());
-    const auto newline = std::find(begin, end, '\n');
-    return newline == end ? 0 : static_cast<std::size_t>(newline - begin) + 1;
   }
 
   void handleLine(const ConnectionPtr& c, const std::string& line) {
@@ -563,6 +561,7 @@ private:
   int m_states = 0;
 
   detail::EstopLatch m_latch;
+  detail::OwedSessionEnds m_owedSessionEnds;
   detail::SerialJobThread m_worker;  // the backend's calls, one at a time
 
   std::mutex m_stopMutex;

@@ -3,12 +3,14 @@
 
 - The launch file, as docs/ros.md "Launch file" says to run it (ROS_PACKAGE_PATH, INFOSEARCH_ROS_BRIDGE, roslaunch
   with its remappings and fake_robot:=true): 10 trials, every outcome the toy robot's (a success where its physics put
-  the puck, within 2 cm and 1 degree, or its no_ik failure), one swing on the robot's topic per trial let through.
+  the puck, within 2 cm and 1 degree, or its no_ik failure), one swing on the robot's topic per trial let through;
+  then the learner leaves the robot idle: the e-stop is latched (a late subscriber gets it) until the operator's
+  `infosearch-cli estop --release`, whose own connection does not latch it again.
 - An e-stop mid-swing (docs/robot.md "Ctrl-C in the CLI"): the robot hangs in its 3rd swing, the CLI gets SIGINT; the
   latched e-stop reaches a subscriber that was there and one that subscribes afterwards; the robot saw it while
   hanging; the session keeps every trial recorded before, then the aborted one.
 - --bag (docs/ros.md "Recording"): 3 trials; the bag holds each swing, reset and result, the before and after frames
-  the learner was given (as images the tracker reads the same), and no e-stop.
+  the learner was given (as images the tracker reads the same), and no e-stop before the learner left.
 - A killed robot (docs/ros.md "Link loss"): SIGKILL to the fake robot mid-swing; the bridge publishes the e-stop,
   stops serving and exits 3; the CLI ends with status 3 (unreachable) and an intact log.
 
@@ -120,10 +122,30 @@ class TestRosBridge(unittest.TestCase):
         self.assertEqual(ids, sorted(ids))
         self.assertEqual(len(set(ids)), len(ids))
         self.assertGreaterEqual(sum(e["event"] == "reset" for e in events), len(allowed))
-        # No e-stop in a normal run.
-        self.assertFalse(any(e["event"] == "estop" for e in events), events)
+        # No e-stop during the run; once the learner is gone (the robot idle), the bridge latches it: the robot got
+        # it after the last result, and a subscriber that comes later still gets it (docs/ros.md "Link loss").
+        last_result = max(i for i, e in enumerate(events) if e["event"] == "result")
+        self.assertEqual([e["event"] for e in events[:last_result + 1] if e["event"] == "estop"], [], events)
+        wait_for(lambda: any(e["event"] == "estop" for e in read_jsonl(robot_log)), 10, "the e-stop at the robot")
+        self.assertEqual([e.get("data") for e in read_jsonl(robot_log) if e["event"] == "estop"], [True])
+        self.assertEqual(self.late_estop(), "data: True")
+        self.assertTrue(any(r.get("estop") == "session lost" for r in read_jsonl(audit)))
+        # Only the operator's release lets go of it, and its own connection's end does not latch again.
+        release = subprocess.run([CLI, "estop", "--release", "--host", "127.0.0.1", "--port", str(port)], env=graph.env,
+                                 capture_output=True, timeout=30, text=True)
+        self.assertEqual(release.returncode, 0, release.stderr)
+        wait_for(lambda: [e.get("data") for e in read_jsonl(robot_log) if e["event"] == "estop"] == [True, False], 10,
+                 "the release at the robot")
+        time.sleep(0.3)
+        self.assertEqual(self.late_estop(), "data: False")
         # roslaunch stops its nodes on SIGINT (required="true" on the bridge).
         self.assertEqual(graph.stop(launch), 0)
+
+    def late_estop(self):
+        """What a subscriber that comes now gets on the latched e-stop topic."""
+        late = subprocess.run(["rostopic", "echo", "-n", "1", "/robot/estop"], env=self.graph.env, capture_output=True,
+                              timeout=30, text=True)
+        return late.stdout.splitlines()[0] if late.stdout else late.stderr
 
     def start_direct(self, hang_at, extra=()):
         graph = self.graph
@@ -166,7 +188,14 @@ class TestRosBridge(unittest.TestCase):
         frames = topics.get("/frames", [])
         self.assertEqual(len(frames), len(swings) + done, sorted(topics))
         self.assertTrue(all(f.encoding == "rgb8" and f.width == 640 and f.height == 480 for f in frames))
-        self.assertNotIn("/robot/estop", topics)
+        # The only e-stop is the one the learner's leaving published, after the last result (docs/ros.md "Link loss").
+        times = {}
+        with rosbag.Bag(bag_file) as bag:
+            for topic, _, t in bag.read_messages():
+                times.setdefault(topic, []).append(t)
+        self.assertTrue(all(m.data for m in topics.get("/robot/estop", [])))
+        self.assertLessEqual(len(topics.get("/robot/estop", [])), 1)
+        self.assertTrue(all(t >= times["/robot/command_result"][-1] for t in times.get("/robot/estop", [])))
 
     def test_estop_mid_swing(self):
         graph = self.graph

@@ -9,6 +9,7 @@
 // at a time.
 // emergencyStop() is called from another thread, also while execute() runs (an "estop" request, or the client lost
 // during an execute); execute() must then stop the robot and return promptly (SwingResult::unknown("aborted")).
+// sessionClosed() runs on the server thread too, never beside another call (see there).
 #pragma once
 
 #include "infosearch/hardware/protocol_types.h"
@@ -34,6 +35,14 @@ public:
   virtual void emergencyStop() = 0;
   // Releases the latch (the operator's "resume"); called on the server thread, never while execute() runs.
   virtual void resume() = 0;
+  // The connection that held the robot (the session) closed or was lost, whatever the robot was doing: called once
+  // per session, after the session's last call has returned (and after emergencyStop() if it was lost mid-execute),
+  // before the next session's welcome(). On the server thread; when BridgeServer::stop() ends the session, on the
+  // thread calling stop(), once the server thread has ended. Return true if the backend stopped the robot and
+  // latched, as emergencyStop() does: the server then sets its latch too, so the next welcome says "estopped" and only
+  // a resume releases it (docs/robot-protocol.md "E-stop"). The default leaves an idle robot idle, as the protocol
+  // asks of every bridge.
+  virtual bool sessionClosed() { return false; }
 };
 
 }  // namespace infosearch::hardware
