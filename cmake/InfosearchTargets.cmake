@@ -106,6 +106,12 @@ function(_infosearch_test_flags target)
   if(INFOSEARCH_SANITIZE_FLAGS)
     target_compile_options(${target} PRIVATE -Og)
   endif()
+  # Under ASan + UBSan the tests' own sources get ASan only: UBSan's checks were about a quarter of each instrumented
+  # test's compile (docs/build-notes.md), and what UBSan is for, the arithmetic and casts of the product's code,
+  # stays checked in the libraries' sources. Memory errors in the tests' code are still caught.
+  if(INFOSEARCH_SANITIZE_FLAGS MATCHES "undefined")
+    target_compile_options(${target} PRIVATE -fno-sanitize=undefined)
+  endif()
 endfunction()
 
 # Sets <out> to core, gui or widgets: the Qt modules among <libs> and what they link, transitively.
