@@ -377,21 +377,28 @@ void GridGp::State::addRecomputed(std::span<const int> cell, std::span<const dou
   const std::vector<double> zNew = nextZ(targets, inverse);
   const double varianceChange =
       rowSum->apply(cells, coefficients, threads, [&](std::size_t offset, const double* in, std::size_t length) {
-        // Four running sums of the change (by position mod 4), so the loop is not bound by one addition chain.
+        // The update itself as one vectorisable loop; its change summed by four running sums (position mod 4), so
+        // the sum is not bound by one addition chain. Visits are at most a few hundred cells long.
         double* var = variance.data() + offset;
+        double delta[512];
         double change[4] = {0.0, 0.0, 0.0, 0.0};
-        std::size_t j = 0;
-        for (; j + 4 <= length; j += 4) {
-          for (std::size_t q = 0; q < 4; ++q) {
-            const double updated = std::max(var[j + q] - in[j + q] * in[j + q], 0.0);
-            change[q] += updated - var[j + q];
-            var[j + q] = updated;
+        for (std::size_t from = 0; from < length; from += 512) {
+          const std::size_t count = std::min<std::size_t>(512, length - from);
+          double* v = var + from;
+          const double* x = in + from;
+          for (std::size_t j = 0; j < count; ++j) {
+            const double updated = std::max(v[j] - x[j] * x[j], 0.0);
+            delta[j] = updated - v[j];
+            v[j] = updated;
           }
-        }
-        for (; j < length; ++j) {
-          const double updated = std::max(var[j] - in[j] * in[j], 0.0);
-          change[0] += updated - var[j];
-          var[j] = updated;
+          std::size_t j = 0;
+          for (; j + 4 <= count; j += 4) {
+            change[0] += delta[j];
+            change[1] += delta[j + 1];
+            change[2] += delta[j + 2];
+            change[3] += delta[j + 3];
+          }
+          for (; j < count; ++j) change[j % 4] += delta[j];  // `from` is a multiple of 4
         }
         for (std::size_t o = 0; o < outputs; ++o) {
           double* mean = means[o].data() + offset;

@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <ctime>
 #include <fstream>
+#include <limits>
 #include <numeric>
 #include <random>
 #include <string>
@@ -170,6 +171,32 @@ void runCase(const Case& c) {
   report(c.name, "gp_stored_rows", double(stored) * 8.0 / double(1 << 20), "MiB");
   report(c.name, "gp_dense_rows_equivalent", double(trials.size()) * 1.3 * double(space.size()) * 8.0 / double(1 << 20),
          "MiB");
+
+  // 2b. Fine grids: today's stored rows beside the recomputed ones (docs/method.md "Rows recomputed instead of
+  //     stored") on the same first trials, as many as the stored rows' memory allows (about 80 MB per trial).
+  if (space.size() >= (std::size_t{1} << 20)) {
+    const std::size_t first = std::min<std::size_t>(trials.size(), 20);
+    double seconds[2] = {0.0, 0.0};
+    for (int pass = 0; pass < 2; ++pass) {
+      GridGpOptions options;
+      if (pass == 0) options.storedRowBudget = std::numeric_limits<std::size_t>::max();
+      GridGp all(space, kernel, 0, options);
+      GridGp task(space, kernel, 2, options);
+      for (std::size_t t = 0; t < first; ++t) {
+        const auto start = Clock::now();
+        all.add(trials[t].index, {});
+        if (trials[t].outcome.isSuccess()) {
+          const double y[2] = {trials[t].outcome.angle, trials[t].outcome.distance};
+          task.add(trials[t].index, y);
+        }
+        seconds[pass] += secondsSince(start);
+      }
+    }
+    const std::string suffix = "_first" + std::to_string(first);
+    report(c.name, "gp_stored_rows_update" + suffix, seconds[0] / double(first) * 1e3, "ms");
+    report(c.name, "gp_recomputed_update" + suffix, seconds[1] / double(first) * 1e3, "ms");
+    report(c.name, "gp_speedup_vs_stored" + suffix, seconds[0] / seconds[1], "x");
+  }
 
   // 3. The reference's from-scratch recompute after a trial: both GPs (all trials; successes with 2 outputs).
   if (c.denseEvery > 0) {
