@@ -20,8 +20,8 @@ PACKAGES=(
   # robot link; python3 runs the protocol client written from docs/robot-protocol.md (tests/hardware)
   libasio-dev python3
   # ROS 1 (docs/ros.md): infosearch-ros-bridge's roscpp and standard messages; the tests' rosmaster, roslaunch,
-  # rostopic and the rospy fake robot; rosbag for --bag
-  ros-core libroscpp-dev libstd-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev
+  # rostopic and the rospy fake robot; rosbag for --bag; image_transport for the camera
+  ros-core libroscpp-dev libstd-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev libimage-transport-dev
   python3-rospy python3-std-msgs python3-sensor-msgs python3-geometry-msgs python3-rosbag
   # GUI checks and screenshots; xdotool sends real X key and mouse events to the window (tests/app/test_gui_xcb.cpp)
   xvfb xauth imagemagick xdotool

@@ -24,8 +24,32 @@ set_target_properties(infosearch_ros_graph PROPERTIES CXX_STANDARD 17 CXX_STANDA
 target_include_directories(infosearch_ros_graph SYSTEM PRIVATE ${roscpp_INCLUDE_DIRS} ${std_msgs_INCLUDE_DIRS}
   ${sensor_msgs_INCLUDE_DIRS} ${geometry_msgs_INCLUDE_DIRS})
 target_link_libraries(infosearch_ros_graph PRIVATE ${roscpp_LIBRARIES})
+# The camera through image_transport where libimage-transport-dev is there (docs/ros.md "Camera"). Its CMake package
+# needs ROS 2's pluginlib CMake and does not configure here, so the header and the library are found directly (the
+# library itself needs no more than its own shared dependencies).
+find_path(INFOSEARCH_IMAGE_TRANSPORT_INCLUDE image_transport/image_transport.h)
+find_library(INFOSEARCH_IMAGE_TRANSPORT_LIBRARY image_transport)
+if(INFOSEARCH_IMAGE_TRANSPORT_INCLUDE AND INFOSEARCH_IMAGE_TRANSPORT_LIBRARY)
+  message(STATUS "image_transport found: the bridge's camera goes through it")
+  target_include_directories(infosearch_ros_graph SYSTEM PRIVATE ${INFOSEARCH_IMAGE_TRANSPORT_INCLUDE})
+  target_link_libraries(infosearch_ros_graph PRIVATE ${INFOSEARCH_IMAGE_TRANSPORT_LIBRARY})
+  target_compile_definitions(infosearch_ros_graph PRIVATE INFOSEARCH_ROS_IMAGE_TRANSPORT)
+else()
+  message(STATUS "image_transport not found: the bridge subscribes to the raw sensor_msgs/Image topic")
+endif()
 infosearch_set_warnings(infosearch_ros_graph)
 
 infosearch_executable(infosearch-ros-bridge
   SOURCES main.cpp bag_recorder.cpp ros_bridge_config.cpp ros_image_png.cpp ros_robot_backend.cpp
   LIBS infosearch::hardware infosearch_ros_graph)
+
+# Installed as the ROS package infosearch_ros beside the bridge template (docs/ros.md "Installed"): with
+# share/infosearch-studio/ros on ROS_PACKAGE_PATH, `roslaunch infosearch_ros infosearch_bridge.launch` runs the
+# installed bridge (bridge_node finds infosearch-ros-bridge on PATH), and fake_robot.py finds the template's toy robot
+# at ../bridge-template as in the source tree.
+include(GNUInstallDirs)
+install(TARGETS infosearch-ros-bridge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set(INFOSEARCH_ROS_SHARE ${CMAKE_INSTALL_DATADIR}/infosearch-studio/ros)
+install(FILES package.xml DESTINATION ${INFOSEARCH_ROS_SHARE})
+install(FILES launch/infosearch_bridge.launch DESTINATION ${INFOSEARCH_ROS_SHARE}/launch)
+install(PROGRAMS bridge_node fake_robot.py DESTINATION ${INFOSEARCH_ROS_SHARE})

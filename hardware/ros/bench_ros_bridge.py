@@ -17,6 +17,7 @@ import os
 import socket
 import statistics
 import sys
+import subprocess
 import threading
 import time
 
@@ -122,6 +123,11 @@ def main():
             summary(kind + " round trip", seconds)
         client.sock.close()
         if options.cli:
+            # This session sent resets, so its end latched the e-stop (docs/ros.md "Link loss"): release it as an
+            # operator would before training.
+            time.sleep(0.5)
+            subprocess.run([options.cli, "estop", "--release", "--host", "127.0.0.1", "--port", str(port)],
+                           env=graph.env, check=True, timeout=30)
             calibration, toy = graph.calibration()
             start = time.perf_counter()
             cli = graph.train(port, calibration, trials=options.trials)

@@ -1,6 +1,9 @@
 #include "ros_graph.h"
 
 #include <geometry_msgs/PointStamped.h>
+#ifdef INFOSEARCH_ROS_IMAGE_TRANSPORT
+#include <image_transport/image_transport.h>
+#endif
 #include <ros/node_handle.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/JointState.h>
@@ -25,7 +28,7 @@ public:
       if (this->callbacks.result) this->callbacks.result(m->data);
     });
     // Queue 1: only the newest image matters (docs/ros.md "Camera").
-    image = node.subscribe<sensor_msgs::Image>("image", 1, [this](const sensor_msgs::Image::ConstPtr& m) {
+    const auto onImage = [this](const sensor_msgs::Image::ConstPtr& m) {
       auto copy = std::make_shared<RosImage>();
       copy->encoding = m->encoding;
       copy->width = m->width;
@@ -33,7 +36,16 @@ public:
       copy->step = m->step;
       copy->data = m->data;
       if (this->callbacks.image) this->callbacks.image(std::move(copy));
-    });
+    };
+#ifdef INFOSEARCH_ROS_IMAGE_TRANSPORT
+    // Through image_transport, so a camera that publishes only a compressed transport works where its plugin is
+    // installed; ~image_transport picks one (default raw).
+    image =
+        transport.subscribe("image", 1, boost::function<void(const sensor_msgs::Image::ConstPtr&)>(onImage),
+                            ros::VoidPtr(), image_transport::TransportHints("raw", ros::TransportHints(), privateNode));
+#else
+    image = node.subscribe<sensor_msgs::Image>("image", 1, onImage);
+#endif
     left = node.subscribe<geometry_msgs::PointStamped>(
         "left_hand", 1, [this](const geometry_msgs::PointStamped::ConstPtr& m) { hand(true, *m); });
     right = node.subscribe<geometry_msgs::PointStamped>(
@@ -50,8 +62,15 @@ public:
 
   RosGraphCallbacks callbacks;
   ros::NodeHandle node;
+  ros::NodeHandle privateNode{"~"};
   ros::Publisher swing, reset, estop, frames;
-  ros::Subscriber result, image, left, right, joints;
+  ros::Subscriber result, left, right, joints;
+#ifdef INFOSEARCH_ROS_IMAGE_TRANSPORT
+  image_transport::ImageTransport transport{node};
+  image_transport::Subscriber image;
+#else
+  ros::Subscriber image;
+#endif
 };
 
 RosGraph::RosGraph(RosGraphCallbacks callbacks) : m_impl(std::make_unique<Impl>(std::move(callbacks))) {}

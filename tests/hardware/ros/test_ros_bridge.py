@@ -11,6 +11,7 @@
   hanging; the session keeps every trial recorded before, then the aborted one.
 - --bag (docs/ros.md "Recording"): 3 trials; the bag holds each swing, reset and result, the before and after frames
   the learner was given (as images the tracker reads the same), and no e-stop before the learner left.
+- image_transport (docs/ros.md "Camera"): a bridge asked for a transport whose plugin is missing stops at start.
 - A killed robot (docs/ros.md "Link loss"): SIGKILL to the fake robot mid-swing; the bridge publishes the e-stop,
   stops serving and exits 3; the CLI ends with status 3 (unreachable) and an intact log.
 
@@ -27,8 +28,8 @@ import unittest
 
 sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from ros_fixture import (BRIDGE, CLI, LAUNCH_FILE, ROS_DIR, RosGraph, free_port, read_jsonl,  # noqa: E402
-                         wait_for)
+from ros_fixture import (BRIDGE, CLI, LAUNCH_FILE, LIMITS, ROS_DIR, RosGraph, free_port,  # noqa: E402
+                         read_jsonl, wait_for)
 
 NAMES = ["l_x", "l_y", "r_x", "r_y", "w", "s"]
 # The robot's names for the bridge's topics, as in the launch file (docs/ros.md "Launch file").
@@ -232,6 +233,16 @@ class TestRosBridge(unittest.TestCase):
         self.assertEqual(trials[-1].get("reason"), "aborted", trials[-1])
         self.assertEqual(sum(1 for t in trials if t["status"] != "unknown"), 2)
         self.assertEqual(graph.stop(bridge, signal.SIGTERM), 0)
+
+    def test_camera_goes_through_image_transport(self):
+        """~image_transport picks the camera's transport: one whose plugin is not installed (Debian packages only raw)
+        stops the bridge at start, naming it, which a plain sensor_msgs/Image subscription never would."""
+        graph = self.graph
+        graph.set_param("/infosearch_ros_bridge/limits", LIMITS)
+        bridge = graph.start("bridge", [BRIDGE, "--port", "0", "__name:=infosearch_ros_bridge",
+                                        "_image_transport:=compressed"] + REMAPS)
+        self.assertEqual(bridge.wait(timeout=30), 1, graph.text("bridge"))
+        self.assertIn("transport 'compressed'", graph.text("bridge"))
 
     def test_killed_robot_is_link_loss(self):
         graph = self.graph
