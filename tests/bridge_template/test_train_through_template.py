@@ -9,7 +9,6 @@ trial the safety guard let through, each with that trial's parameters.
 
 INFOSEARCH_CLI names the executable (CTest sets it).
 """
-import importlib.util
 import json
 import math
 import os
@@ -21,16 +20,9 @@ import unittest
 sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from bridge_process import TOY_HOOKS, BridgeProcess  # noqa: E402
+from toy_robot_checks import CALIBRATE_PLANE, NAMES, check_toy_outcomes, load_toy, write_floor_marks  # noqa: E402
 
-NAMES = ["l_x", "l_y", "r_x", "r_y", "w", "s"]
 CLI = os.environ.get("INFOSEARCH_CLI", "")
-
-
-def load_toy():
-    spec = importlib.util.spec_from_file_location("template_robot_hooks", TOY_HOOKS)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 @unittest.skipUnless(CLI and os.access(CLI, os.X_OK), "INFOSEARCH_CLI is not an executable")
@@ -57,23 +49,16 @@ class TestTrainThroughTemplate(unittest.TestCase):
         return process.returncode, out.decode("utf-8", "replace"), err.decode("utf-8", "replace")
 
     def calibrate(self, toy):
-        # Floor marks at the puck's top (2 cm: the toy's camera is straight above, so the plane is the puck's top
-        # without a camera position), their pixels from the toy camera.
         points = os.path.join(self.dir, "marks.csv")
-        with open(points, "w") as f:
-            f.write("u,v,x,y\n")
-            for x in (0.6, 1.5, 2.4, 3.3):
-                for y in (-1.0, -0.35, 0.3, 1.0):
-                    u, v = toy._toy.pixel(x, y)
-                    f.write("%r,%r,%r,%r\n" % (u, v, x, y))
+        write_floor_marks(points, toy)
         calibration = os.path.join(self.dir, "calibration.json")
-        status, out, err = self.cli("calibrate", "--points", points, "--out", calibration, "--plane-height", "0.02",
-                                    "--origin", "0.45,-0.35", timeout=120)
+        status, out, err = self.cli("calibrate", "--points", points, "--out", calibration, *CALIBRATE_PLANE,
+                                    timeout=120)
         self.assertEqual(status, 0, err + out)
         return calibration
 
     def test_ten_trials(self):
-        toy = load_toy()
+        toy = load_toy(TOY_HOOKS)
         calibration = self.calibrate(toy)
         bridge = BridgeProcess(self.dir)
         self.addCleanup(bridge.kill)
@@ -98,21 +83,7 @@ class TestTrainThroughTemplate(unittest.TestCase):
         self.assertEqual([t["trial"] for t in trials], list(range(1, len(trials) + 1)))
         # The toy's camera is good enough for the tracker: no trial is unknown (puck_not_seen), none a miss.
         self.assertEqual(len(trials), 10, [t for t in trials if t["status"] == "unknown"])
-        for t in trials:
-            parameters = dict(zip(NAMES, t["params"]))
-            if "safety_violation" in t["extras"]:
-                self.assertEqual(t["status"], "constraint")
-                continue
-            reason, polar = toy._Toy.outcome(parameters)
-            with self.subTest(trial=t["trial"]):
-                if reason is not None:
-                    self.assertEqual(t["status"], reason)
-                    continue
-                self.assertEqual(t["status"], "success", t)
-                theta, length = polar
-                self.assertAlmostEqual(t["angle"], theta, delta=1.0)
-                self.assertAlmostEqual(t["distance"], length, delta=2.0)
-        self.assertTrue(any(t["status"] == "success" for t in trials))
+        check_toy_outcomes(self, trials, toy)
 
         # One execute per trial the guard let through, with its parameters; a v2 hello.
         records = bridge.log()

@@ -10,9 +10,13 @@ import os
 import signal
 import socket
 import subprocess
+import sys
 import tempfile
 import time
 import xmlrpc.client
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "bridge_template"))
+from toy_robot_checks import CALIBRATE_PLANE, load_toy, write_floor_marks  # noqa: E402
 
 CLI = os.environ.get("INFOSEARCH_CLI", "")
 BRIDGE = os.environ.get("INFOSEARCH_ROS_BRIDGE", "")
@@ -132,21 +136,12 @@ class RosGraph:
 
     def calibration(self):
         """The toy camera's calibration, made the way a lab makes one (floor marks' pixels -> calibrate)."""
-        import importlib.util
-        spec = importlib.util.spec_from_file_location("infosearch_toy_hooks", TOY_HOOKS)
-        toy = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(toy)
+        toy = load_toy(TOY_HOOKS, "infosearch_toy_hooks")
         marks = self.path("marks.csv")
-        with open(marks, "w") as f:
-            f.write("u,v,x,y\n")
-            for x in (0.6, 1.5, 2.4, 3.3):
-                for y in (-1.0, -0.35, 0.3, 1.0):
-                    u, v = toy._toy.pixel(x, y)
-                    f.write("%r,%r,%r,%r\n" % (u, v, x, y))
+        write_floor_marks(marks, toy)
         out = self.path("calibration.json")
-        subprocess.run([CLI, "calibrate", "--points", marks, "--out", out, "--plane-height", "0.02", "--origin",
-                        "0.45,-0.35"], cwd=self.dir, env=self.env, check=True, stdout=subprocess.DEVNULL,
-                       timeout=60)
+        subprocess.run([CLI, "calibrate", "--points", marks, "--out", out, *CALIBRATE_PLANE], cwd=self.dir,
+                       env=self.env, check=True, stdout=subprocess.DEVNULL, timeout=60)
         return out, toy
 
     def train(self, port, calibration, trials=10, session="session"):

@@ -30,8 +30,8 @@ sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from ros_fixture import (BRIDGE, CLI, LAUNCH_FILE, LIMITS, ROS_DIR, RosGraph, free_port,  # noqa: E402
                          read_jsonl, wait_for)
+from toy_robot_checks import NAMES, check_toy_outcomes  # noqa: E402
 
-NAMES = ["l_x", "l_y", "r_x", "r_y", "w", "s"]
 # The robot's names for the bridge's topics, as in the launch file (docs/ros.md "Launch file").
 REMAPS = ["swing:=/robot/swing_command", "reset:=/robot/reset_command", "result:=/robot/command_result",
           "estop:=/robot/estop", "image:=/camera/image_raw", "left_hand:=/robot/left_hand",
@@ -94,20 +94,7 @@ class TestRosBridge(unittest.TestCase):
         trials = trials_of(graph.path("session/trials.jsonl"))
         self.assertEqual(len(trials), 10, trials)  # none unknown: the camera and the results all came through
         self.assertEqual([t["trial"] for t in trials], list(range(1, 11)))
-        for t in trials:
-            parameters = dict(zip(NAMES, t["params"]))
-            if "safety_violation" in t["extras"]:
-                self.assertEqual(t["status"], "constraint")
-                continue
-            reason, polar = toy._Toy.outcome(parameters)
-            with self.subTest(trial=t["trial"]):
-                if reason is not None:
-                    self.assertEqual(t["status"], reason)
-                    continue
-                self.assertEqual(t["status"], "success", t)
-                self.assertAlmostEqual(t["angle"], polar[0], delta=1.0)
-                self.assertAlmostEqual(t["distance"], polar[1], delta=2.0)
-        self.assertTrue(any(t["status"] == "success" for t in trials))
+        check_toy_outcomes(self, trials, toy)
 
         # One swing on the robot's (remapped) topic per trial the guard let through, with its parameters, ids
         # counting up; one reset per trial.
