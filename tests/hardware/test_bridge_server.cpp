@@ -3,6 +3,7 @@
 // resume, the limits, duplicate ids, strict ids and keys, a client lost mid-swing stopping the robot, bounded lines,
 // the faults, and the audit log.
 #include "fake_backend.h"
+#include "raw_protocol_client.h"
 
 #include "infosearch/hardware/bridge_server.h"
 #include "infosearch/hardware/protocol_codec.h"
@@ -10,50 +11,12 @@
 #include <QTemporaryDir>
 #include <QtTest/QtTest>
 
-#include <asio.hpp>
-
 using namespace infosearch::hardware;
 using namespace infosearch::hardware::protocol;
 namespace test = infosearch::test;
+using test::RawClient;
 
 namespace {
-
-// A blocking client: lines out, lines in.
-class RawClient {
-public:
-  explicit RawClient(std::uint16_t port) : m_socket(m_io) {
-    m_socket.connect(asio::ip::tcp::endpoint(asio::ip::make_address("127.0.0.1"), port));
-  }
-  void send(const std::string& line) { asio::write(m_socket, asio::buffer(line)); }
-  void send(const Message& message) { send(encode(message)); }
-  // The next line, without '\n'; "(closed)" at the end of the stream.
-  std::string readLine() {
-    asio::error_code ec;
-    const std::size_t length = asio::read_until(m_socket, m_buffer, '\n', ec);
-    if (ec) return "(closed)";
-    std::string line(asio::buffers_begin(m_buffer.data()),
-                     asio::buffers_begin(m_buffer.data()) + static_cast<std::ptrdiff_t>(length) - 1);
-    m_buffer.consume(length);
-    return line;
-  }
-  Message read() { return decode(readLine()); }
-  Error readError() {
-    const std::string line = readLine();
-    const Message m = decode(line);
-    if (!std::holds_alternative<Error>(m)) throw std::runtime_error("expected an error, got " + line);
-    return std::get<Error>(m);
-  }
-  Welcome hello(std::uint64_t id) {
-    send(Hello{id, kProtocolVersion, "raw"});
-    return std::get<Welcome>(read());
-  }
-  void close() { m_socket.close(); }
-
-private:
-  asio::io_context m_io;
-  asio::ip::tcp::socket m_socket;
-  asio::streambuf m_buffer;
-};
 
 struct ServerBench {
   explicit ServerBench(BridgeServerOptions options = {}) {

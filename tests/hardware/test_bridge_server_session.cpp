@@ -4,6 +4,7 @@
 // when stop() ends the session; and a backend that latches there makes the next welcome say "estopped" until a resume
 // (docs/robot-protocol.md "E-stop").
 #include "fake_backend.h"
+#include "raw_protocol_client.h"
 
 #include "infosearch/hardware/bridge_server.h"
 #include "infosearch/hardware/protocol_codec.h"
@@ -11,13 +12,12 @@
 #include <QTemporaryDir>
 #include <QtTest/QtTest>
 
-#include <asio.hpp>
-
 #include <thread>
 
 using namespace infosearch::hardware;
 using namespace infosearch::hardware::protocol;
 namespace test = infosearch::test;
+using test::RawClient;
 
 namespace {
 
@@ -80,35 +80,6 @@ private:
   int m_estopsAtClose = -1;
 };
 
-class Client {
-public:
-  explicit Client(std::uint16_t port) : m_socket(m_io) {
-    m_socket.connect(asio::ip::tcp::endpoint(asio::ip::make_address("127.0.0.1"), port));
-  }
-  void send(const Message& message) { asio::write(m_socket, asio::buffer(encode(message))); }
-  Message read() {
-    const std::size_t length = asio::read_until(m_socket, m_buffer, '\n');
-    const std::string line(asio::buffers_begin(m_buffer.data()),
-                           asio::buffers_begin(m_buffer.data()) + static_cast<std::ptrdiff_t>(length));
-    m_buffer.consume(length);
-    return decode(line);
-  }
-  Welcome hello() {
-    send(Hello{1, kProtocolVersion, "raw"});
-    return std::get<Welcome>(read());
-  }
-  // A clean close (FIN) or an abrupt one (RST: linger 0), as a crashed client or a pulled cable ends up.
-  void close(bool abrupt) {
-    if (abrupt) m_socket.set_option(asio::socket_base::linger(true, 0));
-    m_socket.close();
-  }
-
-private:
-  asio::io_context m_io;
-  asio::ip::tcp::socket m_socket;
-  asio::streambuf m_buffer;
-};
-
 struct Bench {
   explicit Bench(bool latchOnClose = false) : backend(latchOnClose) {
     BridgeServerOptions options;
@@ -140,7 +111,7 @@ private slots:
     QFETCH(bool, abrupt);
     Bench bench;
     {
-      Client client(bench.server->port());
+      RawClient client(bench.server->port());
       client.hello();
       client.send(StateRequest{2});
       QVERIFY(std::holds_alternative<State>(client.read()));
@@ -151,7 +122,7 @@ private slots:
     QVERIFY(bench.backend.onServerThread());
     QCOMPARE(bench.backend.estopsAtClose(), 0);
     // The default bridge leaves an idle robot idle: the next session finds no latch.
-    Client next(bench.server->port());
+    RawClient next(bench.server->port());
     QVERIFY(!next.hello().info.estopped);
     next.close(false);
     QCOMPARE(bench.backend.waitCloses(2), 2);
@@ -166,7 +137,7 @@ private slots:
     Bench bench;
     bench.backend.hold();
     {
-      Client client(bench.server->port());
+      RawClient client(bench.server->port());
       client.hello();
       client.send(Execute{2, kSwing});
       QVERIFY(bench.backend.waitUntilExecuting());
@@ -185,10 +156,10 @@ private slots:
 
   void onlyTheSessionEnds() {
     Bench bench;
-    Client session(bench.server->port());
+    RawClient session(bench.server->port());
     session.hello();
     {
-      Client bystander(bench.server->port());  // ping, estop and a refused hello: it never holds the robot
+      RawClient bystander(bench.server->port());  // ping, estop and a refused hello: it never holds the robot
       bystander.send(Ping{1});
       QVERIFY(std::holds_alternative<Pong>(bystander.read()));
       bystander.send(Hello{2, kProtocolVersion, "second"});
@@ -198,7 +169,7 @@ private slots:
       bystander.close(true);
     }
     {
-      Client silent(bench.server->port());
+      RawClient silent(bench.server->port());
       silent.close(false);
     }
     QTest::qWait(200);
@@ -209,7 +180,7 @@ private slots:
 
   void stopEndsTheSessionOnce() {
     Bench bench;
-    Client client(bench.server->port());
+    RawClient client(bench.server->port());
     client.hello();
     bench.server->stop();
     QCOMPARE(bench.backend.closes(), 1);  // before stop() returned
@@ -221,12 +192,12 @@ private slots:
   void aBackendThatLatchesOnALostSessionSetsTheServersLatch() {
     Bench bench(/*latchOnClose=*/true);
     {
-      Client client(bench.server->port());
+      RawClient client(bench.server->port());
       QVERIFY(!client.hello().info.estopped);
       client.close(false);  // idle
     }
     QCOMPARE(bench.backend.waitCloses(1), 1);
-    Client next(bench.server->port());
+    RawClient next(bench.server->port());
     QVERIFY(next.hello().info.estopped);
     next.send(Execute{2, kSwing});
     QCOMPARE(std::get<Error>(next.read()).code, std::string("estopped"));
