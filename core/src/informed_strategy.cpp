@@ -4,6 +4,8 @@
 #include "infosearch/core/penalisation.h"
 #include "infosearch/core/selection_function.h"
 
+#include "parallel_for.h"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -26,12 +28,17 @@ void InformedStrategy::fillScores(const SelectionContext& context, std::span<dou
   if (context.penalisation == nullptr) throw std::logic_error("informed strategy: no penalisation maintained");
   const double* penalty = context.penalisation->penalty().data();
   const double* uncertainty = context.uncertainty.data();
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] = (1.0 - penalty[i]) * uncertainty[i];
   // The novelty factor, when the learner keeps one (docs/method.md "Selection"); without it the scores stay as above.
-  if (!context.novelty.empty()) {
-    if (context.novelty.size() != out.size()) throw std::logic_error("informed strategy: novelty field size mismatch");
-    for (std::size_t i = 0; i < out.size(); ++i) out[i] *= context.novelty[i];
+  const double* novelty = context.novelty.empty() ? nullptr : context.novelty.data();
+  if (novelty != nullptr && context.novelty.size() != out.size()) {
+    throw std::logic_error("informed strategy: novelty field size mismatch");
   }
+  // Per cell, the same two products in the same order whatever range holds it: bit-identical for any split.
+  detail::parallelFor(out.size(), detail::passThreads(out.size(), m_threads), [&](std::size_t from, std::size_t to) {
+    for (std::size_t i = from; i < to; ++i) out[i] = (1.0 - penalty[i]) * uncertainty[i];
+    if (novelty == nullptr) return;
+    for (std::size_t i = from; i < to; ++i) out[i] *= novelty[i];
+  });
 }
 
 bool InformedStrategy::goalStepNext() const {
@@ -44,7 +51,7 @@ std::size_t InformedStrategy::pick(const SelectionContext& context, std::span<co
   const Target goal = GoalBabblingStrategy::drawGoal(box, rng);
   const AchievedOutcome& nearest = m_achieved[GoalBabblingStrategy::nearestAchieved(m_achieved, goal)];
   std::vector<double> weighted(scores.size());
-  weightByProximity(context.space, nearest.index, m_goalDirected.width, scores, weighted);
+  weightByProximity(context.space, nearest.index, m_goalDirected.width, scores, weighted, m_threads);
   // A Gaussian that underflows on every untried cell leaves nothing to aim at: the plain pick (docs/method.md).
   if (!hasUntriedMass(weighted, context.tried)) return Strategy::pick(context, scores, rng);
   return Strategy::pick(context, weighted, rng);
@@ -58,7 +65,7 @@ void InformedStrategy::observe(const TrialFeedback& feedback) {
 }
 
 void InformedStrategy::weightByProximity(const ParameterSpace& space, std::size_t centre, double width,
-                                         std::span<const double> scores, std::span<double> out) {
+                                         std::span<const double> scores, std::span<double> out, unsigned threads) {
   if (scores.size() != space.size() || out.size() != space.size()) {
     throw std::invalid_argument("informed strategy: the scores and the grid differ in size");
   }
@@ -76,13 +83,15 @@ void InformedStrategy::weightByProximity(const ParameterSpace& space, std::size_
       squared[d][static_cast<std::size_t>(k)] = z * z;
     }
   }
-  std::vector<int> k(dimensions);
-  for (std::size_t i = 0; i < space.size(); ++i) {
-    space.multiIndex(i, k);
-    double q = 0.0;
-    for (std::size_t d = 0; d < dimensions; ++d) q += squared[d][static_cast<std::size_t>(k[d])];
-    out[i] = scores[i] * std::exp(-0.5 * q);
-  }
+  detail::parallelFor(space.size(), detail::passThreads(space.size(), threads), [&](std::size_t from, std::size_t to) {
+    std::vector<int> k(dimensions);
+    for (std::size_t i = from; i < to; ++i) {
+      space.multiIndex(i, k);
+      double q = 0.0;
+      for (std::size_t d = 0; d < dimensions; ++d) q += squared[d][static_cast<std::size_t>(k[d])];
+      out[i] = scores[i] * std::exp(-0.5 * q);
+    }
+  });
 }
 
 }  // namespace infosearch::core

@@ -47,4 +47,34 @@ void parallelFor(std::size_t count, unsigned threads, Fn&& fn) {
   }
 }
 
+// Passes over at least this many cells run on several threads; below it starting threads costs more than it saves.
+inline constexpr std::size_t kParallelCells = std::size_t{1} << 16;
+
+// Sums over a grid of at least this many cells are taken in fixed blocks of kSumBlock cells, each block left to
+// right, the block sums then added in block order: the same bits for any thread count, but not those of one
+// left-to-right pass, so smaller grids keep that pass (and every recorded trial on them stays identical,
+// docs/method.md "Rows recomputed instead of stored"). Every grid the presets and tests use is below it.
+inline constexpr std::size_t kBlockedSumCells = std::size_t{1} << 21;
+inline constexpr std::size_t kSumBlock = std::size_t{1} << 12;
+
+// The threads a pass over `count` cells uses: `threads` (0: the default) when count >= kParallelCells, else 1.
+inline unsigned passThreads(std::size_t count, unsigned threads) {
+  if (count < kParallelCells) return 1;
+  return threads > 0 ? threads : defaultThreadCount();
+}
+
+// Σ blockSum(begin, end) over the blocks of kSumBlock indices covering [0, count), the blocks computed on up to
+// `threads` threads and added in block order: the result does not depend on the thread count.
+template <class BlockSum>
+double blockedSum(std::size_t count, unsigned threads, BlockSum&& blockSum) {
+  const std::size_t blocks = (count + kSumBlock - 1) / kSumBlock;
+  std::vector<double> sums(blocks, 0.0);
+  parallelFor(blocks, threads, [&](std::size_t from, std::size_t to) {
+    for (std::size_t b = from; b < to; ++b) sums[b] = blockSum(b * kSumBlock, std::min(count, (b + 1) * kSumBlock));
+  });
+  double total = 0.0;
+  for (const double s : sums) total += s;
+  return total;
+}
+
 }  // namespace infosearch::core::detail

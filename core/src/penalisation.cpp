@@ -2,6 +2,8 @@
 
 #include "infosearch/core/learner_validation.h"
 
+#include "parallel_for.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -22,7 +24,6 @@ Penalisation::Penalisation(const ParameterSpace& space, PenalisationConfig confi
   m_strides.assign(space.dimensions(), 1);
   m_first.resize(space.dimensions());
   m_last.resize(space.dimensions());
-  m_at.resize(space.dimensions());
   m_factors.resize(space.dimensions());
   for (std::size_t d = 0; d < space.dimensions(); ++d) {
     m_counters[d].assign(static_cast<std::size_t>(space.dimension(d).count), 0);
@@ -109,34 +110,42 @@ void Penalisation::applyBump(std::size_t index, std::span<const double> variance
   }
   // Walk the box as contiguous runs along the last dimension (the flat index order). The product is formed
   // left to right, 1·f_0·…·f_{D−2} once per run and then ·f_{D−1} per cell, which is the same sequence of
-  // multiplications as a per-cell product over d, so P comes out bit-identical to evaluating cell by cell.
+  // multiplications as a per-cell product over d, so P comes out bit-identical to evaluating cell by cell. Each
+  // run writes only its own cells, so the runs split over threads give the same bits as one thread.
   const std::size_t lastDim = dims - 1;
   const std::vector<double>& inner = m_factors[lastDim];
   const std::size_t runLength = inner.size();
-  std::vector<int>& at = m_at;
-  std::copy(m_first.begin(), m_first.end(), at.begin());
+  std::size_t runs = 1;
+  for (std::size_t d = 0; d < lastDim; ++d) runs *= static_cast<std::size_t>(m_last[d] - m_first[d] + 1);
   const double lo = m_floor;
-  for (;;) {
-    std::size_t flat = static_cast<std::size_t>(m_first[lastDim]);
-    double prefix = 1.0;
-    for (std::size_t d = 0; d < lastDim; ++d) {
-      flat += static_cast<std::size_t>(at[d]) * m_strides[d];
-      prefix *= m_factors[d][static_cast<std::size_t>(at[d] - m_first[d])];
+  const auto walk = [&](std::size_t fromRun, std::size_t toRun) {
+    // The odometer's position at run `fromRun` (the dimension before the last turns fastest).
+    std::vector<int> at(lastDim);
+    std::size_t rest = fromRun;
+    for (std::size_t d = lastDim; d > 0; --d) {
+      const auto extent = static_cast<std::size_t>(m_last[d - 1] - m_first[d - 1] + 1);
+      at[d - 1] = m_first[d - 1] + static_cast<int>(rest % extent);
+      rest /= extent;
     }
-    double* run = m_penalty.data() + flat;
-    // min(max(v, lo), 1) is std::clamp(v, lo, 1) exactly (same comparisons), written so it vectorises.
-    for (std::size_t j = 0; j < runLength; ++j) {
-      run[j] = std::min(std::max(run[j] + sign * (prefix * inner[j]), lo), 1.0);
+    for (std::size_t r = fromRun; r < toRun; ++r) {
+      std::size_t flat = static_cast<std::size_t>(m_first[lastDim]);
+      double prefix = 1.0;
+      for (std::size_t d = 0; d < lastDim; ++d) {
+        flat += static_cast<std::size_t>(at[d]) * m_strides[d];
+        prefix *= m_factors[d][static_cast<std::size_t>(at[d] - m_first[d])];
+      }
+      double* run = m_penalty.data() + flat;
+      // min(max(v, lo), 1) is std::clamp(v, lo, 1) exactly (same comparisons), written so it vectorises.
+      for (std::size_t j = 0; j < runLength; ++j) {
+        run[j] = std::min(std::max(run[j] + sign * (prefix * inner[j]), lo), 1.0);
+      }
+      for (std::size_t d = lastDim; d > 0; --d) {
+        if (++at[d - 1] <= m_last[d - 1]) break;
+        at[d - 1] = m_first[d - 1];
+      }
     }
-    // Odometer over the dimensions before the last.
-    std::size_t d = lastDim;
-    for (;;) {
-      if (d == 0) return;
-      --d;
-      if (++at[d] <= m_last[d]) break;
-      at[d] = m_first[d];
-    }
-  }
+  };
+  detail::parallelFor(runs, detail::passThreads(runs * runLength, m_threads), walk);
 }
 
 }  // namespace infosearch::core

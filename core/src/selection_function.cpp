@@ -1,5 +1,7 @@
 #include "infosearch/core/selection_function.h"
 
+#include "parallel_for.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -13,12 +15,17 @@ bool positiveFinite(double v) {
 }
 }  // namespace
 
-double untriedMass(std::span<const double> scores, std::span<const unsigned char> tried) {
-  double sum = 0.0;
-  for (std::size_t i = 0; i < scores.size(); ++i) {
-    if (!tried[i] && positiveFinite(scores[i])) sum += scores[i];
-  }
-  return sum;
+double untriedMass(std::span<const double> scores, std::span<const unsigned char> tried, unsigned threads) {
+  const auto sumRange = [&](std::size_t from, std::size_t to) {
+    double sum = 0.0;
+    for (std::size_t i = from; i < to; ++i) {
+      if (!tried[i] && positiveFinite(scores[i])) sum += scores[i];
+    }
+    return sum;
+  };
+  // One left-to-right sum below the threshold (recorded trials keep their bits), fixed blocks above it.
+  if (scores.size() < detail::kBlockedSumCells) return sumRange(0, scores.size());
+  return detail::blockedSum(scores.size(), detail::passThreads(scores.size(), threads), sumRange);
 }
 
 bool hasUntriedMass(std::span<const double> scores, std::span<const unsigned char> tried) {
@@ -39,13 +46,18 @@ bool hasUntriedMass(std::span<const double> scores, std::span<const unsigned cha
   return false;
 }
 
-std::vector<double> normaliseOverUntried(std::span<const double> scores, std::span<const unsigned char> tried) {
+std::vector<double> normaliseOverUntried(std::span<const double> scores, std::span<const unsigned char> tried,
+                                         unsigned threads) {
   std::vector<double> out(scores.size(), 0.0);
-  const double mass = untriedMass(scores, tried);
+  const double mass = untriedMass(scores, tried, threads);
   if (!(mass > 0.0) || !std::isfinite(mass)) return out;
-  for (std::size_t i = 0; i < scores.size(); ++i) {
-    if (!tried[i] && positiveFinite(scores[i])) out[i] = scores[i] / mass;
-  }
+  // Each value is its own division: any split over threads gives the same bits.
+  detail::parallelFor(scores.size(), detail::passThreads(scores.size(), threads),
+                      [&](std::size_t from, std::size_t to) {
+                        for (std::size_t i = from; i < to; ++i) {
+                          if (!tried[i] && positiveFinite(scores[i])) out[i] = scores[i] / mass;
+                        }
+                      });
   return out;
 }
 
@@ -67,43 +79,77 @@ std::size_t drawAtLeast(std::span<const double> values, std::span<const unsigned
 
 }  // namespace
 
-std::size_t argMaxUntried(std::span<const double> values, std::span<const unsigned char> tried, Rng& rng,
-                          double tolerance) {
-  // Pass 1: the maximum over untried non-NaN values, how often it occurs, and where first. Four interleaved
-  // lanes (i mod 4) each keep their own (max, count, first index) so the loop is branch-free and not one long
-  // dependency chain; merging them gives exactly the sequential answer, since counting equal values and taking
-  // the earliest index do not depend on the order. NaN and tried points fail both comparisons.
+namespace {
+
+// The maximum over the untried non-NaN values of a range, how often it occurs, and where first (count 0: none).
+struct RangeMax {
+  double best = -std::numeric_limits<double>::infinity();
+  std::size_t count = 0;
+  std::size_t first = 0;
+};
+
+// Merges `next` into `into`. The maximum of exact values, the count of equal ones and the earliest index do not
+// depend on how the indices were split, so merging ranges (or lanes) gives exactly the sequential answer.
+void mergeMax(RangeMax& into, const RangeMax& next) {
+  if (next.count == 0) return;
+  if (into.count == 0 || next.best > into.best) {
+    into = next;
+  } else if (next.best == into.best) {
+    into.count += next.count;
+    into.first = std::min(into.first, next.first);
+  }
+}
+
+RangeMax scanMax(std::span<const double> values, std::span<const unsigned char> tried, std::size_t from,
+                 std::size_t to) {
+  // Four interleaved lanes (i mod 4) each keep their own (max, count, first index) so the loop is branch-free
+  // and not one long dependency chain. NaN and tried points fail both comparisons.
   constexpr std::size_t kLanes = 4;
-  const std::size_t n = values.size();
+  const std::size_t none = values.size();
   double best[kLanes];
   std::size_t count[kLanes] = {};
   std::size_t first[kLanes];
   for (std::size_t k = 0; k < kLanes; ++k) {
     best[k] = -std::numeric_limits<double>::infinity();
-    first[k] = n;
+    first[k] = none;
   }
   const auto visit = [&](std::size_t k, std::size_t i) {
     const double v = tried[i] ? std::numeric_limits<double>::quiet_NaN() : values[i];
     const bool above = v > best[k];
     best[k] = above ? v : best[k];
     // (An untried −inf equals the initial best without being above it: it must still set `first`.)
-    first[k] = (above || (v == best[k] && first[k] == n)) ? i : first[k];
+    first[k] = (above || (v == best[k] && first[k] == none)) ? i : first[k];
     count[k] = above ? 1 : count[k] + (v == best[k] ? 1 : 0);
   };
-  std::size_t i = 0;
-  for (; i + kLanes <= n; i += kLanes) {
+  std::size_t i = from;
+  for (; i + kLanes <= to; i += kLanes) {
     for (std::size_t k = 0; k < kLanes; ++k) visit(k, i + k);
   }
-  for (std::size_t k = 0; i < n; ++i, ++k) visit(k, i);
-  double top = best[0];
-  for (std::size_t k = 1; k < kLanes; ++k) top = best[k] > top ? best[k] : top;
-  std::size_t ties = 0;
-  std::size_t firstTie = n;
-  for (std::size_t k = 0; k < kLanes; ++k) {
-    if (count[k] == 0 || !(best[k] == top)) continue;
-    ties += count[k];
-    firstTie = std::min(firstTie, first[k]);
-  }
+  for (std::size_t k = 0; i < to; ++i, ++k) visit(k, i);
+  RangeMax result;
+  for (std::size_t k = 0; k < kLanes; ++k) mergeMax(result, RangeMax{best[k], count[k], first[k]});
+  return result;
+}
+
+}  // namespace
+
+std::size_t argMaxUntried(std::span<const double> values, std::span<const unsigned char> tried, Rng& rng,
+                          double tolerance, unsigned threads) {
+  // Pass 1: the maximum over untried non-NaN values, how often it occurs, and where first; ranges on threads,
+  // merged in range order (docs/method.md "Rows recomputed instead of stored").
+  const std::size_t n = values.size();
+  const unsigned parts = detail::passThreads(n, threads);
+  std::vector<RangeMax> ranges(std::max(1U, parts));
+  detail::parallelFor(ranges.size(), parts, [&](std::size_t from, std::size_t to) {
+    for (std::size_t part = from; part < to; ++part) {
+      ranges[part] = scanMax(values, tried, n * part / ranges.size(), n * (part + 1) / ranges.size());
+    }
+  });
+  RangeMax merged;
+  for (const RangeMax& range : ranges) mergeMax(merged, range);
+  const double top = merged.best;
+  std::size_t ties = merged.count;
+  const std::size_t firstTie = merged.count > 0 ? merged.first : n;
   // Candidates: the untried points equal to the maximum, or every untried point if all untried values are NaN.
   const bool allNaN = ties == 0;
   if (allNaN) {
@@ -124,8 +170,9 @@ std::size_t argMaxUntried(std::span<const double> values, std::span<const unsign
   throw std::logic_error("argMaxUntried: tie count mismatch");
 }
 
-std::size_t sampleUntried(std::span<const double> scores, std::span<const unsigned char> tried, Rng& rng) {
-  const double mass = untriedMass(scores, tried);
+std::size_t sampleUntried(std::span<const double> scores, std::span<const unsigned char> tried, Rng& rng,
+                          unsigned threads) {
+  const double mass = untriedMass(scores, tried, threads);
   if (!(mass > 0.0) || !std::isfinite(mass)) {
     throw std::logic_error("sampleUntried: the selection function has no mass on untried points");
   }

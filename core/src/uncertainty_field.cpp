@@ -5,7 +5,27 @@
 #include <algorithm>
 #include <cmath>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace infosearch::core::detail {
+
+namespace {
+
+// out[j] = sqrt(max(in[j], 0)) for j in [from, to). The compiler keeps std::sqrt scalar (errno); SSE2's sqrtpd is
+// the same correctly rounded square root two at a time, and max(0, x) in that operand order returns x for NaN and
+// −0, as std::max(x, 0.0) does, so the bits are those of the scalar loop.
+void standardDeviations(const double* in, double* out, std::size_t from, std::size_t to) {
+  std::size_t j = from;
+#if defined(__SSE2__)
+  const __m128d zero = _mm_setzero_pd();
+  for (; j + 2 <= to; j += 2) _mm_storeu_pd(out + j, _mm_sqrt_pd(_mm_max_pd(zero, _mm_loadu_pd(in + j))));
+#endif
+  for (; j < to; ++j) out[j] = std::sqrt(std::max(in[j], 0.0));
+}
+
+}  // namespace
 
 UncertaintyField::UncertaintyField(unsigned threads) : m_threads(threads > 0 ? threads : defaultThreadCount()) {}
 
@@ -23,7 +43,7 @@ void UncertaintyField::refresh(std::span<const double> variance, std::span<const
     const double* in = variance.data() + run.offset;
     double* out = m_values.data() + run.offset;
     if (standardDeviation) {
-      for (std::size_t j = from; j < to; ++j) out[j] = std::sqrt(std::max(in[j], 0.0));
+      standardDeviations(in, out, from, to);
     } else {
       std::copy(in + from, in + to, out + from);
     }
@@ -33,12 +53,45 @@ void UncertaintyField::refresh(std::span<const double> variance, std::span<const
     const unsigned threads = run.length >= kParallelRun ? m_threads : 1;
     parallelFor(run.length, threads, [&](std::size_t from, std::size_t to) { convert(run, from, to); });
   }
+  if (blocked()) {
+    sumBlocks(runs);
+    return;
+  }
   // The sum only changes from the first changed cell on: resume from the checkpoint before it.
   for (const GridGp::IndexRun& run : runs) {
     if (run.length == 0) continue;
     sumFrom(run.offset / kBlock);
     break;
   }
+}
+
+void UncertaintyField::sumBlocks(std::span<const GridGp::IndexRun> runs) {
+  // The blocks the runs touch, in order and once each (runs come in grid order; a block may hold several).
+  m_changedBlocks.clear();
+  for (const GridGp::IndexRun& run : runs) {
+    if (run.length == 0) continue;
+    const std::size_t first = run.offset / kBlock;
+    const std::size_t last = (run.offset + run.length - 1) / kBlock;
+    for (std::size_t b = first; b <= last; ++b) {
+      if (m_changedBlocks.empty() || m_changedBlocks.back() < b) m_changedBlocks.push_back(b);
+    }
+  }
+  // Each block's sum left to right, whatever thread computes it; then the block sums in block order.
+  const double* v = m_values.data();
+  const auto sumBlock = [&](std::size_t from, std::size_t to) {
+    for (std::size_t k = from; k < to; ++k) {
+      const std::size_t b = m_changedBlocks[k];
+      const std::size_t end = std::min(m_values.size(), (b + 1) * kBlock);
+      double sum = 0.0;
+      for (std::size_t i = b * kBlock; i < end; ++i) sum += v[i];
+      m_checkpoints[b] = sum;
+    }
+  };
+  const std::size_t cells = m_changedBlocks.size() * kBlock;
+  parallelFor(m_changedBlocks.size(), cells >= kParallelRun ? m_threads : 1, sumBlock);
+  double total = 0.0;
+  for (const double blockSum : m_checkpoints) total += blockSum;
+  m_mean = total / static_cast<double>(m_values.size());
 }
 
 void UncertaintyField::sumFrom(std::size_t block) {

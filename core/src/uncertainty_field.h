@@ -7,6 +7,9 @@
 // those differences enough to change its trials. Checkpoints of the running sum every kBlock cells let a
 // refresh resume the sum at the first changed cell instead of at 0. Being a function of the current values
 // only, the mean never drifts and a replay of the same trials reproduces it bit for bit.
+// On grids of kBlockedCells or more the sum is instead the sum of per-block sums (each block of kBlock cells left
+// to right) in block order: a refresh re-sums only the blocks it changed, on several threads, and the result is
+// the same for any thread count and for a replay, though not the bits of the one left-to-right pass.
 #pragma once
 
 #include "infosearch/core/grid_gp.h"
@@ -24,6 +27,8 @@ public:
   // Runs at least this long have their values computed on several threads (docs/method.md "Rows recomputed
   // instead of stored"); the mean's sum stays one left-to-right pass.
   static constexpr std::size_t kParallelRun = std::size_t{1} << 16;
+  // Grids this large sum in blocks (above); every preset's and test's grid below it keeps the one pass.
+  static constexpr std::size_t kBlockedCells = std::size_t{1} << 21;
 
   // `threads` for long runs; 0: the machine's cores (at most 8).
   explicit UncertaintyField(unsigned threads = 0);
@@ -41,10 +46,15 @@ public:
 private:
   // Recomputes the running sum from the start of `block` to the end, and the mean.
   void sumFrom(std::size_t block);
+  // Blocked grids: re-sums the blocks `runs` touch, then adds every block's sum in block order, and the mean.
+  void sumBlocks(std::span<const GridGp::IndexRun> runs);
+  bool blocked() const { return m_values.size() >= kBlockedCells; }
 
   UncertaintyMeasure m_measure = UncertaintyMeasure::StandardDeviation;
   std::vector<double> m_values;
-  std::vector<double> m_checkpoints;  // m_checkpoints[b]: sum of the values before cell b·kBlock
+  // m_checkpoints[b]: the sum of the values before cell b·kBlock, or on a blocked grid the sum of block b's values.
+  std::vector<double> m_checkpoints;
+  std::vector<std::size_t> m_changedBlocks;  // sumBlocks()'s scratch
   double m_mean = 0.0;
   unsigned m_threads = 1;
 };

@@ -34,18 +34,23 @@ public:
   std::size_t pick(const SelectionContext& context, std::span<const double> scores, Rng& rng) const override;
   void observe(const TrialFeedback& feedback) override;
 
+  // The threads the O(M) passes over a large grid use (0, the default: the machine's cores, at most 8); the scores
+  // are the same for any count (docs/method.md "Rows recomputed instead of stored").
+  void setThreads(unsigned threads) { m_threads = threads; }
+
   // Whether the next pick is a goal-directed step.
   bool goalStepNext() const;
   const std::vector<AchievedOutcome>& achieved() const { return m_achieved; }
 
   // The scores times the Gaussian of `width` (range fraction per dimension) around the parameters of `centre`.
   static void weightByProximity(const ParameterSpace& space, std::size_t centre, double width,
-                                std::span<const double> scores, std::span<double> out);
+                                std::span<const double> scores, std::span<double> out, unsigned threads = 0);
 
 private:
   GoalDirectedConfig m_goalDirected;
   double m_goalMargin = 0.0;
   std::size_t m_counted = 0;
+  unsigned m_threads = 0;
   std::vector<AchievedOutcome> m_achieved;  // the successes in trial order, kept only with goal-directed steps
 };
 

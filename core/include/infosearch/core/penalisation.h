@@ -58,6 +58,9 @@ public:
   // What cov is multiplied by along dimension d to get raw units² (PenalisationConfig::covUnit).
   double unitScale(std::size_t d) const;
   const PenalisationConfig& config() const { return m_config; }
+  // The threads a bump over a large box uses (0, the default: the machine's cores, at most 8); P is the same for
+  // any count (docs/method.md "Rows recomputed instead of stored").
+  void setThreads(unsigned threads) { m_threads = threads; }
 
 private:
   // Adds sign·bump with per-dimension variances `variances` centred on grid point `index`, then clips.
@@ -69,10 +72,11 @@ private:
   std::vector<double> m_penalty;
   std::vector<std::vector<int>> m_counters;
   std::vector<std::size_t> m_strides;
-  // Scratch for applyBump (reused so a trial allocates nothing): the box per dimension, the odometer, and the
+  // Scratch for applyBump (reused so a trial allocates little): the box per dimension and the
   // 1-D bump factors over the box.
-  std::vector<int> m_first, m_last, m_at;
+  std::vector<int> m_first, m_last;
   std::vector<std::vector<double>> m_factors;
+  unsigned m_threads = 0;
 };
 
 }  // namespace infosearch::core

@@ -14,15 +14,20 @@
 
 namespace infosearch::core {
 
-// Sum of `scores` over untried points (tried[i] == 0), counting only finite positive values.
-double untriedMass(std::span<const double> scores, std::span<const unsigned char> tried);
+// The O(M) passes below run on `threads` threads on large grids (0: the machine's cores, at most 8), with the same
+// result for any thread count (docs/method.md "Rows recomputed instead of stored").
+
+// Sum of `scores` over untried points (tried[i] == 0), counting only finite positive values. Left to right, or on a
+// grid of 2²¹ cells or more in fixed blocks added in order.
+double untriedMass(std::span<const double> scores, std::span<const unsigned char> tried, unsigned threads = 0);
 
 // untriedMass(scores, tried) > 0, without the sum: a sum of non-negative terms is positive iff one term is, so
 // this stops at the first untried point with a finite positive score.
 bool hasUntriedMass(std::span<const double> scores, std::span<const unsigned char> tried);
 
 // scores / (sum over untried) at untried points, 0 at tried points. All zeros if the mass is 0 (degenerate).
-std::vector<double> normaliseOverUntried(std::span<const double> scores, std::span<const unsigned char> tried);
+std::vector<double> normaliseOverUntried(std::span<const double> scores, std::span<const unsigned char> tried,
+                                         unsigned threads = 0);
 
 // The untried point with the largest value. Ties (exact ==) are broken uniformly with ONE uniformIndex draw
 // over the tied set in index order, so two score vectors with the same arg-max set give the same pick and leave
@@ -31,10 +36,11 @@ std::vector<double> normaliseOverUntried(std::span<const double> scores, std::sp
 // one draw); t = 0 is the exact arg-max above.
 // Throws std::logic_error if every point is tried.
 std::size_t argMaxUntried(std::span<const double> values, std::span<const unsigned char> tried, Rng& rng,
-                          double tolerance = 0.0);
+                          double tolerance = 0.0, unsigned threads = 0);
 
 // Draws an untried point with probability ∝ max(score, 0) (one uniformUnit draw). Throws std::logic_error if
 // the untried mass is 0 (callers fall back first) or every point is tried.
-std::size_t sampleUntried(std::span<const double> scores, std::span<const unsigned char> tried, Rng& rng);
+std::size_t sampleUntried(std::span<const double> scores, std::span<const unsigned char> tried, Rng& rng,
+                          unsigned threads = 0);
 
 }  // namespace infosearch::core
