@@ -143,9 +143,11 @@ struct Learner::State {
     std::uint64_t sequence = 0;
     std::shared_ptr<const ParameterSpace> space;
     std::shared_ptr<const LearnerConfig> config;
-    SharedField penalty, uncertainty, angle, distance, variance;
+    // (The penalty and the UIDF are not kept here: snapshots share the learner's own vectors, which copy on
+    // write, and a reference kept here would force that copy even after every snapshot is gone.)
+    SharedField angle, distance, variance;
     SharedArray<unsigned char> tried;
-    bool penaltyStale = true, uncertaintyStale = true, taskStale = true, triedStale = true;
+    bool taskStale = true, triedStale = true;
   };
   mutable SnapshotCache cache;
 
@@ -317,8 +319,6 @@ const TrialRecord& Learner::record(std::size_t index, const Outcome& outcome) {
                                       outcome.isSuccess() ? outcome.distance : 0.0});
     s.updateStopReason();
     s.cache.triedStale = true;
-    s.cache.penaltyStale = s.cache.penaltyStale || s.penalisation.has_value();
-    s.cache.uncertaintyStale = s.cache.uncertaintyStale || s.uncertaintyModel.has_value() || outcome.isSuccess();
     s.cache.taskStale = s.cache.taskStale || outcome.isSuccess();
   }
   if (s.observer) s.observer(s.trials.back());
@@ -376,15 +376,13 @@ SnapshotPtr Learner::snapshot() const {
   };
   if (!c.space) c.space = std::make_shared<const ParameterSpace>(s.space);
   if (!c.config) c.config = std::make_shared<const LearnerConfig>(s.config);
-  if (c.penaltyStale) c.penalty = s.penalisation ? copy(s.penalisation->penalty()) : SharedField();
-  if (c.uncertaintyStale) c.uncertainty = SharedField(s.uncertainty.vector());
   if (c.taskStale) {
     c.angle = copy(s.taskMean(0));
     c.distance = copy(s.taskMean(1));
     c.variance = copy(s.taskModel.variance());
   }
   if (c.triedStale) c.tried = SharedArray<unsigned char>(s.tried);
-  c.penaltyStale = c.uncertaintyStale = c.taskStale = c.triedStale = false;
+  c.taskStale = c.triedStale = false;
 
   // The selection function the next selectNext() would use, and the point it would pick: computing scores draws
   // nothing from the RNG, and the pick is made with a copy of it, so the learner's sequence is untouched.
@@ -409,8 +407,8 @@ SnapshotPtr Learner::snapshot() const {
   snapshot->failures = s.failures;
   if (!s.trials.empty()) snapshot->lastIndex = s.trials.back().index;
   snapshot->nextPick = nextPick;
-  snapshot->penalisation = c.penalty;
-  snapshot->uncertainty = c.uncertainty;
+  snapshot->penalisation = s.penalisation ? SharedField(s.penalisation->sharedPenalty()) : SharedField();
+  snapshot->uncertainty = SharedField(s.uncertainty.shared());
   snapshot->selection = SharedField(std::move(selection));
   snapshot->angle = c.angle;
   snapshot->distance = c.distance;

@@ -19,7 +19,7 @@ void Penalisation::validate(const PenalisationConfig& config) {
 Penalisation::Penalisation(const ParameterSpace& space, PenalisationConfig config)
     : m_space(space), m_config(config), m_floor(1.0 / static_cast<double>(space.size())) {
   validate(m_config);
-  m_penalty.assign(space.size(), std::max(m_floor, m_config.initialPenalty));
+  m_penalty = std::make_shared<std::vector<double>>(space.size(), std::max(m_floor, m_config.initialPenalty));
   m_counters.resize(space.dimensions());
   m_strides.assign(space.dimensions(), 1);
   m_first.resize(space.dimensions());
@@ -118,6 +118,9 @@ void Penalisation::applyBump(std::size_t index, std::span<const double> variance
   std::size_t runs = 1;
   for (std::size_t d = 0; d < lastDim; ++d) runs *= static_cast<std::size_t>(m_last[d] - m_first[d] + 1);
   const double lo = m_floor;
+  // Copy on write: a snapshot (or a copy of this object) still holding P keeps it as it was.
+  if (m_penalty.use_count() > 1) m_penalty = std::make_shared<std::vector<double>>(*m_penalty);
+  double* penalty = m_penalty->data();
   const auto walk = [&](std::size_t fromRun, std::size_t toRun) {
     // The odometer's position at run `fromRun` (the dimension before the last turns fastest).
     std::vector<int> at(lastDim);
@@ -134,7 +137,7 @@ void Penalisation::applyBump(std::size_t index, std::span<const double> variance
         flat += static_cast<std::size_t>(at[d]) * m_strides[d];
         prefix *= m_factors[d][static_cast<std::size_t>(at[d] - m_first[d])];
       }
-      double* run = m_penalty.data() + flat;
+      double* run = penalty + flat;
       // min(max(v, lo), 1) is std::clamp(v, lo, 1) exactly (same comparisons), written so it vectorises.
       for (std::size_t j = 0; j < runLength; ++j) {
         run[j] = std::min(std::max(run[j] + sign * (prefix * inner[j]), lo), 1.0);

@@ -31,17 +31,19 @@ UncertaintyField::UncertaintyField(unsigned threads) : m_threads(threads > 0 ? t
 
 void UncertaintyField::reset(std::span<const double> variance, UncertaintyMeasure measure) {
   m_measure = measure;
-  m_values.resize(variance.size());
+  m_values = std::make_shared<std::vector<double>>(variance.size());  // never the vector a snapshot holds
   m_checkpoints.assign((variance.size() + kBlock - 1) / kBlock, 0.0);
   refresh(variance, std::vector<GridGp::IndexRun>{{0, variance.size()}});
-  if (m_values.empty()) m_mean = 0.0;
+  if (m_values->empty()) m_mean = 0.0;
 }
 
 void UncertaintyField::refresh(std::span<const double> variance, std::span<const GridGp::IndexRun> runs) {
+  // Copy on write: a snapshot still holding the values keeps them as they were (shared()).
+  if (m_values.use_count() > 1) m_values = std::make_shared<std::vector<double>>(*m_values);
   const bool standardDeviation = m_measure == UncertaintyMeasure::StandardDeviation;
   const auto convert = [&](const GridGp::IndexRun& run, std::size_t from, std::size_t to) {
     const double* in = variance.data() + run.offset;
-    double* out = m_values.data() + run.offset;
+    double* out = m_values->data() + run.offset;
     if (standardDeviation) {
       standardDeviations(in, out, from, to);
     } else {
@@ -77,11 +79,11 @@ void UncertaintyField::sumBlocks(std::span<const GridGp::IndexRun> runs) {
     }
   }
   // Each block's sum left to right, whatever thread computes it; then the block sums in block order.
-  const double* v = m_values.data();
+  const double* v = m_values->data();
   const auto sumBlock = [&](std::size_t from, std::size_t to) {
     for (std::size_t k = from; k < to; ++k) {
       const std::size_t b = m_changedBlocks[k];
-      const std::size_t end = std::min(m_values.size(), (b + 1) * kBlock);
+      const std::size_t end = std::min(m_values->size(), (b + 1) * kBlock);
       double sum = 0.0;
       for (std::size_t i = b * kBlock; i < end; ++i) sum += v[i];
       m_checkpoints[b] = sum;
@@ -91,20 +93,20 @@ void UncertaintyField::sumBlocks(std::span<const GridGp::IndexRun> runs) {
   parallelFor(m_changedBlocks.size(), cells >= kParallelRun ? m_threads : 1, sumBlock);
   double total = 0.0;
   for (const double blockSum : m_checkpoints) total += blockSum;
-  m_mean = total / static_cast<double>(m_values.size());
+  m_mean = total / static_cast<double>(m_values->size());
 }
 
 void UncertaintyField::sumFrom(std::size_t block) {
   // Left to right, exactly as std::accumulate over the whole vector, storing the running sum at each block
   // start on the way.
   double sum = m_checkpoints[block];
-  const double* v = m_values.data();
+  const double* v = m_values->data();
   for (std::size_t b = block; b < m_checkpoints.size(); ++b) {
     m_checkpoints[b] = sum;
-    const std::size_t end = std::min(m_values.size(), (b + 1) * kBlock);
+    const std::size_t end = std::min(m_values->size(), (b + 1) * kBlock);
     for (std::size_t i = b * kBlock; i < end; ++i) sum += v[i];
   }
-  m_mean = m_values.empty() ? 0.0 : sum / static_cast<double>(m_values.size());
+  m_mean = m_values->empty() ? 0.0 : sum / static_cast<double>(m_values->size());
 }
 
 }  // namespace infosearch::core::detail

@@ -16,6 +16,7 @@
 #include "infosearch/core/learner_config.h"
 
 #include <cstddef>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -39,8 +40,11 @@ public:
   // changed since the last reset()/refresh() (GridGp::lastChangedRuns() guarantees that for one add()).
   void refresh(std::span<const double> variance, std::span<const GridGp::IndexRun> runs);
 
-  std::span<const double> values() const { return m_values; }
-  const std::vector<double>& vector() const { return m_values; }
+  std::span<const double> values() const { return *m_values; }
+  const std::vector<double>& vector() const { return *m_values; }
+  // The values themselves, shared: the next refresh() copies them first while anyone else still holds them, so a
+  // snapshot costs no copy of the grid (docs/method.md "Rows recomputed instead of stored").
+  std::shared_ptr<const std::vector<double>> shared() const { return m_values; }
   double mean() const { return m_mean; }
 
 private:
@@ -48,10 +52,10 @@ private:
   void sumFrom(std::size_t block);
   // Blocked grids: re-sums the blocks `runs` touch, then adds every block's sum in block order, and the mean.
   void sumBlocks(std::span<const GridGp::IndexRun> runs);
-  bool blocked() const { return m_values.size() >= kBlockedCells; }
+  bool blocked() const { return m_values->size() >= kBlockedCells; }
 
   UncertaintyMeasure m_measure = UncertaintyMeasure::StandardDeviation;
-  std::vector<double> m_values;
+  std::shared_ptr<std::vector<double>> m_values = std::make_shared<std::vector<double>>();
   // m_checkpoints[b]: the sum of the values before cell b·kBlock, or on a blocked grid the sum of block b's values.
   std::vector<double> m_checkpoints;
   std::vector<std::size_t> m_changedBlocks;  // sumBlocks()'s scratch

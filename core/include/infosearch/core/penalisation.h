@@ -28,6 +28,7 @@
 #include "infosearch/core/parameter_space.h"
 
 #include <cstddef>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -46,9 +47,12 @@ public:
   void addFailure(std::size_t index);
   void addSuccess(std::size_t index);
 
-  std::span<const double> penalty() const { return m_penalty; }  // P, length M, in [1/M, 1]
-  double penalty(std::size_t index) const { return m_penalty[index]; }
-  double goodness(std::size_t index) const { return 1.0 - m_penalty[index]; }
+  std::span<const double> penalty() const { return *m_penalty; }  // P, length M, in [1/M, 1]
+  double penalty(std::size_t index) const { return (*m_penalty)[index]; }
+  double goodness(std::size_t index) const { return 1.0 - (*m_penalty)[index]; }
+  // P itself, shared: the next update copies it first while anyone else still holds it, so a snapshot costs no
+  // copy of the grid, and copies of this object stay independent.
+  std::shared_ptr<const std::vector<double>> sharedPenalty() const { return m_penalty; }
   double floor() const { return m_floor; }  // 1/M
 
   // c_d(v): counters()[d][v].
@@ -69,7 +73,7 @@ private:
   ParameterSpace m_space;
   PenalisationConfig m_config;
   double m_floor;
-  std::vector<double> m_penalty;
+  std::shared_ptr<std::vector<double>> m_penalty;
   std::vector<std::vector<int>> m_counters;
   std::vector<std::size_t> m_strides;
   // Scratch for applyBump (reused so a trial allocates little): the box per dimension and the

@@ -16,6 +16,8 @@ public:
   SharedArray() = default;
   explicit SharedArray(std::vector<T> values)
       : m_values(std::make_shared<const std::vector<T>>(std::move(values))) {}
+  // Shares `values` (its owner must not change it while shared: the learner's fields copy on write).
+  explicit SharedArray(std::shared_ptr<const std::vector<T>> values) : m_values(std::move(values)) {}
 
   std::size_t size() const { return m_values ? m_values->size() : 0; }
   bool empty() const { return size() == 0; }
