@@ -117,6 +117,10 @@ void runCase(const Case& c) {
     report(c.name, "trial_cpu_mean", trialCpu / static_cast<double>(c.trials) * 1e3, "ms");
     report(c.name, "peak_memory", peakMemoryMiB(), "MiB");
     report(c.name, "peak_memory_per_cell", peakMemoryMiB() * double(1 << 20) / double(space.size()), "B");
+    // A snapshot after the last trial (the window takes one per trial): it shares the penalty and the UIDF.
+    const auto snapshotStart = Clock::now();
+    (void)learner.snapshot();
+    report(c.name, "snapshot", secondsSince(snapshotStart) * 1e3, "ms");
     if (c.invert) {
       std::vector<Target> targets;
       for (int angle = -65; angle <= 30; angle += 5) {
