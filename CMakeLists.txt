@@ -46,6 +46,7 @@ add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(hardware)
 add_subdirectory(widgets)
+add_subdirectory(environments)
 add_subdirectory(experiments)
 add_subdirectory(app)
 

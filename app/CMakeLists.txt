@@ -1,11 +1,3 @@
-# Every environment a session can name (simulations, the robot, the operator), made alike for the CLI and the GUI.
-add_library(infosearch_session_environments STATIC environments/session_environment_factory.cpp)
-add_library(infosearch::session_environments ALIAS infosearch_session_environments)
-target_include_directories(infosearch_session_environments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/environments)
-target_link_libraries(infosearch_session_environments PUBLIC infosearch::core infosearch::sim infosearch::hardware)
-infosearch_set_warnings(infosearch_session_environments)
-infosearch_set_sanitizers(infosearch_session_environments)
-
 # infosearch-cli: the verbs (app/cli: flags → the experiments library and core → output). `render` draws with MuJoCo
 # on EGL surfaceless; `export` draws the GUI's panels (widgets::PanelContent in a widgets::HeatmapView /
 # LearningCurveChart) on Qt's offscreen platform. It links no GUI library (app/gui).

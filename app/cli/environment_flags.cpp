@@ -1,8 +1,8 @@
 #include "environment_flags.h"
 
 #include "cli_error.h"
-#include "session_environment_names.h"
 
+#include "infosearch/environments/session_environment_names.h"
 #include "infosearch/sim/environment_catalog.h"
 
 #include <cmath>

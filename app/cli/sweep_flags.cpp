@@ -3,7 +3,6 @@
 #include "cli_error.h"
 #include "count_list.h"
 #include "environment_flags.h"
-#include "session_environment_names.h"
 
 #include "infosearch/core/config_builder.h"
 #include "infosearch/core/eval_schedule.h"
@@ -11,6 +10,7 @@
 #include "infosearch/core/preset.h"
 #include "infosearch/core/strategy_factory.h"
 #include "infosearch/core/test_set.h"
+#include "infosearch/environments/session_environment_names.h"
 
 #include <QStringList>
 

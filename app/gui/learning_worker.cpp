@@ -3,12 +3,12 @@
 #include "abort_latch_environment.h"
 #include "robot_outage.h"
 #include "session_arena.h"
-#include "session_environment_factory.h"
 #include "session_loader.h"
 #include "session_transfer.h"
 #include "training_events.h"
 
 #include "infosearch/core/test_set.h"
+#include "infosearch/environments/session_environment_factory.h"
 #include "infosearch/sim/rollout.h"
 #include "infosearch/sim/striker_environment.h"
 

@@ -11,12 +11,12 @@
 #include "result_tabs.h"
 #include "robot_safety.h"
 #include "run_controls.h"
-#include "session_environment_names.h"
 #include "session_test_set.h"
 #include "space_column.h"
 #include "status_line.h"
 #include "test_target_box.h"
 
+#include "infosearch/environments/session_environment_names.h"
 #include "infosearch/widgets/arena_view.h"
 #include "infosearch/widgets/learning_curve_chart.h"
 #include "infosearch/widgets/outcome_map_view.h"

@@ -1,13 +1,12 @@
 #include "new_session_dialog.h"
 
-#include "session_environment_factory.h"
-#include "session_environment_names.h"
-
 #include "infosearch/core/config_builder.h"
 #include "infosearch/core/learner.h"
 #include "infosearch/core/preset.h"
 #include "infosearch/core/session_config.h"
 #include "infosearch/core/test_set.h"
+#include "infosearch/environments/session_environment_factory.h"
+#include "infosearch/environments/session_environment_names.h"
 #include "infosearch/hardware/vision_config_file.h"
 #include "infosearch/sim/environment_catalog.h"
 #include "infosearch/widgets/learner_options_form.h"

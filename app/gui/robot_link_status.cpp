@@ -1,8 +1,8 @@
 #include "robot_link_status.h"
 
 #include "camera_arena_geometry.h"
-#include "session_environment_names.h"
 
+#include "infosearch/environments/session_environment_names.h"
 #include "infosearch/hardware/protocol_types.h"
 #include "infosearch/hardware/vision_config_file.h"
 

@@ -10,10 +10,10 @@
 #include "arena_frame.h"
 #include "arena_geometry.h"
 #include "arena_renderer.h"
-#include "session_environment.h"
 
 #include "infosearch/core/session_config.h"
 #include "infosearch/core/trial_record.h"
+#include "infosearch/environments/session_environment.h"
 
 #include <QString>
 #include <QVector>

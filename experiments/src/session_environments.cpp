@@ -1,7 +1,6 @@
 #include "infosearch/experiments/session_environments.h"
 
-#include "session_environment_factory.h"
-
+#include "infosearch/environments/session_environment_factory.h"
 #include "infosearch/experiments/usage_error.h"
 #include "infosearch/hardware/stream_operator_prompt.h"
 

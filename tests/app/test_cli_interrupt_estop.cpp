@@ -10,12 +10,12 @@
 #include "robot_bridge_support.h"
 
 #include "interrupt_guard.h"
-#include "session_environment_factory.h"
 #include "sim_robot_backend.h"
 
 #include "infosearch/core/learner.h"
 #include "infosearch/core/session.h"
 #include "infosearch/core/training_loop.h"
+#include "infosearch/environments/session_environment_factory.h"
 #include "infosearch/hardware/bridge_server.h"
 #include "infosearch/hardware/robot_environment.h"
 #include "infosearch/sim/bimanual_scene.h"

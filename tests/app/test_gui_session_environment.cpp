@@ -1,10 +1,10 @@
 // The desktop application's view of a session's environment (session_environment.h, session_arena.h): a MuJoCo
 // scene offers its striker and its rollouts, a robot its link and camera, an operator nothing more; the arena
 // renders a scene's stills and trials and shows nothing for an environment without a picture.
-#include "robot_session_environment.h"
 #include "session_arena.h"
-#include "session_environment_factory.h"
 
+#include "infosearch/environments/robot_session_environment.h"
+#include "infosearch/environments/session_environment_factory.h"
 #include "infosearch/hardware/puck_observer.h"
 #include "infosearch/hardware/robot_environment_config.h"
 #include "infosearch/sim/rollout.h"

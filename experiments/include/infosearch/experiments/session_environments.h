@@ -5,10 +5,9 @@
 // MuJoCo scene (render, tabulate, run-trial, a sweep's outcome table) with createEnvironment. Errors are UsageError.
 #pragma once
 
-#include "session_environment_names.h"
-
 #include "infosearch/core/environment.h"
 #include "infosearch/core/session_config.h"
+#include "infosearch/environments/session_environment_names.h"
 #include "infosearch/sim/environment_factory.h"
 
 #include <filesystem>

@@ -2,7 +2,7 @@
 // execute()'s rollout can be observed (sim::StrikerEnvironment::setRolloutObserver).
 #pragma once
 
-#include "session_environment.h"
+#include "infosearch/environments/session_environment.h"
 
 #include "infosearch/sim/striker_environment.h"
 

@@ -4,8 +4,8 @@
 // person, docs/robot-vision.md "Operator environment").
 #pragma once
 
-#include "session_environment.h"
-#include "session_environment_names.h"
+#include "infosearch/environments/session_environment.h"
+#include "infosearch/environments/session_environment_names.h"
 
 #include "infosearch/core/environment.h"
 #include "infosearch/hardware/operator_prompt.h"

@@ -1,7 +1,7 @@
-#include "session_environment_factory.h"
+#include "infosearch/environments/session_environment_factory.h"
 
-#include "robot_session_environment.h"
-#include "scene_session_environment.h"
+#include "infosearch/environments/robot_session_environment.h"
+#include "infosearch/environments/scene_session_environment.h"
 
 #include "infosearch/hardware/camera_puck_observer.h"
 #include "infosearch/hardware/operator_environment.h"

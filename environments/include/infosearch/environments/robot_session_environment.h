@@ -2,7 +2,7 @@
 // bridge's e-stop latch (docs/robot.md, docs/robot-protocol.md "E-stop").
 #pragma once
 
-#include "session_environment.h"
+#include "infosearch/environments/session_environment.h"
 
 #include "infosearch/hardware/robot_environment.h"
 
