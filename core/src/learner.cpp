@@ -386,16 +386,20 @@ SnapshotPtr Learner::snapshot() const {
 
   // The selection function the next selectNext() would use, and the point it would pick: computing scores draws
   // nothing from the RNG, and the pick is made with a copy of it, so the learner's sequence is untouched.
-  std::vector<double> selection(s.space.size(), 0.0);
+  // (The scores go to selectNext()'s buffer, which nothing reads after its pick: no grid-sized allocation here.)
+  std::vector<double> selection;
   std::optional<std::size_t> nextPick;
   if (s.counted < s.space.size()) {
     const SelectionContext context = s.context();
-    const std::vector<double> scores = s.strategy->scores(context);
+    std::vector<double>& scores = m_state->scores;
+    s.strategy->fillScores(context, scores);
     selection = normaliseOverUntried(scores, s.tried);
     if (!s.stopReason) {
       Rng rng = s.rng;
       nextPick = s.choose(context, scores, !hasUntriedMass(scores, s.tried), rng);
     }
+  } else {
+    selection.assign(s.space.size(), 0.0);
   }
   auto snapshot = std::make_shared<Snapshot>();
   snapshot->sequence = ++c.sequence;
