@@ -5,8 +5,7 @@
 #include "infosearch/core/penalisation.h"
 #include "infosearch/core/selection_function.h"
 
-// The UIDF field is private to core/src.
-#include "../../core/src/uncertainty_field.h"
+#include "uncertainty_field.h"  // private to core/src (tests/core/CMakeLists.txt)
 
 #include <QtTest/QtTest>
 
