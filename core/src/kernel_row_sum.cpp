@@ -14,6 +14,16 @@ namespace {
 // Cells per inner run: a few kB per operand, so that one run of every block being combined stays in L1/L2.
 constexpr std::size_t kChunk = 256;
 
+// A function compiled for AVX2 too and picked at load time (an IFUNC; see combine()). Not under the sanitizers: the
+// resolver runs while the dynamic loader relocates, before their runtimes start, and TSan's instrumented resolver
+// crashes there (every threaded test died at load in the TSan stage).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_THREAD__) && \
+    !defined(__SANITIZE_ADDRESS__)
+#define INFOSEARCH_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define INFOSEARCH_AVX2_CLONES
+#endif
+
 std::size_t chunksOf(std::size_t length) {
   return (length + kChunk - 1) / kChunk;
 }
@@ -23,9 +33,7 @@ std::size_t chunksOf(std::size_t length) {
 // on `count`, so every caller's values are the same whatever thread computes them.
 // Where the compiler can, also compiled for AVX2 and picked at load time: four doubles per instruction instead of
 // two, with the same multiplications and additions in the same order (AVX2 without FMA), hence the same bits.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-__attribute__((target_clones("avx2", "default")))
-#endif
+INFOSEARCH_AVX2_CLONES
 void combine(double* dst, bool overwrite, const double* const* src, const double* w, std::size_t count,
              std::size_t length) {
   std::size_t k = 0;
@@ -55,9 +63,7 @@ void combine(double* dst, bool overwrite, const double* const* src, const double
 }
 
 // acc[g] += c · k(prefix + last[g]) for one training cell along one run; compiled for AVX2 too, like combine().
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-__attribute__((target_clones("avx2", "default")))
-#endif
+INFOSEARCH_AVX2_CLONES
 void accumulateKernel(const KernelFormula& formula, double prefix, const double* last, double c, double* squared,
                       double* value, double* acc, std::size_t length) {
   for (std::size_t g = 0; g < length; ++g) squared[g] = prefix + last[g];
