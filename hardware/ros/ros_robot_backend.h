@@ -32,12 +32,19 @@ public:
   // Needs a RosNode alive.
   RosRobotBackend(RosBridgeConfig config, std::function<void()> onRobotLost);
 
+  // The robot's name, parameters and limits, from the node's ROS parameters (~limits/...).
   hardware::RobotInfo welcome() override;
+  // The latest hands and joints received; waits up to the frame timeout for both hands.
   hardware::RobotState state() override;
+  // A JointState on "swing" (header.frame_id: the request id), then waits for its answer on "result".
   hardware::SwingResult execute(const hardware::SwingParameters& parameters) override;
+  // The first camera image since the robot last settled, as PNG (also republished on "frames" for --bag).
   hardware::EncodedFrame capture() override;
+  // A UInt64 (the request id) on "reset", then waits for its answer on "result".
   void reset() override;
+  // Publishes true on the latched "estop" at once, from whichever thread calls it.
   void emergencyStop() override;
+  // Publishes false on "estop".
   void resume() override;
   // The learner's session ended, the robot idle or not: if the session drove the robot (a swing or a reset went out),
   // publishes the e-stop and latches, as emergencyStop() does (docs/ros.md "Link loss").
