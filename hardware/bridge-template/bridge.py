@@ -6,20 +6,19 @@
 The first line on stdout is the port it listens on (useful with --port 0). SIGINT / SIGTERM stop it cleanly (exit
 status 0); SIGUSR1 e-stops the robot as the bridge's own button would (audit log: "estop": "bridge").
 
-This file is the protocol — lines, ids, sessions, the e-stop latch, limits, the audit log — and a lab should not
-need to edit it. The robot itself is in robot_hooks.py (or the file given with --hooks): three hooks, `move`,
+This file and its bridge_*.py siblings are the protocol, and a lab should not need to edit them: here sessions, the
+e-stop latch, the audit log and the sockets; in bridge_wire.py the lines and their checks, in bridge_hooks.py the
+hooks' loading, limits and answers, in bridge_connection.py a connection and its queued jobs, in bridge_worker.py
+the worker thread. The robot itself is in robot_hooks.py (or the file given with --hooks): three hooks, `move`,
 `read_state` and `grab_frame`, plus the robot's name and limits and an optional `reset`. README.md says how.
 
 Threads: the main thread reads and writes every socket (selectors), so `ping` and `estop` are answered at once, also
 mid-swing; one worker thread calls the hooks, one request at a time, in the order the session sent them.
 """
 import argparse
-import base64
 import collections
-import importlib.util
 import json
 import logging
-import math
 import os
 import selectors
 import signal
@@ -28,347 +27,25 @@ import sys
 import threading
 import time
 
-PROTOCOL_VERSION = 2
-MAX_LINE_BYTES = 16 * 1024 * 1024  # "\n" excluded (a "\r" before it counts, as in BridgeServer)
-MAX_DEPTH = 32
-MAX_ID = 2 ** 53 - 1
-MAX_CONNECTIONS = 8
-MAX_DOUBLE = sys.float_info.max
-LINGER_S = 2.0  # how long a connection being closed after an error is drained before it is closed
+# The sibling modules are found next to this file, also in a copy of the folder and when Python does not put the
+# script's folder on the path (python3 -I / -P): README.md "Running it".
+HERE = os.path.dirname(os.path.abspath(__file__))
+if not sys.path or sys.path[0] != HERE:
+    sys.path.insert(0, HERE)
 
-REQUESTS = ("hello", "get_state", "execute", "get_frame", "reset", "estop", "resume", "ping")
-REPLIES = ("welcome", "state", "result", "frame", "reset_done", "estopped", "resumed", "pong", "error", "notice")
-# Requests that need the session (everything but hello, ping and estop).
-SESSION_REQUESTS = ("get_state", "execute", "get_frame", "reset", "resume")
-STATUSES = ("done", "failure", "unknown")
+from bridge_connection import Connection, Job  # noqa: E402
+from bridge_hooks import load_hooks  # noqa: E402
+from bridge_wire import MAX_LINE_BYTES, PROTOCOL_VERSION, Malformed, ProtocolError  # noqa: E402
+from bridge_wire import check_line, decode_line, describe, encode, read_id  # noqa: E402
+from bridge_worker import BridgeWorker  # noqa: E402
+
+MAX_CONNECTIONS = 8
+LINGER_S = 2.0  # how long a connection being closed after an error is drained before it is closed
 
 log = logging.getLogger("bridge")
 
 
-# --- decoding ------------------------------------------------------------------------------------------------------
-
-class ProtocolError(Exception):
-    """A line or request the bridge refuses: the error reply's code, message and id (None: "id": null)."""
-
-    def __init__(self, code, message, request_id=None):
-        super().__init__(message)
-        self.code = code
-        self.message = message
-        self.id = request_id
-
-
-class Malformed(Exception):
-    """A line that cannot be decoded at all (the audit log's "malformed")."""
-
-
-def _no_duplicate_keys(pairs):
-    # "No object may repeat a key": json keeps the last one silently; the protocol refuses the line.
-    seen = set()
-    for key, _ in pairs:
-        if key in seen:
-            raise Malformed('not a protocol line: the key "%s" appears twice in one object' % _short(key))
-        seen.add(key)
-    return dict(pairs)
-
-
-def _refuse_constant(name):
-    # json.loads accepts NaN, Infinity and -Infinity by default; they are not JSON.
-    raise Malformed("not JSON: %s is not a JSON number" % name)
-
-
-def _parse_float(text):
-    value = float(text)
-    if not math.isfinite(value):
-        raise Malformed("not JSON: the number %s is too large for a double" % _short(text))
-    return value
-
-
-def _parse_int(text):
-    if len(text) > 400:  # more digits than any double has
-        raise Malformed("not JSON: the number %s is too large for a double" % _short(text))
-    value = int(text)
-    if abs(value) > MAX_DOUBLE:
-        raise Malformed("not JSON: the number %s is too large for a double" % _short(text))
-    return value
-
-
-def _depth(value):
-    """Nesting depth: 1 for an object of scalars."""
-    deepest, stack = 0, [(value, 1)]
-    while stack:
-        item, level = stack.pop()
-        if isinstance(item, dict):
-            deepest = max(deepest, level)
-            stack.extend((v, level + 1) for v in item.values())
-        elif isinstance(item, list):
-            deepest = max(deepest, level)
-            stack.extend((v, level + 1) for v in item)
-    return deepest
-
-
-def decode_line(line):
-    """bytes (no "\\n") -> the decoded JSON value; raises Malformed."""
-    try:
-        text = line.decode("utf-8")
-    except UnicodeDecodeError as e:
-        raise Malformed("not JSON: invalid UTF-8 at byte %d" % e.start) from None
-    if not text.strip():
-        raise Malformed("empty line (expected one JSON object)")
-    try:
-        value = json.loads(text, object_pairs_hook=_no_duplicate_keys, parse_constant=_refuse_constant,
-                           parse_float=_parse_float, parse_int=_parse_int)
-    except Malformed:
-        raise
-    except RecursionError:
-        raise Malformed("not a protocol line: JSON nested deeper than %d levels" % MAX_DEPTH) from None
-    except ValueError as e:  # json.JSONDecodeError, or int() over Python's digit limit
-        raise Malformed("not JSON: %s" % _short(str(e), 300)) from None
-    if _depth(value) > MAX_DEPTH:
-        raise Malformed("not a protocol line: JSON nested deeper than %d levels" % MAX_DEPTH)
-    return value
-
-
-def _short(text, limit=64):
-    text = str(text)
-    return text if len(text) <= limit else text[:limit] + "..."
-
-
-def describe(value):
-    """A JSON value as an error message shows it."""
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if value is None:
-        return "null"
-    if isinstance(value, (int, float)):
-        return number_text(value)
-    if isinstance(value, str):
-        return json.dumps(_short(value))
-    if isinstance(value, list):
-        return "an array"
-    return "an object"
-
-
-def number_text(value):
-    if isinstance(value, bool):
-        return describe(value)
-    if isinstance(value, int):
-        return str(value)
-    return repr(float(value))  # as read: 7.0 stays 7.0
-
-
-def is_number(value):
-    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
-
-
-def is_word(text, upper=False):
-    if not isinstance(text, str) or not 1 <= len(text) <= 64:
-        return False
-    allowed = "abcdefghijklmnopqrstuvwxyz0123456789_" + ("ABCDEFGHIJKLMNOPQRSTUVWXYZ" if upper else "")
-    return all(c in allowed for c in text)
-
-
-def read_id(message):
-    """The request's id, or None when it has no readable one (then the reply's "id" is null)."""
-    value = message.get("id")
-    # bool is a subclass of int in Python: true is not an id. A float (7.0, 1e3) is not one either, even if whole.
-    if type(value) is int and 0 <= value <= MAX_ID:
-        return value
-    return None
-
-
-def id_problem(type_name, message):
-    got = "nothing (the field is missing)" if "id" not in message else describe(message["id"])
-    return '%s: field "id": expected an integer in [0, %d], got %s' % (type_name, MAX_ID, got)
-
-
-def check_hello(message, request_id):
-    """Check 4 for a hello: its version (bad_request when not an integer, version when not ours), its client."""
-    version = message.get("version")
-    if "version" not in message or type(version) is not int:
-        raise ProtocolError("bad_request", 'hello: field "version": expected an integer, got %s'
-                            % ("nothing (the field is missing)" if "version" not in message else describe(version)),
-                            request_id)
-    if version != PROTOCOL_VERSION:
-        raise ProtocolError("version", 'hello: field "version": expected %d (this bridge speaks protocol version %d), '
-                            "got %d; closing" % (PROTOCOL_VERSION, PROTOCOL_VERSION, version), request_id)
-    if "client" in message and not isinstance(message["client"], str):
-        raise ProtocolError("bad_request", 'hello: field "client": expected a string, got %s'
-                            % describe(message["client"]), request_id)
-
-
-def check_execute_fields(message, request_id):
-    """Check 4 for an execute: "parameters" is an object of words to finite numbers. Whether they are this
-    robot's names and within its limits is check 8 (Bridge.check_parameters)."""
-    parameters = message.get("parameters")
-    if not isinstance(parameters, dict):
-        got = "nothing (the field is missing)" if "parameters" not in message else describe(parameters)
-        raise ProtocolError("bad_request", 'execute: field "parameters": expected an object of parameter names to '
-                            "numbers, got %s" % got, request_id)
-    for name, value in parameters.items():
-        if not is_word(name, upper=True):
-            raise ProtocolError("bad_request", 'execute: field "parameters": expected parameter names that are words '
-                                "[A-Za-z0-9_], got %s" % describe(name), request_id)
-        if not is_number(value):
-            raise ProtocolError("bad_request", 'execute: field "parameters.%s": expected a finite number, got %s'
-                                % (name, describe(value)), request_id)
-    return parameters
-
-
-def encode(message):
-    """A message as one protocol line (bytes, with its "\\n"). Raises ValueError for what JSON cannot carry."""
-    return (json.dumps(message, allow_nan=False, separators=(",", ":"), ensure_ascii=False) + "\n").encode("utf-8")
-
-
-# --- the robot's hooks ---------------------------------------------------------------------------------------------
-
-class Hooks:
-    """robot_hooks.py, checked once at start: the welcome it gives and the calls the worker makes."""
-
-    def __init__(self, module):
-        self.module = module
-        for name in ("move", "read_state", "grab_frame"):
-            if not callable(getattr(module, name, None)):
-                raise ValueError("%s: the hook %s() is missing" % (module.__file__, name))
-        self.robot = getattr(module, "ROBOT", None)
-        if not isinstance(self.robot, str) or not self.robot:
-            raise ValueError("%s: ROBOT must be a non-empty string" % module.__file__)
-        limits = getattr(module, "PARAMETER_LIMITS", None)
-        if not isinstance(limits, dict) or not limits:
-            raise ValueError("%s: PARAMETER_LIMITS must be a non-empty dict name -> (min, max)" % module.__file__)
-        self.parameters = list(limits)
-        self.limits = {}
-        for name, pair in limits.items():
-            if not is_word(name, upper=True):
-                raise ValueError("%s: parameter name %r is not a word [A-Za-z0-9_]{1,64}" % (module.__file__, name))
-            if (not isinstance(pair, (list, tuple)) or len(pair) != 2 or not all(is_number(v) for v in pair)
-                    or pair[0] > pair[1]):
-                raise ValueError("%s: PARAMETER_LIMITS[%r] must be (min, max), finite, min <= max, got %r"
-                                 % (module.__file__, name, pair))
-            self.limits[name] = [float(pair[0]), float(pair[1])]
-        self.max_swing_s = getattr(module, "MAX_SWING_S", None)
-        if not is_number(self.max_swing_s) or self.max_swing_s <= 0:
-            raise ValueError("%s: MAX_SWING_S must be a number > 0" % module.__file__)
-        workspace = getattr(module, "WORKSPACE", None)
-        self.workspace = {}
-        for hand in ("left", "right"):
-            box = workspace.get(hand) if isinstance(workspace, dict) else None
-            if not isinstance(box, dict):
-                raise ValueError("%s: WORKSPACE[%r] must be {'x': (lo, hi), 'y': ..., 'z': ...}"
-                                 % (module.__file__, hand))
-            self.workspace[hand] = {}
-            for axis in ("x", "y", "z"):
-                pair = box.get(axis)
-                if (not isinstance(pair, (list, tuple)) or len(pair) != 2 or not all(is_number(v) for v in pair)
-                        or pair[0] > pair[1]):
-                    raise ValueError("%s: WORKSPACE[%r][%r] must be (lo, hi), finite, lo <= hi, got %r"
-                                     % (module.__file__, hand, axis, pair))
-                self.workspace[hand][axis] = [float(pair[0]), float(pair[1])]
-        self.reset = getattr(module, "reset", None)
-        self.emergency_stop = getattr(module, "emergency_stop", None)
-        self.resume = getattr(module, "resume", None)
-        self.capabilities = ["state", "execute", "frame"] + (["reset"] if callable(self.reset) else []) + ["estop"]
-
-    def welcome_fields(self):
-        return {"robot": self.robot, "capabilities": list(self.capabilities), "parameters": list(self.parameters),
-                "limits": {"parameters": {n: list(v) for n, v in self.limits.items()},
-                           "max_swing_s": float(self.max_swing_s), "workspace": self.workspace}}
-
-
-def load_hooks(path):
-    spec = importlib.util.spec_from_file_location("robot_hooks", path)
-    if spec is None or spec.loader is None:
-        raise ValueError("%s: cannot load it as a Python module" % path)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["robot_hooks"] = module
-    spec.loader.exec_module(module)
-    return Hooks(module)
-
-
-def check_result(value):
-    """move()'s return value as a result's fields; ValueError when it is not one."""
-    if not isinstance(value, dict):
-        raise ValueError("move() returned %r, expected a dict with 'status'" % (value,))
-    status = value.get("status")
-    if status not in STATUSES:
-        raise ValueError("move() returned status %r, expected done, failure or unknown" % (status,))
-    out = {"status": status}
-    reason = value.get("reason")
-    if status != "done" or reason is not None:
-        if not is_word(reason):
-            raise ValueError("move() returned reason %r for %s, expected a word [a-z0-9_]{1,64}" % (reason, status))
-        out["reason"] = reason
-    if value.get("debug") is not None:
-        if not isinstance(value["debug"], dict):
-            raise ValueError("move() returned debug %r, expected a dict" % (value["debug"],))
-        out["debug"] = value["debug"]
-    return out
-
-
-def check_state(value):
-    if not isinstance(value, (list, tuple)) or len(value) != 3:
-        raise ValueError("read_state() returned %r, expected (left, right, joints)" % (value,))
-    left, right, joints = value
-    for name, hand in (("left", left), ("right", right)):
-        if not isinstance(hand, (list, tuple)) or len(hand) != 3 or not all(is_number(v) for v in hand):
-            raise ValueError("read_state(): %s = %r, expected [x, y, z] finite numbers (m)" % (name, hand))
-    if not isinstance(joints, (list, tuple)) or not all(is_number(v) for v in joints):
-        raise ValueError("read_state(): joints = %r, expected a list of finite numbers" % (joints,))
-    return {"left": [float(v) for v in left], "right": [float(v) for v in right], "joints": [float(v) for v in joints]}
-
-
-def check_frame(value):
-    if not isinstance(value, (list, tuple)) or len(value) != 4:
-        raise ValueError("grab_frame() returned %r, expected (encoding, width, height, bytes)" % (type(value),))
-    encoding, width, height, data = value
-    if encoding not in ("png", "jpeg"):
-        raise ValueError("grab_frame(): encoding %r, expected 'png' or 'jpeg'" % (encoding,))
-    for name, size in (("width", width), ("height", height)):
-        if type(size) is not int or not 1 <= size <= 65536:
-            raise ValueError("grab_frame(): %s %r, expected an integer in [1, 65536]" % (name, size))
-    if not isinstance(data, (bytes, bytearray, memoryview)) or len(data) == 0:
-        raise ValueError("grab_frame(): the image is not a non-empty bytes object")
-    return encoding, width, height, bytes(data)
-
-
-# --- connections and requests --------------------------------------------------------------------------------------
-
-class Connection:
-    def __init__(self, sock, number, peer):
-        self.sock = sock
-        self.number = number
-        self.peer = peer
-        self.inbuf = bytearray()
-        self.scan = 0  # inbuf[:scan] holds no "\n"
-        self.out = collections.deque()  # bytes / memoryview, written by the main thread
-        self.used_ids = set()
-        self.closed = False
-        self.closing = None  # the reason, once the connection is closed after its pending output
-        self.ignoring = False  # being closed after its owed replies: only ping and estop are still served
-        self.discarding = False  # being closed after a line over the limit: nothing more is read
-        self.shut = False  # our side shut down; draining the peer until it closes or linger_deadline
-        self.linger_deadline = None
-        self.events = 0
-
-    def describe(self):
-        return "connection %d (%s)" % (self.number, self.peer)
-
-
-class Job:
-    """A session request for the worker, or a reply that must keep its place in the session's order."""
-
-    def __init__(self, conn, kind, request_id=None, message=None, reply=None):
-        self.conn = conn
-        self.kind = kind  # "reply", "close", "get_state", "get_frame", "execute", "reset", "resume"
-        self.id = request_id
-        self.message = message
-        self.reply = reply
-        # An estop was read after this job was read: an execute or reset ends aborted (never starts), a resume
-        # does not release the latch (docs/robot-protocol.md "E-stop").
-        self.aborted = False
-        self.stop_event = None
-
-
-class Bridge:
+class Bridge(BridgeWorker):
     def __init__(self, hooks, host, port, log_path=None):
         self.hooks = hooks
         self.started = time.monotonic()
@@ -489,7 +166,7 @@ class Bridge:
         if conn.ignoring and type_name not in ("ping", "estop"):
             return  # the connection is being closed; only ping and estop are still served
         try:
-            fields = self.check_line(conn, type_name, request_id, message)  # checks 2 to 6
+            fields = check_line(conn.used_ids, type_name, request_id, message)  # checks 2 to 6
         except ProtocolError as e:
             if type_name == "estop":
                 # Refused for its id (check 3 or 6), it still stops the robot: stopping is always safe, and a
@@ -505,31 +182,6 @@ class Bridge:
             self.serve(conn, type_name, request_id, fields)  # checks 7 to 9
         except ProtocolError as e:
             self.answer(conn, self.error(e.code, e.message, e.id))
-
-    def check_line(self, conn, type_name, request_id, message):
-        """Checks 2 to 6 of a decoded object; returns the request's checked fields (execute: its parameters)."""
-        if "type" not in message:
-            raise ProtocolError("bad_request", 'message: field "type": expected one of %s, got nothing (the field '
-                                "is missing)" % ", ".join(REQUESTS), request_id)
-        if not isinstance(type_name, str):
-            raise ProtocolError("bad_request", 'message: field "type": expected a string, got %s'
-                                % describe(type_name), request_id)
-        if type_name not in REQUESTS + REPLIES:
-            raise ProtocolError("bad_request", 'unknown message type "%s" (requests: %s)'
-                                % (_short(type_name), ", ".join(REQUESTS)), request_id)
-        if request_id is None:
-            raise ProtocolError("bad_request", id_problem(type_name, message))
-        fields = None
-        if type_name == "hello":
-            check_hello(message, request_id)
-        elif type_name == "execute":
-            fields = check_execute_fields(message, request_id)
-        if type_name in REPLIES:
-            raise ProtocolError("bad_request", '"%s" is a reply, not a request' % type_name, request_id)
-        if request_id in conn.used_ids:
-            raise ProtocolError("duplicate_id", "%s: id %d was already used on this connection; not served"
-                                % (type_name, request_id), request_id)
-        return fields
 
     def refuse_version(self, conn, reply, version):
         """A hello of another version: error version, then the connection closes (docs/robot-protocol.md
@@ -575,7 +227,7 @@ class Bridge:
                                     "here", request_id)
             raise ProtocolError("no_hello", "%s needs the session: send hello first" % type_name, request_id)
         if type_name == "execute":
-            parameters = self.check_parameters(parameters, request_id)
+            parameters = self.hooks.check_parameters(parameters, request_id)
         if type_name == "reset" and not callable(self.hooks.reset):
             raise ProtocolError("unsupported", "reset: this bridge does not serve reset (its capabilities: %s)"
                                 % ", ".join(self.hooks.capabilities), request_id)
@@ -598,124 +250,6 @@ class Bridge:
             raise ProtocolError("busy", "another connection holds the robot (%s); only ping and estop are served "
                                 "here" % holder.describe(), request_id)
         self.wake()
-
-    def check_parameters(self, parameters, request_id):
-        """Check 8: exactly the welcome's names (bad_request), each within its limits (out_of_limits)."""
-        for name in parameters:
-            if name not in self.hooks.limits:
-                raise ProtocolError("bad_request", 'execute: field "parameters.%s": not a parameter of this robot '
-                                    "(its parameters: %s)" % (_short(name), ", ".join(self.hooks.parameters)),
-                                    request_id)
-        missing = [n for n in self.hooks.parameters if n not in parameters]
-        if missing:
-            raise ProtocolError("bad_request", 'execute: field "parameters.%s": expected a finite number, got '
-                                "nothing (the parameter is missing; this robot takes %s)"
-                                % (missing[0], ", ".join(self.hooks.parameters)), request_id)
-        for name in self.hooks.parameters:
-            low, high = self.hooks.limits[name]
-            value = parameters[name]
-            if not low <= value <= high:
-                raise ProtocolError("out_of_limits", 'execute: parameter "%s" = %s is outside the bridge\'s limits '
-                                    "[%s, %s]" % (name, number_text(value), number_text(low), number_text(high)),
-                                    request_id)
-        return {name: float(parameters[name]) for name in self.hooks.parameters}
-
-    # --- the worker thread -------------------------------------------------------------------------------------
-
-    def _work(self):
-        while True:
-            with self.lock:
-                while not self.jobs and not self.stopping:
-                    self.jobs_changed.wait()
-                if self.stopping:
-                    return
-                job = self.jobs.popleft()
-                if job.conn.closed or job.conn is not self.session:
-                    continue  # its connection is gone: its requests are not served
-                if job.kind == "reply":
-                    self._queue_line(job.conn, job.reply, encode(job.reply))
-                    self.wake()
-                    continue
-                if job.kind in ("execute", "reset"):
-                    if job.aborted:  # an estop came while it waited: it never starts
-                        self._queue_line(job.conn, *self._aborted(job))
-                        self.wake()
-                        continue
-                    if self.latched:  # check 9, at its turn: a resume queued before it has been served by now
-                        refused = self.error("estopped", "%s: the e-stop latch is set; nothing moves until resume"
-                                             % job.kind, job.id)
-                        self._queue_line(job.conn, refused, encode(refused))
-                        self.wake()
-                        continue
-                    job.stop_event = threading.Event()
-                if job.kind != "close":
-                    self.current = job
-            if job.kind == "close":  # what it was owed is queued: it goes once that is written
-                self.close_after_output(job.conn, job.reply)
-                self.wake()
-                continue
-            try:
-                reply = self._call(job)
-            except Exception as e:
-                what = {"get_state": "read_state()", "get_frame": "grab_frame()", "execute": "move()",
-                        "reset": "reset()", "resume": "resume()"}[job.kind]
-                log.exception("%s failed", what)
-                reply = self.error("internal", "%s failed: %s" % (what, _short(str(e) or type(e).__name__, 300)),
-                                   job.id)
-            try:
-                line = encode(reply)
-            except ValueError as e:
-                reply = self.error("internal", "%s: the hook's answer is not JSON: %s" % (job.kind, e), job.id)
-                line = encode(reply)
-            if len(line) > MAX_LINE_BYTES + 1:
-                reply = self.error("internal", "%s: the reply would be %d bytes, over the protocol's %d"
-                                   % (job.kind, len(line), MAX_LINE_BYTES), job.id)
-                line = encode(reply)
-            with self.lock:
-                self.current = None
-                if job.aborted and job.kind in ("execute", "reset"):  # an estop came while it ran, or just after
-                    reply, line = self._aborted(job)
-                self._queue_line(job.conn, reply, line)
-            self.wake()
-
-    def _aborted(self, job):
-        if job.kind == "execute":
-            reply = {"type": "result", "id": job.id, "status": "unknown", "reason": "aborted"}
-        else:
-            reply = self.error("estopped", "reset: stopped by an e-stop", job.id)
-        return reply, encode(reply)
-
-    def _resume(self, job):
-        """resume at its turn: releases the latch unless an estop was read after it (docs/robot-protocol.md
-        "E-stop"); so an execute read before it while latched was refused, one read after it is served."""
-        with self.lock:
-            release = self.latched and not job.aborted
-        if release and callable(self.hooks.resume):
-            self.hooks.resume()  # if it raises, the latch stays set and the client gets error internal
-        with self.lock:
-            if release and not job.aborted:  # an estop read meanwhile keeps it set
-                self.latched = False
-                self.record({"resumed": True}, job.conn)
-        return {"type": "resumed", "id": job.id}
-
-    def _call(self, job):
-        if job.kind == "resume":
-            return self._resume(job)
-        if job.kind == "get_state":
-            reply = {"type": "state", "id": job.id}
-            reply.update(check_state(self.hooks.module.read_state()))
-            return reply
-        if job.kind == "get_frame":
-            encoding, width, height, data = check_frame(self.hooks.module.grab_frame())
-            return {"type": "frame", "id": job.id, "encoding": encoding, "width": width, "height": height,
-                    "data": base64.b64encode(data).decode("ascii")}
-        if job.kind == "reset":
-            self.hooks.reset(job.stop_event)
-            return {"type": "reset_done", "id": job.id}
-        result = check_result(self.hooks.module.move(dict(job.message), job.stop_event))
-        reply = {"type": "result", "id": job.id}
-        reply.update(result)
-        return reply
 
     # --- the main thread's loop --------------------------------------------------------------------------------
 
@@ -974,14 +508,13 @@ class Bridge:
 
 
 def main(argv=None):
-    here = os.path.dirname(os.path.abspath(__file__))
     parser = argparse.ArgumentParser(description="Serve a robot over the Informed Search Studio robot protocol, "
                                      "version 2 (docs/robot-protocol.md).")
     parser.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1; 0.0.0.0: all)")
     parser.add_argument("--port", type=int, default=0, help="TCP port (default 0: any free one, printed first)")
     parser.add_argument("--log", metavar="FILE", help="the audit log: every line received and sent, NDJSON "
                         "(appended to)")
-    parser.add_argument("--hooks", metavar="FILE", default=os.path.join(here, "robot_hooks.py"),
+    parser.add_argument("--hooks", metavar="FILE", default=os.path.join(HERE, "robot_hooks.py"),
                         help="the robot's hooks (default robot_hooks.py next to this file)")
     parser.add_argument("--verbose", action="store_true", help="log connections and hook failures on stderr")
     args = parser.parse_args(argv)
