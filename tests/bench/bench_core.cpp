@@ -236,6 +236,67 @@ void runCase(const Case& c) {
   }
 }
 
+// Snapshots (docs/method.md "Rows recomputed instead of stored", the window at 10⁷ cells): the learner takes a
+// snapshot after every trial, as the window's learning worker does, timed apart from the trial. The second
+// snapshot straight after the first has nothing stale (no field changed between them), so it costs what is
+// computed afresh every time (the selection and the next pick); the difference after a success is the task
+// model's fields. Bytes: what a snapshot holds that the previous one did not share (what a kept history pays).
+void runSnapshotCase(const Case& c) {
+  const ParameterSpace space(c.dims);
+  LearnerConfig config = LearnerConfig::forProfile(Profile::Reference);
+  config.kernel = KernelConfig{c.kernel, 1.0, c.lengthscaleSq, 5e-5};
+  config.penalisation.cov = c.cov;
+  config.stopping.maxTrials = c.trials;
+  config.seed = 7;
+  std::mt19937_64 rng(42);
+  std::bernoulli_distribution succeeds(0.3);
+  Learner learner(space, config);
+  double select = 0.0, afterSuccess = 0.0, afterFailure = 0.0, again = 0.0, selectionRead = 0.0;
+  std::size_t successes = 0;
+  double newBytes = 0.0, heldBytes = 0.0;
+  SnapshotPtr previous = learner.snapshot();
+  for (std::size_t t = 0; t < c.trials; ++t) {
+    const bool success = succeeds(rng);
+    auto start = Clock::now();
+    const std::size_t index = learner.selectNext();
+    select += secondsSince(start);
+    learner.record(index, success ? outcomeAt(space, index) : Outcome::failure(failure::kCollision));
+    start = Clock::now();
+    const SnapshotPtr snapshot = learner.snapshot();
+    (success ? afterSuccess : afterFailure) += secondsSince(start);
+    successes += success ? 1 : 0;
+    start = Clock::now();
+    (void)learner.snapshot();
+    again += secondsSince(start);
+    // A reader's first look at the selection (what the window's selection panel pays, once per snapshot shown).
+    start = Clock::now();
+    volatile double first = snapshot->field(GridFunction::Selection)[index];
+    (void)first;
+    selectionRead += secondsSince(start);
+    for (const GridFunction function : kGridFunctions) {
+      const SharedField& field = snapshot->field(function);
+      const double bytes = double(field.size() * sizeof(double));
+      heldBytes += bytes;
+      if (previous->field(function).data() != field.data()) newBytes += bytes;
+    }
+    heldBytes += double(snapshot->tried.size());
+    if (previous->tried.data() != snapshot->tried.data()) newBytes += double(snapshot->tried.size());
+    previous = snapshot;
+  }
+  const double n = double(c.trials);
+  const std::size_t failures = c.trials - successes;
+  report(c.name, "select_next_mean", select / n * 1e3, "ms");
+  report(c.name, "snapshot_mean", (afterSuccess + afterFailure) / n * 1e3, "ms");
+  report(c.name, "snapshot_after_success_mean", successes ? afterSuccess / double(successes) * 1e3 : 0.0, "ms");
+  report(c.name, "snapshot_after_failure_mean", failures ? afterFailure / double(failures) * 1e3 : 0.0, "ms");
+  report(c.name, "snapshot_unchanged_mean", again / n * 1e3, "ms");
+  report(c.name, "snapshot_first_selection_read_mean", selectionRead / n * 1e3, "ms");
+  report(c.name, "snapshot_new_bytes_per_trial", newBytes / n / double(1 << 20), "MiB");
+  report(c.name, "snapshot_field_bytes", heldBytes / n / double(1 << 20), "MiB");
+  report(c.name, "successes", double(successes), "trials");
+  report(c.name, "peak_memory", peakMemoryMiB(), "MiB");
+}
+
 }  // namespace
 
 // The machine's own limit to compare gp_bandwidth with: one thread streaming a 256 MiB array (read + add, the
@@ -281,6 +342,9 @@ int main(int argc, char** argv) {
       {"c_2link_1000x1000_se_0.001", big, KernelType::SquaredExponential, 0.001, 10.0, 300, 0, false},
       {"e_5link_25^5_rq_0.01", fiveLink25, KernelType::RationalQuadratic, 0.01, 5.0, 300, 0, false},
       {"f_robot_15^6_se_0.01", robot15, KernelType::SquaredExponential, 0.01, 0.1, 300, 0, false},
+      // Snapshot per trial only (runSnapshotCase), at small N.
+      {"g_snapshot_robot_15^6_se_0.01", robot15, KernelType::SquaredExponential, 0.01, 0.1, 30, 0, false},
+      {"g_snapshot_5link_25^5_rq_0.01", fiveLink25, KernelType::RationalQuadratic, 0.01, 5.0, 20, 0, false},
   };
   // Usage: bench_core [case-prefix [trials]]; trials overrides every selected case's count (the fine grids' stored
   // rows take about 80 MB per trial and GP).
@@ -298,16 +362,20 @@ int main(int argc, char** argv) {
     int status = 0;
     waitpid(child, &status, 0);
   }
-  if (only.empty()) std::printf("bench: the fine grids (e_, f_) run only when named: bench_core e_ [trials]\n");
+  if (only.empty()) std::printf("bench: the fine grids (e_, f_, g_) run only when named: bench_core e_ [trials]\n");
   for (Case c : cases) {
     if (!only.empty() && c.name.rfind(only, 0) != 0) continue;
-    if (only.empty() && (c.name[0] == 'e' || c.name[0] == 'f')) continue;
+    if (only.empty() && (c.name[0] == 'e' || c.name[0] == 'f' || c.name[0] == 'g')) continue;
     if (trialsOverride > 0) c.trials = trialsOverride;
     std::fflush(stdout);
     const pid_t child = fork();
     if (child == 0) {
       try {
-        runCase(c);
+        if (c.name[0] == 'g') {
+          runSnapshotCase(c);
+        } else {
+          runCase(c);
+        }
       } catch (const std::exception& error) {
         std::printf("bench: %s error = %s\n", c.name.c_str(), error.what());
         std::fflush(stdout);
