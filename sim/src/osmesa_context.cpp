@@ -1,6 +1,6 @@
 #include "infosearch/sim/osmesa_context.h"
 
-#include <GL/osmesa.h>
+#include "osmesa_library.h"
 
 #include <stdexcept>
 
@@ -12,24 +12,25 @@ constexpr int kBufferSide = 16;
 }  // namespace
 
 OsMesaContext::OsMesaContext() : m_buffer(static_cast<size_t>(kBufferSide * kBufferSide * 4)) {
-  OSMesaContext context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+  const OsMesaLibrary& osmesa = OsMesaLibrary::get();  // the first context of the process opens libOSMesa
+  OSMesaContext context = osmesa.createContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (context == nullptr) throw std::runtime_error("OSMesa: OSMesaCreateContextExt failed");
   m_context = context;
   try {
     makeCurrent();
   } catch (...) {
-    OSMesaDestroyContext(context);  // the destructor does not run for a constructor that throws
+    osmesa.destroyContext(context);  // the destructor does not run for a constructor that throws
     throw;
   }
 }
 
 OsMesaContext::~OsMesaContext() {
-  if (m_context != nullptr) OSMesaDestroyContext(static_cast<OSMesaContext>(m_context));
+  if (m_context != nullptr) OsMesaLibrary::get().destroyContext(static_cast<OSMesaContext>(m_context));
 }
 
 void OsMesaContext::makeCurrent() {
-  if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(m_context), m_buffer.data(), GL_UNSIGNED_BYTE, kBufferSide,
-                         kBufferSide)) {
+  if (!OsMesaLibrary::get().makeCurrent(static_cast<OSMesaContext>(m_context), m_buffer.data(), GL_UNSIGNED_BYTE,
+                                        kBufferSide, kBufferSide)) {
     throw std::runtime_error("OSMesa: OSMesaMakeCurrent failed");
   }
 }

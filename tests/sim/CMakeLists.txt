@@ -22,3 +22,5 @@ if(TARGET sim_test_robot_sim_estop)
   target_compile_definitions(sim_test_robot_sim_estop PRIVATE INFOSEARCH_ROBOT_SIM_EXE="$<TARGET_FILE:infosearch-robot-sim>")
   add_dependencies(sim_test_robot_sim_estop infosearch-robot-sim)
 endif()
+# The lazy-OSMesa test reuses the rendering smoke test's frame check.
+target_include_directories(sim_test_osmesa_lazy PRIVATE ${PROJECT_SOURCE_DIR}/tests/smoke)
