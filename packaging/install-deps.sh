@@ -16,7 +16,9 @@ PACKAGES=(
   # because the mujoco CMake config names its include directory
   libmujoco-dev libqhull-dev libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev
   # vision
-  libopencv-core-dev libopencv-imgproc-dev libopencv-calib3d-dev libopencv-imgcodecs-dev
+  libopencv-core-dev libopencv-imgproc-dev libopencv-calib3d-dev
+  # camera frames: PNG and JPEG (hardware/src/png_codec.cpp, image_decoder.cpp)
+  libpng-dev libjpeg-dev
   # robot link; python3 runs the protocol client written from docs/robot-protocol.md (tests/hardware)
   libasio-dev python3
   # ROS 1 (docs/ros.md): infosearch-ros-bridge's roscpp and standard messages; the tests' rosmaster, roslaunch,

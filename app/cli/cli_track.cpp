@@ -6,9 +6,8 @@
 
 #include "infosearch/hardware/calibration_error.h"
 #include "infosearch/hardware/camera_puck_observer.h"
+#include "infosearch/hardware/image_decoder.h"
 #include "infosearch/hardware/vision_config_file.h"
-
-#include <opencv2/imgcodecs.hpp>
 
 #include <QFile>
 #include <QTextStream>
@@ -17,17 +16,18 @@ namespace infosearch::app {
 
 namespace {
 
-// Read by Qt and decoded from memory: cv::imread would also print a warning of its own on stderr.
+// Read by Qt and decoded from memory by the robot frames' decoder, so that `track` sees a file as the studio sees the
+// same frame from a robot.
 cv::Mat readImage(const QString& path) {
   QFile file(path);
   if (!file.open(QIODevice::ReadOnly)) throw UsageError(path.toStdString() + ": cannot open the image");
   const QByteArray bytes = file.readAll();
-  const cv::Mat image =
-      bytes.isEmpty() ? cv::Mat()
-                      : cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data())),
-                                     cv::IMREAD_COLOR);
-  if (image.empty()) throw UsageError(path.toStdString() + ": cannot decode the image (PNG or JPEG expected)");
-  return image;
+  try {
+    return hardware::decodeImage(reinterpret_cast<const unsigned char*>(bytes.constData()),
+                                 static_cast<std::size_t>(bytes.size()));
+  } catch (const std::runtime_error&) {
+    throw UsageError(path.toStdString() + ": cannot decode the image (PNG or JPEG expected)");
+  }
 }
 
 QString describe(const hardware::Sighting& s) {

@@ -1,8 +1,9 @@
 #include "sim_robot_backend.h"
 
+#include "infosearch/hardware/png_codec.h"
+
 #include <mujoco/mujoco.h>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
@@ -110,8 +111,7 @@ hardware::EncodedFrame SimRobotBackend::capture() {
   cv::Mat rgb(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.pixels.data()));
   cv::Mat bgr;
   cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  std::vector<unsigned char> png;
-  if (!cv::imencode(".png", bgr, png)) throw std::runtime_error("cannot encode the camera frame as PNG");
+  const std::vector<unsigned char> png = hardware::encodePng(bgr, hardware::PngCompression::Fast);
   return {"png", image.width, image.height, std::string(png.begin(), png.end())};
 }
 

@@ -1,7 +1,8 @@
 #include "ros_image_png.h"
 
+#include "infosearch/hardware/png_codec.h"
+
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <stdexcept>
@@ -48,12 +49,9 @@ hardware::EncodedFrame pngFromImage(const RosImage& image) {
   } else {
     cv::cvtColor(view, bgr, toBgr);
   }
-  std::vector<unsigned char> png;
-  // Level 1: the frame is re-encoded on every get_frame, and a fast PNG keeps a trial quick (the size barely matters
-  // on loopback).
-  if (!cv::imencode(".png", bgr, png, {cv::IMWRITE_PNG_COMPRESSION, 1})) {
-    throw std::runtime_error("camera image: cannot encode it as PNG");
-  }
+  // Fast: the frame is re-encoded on every get_frame, and a fast PNG keeps a trial quick (the size barely matters on
+  // loopback).
+  const std::vector<unsigned char> png = hardware::encodePng(bgr, hardware::PngCompression::Fast);
   return {"png", static_cast<int>(width), static_cast<int>(height), std::string(png.begin(), png.end())};
 }
 

@@ -1,6 +1,6 @@
 #include "infosearch/hardware/robot_environment.h"
 
-#include <opencv2/imgcodecs.hpp>
+#include "infosearch/hardware/image_decoder.h"
 
 #include <cmath>
 #include <cstdio>
@@ -21,10 +21,12 @@ struct BadFrame : std::runtime_error {
 
 cv::Mat decodeFrame(const EncodedFrame& frame, const char* which) {
   if (frame.bytes.empty()) throw BadFrame(std::string("the ") + which + " frame is empty");
-  const cv::Mat encoded(1, static_cast<int>(frame.bytes.size()), CV_8U, const_cast<char*>(frame.bytes.data()));
-  cv::Mat image = cv::imdecode(encoded, cv::IMREAD_COLOR);
-  if (image.empty()) {
-    throw BadFrame(std::string("the ") + which + " frame is not a readable " + frame.encoding + " image");
+  cv::Mat image;
+  try {
+    image = decodeImage(reinterpret_cast<const unsigned char*>(frame.bytes.data()), frame.bytes.size());
+  } catch (const std::runtime_error& e) {
+    throw BadFrame(std::string("the ") + which + " frame is not a readable " + frame.encoding + " image (" + e.what() +
+                   ")");
   }
   if (image.cols != frame.width || image.rows != frame.height) {
     throw BadFrame(std::string("the ") + which + " frame is " + std::to_string(image.cols) + "x" +

@@ -5,7 +5,7 @@
 
 #include "../hardware/synthetic_scene.h"
 
-#include <opencv2/imgcodecs.hpp>
+#include "infosearch/hardware/png_codec.h"
 
 #include <QRegularExpression>
 #include <QTemporaryDir>
@@ -21,6 +21,11 @@ void writeText(const QString& path, const QByteArray& text) {
   QFile file(path);
   QVERIFY(file.open(QIODevice::WriteOnly));
   file.write(text);
+}
+
+void writePng(const QString& path, const cv::Mat& image) {
+  const std::vector<unsigned char> png = infosearch::hardware::encodePng(image);
+  writeText(path, QByteArray(reinterpret_cast<const char*>(png.data()), static_cast<qsizetype>(png.size())));
 }
 
 cv::Mat frame(std::optional<cv::Point2d> puck) {
@@ -47,10 +52,9 @@ private slots:
              QByteArray::number(floor.x) + ',' + QByteArray::number(floor.y) + '\n';
     }
     writeText(path("points.csv"), csv);
-    QVERIFY(cv::imwrite(path("before.png").toStdString(), frame(cv::Point2d(0.45, -0.35))));
-    QVERIFY(cv::imwrite(path("after.png").toStdString(),
-                        frame(cv::Point2d(0.45 + 2 * std::cos(CV_PI / 12), -0.35 + 2 * std::sin(CV_PI / 12)))));
-    QVERIFY(cv::imwrite(path("empty.png").toStdString(), frame(std::nullopt)));
+    writePng(path("before.png"), frame(cv::Point2d(0.45, -0.35)));
+    writePng(path("after.png"), frame(cv::Point2d(0.45 + 2 * std::cos(CV_PI / 12), -0.35 + 2 * std::sin(CV_PI / 12))));
+    writePng(path("empty.png"), frame(std::nullopt));
   }
 
   void calibrateThenTrackTheSwing() {

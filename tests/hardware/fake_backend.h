@@ -6,9 +6,9 @@
 
 #include "infosearch/hardware/bridge_backend.h"
 #include "infosearch/hardware/bridge_server.h"
+#include "infosearch/hardware/png_codec.h"
 
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include <atomic>
 #include <chrono>
@@ -65,8 +65,7 @@ public:
   hardware::EncodedFrame capture() override {
     const int level = (m_captures.fetch_add(1) * 40 + 20) % 250;
     const cv::Mat image(24, 32, CV_8UC3, cv::Scalar(level, level, level));
-    std::vector<unsigned char> png;
-    cv::imencode(".png", image, png);
+    const std::vector<unsigned char> png = infosearch::hardware::encodePng(image);
     return {"png", 32, 24, std::string(png.begin(), png.end())};
   }
   void reset() override {

@@ -5,10 +5,9 @@
 #include "sim_robot_backend.h"
 
 #include "infosearch/hardware/bridge_server.h"
+#include "infosearch/hardware/png_codec.h"
 #include "infosearch/hardware/tcp_robot_link.h"
 #include "striker_render_checks.h"
-
-#include <opencv2/imgcodecs.hpp>
 
 #include <QElapsedTimer>
 #include <QProcess>
@@ -50,8 +49,8 @@ infosearch::hardware::TcpRobotLinkOptions linkOptions(std::uint16_t port) {
 
 // Decodes a PNG frame into RGB, top row first, as the tests' blob finder reads it.
 infosearch::sim::RgbImage decode(const infosearch::hardware::EncodedFrame& frame) {
-  const std::vector<unsigned char> bytes(frame.bytes.begin(), frame.bytes.end());
-  const cv::Mat bgr = cv::imdecode(bytes, cv::IMREAD_COLOR);
+  const cv::Mat bgr =
+      infosearch::hardware::decodePng(reinterpret_cast<const unsigned char*>(frame.bytes.data()), frame.bytes.size());
   infosearch::sim::RgbImage image;
   image.width = bgr.cols;
   image.height = bgr.rows;
