@@ -13,11 +13,13 @@ void SnapshotHistory::add(const core::SnapshotPtr& snapshot) {
   // What this snapshot holds that the previous one does not share: its changed fields and its trial list.
   std::size_t bytes = sizeof(core::Snapshot) + snapshot->trials.size() * sizeof(core::TrialRecord);
   const core::Snapshot* previous = m_snapshots.empty() ? nullptr : m_snapshots.back().get();
+  // (sharesWith and size, not data(): the lazy selection and tried mask are not computed here, on the worker's
+  // thread, for a snapshot that may never be shown; counted at their full size all the same.)
   for (const core::GridFunction function : core::kGridFunctions) {
     const core::SharedField& field = snapshot->field(function);
-    if (!previous || previous->field(function).data() != field.data()) bytes += field.size() * sizeof(double);
+    if (!previous || !previous->field(function).sharesWith(field)) bytes += field.size() * sizeof(double);
   }
-  if (!previous || previous->tried.data() != snapshot->tried.data()) bytes += snapshot->tried.size();
+  if (!previous || !previous->tried.sharesWith(snapshot->tried)) bytes += snapshot->tried.size();
   if (m_bytes + bytes > m_budget) {
     m_full = true;
     return;

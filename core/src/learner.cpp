@@ -371,6 +371,7 @@ std::optional<std::span<const double>> Learner::penalty() const {
 SnapshotPtr Learner::snapshot() const {
   const State& s = *m_state;
   State::SnapshotCache& c = s.cache;
+  const std::size_t m = s.space.size();
   const auto copy = [](std::span<const double> values) {
     return SharedField(std::vector<double>(values.begin(), values.end()));
   };
@@ -381,25 +382,40 @@ SnapshotPtr Learner::snapshot() const {
     c.distance = copy(s.taskMean(1));
     c.variance = copy(s.taskModel.variance());
   }
-  if (c.triedStale) c.tried = SharedArray<unsigned char>(s.tried);
+  if (c.triedStale) {
+    // Lazy: one byte flips per trial, so the snapshot keeps the counted trials' indices (O(N)) and builds the
+    // mask of M bytes only when someone reads it (docs/method.md "Rows recomputed instead of stored").
+    std::vector<std::size_t> indices;
+    indices.reserve(s.counted);
+    for (const TrialRecord& record : s.trials) {
+      if (!record.outcome.isUnknown()) indices.push_back(record.index);
+    }
+    c.tried = SharedArray<unsigned char>::lazy(m, [m, indices = std::move(indices)] {
+      std::vector<unsigned char> mask(m, 0);
+      for (const std::size_t index : indices) mask[index] = 1;
+      return mask;
+    });
+  }
   c.taskStale = c.triedStale = false;
 
   // The selection function the next selectNext() would use, and the point it would pick: computing scores draws
-  // nothing from the RNG, and the pick is made with a copy of it, so the learner's sequence is untouched.
-  // (The scores go to selectNext()'s buffer, which nothing reads after its pick: no grid-sized allocation here.)
-  std::vector<double> selection;
+  // nothing from the RNG, and the pick is made with a copy of it, so the learner's sequence is untouched. The pick
+  // needs the raw scores now (the strategy's state moves on); their normalisation over the untried points, an
+  // O(M) pass and a second grid-sized vector, waits for a reader (normaliseOverUntried, the same bits as before).
+  SharedField selection;
   std::optional<std::size_t> nextPick;
-  if (s.counted < s.space.size()) {
+  if (s.counted < m) {
     const SelectionContext context = s.context();
-    std::vector<double>& scores = m_state->scores;
-    s.strategy->fillScores(context, scores);
-    selection = normaliseOverUntried(scores, s.tried);
+    auto scores = std::make_shared<std::vector<double>>(m);
+    s.strategy->fillScores(context, *scores);
     if (!s.stopReason) {
       Rng rng = s.rng;
-      nextPick = s.choose(context, scores, !hasUntriedMass(scores, s.tried), rng);
+      nextPick = s.choose(context, *scores, !hasUntriedMass(*scores, s.tried), rng);
     }
+    selection = SharedField::lazy(m, [scores = std::shared_ptr<const std::vector<double>>(std::move(scores)),
+                                      tried = c.tried] { return normaliseOverUntried(*scores, tried); });
   } else {
-    selection.assign(s.space.size(), 0.0);
+    selection = SharedField::lazy(m, [m] { return std::vector<double>(m, 0.0); });
   }
   auto snapshot = std::make_shared<Snapshot>();
   snapshot->sequence = ++c.sequence;
@@ -413,7 +429,7 @@ SnapshotPtr Learner::snapshot() const {
   snapshot->nextPick = nextPick;
   snapshot->penalisation = s.penalisation ? SharedField(s.penalisation->sharedPenalty()) : SharedField();
   snapshot->uncertainty = SharedField(s.uncertainty.shared());
-  snapshot->selection = SharedField(std::move(selection));
+  snapshot->selection = std::move(selection);
   snapshot->angle = c.angle;
   snapshot->distance = c.distance;
   snapshot->modelVariance = c.variance;

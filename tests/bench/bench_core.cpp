@@ -277,10 +277,10 @@ void runSnapshotCase(const Case& c) {
       const SharedField& field = snapshot->field(function);
       const double bytes = double(field.size() * sizeof(double));
       heldBytes += bytes;
-      if (previous->field(function).data() != field.data()) newBytes += bytes;
+      if (!previous->field(function).sharesWith(field)) newBytes += bytes;
     }
     heldBytes += double(snapshot->tried.size());
-    if (previous->tried.data() != snapshot->tried.data()) newBytes += double(snapshot->tried.size());
+    if (!previous->tried.sharesWith(snapshot->tried)) newBytes += double(snapshot->tried.size());
     previous = snapshot;
   }
   const double n = double(c.trials);

@@ -1,7 +1,8 @@
 // An immutable picture of a learner after a trial: the functions over the whole grid and the trial list, for a
 // view, a file or a click-to-test (invertSnapshot). Produced by Learner::snapshot(); shared between threads as
 // shared_ptr<const Snapshot>. Grid fields that did not change since the learner's previous snapshot, the space and
-// the config are shared with it, not copied (shared_field.h).
+// the config are shared with it, not copied (shared_field.h); the selection and the tried mask are lazy, computed
+// on their first read from what the snapshot captured, with the same values as an eager computation.
 #pragma once
 
 #include "infosearch/core/inverse_model.h"
@@ -53,10 +54,11 @@ struct Snapshot {
   SharedField uncertainty;    // the uncertainty function as used for selection (std or variance)
   SharedField selection;      // the selection function, normalised to sum 1 over untried points (all 0 if
                               // degenerate), for the current state: what the next selectNext() uses
+                              // (lazy: normalised on the first read)
   SharedField angle;          // task model posterior mean θ (degrees)
   SharedField distance;       // task model posterior mean L (cm)
   SharedField modelVariance;  // task model posterior variance (successes only)
-  SharedArray<unsigned char> tried;  // 1 where a counted trial was executed
+  SharedArray<unsigned char> tried;  // 1 where a counted trial was executed (lazy: built on the first read)
 
   double meanUncertainty = 0.0;
   bool selectionDegenerate = false;  // the last selection fell back to max uncertainty
