@@ -4,8 +4,9 @@ function(infosearch_set_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
   # In a unity batch each source is #included, so GCC takes a class in a .cpp for a header's class and warns when
   # it holds a type of the source's anonymous namespace (GridGp::State, Session::State), which is right for a .cpp.
+  # Clang has no such warning (and -Werror rejects an unknown -Wno- option): GCC only.
   get_target_property(unity ${target} UNITY_BUILD)
-  if(unity)
+  if(unity AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     target_compile_options(${target} PRIVATE -Wno-subobject-linkage)
   endif()
   if(INFOSEARCH_WERROR)
@@ -16,8 +17,13 @@ endfunction()
 # INFOSEARCH_SANITIZE: "address" = ASan + UBSan, undefined behaviour fatal (-fno-sanitize-recover=all) so a test
 # that hits it fails; "thread" = TSan. -O1 keeps the suite fast enough for CI; -g1 (line tables only) still gives
 # stacks with file:line at a fraction of full debug info's compile time. ON is taken as "address".
+# UBSan without null, alignment and object-size: ASan already reports what the first and the last would (a null
+# dereference is an ASan SEGV report, an out-of-bounds access ASan's own); the three were about a fifth of an
+# instrumented unity batch's compile with either compiler (docs/build-notes.md, 2026-12-25). Misaligned accesses, the
+# one real loss, do not fault on x86. vptr stays: it cost under 5 % there.
 if(INFOSEARCH_SANITIZE STREQUAL "address" OR INFOSEARCH_SANITIZE STREQUAL "ON")
-  set(INFOSEARCH_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all)
+  set(INFOSEARCH_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize=null,alignment,object-size
+    -fno-sanitize-recover=all)
 elseif(INFOSEARCH_SANITIZE STREQUAL "thread")
   set(INFOSEARCH_SANITIZE_FLAGS -fsanitize=thread)
 elseif(INFOSEARCH_SANITIZE AND NOT INFOSEARCH_SANITIZE STREQUAL "OFF")
@@ -100,7 +106,11 @@ function(_infosearch_test_flags target)
   # two thirds of the time (most of a test's compile is optimisation and code generation of its templates). GCC 12 at
   # -O1 takes std::string's inlined copies for out-of-bounds writes (false positives in libstdc++'s
   # char_traits; -Warray-bounds and -Wstringop-overflow); the ASan stage checks the tests' bounds at run time instead.
-  target_compile_options(${target} PRIVATE "$<$<CONFIG:Release>:-O1;-Wno-array-bounds;-Wno-stringop-overflow>")
+  # Clang does not warn there (and has no -Wstringop-overflow): the two are GCC's only.
+  target_compile_options(${target} PRIVATE "$<$<CONFIG:Release>:-O1>")
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE "$<$<CONFIG:Release>:-Wno-array-bounds;-Wno-stringop-overflow>")
+  endif()
   # Under a sanitizer the tests' own code is compiled at -Og rather than the libraries' -O1 (the later option wins):
   # the instrumented test sources were about half of the ASan build, and -Og compiled them in about 40% less time.
   if(INFOSEARCH_SANITIZE_FLAGS)

@@ -238,7 +238,8 @@ SweepPlan sweepPlanFromFlags(const VerbParser& verb) {
   for (const QString& text : verb.values("vary")) {
     const auto [option, values] = optionValues(text, "vary", true);
     const bool twice = fixed.contains(option->key()) ||
-                       std::any_of(varied.begin(), varied.end(), [&](const auto& v) { return v.first == option->key(); });
+                       std::any_of(varied.begin(), varied.end(),
+                                   [&option = option](const auto& v) { return v.first == option->key(); });
     if (twice) throw UsageError("--vary " + text.toStdString() + ": " + option->key() + " is given twice");
     varied.emplace_back(option->key(), values);
     varyTexts.push_back(option->key() + "=" + join(values));

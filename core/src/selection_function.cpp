@@ -36,8 +36,11 @@ bool hasUntriedMass(std::span<const double> scores, std::span<const unsigned cha
   constexpr double kInfinity = std::numeric_limits<double>::infinity();
   for (std::size_t start = 0; start < scores.size(); start += kBlock) {
     const std::size_t end = std::min(scores.size(), start + kBlock);
-    bool any = false;
-    for (std::size_t i = start; i < end; ++i) any |= (scores[i] > 0.0) & (scores[i] < kInfinity);
+    // Integers, not bools, under '&': no short-circuit, and clang's -Wbitwise-instead-of-logical stays quiet.
+    unsigned any = 0;
+    for (std::size_t i = start; i < end; ++i) {
+      any |= static_cast<unsigned>(scores[i] > 0.0) & static_cast<unsigned>(scores[i] < kInfinity);
+    }
     if (!any) continue;
     for (std::size_t i = start; i < end; ++i) {
       if (!tried[i] && positiveFinite(scores[i])) return true;

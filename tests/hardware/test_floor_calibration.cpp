@@ -92,7 +92,7 @@ private slots:
              std::string("calibration points 1 and 3 coincide (pixel (0, 0), floor (0, 1))"));
     const std::vector<Correspondence> nan = {{{0, 0}, {0, 0}}, {{10, 0}, {1, 0}}, {{0, NAN}, {0, 1}}, {{10, 10}, {1, 1}}};
     QCOMPARE(errorOf([&] { FloorCalibration::fit(nan); }), std::string("calibration point 3 is not finite"));
-    QCOMPARE(errorOf([&] { FloorCalibration(cv::Matx33d::zeros()); }), std::string("the homography is singular"));
+    QCOMPARE(errorOf([&] { FloorCalibration{cv::Matx33d::zeros()}; }), std::string("the homography is singular"));
     // Two floor points swapped: the square maps to a bow-tie, which only a plane folded through the horizon gives.
     const std::vector<Correspondence> folded = {
         {{0, 0}, {0, 0}}, {{100, 0}, {1, 0}}, {{100, 100}, {0, 1}}, {{0, 100}, {1, 1}}};

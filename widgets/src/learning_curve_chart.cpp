@@ -136,7 +136,8 @@ void LearningCurveChart::rebuild() {
     QList<QPointF> mean;
     QList<QPointF> upper;
     QList<QPointF> lower;
-    const auto closeStretch = [&] {
+    // run named in the capture: clang 14 cannot capture a structured binding implicitly.
+    const auto closeStretch = [&, &run = run] {
       if (mean.isEmpty()) return;
       auto* line = new QLineSeries();
       line->append(mean);
