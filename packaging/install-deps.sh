@@ -6,6 +6,8 @@ set -euo pipefail
 PACKAGES=(
   # toolchain
   g++ cmake make pkg-config
+  # clang and its sanitizer runtimes: the ASan stage's compiler (scripts/test)
+  clang libclang-rt-14-dev
   # faster builds: Ninja for new build directories (scripts/build), lld as the linker (cmake/InfosearchLinker.cmake)
   ninja-build lld
   # Qt 6: Widgets, Gui, Test, Concurrent, Network (qt6-base-dev), Charts, Svg, OpenGL
