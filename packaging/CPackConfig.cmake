@@ -27,9 +27,9 @@ set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
  grid, a penalisation function that learns where trials fail and the models'
  uncertainty choose each next trial (Informed Search, Rakicevic and Kormushev 2019).
  Includes the 2-link and 5-link MuJoCo reacher environments.")
-# Linked libraries come from dpkg-shlibdeps (dpkg-dev). The renderer opens Mesa at run time: libEGL.so.1 is
-# dlopen'ed (sim/src/egl_context.cpp), and EGL surfaceless / OSMesa need Mesa's EGL vendor library and its
-# software rasteriser (swrast_dri.so), which no ELF dependency names.
+# Linked libraries come from dpkg-shlibdeps (dpkg-dev). The renderer opens Mesa at run time: libEGL.so.1 and
+# libOSMesa.so.8 are dlopen'ed (sim/src/egl_context.cpp, osmesa_library.cpp), and EGL surfaceless / OSMesa need
+# Mesa's EGL vendor library and its software rasteriser (swrast_dri.so), so no ELF dependency names any of them.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libegl1, libegl-mesa0, libosmesa6, libgl1-mesa-dri")
 include(CPack)
