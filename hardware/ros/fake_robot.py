@@ -71,6 +71,12 @@ class FakeRobot:
             self.log_file.flush()
 
     def answer(self, request_id, status, reason=None):
+        # The bridge sends its first command as soon as it counts this node's publisher, which can be before this
+        # side has taken the bridge's subscription on: a result published then reaches nobody (not latched), and
+        # the bridge takes the robot for lost. A robot node that has just started waits for its listener first.
+        deadline = time.monotonic() + 5.0
+        while self.results.get_num_connections() == 0 and time.monotonic() < deadline and not rospy.is_shutdown():
+            time.sleep(0.01)
         message = {"id": request_id, "status": status}
         if reason:
             message["reason"] = reason
@@ -99,6 +105,12 @@ class FakeRobot:
             self.answer(request_id, "unknown", "aborted")
             return
         result = self.toy.swing(parameters, self.stop)
+        if result["status"] == "done" and not self.stop.is_set():
+            # The puck rests where it went; "done" only after two camera periods, as a robot reports a swing over
+            # once its camera has seen the puck still: a frame drawn just before the puck moved, still on its way,
+            # then reaches the bridge before the result does (the bridge's "after" frame is the first image to
+            # arrive after the result; docs/ros.md "Camera").
+            time.sleep(2.0 / self.rate)
         if self.stop.is_set():
             self.answer(request_id, "unknown", "aborted")
         else:

@@ -92,6 +92,10 @@ int main(int argc, char** argv) {
         if (std::chrono::steady_clock::now() >= deadline) throw std::runtime_error("--bag: rosbag did not subscribe");
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
       }
+      // "frames" is the last topic rosbag is given (BagRecorder), but each of its subscriptions connects on its own,
+      // the robot's "result" among them: a moment's grace lets the others finish too (a first reset's result was
+      // missing from the bag when the learner connected at once).
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));
     }
     hardware::BridgeServer server(backend, serverOptions);
     server.start();
