@@ -10,6 +10,7 @@
 
 #include <future>
 #include <set>
+#include <thread>
 
 using namespace infosearch::hardware;
 using namespace std::chrono_literals;
@@ -30,6 +31,21 @@ std::pair<LinkError::Kind, std::string> linkErrorOf(F&& call) {
 
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
+}
+
+// link.connect(), again while the bridge still answers "busy": it notices a connection that was just closed on its
+// own thread, so a hello right behind the close can find the robot still held (docs/robot-protocol.md "Sessions and
+// connections"). Any other error, or busy for 2 s, is thrown.
+RobotInfo connectOnceFree(TcpRobotLink& link) {
+  const auto deadline = std::chrono::steady_clock::now() + 2s;
+  for (;;) {
+    try {
+      return link.connect();
+    } catch (const LinkError& e) {
+      if (!contains(e.what(), "error busy") || std::chrono::steady_clock::now() >= deadline) throw;
+    }
+    std::this_thread::sleep_for(20ms);
+  }
 }
 
 }  // namespace
@@ -360,7 +376,7 @@ private slots:
     QVERIFY(bench.link->info().estopped);
     bench.link->disconnect();
     releaseEmergencyStop("127.0.0.1", bench.port, 2s);
-    QVERIFY(!bench.link->connect().estopped);
+    QVERIFY(!connectOnceFree(*bench.link).estopped);
     const std::uint16_t port = bench.port;
     bench.link.reset();
     bench.server->stop();
