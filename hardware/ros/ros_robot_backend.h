@@ -32,23 +32,26 @@ public:
   // Needs a RosNode alive.
   RosRobotBackend(RosBridgeConfig config, std::function<void()> onRobotLost);
 
-  // The robot's name, parameters and limits, from the node's ROS parameters (~limits/...).
-  hardware::RobotInfo welcome() override;
-  // The latest hands and joints received; waits up to the frame timeout for both hands.
-  hardware::RobotState state() override;
-  // A JointState on "swing" (header.frame_id: the request id), then waits for its answer on "result".
+  // Commands, answered by the robot on "result":
+  // a JointState on "swing" (header.frame_id: the request id), then waits for its answer;
   hardware::SwingResult execute(const hardware::SwingParameters& parameters) override;
-  // The first camera image since the robot last settled, as PNG (also republished on "frames" for --bag).
-  hardware::EncodedFrame capture() override;
-  // A UInt64 (the request id) on "reset", then waits for its answer on "result".
+  // a UInt64 (the request id) on "reset", then waits for its answer.
   void reset() override;
-  // Publishes true on the latched "estop" at once, from whichever thread calls it.
+
+  // The e-stop: true on the latched "estop" at once, from whichever thread calls it; false on release.
   void emergencyStop() override;
-  // Publishes false on "estop".
   void resume() override;
   // The learner's session ended, the robot idle or not: if the session drove the robot (a swing or a reset went out),
   // publishes the e-stop and latches, as emergencyStop() does (docs/ros.md "Link loss").
   bool sessionClosed() override;
+
+  // Reads, from what the node's subscriptions last received:
+  // the robot's name, parameters and limits (the node's ROS parameters, ~limits/...);
+  hardware::RobotInfo welcome() override;
+  // the latest hands and joints; waits up to the frame timeout for both hands;
+  hardware::RobotState state() override;
+  // the first camera image since the robot last settled, as PNG (also republished on "frames" for --bag).
+  hardware::EncodedFrame capture() override;
 
   // Called by the node once the server's connections are closed after onRobotLost: releases the call that was
   // holding its reply back (so that the learner sees the link lost, not a reply; docs/ros.md "Link loss").

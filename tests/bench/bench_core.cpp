@@ -84,13 +84,19 @@ struct Trial {
   Outcome outcome;
 };
 
-void runCase(const Case& c) {
-  const ParameterSpace space(c.dims);
+// The reference profile with the case's kernel, penalisation width and budget; one seed for every case.
+LearnerConfig caseConfig(const Case& c) {
   LearnerConfig config = LearnerConfig::forProfile(Profile::Reference);
   config.kernel = KernelConfig{c.kernel, 1.0, c.lengthscaleSq, 5e-5};
   config.penalisation.cov = c.cov;
   config.stopping.maxTrials = c.trials;
   config.seed = 7;
+  return config;
+}
+
+void runCase(const Case& c) {
+  const ParameterSpace space(c.dims);
+  const LearnerConfig config = caseConfig(c);
   std::mt19937_64 rng(42);
   std::bernoulli_distribution succeeds(0.3);
 
@@ -243,11 +249,7 @@ void runCase(const Case& c) {
 // model's fields. Bytes: what a snapshot holds that the previous one did not share (what a kept history pays).
 void runSnapshotCase(const Case& c) {
   const ParameterSpace space(c.dims);
-  LearnerConfig config = LearnerConfig::forProfile(Profile::Reference);
-  config.kernel = KernelConfig{c.kernel, 1.0, c.lengthscaleSq, 5e-5};
-  config.penalisation.cov = c.cov;
-  config.stopping.maxTrials = c.trials;
-  config.seed = 7;
+  const LearnerConfig config = caseConfig(c);
   std::mt19937_64 rng(42);
   std::bernoulli_distribution succeeds(0.3);
   Learner learner(space, config);
