@@ -8,11 +8,14 @@
 #include "infosearch/core/environment.h"
 
 #include <atomic>
+#include <string_view>
 
 namespace infosearch::app {
 
 class AbortLatchEnvironment final : public core::Environment {
 public:
+  static constexpr std::string_view kClosing = "closing";
+
   // `inner` must outlive this.
   explicit AbortLatchEnvironment(core::Environment& inner) : m_inner(inner) {}
 
@@ -24,9 +27,10 @@ public:
   void abort() override;
   // Clears the latch here and in the wrapped environment (Environment::clearAbort() is not virtual).
   void clearBoth();
-  // Any thread: from now on every execute() that has not begun answers unknown "aborted" without reaching the
-  // wrapped environment (and latches abort(), so an evaluation in progress is dropped); one in flight finishes.
-  // For the window closing: the swing in flight ends, nothing new starts. Not undone by clearBoth().
+  // Any thread: from now on every execute() that has not begun throws EnvironmentUnavailable with code kClosing
+  // without reaching the wrapped environment, so the loop logs nothing for it (and latches abort(), so an evaluation
+  // in progress is dropped); one in flight finishes. For the window closing: the swing in flight ends, nothing new
+  // starts. Not undone by clearBoth().
   void refuseNewExecutions() { m_refuse.store(true); }
 
   core::Environment& inner() { return m_inner; }

@@ -3,9 +3,10 @@
 // the same config trained in one go by core's TrainingLoop, trial for trial; an abort from the main thread stops it
 // with a log that replays, and a second worker resumes it to the same trials as an uninterrupted run. Closing
 // (requestShutdown, then closeSession and quit as the window does) mid-training ends after the trial in flight,
-// silences the worker and resumes bit-identically. Its states, and the budget saved with the session. Also in the
-// TSan stage: the queued calls go through postAcross() (post_order_application.h), and what the worker says is
-// recorded on its own thread under a mutex (worker_thread.h).
+// silences the worker and resumes bit-identically; a swing refused at closing is not logged. Its states, and the
+// budget saved with the session. Also in the TSan stage: the queued calls go through postAcross()
+// (post_order_application.h), and what the worker says is recorded on its own thread under a mutex (worker_thread.h).
+#include "abort_latch_environment.h"
 #include "gui_test_support.h"
 #include "worker_thread.h"
 
@@ -177,6 +178,43 @@ private slots:
     for (const auto& e : resumed.loggedEvaluations()) evaluated.push_back(e.trial);
     std::sort(evaluated.begin(), evaluated.end());
     QCOMPARE(evaluated, (std::vector<std::size_t>{4, 8, 12, 16, 20, 24, 28, 32, 36, 40}));
+  }
+
+  // The window closing between two trials (requestShutdown after the loop chose the next cell, before its swing):
+  // the refused swing is not logged at all, not even as an "aborted" unknown, so the log holds only what an
+  // uninterrupted run holds; the next swing of a reopened session is the one the refused swing would have been.
+  void aSwingRefusedAtClosingIsNotLogged() {
+    QTemporaryDir tmp;
+    const QString directory = tmp.filePath("run");
+    core::SessionConfig config = test::smallSession("reacher2", 30, 8);
+    auto environment = sim::EnvironmentFactory::create(config);
+    config.space = environment->space();
+    {
+      core::Session session = core::Session::create(directory.toStdString(), config);
+      core::Learner learner(config.space, config.learner);
+      app::AbortLatchEnvironment latch(*environment);
+      core::TrainingLoop loop(session, learner, latch);
+      core::TrainingOptions three;
+      three.maxSteps = 3;
+      QCOMPARE(loop.run(three).steps, std::size_t{3});
+      latch.refuseNewExecutions();
+      const core::TrainingResult result = loop.run();
+      QCOMPARE(result.end, core::TrainingResult::End::Unavailable);
+      QCOMPARE(result.unavailableCode, std::string(app::AbortLatchEnvironment::kClosing));
+      QCOMPARE(result.steps, std::size_t{0});
+      QVERIFY(latch.abortRequested());
+    }
+    core::Session reopened = core::Session::open(directory.toStdString());
+    QCOMPARE(reopened.loggedTrials().size(), std::size_t{3});
+    auto learner = reopened.replay();
+    core::TrainingOptions one;
+    one.maxSteps = 1;
+    core::TrainingLoop(reopened, *learner, *environment).run(one);
+    const auto logged = core::Session::open(directory.toStdString()).loggedTrials();
+    QCOMPARE(logged.size(), std::size_t{4});
+    std::vector<std::size_t> whole = referenceRun(config, tmp.filePath("reference"));
+    whole.resize(4);
+    QCOMPARE(countedIndices(logged), whole);
   }
 
   // Idle (opened, never started) → Running → Paused (a queued pause is served after at most the trial in flight)
