@@ -6,7 +6,7 @@ find_package(Threads REQUIRED)
 # handler queue is mutex-protected, which TSan does see, so the warning is silenced rather than failing -Werror.
 add_library(infosearch_asio INTERFACE)
 target_compile_definitions(infosearch_asio INTERFACE ASIO_STANDALONE ASIO_NO_DEPRECATED)
-if(INFOSEARCH_SANITIZE STREQUAL "thread")
+if(INFOSEARCH_SANITIZE STREQUAL "thread" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")  # clang has no -Wtsan
   target_compile_options(infosearch_asio INTERFACE -Wno-tsan)
 endif()
 
