@@ -7,7 +7,7 @@ set(INFOSEARCH_THREADED_TESTS core_test_evaluation core_test_training_loop app_t
   hardware_test_bridge_server hardware_test_tcp_robot_link hardware_test_robot_environment
   hardware_test_protocol_document_client hardware_test_bridge_server_session
   sim_test_robot_sim_bridge app_test_cli_interrupt_estop app_test_learning_worker_views core_test_durable_file
-  core_test_parallel_passes core_test_grid_gp_rows core_test_snapshot_lazy)
+  core_test_parallel_passes core_test_grid_gp_rows core_test_snapshot_lazy core_test_fused_passes)
 # Not listed, like the window's tests (docs/ARCHITECTURE.md "Tests"): app_test_operator_dialog and
 # app_test_outcome_map_content hand data between threads through Qt's queued calls and QFuture, whose synchronisation
 # TSan cannot see in the uninstrumented Qt; they run in the Release and ASan stages.

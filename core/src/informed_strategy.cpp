@@ -6,6 +6,7 @@
 
 #include "parallel_for.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -24,7 +25,25 @@ InformedStrategy::InformedStrategy(GoalDirectedConfig goalDirected, double goalM
   }
 }
 
+namespace {
+
+// The cells a fused pass writes before scanning them for the maximum: a few kB per operand, still in cache.
+constexpr std::size_t kFusedChunk = 2048;
+
+}  // namespace
+
 void InformedStrategy::fillScores(const SelectionContext& context, std::span<double> out) const {
+  fillRanges(context, out, nullptr);
+}
+
+bool InformedStrategy::fillScoresAndMaximum(const SelectionContext& context, std::span<double> out,
+                                            UntriedMaximum& maximum) const {
+  fillRanges(context, out, &maximum);
+  return true;
+}
+
+void InformedStrategy::fillRanges(const SelectionContext& context, std::span<double> out,
+                                  UntriedMaximum* maximum) const {
   if (context.penalisation == nullptr) throw std::logic_error("informed strategy: no penalisation maintained");
   const double* penalty = context.penalisation->penalty().data();
   const double* uncertainty = context.uncertainty.data();
@@ -33,12 +52,30 @@ void InformedStrategy::fillScores(const SelectionContext& context, std::span<dou
   if (novelty != nullptr && context.novelty.size() != out.size()) {
     throw std::logic_error("informed strategy: novelty field size mismatch");
   }
-  // Per cell, the same two products in the same order whatever range holds it: bit-identical for any split.
-  detail::parallelFor(out.size(), detail::passThreads(out.size(), m_threads), [&](std::size_t from, std::size_t to) {
-    for (std::size_t i = from; i < to; ++i) out[i] = (1.0 - penalty[i]) * uncertainty[i];
-    if (novelty == nullptr) return;
-    for (std::size_t i = from; i < to; ++i) out[i] *= novelty[i];
+  if (maximum != nullptr && context.tried.size() != out.size()) {
+    throw std::logic_error("informed strategy: tried mask size mismatch");
+  }
+  // Per cell, the same two products in the same order whatever range holds it: bit-identical for any split. With
+  // `maximum`, each chunk is scanned right after it is written, and the chunks' maxima merge exactly as one scan's.
+  const std::size_t n = out.size();
+  const unsigned parts = detail::passThreads(n, m_threads);
+  std::vector<UntriedMaximum> ranges(std::max(1U, parts));
+  detail::parallelFor(ranges.size(), parts, [&](std::size_t fromPart, std::size_t toPart) {
+    for (std::size_t part = fromPart; part < toPart; ++part) {
+      const std::size_t end = n * (part + 1) / ranges.size();
+      for (std::size_t from = n * part / ranges.size(); from < end; from += kFusedChunk) {
+        const std::size_t to = std::min(end, from + kFusedChunk);
+        for (std::size_t i = from; i < to; ++i) out[i] = (1.0 - penalty[i]) * uncertainty[i];
+        if (novelty != nullptr) {
+          for (std::size_t i = from; i < to; ++i) out[i] *= novelty[i];
+        }
+        if (maximum != nullptr) mergeUntriedMaximum(ranges[part], untriedMaximum(out, context.tried, from, to));
+      }
+    }
   });
+  if (maximum == nullptr) return;
+  *maximum = UntriedMaximum{};
+  for (const UntriedMaximum& range : ranges) mergeUntriedMaximum(*maximum, range);
 }
 
 bool InformedStrategy::goalStepNext() const {
@@ -54,7 +91,9 @@ std::size_t InformedStrategy::pick(const SelectionContext& context, std::span<co
   weightByProximity(context.space, nearest.index, m_goalDirected.width, scores, weighted, m_threads);
   // A Gaussian that underflows on every untried cell leaves nothing to aim at: the plain pick (docs/method.md).
   if (!hasUntriedMass(weighted, context.tried)) return Strategy::pick(context, scores, rng);
-  return Strategy::pick(context, weighted, rng);
+  SelectionContext forWeighted = context;  // the scores' maximum is not the weighted scores'
+  forWeighted.scoresMaximum = nullptr;
+  return Strategy::pick(forWeighted, weighted, rng);
 }
 
 void InformedStrategy::observe(const TrialFeedback& feedback) {

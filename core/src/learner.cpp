@@ -264,8 +264,11 @@ std::size_t Learner::selectNext() {
   State& s = *m_state;
   if (s.counted >= s.space.size()) throw std::logic_error("learner: every grid point has been tried");
   State::Draw draw{s.rng, s.degenerateCount, s.lastDegenerate, 0};
-  const SelectionContext context = s.context();
-  s.strategy->fillScores(context, s.scores);
+  // The scores and, where the strategy can, their untried maximum in the same pass (the arg-max then skips its
+  // own pass over the grid, docs/method.md "Rows recomputed instead of stored").
+  SelectionContext context = s.context();
+  UntriedMaximum maximum;
+  if (s.strategy->fillScoresAndMaximum(context, s.scores, maximum)) context.scoresMaximum = &maximum;
   s.lastDegenerate = !hasUntriedMass(s.scores, s.tried);
   if (s.lastDegenerate) {
     ++s.degenerateCount;
@@ -405,9 +408,10 @@ SnapshotPtr Learner::snapshot() const {
   SharedField selection;
   std::optional<std::size_t> nextPick;
   if (s.counted < m) {
-    const SelectionContext context = s.context();
+    SelectionContext context = s.context();
     auto scores = std::make_shared<std::vector<double>>(m);
-    s.strategy->fillScores(context, *scores);
+    UntriedMaximum maximum;
+    if (s.strategy->fillScoresAndMaximum(context, *scores, maximum)) context.scoresMaximum = &maximum;
     if (!s.stopReason) {
       Rng rng = s.rng;
       nextPick = s.choose(context, *scores, !hasUntriedMass(*scores, s.tried), rng);

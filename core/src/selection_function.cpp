@@ -82,18 +82,9 @@ std::size_t drawAtLeast(std::span<const double> values, std::span<const unsigned
 
 }  // namespace
 
-namespace {
-
-// The maximum over the untried non-NaN values of a range, how often it occurs, and where first (count 0: none).
-struct RangeMax {
-  double best = -std::numeric_limits<double>::infinity();
-  std::size_t count = 0;
-  std::size_t first = 0;
-};
-
-// Merges `next` into `into`. The maximum of exact values, the count of equal ones and the earliest index do not
-// depend on how the indices were split, so merging ranges (or lanes) gives exactly the sequential answer.
-void mergeMax(RangeMax& into, const RangeMax& next) {
+void mergeUntriedMaximum(UntriedMaximum& into, const UntriedMaximum& next) {
+  // The maximum of exact values, the count of equal ones and the earliest index do not depend on how the indices
+  // were split, so merging ranges (or lanes) gives exactly the sequential answer.
   if (next.count == 0) return;
   if (into.count == 0 || next.best > into.best) {
     into = next;
@@ -103,8 +94,8 @@ void mergeMax(RangeMax& into, const RangeMax& next) {
   }
 }
 
-RangeMax scanMax(std::span<const double> values, std::span<const unsigned char> tried, std::size_t from,
-                 std::size_t to) {
+UntriedMaximum untriedMaximum(std::span<const double> values, std::span<const unsigned char> tried, std::size_t from,
+                              std::size_t to) {
   // Four interleaved lanes (i mod 4) each keep their own (max, count, first index) so the loop is branch-free
   // and not one long dependency chain. NaN and tried points fail both comparisons.
   constexpr std::size_t kLanes = 4;
@@ -129,27 +120,30 @@ RangeMax scanMax(std::span<const double> values, std::span<const unsigned char> 
     for (std::size_t k = 0; k < kLanes; ++k) visit(k, i + k);
   }
   for (std::size_t k = 0; i < to; ++i, ++k) visit(k, i);
-  RangeMax result;
-  for (std::size_t k = 0; k < kLanes; ++k) mergeMax(result, RangeMax{best[k], count[k], first[k]});
+  UntriedMaximum result;
+  for (std::size_t k = 0; k < kLanes; ++k) mergeUntriedMaximum(result, UntriedMaximum{best[k], count[k], first[k]});
   return result;
 }
 
-}  // namespace
-
 std::size_t argMaxUntried(std::span<const double> values, std::span<const unsigned char> tried, Rng& rng,
-                          double tolerance, unsigned threads) {
-  // Pass 1: the maximum over untried non-NaN values, how often it occurs, and where first; ranges on threads,
-  // merged in range order (docs/method.md "Rows recomputed instead of stored").
+                          double tolerance, unsigned threads, const UntriedMaximum* known) {
+  // Pass 1 (unless the caller fused it into its own pass): the maximum over untried non-NaN values, how often it
+  // occurs, and where first; ranges on threads, merged in range order (docs/method.md "Rows recomputed instead of
+  // stored").
   const std::size_t n = values.size();
-  const unsigned parts = detail::passThreads(n, threads);
-  std::vector<RangeMax> ranges(std::max(1U, parts));
-  detail::parallelFor(ranges.size(), parts, [&](std::size_t from, std::size_t to) {
-    for (std::size_t part = from; part < to; ++part) {
-      ranges[part] = scanMax(values, tried, n * part / ranges.size(), n * (part + 1) / ranges.size());
-    }
-  });
-  RangeMax merged;
-  for (const RangeMax& range : ranges) mergeMax(merged, range);
+  UntriedMaximum merged;
+  if (known != nullptr) {
+    merged = *known;
+  } else {
+    const unsigned parts = detail::passThreads(n, threads);
+    std::vector<UntriedMaximum> ranges(std::max(1U, parts));
+    detail::parallelFor(ranges.size(), parts, [&](std::size_t from, std::size_t to) {
+      for (std::size_t part = from; part < to; ++part) {
+        ranges[part] = untriedMaximum(values, tried, n * part / ranges.size(), n * (part + 1) / ranges.size());
+      }
+    });
+    for (const UntriedMaximum& range : ranges) mergeUntriedMaximum(merged, range);
+  }
   const double top = merged.best;
   std::size_t ties = merged.count;
   const std::size_t firstTie = merged.count > 0 ? merged.first : n;

@@ -10,9 +10,16 @@ std::vector<double> Strategy::scores(const SelectionContext& context) const {
   return out;
 }
 
+bool Strategy::fillScoresAndMaximum(const SelectionContext& context, std::span<double> out,
+                                    UntriedMaximum& maximum) const {
+  (void)maximum;
+  fillScores(context, out);
+  return false;
+}
+
 std::size_t Strategy::pick(const SelectionContext& context, std::span<const double> scores, Rng& rng) const {
   if (context.rule == SelectionRule::Sample) return sampleUntried(scores, context.tried, rng);
-  return argMaxUntried(scores, context.tried, rng, context.tieTolerance);
+  return argMaxUntried(scores, context.tried, rng, context.tieTolerance, 0, context.scoresMaximum);
 }
 
 }  // namespace infosearch::core

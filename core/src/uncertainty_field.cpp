@@ -50,6 +50,10 @@ void UncertaintyField::refresh(std::span<const double> variance, std::span<const
       std::copy(in + from, in + to, out + from);
     }
   };
+  if (blocked() && runs.size() == 1) {
+    convertAndSumBlocks(runs[0], convert);
+    return;
+  }
   for (const GridGp::IndexRun& run : runs) {
     // Each value depends on its own variance only, so long runs split over threads give the same bits.
     const unsigned threads = run.length >= kParallelRun ? m_threads : 1;
@@ -65,6 +69,34 @@ void UncertaintyField::refresh(std::span<const double> variance, std::span<const
     sumFrom(run.offset / kBlock);
     break;
   }
+}
+
+template <class Convert>
+void UncertaintyField::convertAndSumBlocks(const GridGp::IndexRun& run, const Convert& convert) {
+  // One pass instead of two (docs/method.md "Rows recomputed instead of stored"): each block the run touches has
+  // its part of the run converted and is then summed left to right while it is still in cache. Every value is
+  // converted by the same operations and every block summed in the same order as by the two passes, so the bits
+  // are theirs whatever thread holds a block.
+  if (run.length == 0) return;
+  const std::size_t size = m_values->size();
+  const std::size_t firstBlock = run.offset / kBlock;
+  const std::size_t lastBlock = (run.offset + run.length - 1) / kBlock;
+  const double* v = m_values->data();
+  const auto work = [&](std::size_t from, std::size_t to) {
+    for (std::size_t b = firstBlock + from; b < firstBlock + to; ++b) {
+      const std::size_t begin = b * kBlock;
+      const std::size_t end = std::min(size, begin + kBlock);
+      convert(run, std::max(begin, run.offset) - run.offset, std::min(end, run.offset + run.length) - run.offset);
+      double sum = 0.0;
+      for (std::size_t i = begin; i < end; ++i) sum += v[i];
+      m_checkpoints[b] = sum;
+    }
+  };
+  const std::size_t blocks = lastBlock - firstBlock + 1;
+  parallelFor(blocks, blocks * kBlock >= kParallelRun ? m_threads : 1, work);
+  double total = 0.0;
+  for (const double blockSum : m_checkpoints) total += blockSum;
+  m_mean = total / static_cast<double>(size);
 }
 
 void UncertaintyField::sumBlocks(std::span<const GridGp::IndexRun> runs) {

@@ -52,6 +52,10 @@ private:
   void sumFrom(std::size_t block);
   // Blocked grids: re-sums the blocks `runs` touch, then adds every block's sum in block order, and the mean.
   void sumBlocks(std::span<const GridGp::IndexRun> runs);
+  // Blocked grids, one run (a GP on the recomputed path changes the whole grid): converts the run and re-sums the
+  // blocks it touches in one pass over them, the same bits as converting and then calling sumBlocks().
+  template <class Convert>
+  void convertAndSumBlocks(const GridGp::IndexRun& run, const Convert& convert);
   bool blocked() const { return m_values->size() >= kBlockedCells; }
 
   UncertaintyMeasure m_measure = UncertaintyMeasure::StandardDeviation;

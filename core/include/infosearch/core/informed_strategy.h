@@ -31,6 +31,9 @@ public:
   bool usesPenalisation() const override { return true; }
   // Throws std::logic_error if the context carries no penalisation.
   void fillScores(const SelectionContext& context, std::span<double> out) const override;
+  // The scores and their untried maximum in one pass over the grid; always true.
+  bool fillScoresAndMaximum(const SelectionContext& context, std::span<double> out,
+                            UntriedMaximum& maximum) const override;
   std::size_t pick(const SelectionContext& context, std::span<const double> scores, Rng& rng) const override;
   void observe(const TrialFeedback& feedback) override;
 
@@ -47,6 +50,9 @@ public:
                                 std::span<const double> scores, std::span<double> out, unsigned threads = 0);
 
 private:
+  // The scores into `out`; with `maximum`, also their untried maximum, in the same pass.
+  void fillRanges(const SelectionContext& context, std::span<double> out, UntriedMaximum* maximum) const;
+
   GoalDirectedConfig m_goalDirected;
   double m_goalMargin = 0.0;
   std::size_t m_counted = 0;

@@ -9,6 +9,7 @@
 #include "infosearch/core/random_draw.h"
 
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -29,14 +30,28 @@ bool hasUntriedMass(std::span<const double> scores, std::span<const unsigned cha
 std::vector<double> normaliseOverUntried(std::span<const double> scores, std::span<const unsigned char> tried,
                                          unsigned threads = 0);
 
+// The maximum over the untried non-NaN values of [from, to), how often it occurs and where first (count 0: none
+// there). Merging ranges in any split with mergeUntriedMaximum() gives exactly the whole pass's answer: it is the
+// first pass of argMaxUntried(), which a strategy can fuse into the pass that writes the scores.
+struct UntriedMaximum {
+  double best = -std::numeric_limits<double>::infinity();
+  std::size_t count = 0;
+  std::size_t first = 0;
+};
+UntriedMaximum untriedMaximum(std::span<const double> values, std::span<const unsigned char> tried, std::size_t from,
+                              std::size_t to);
+void mergeUntriedMaximum(UntriedMaximum& into, const UntriedMaximum& next);
+
 // The untried point with the largest value. Ties (exact ==) are broken uniformly with ONE uniformIndex draw
 // over the tied set in index order, so two score vectors with the same arg-max set give the same pick and leave
 // the RNG in the same state. NaNs are never chosen unless every untried value is NaN.
 // With tolerance t > 0 and a positive finite maximum m, every untried value >= m·(1 − t) counts as tied (still
 // one draw); t = 0 is the exact arg-max above.
+// `known`, when given, is untriedMaximum() over the whole of `values` and `tried` as they are now: the first pass is
+// then skipped, with the same pick and draws.
 // Throws std::logic_error if every point is tried.
 std::size_t argMaxUntried(std::span<const double> values, std::span<const unsigned char> tried, Rng& rng,
-                          double tolerance = 0.0, unsigned threads = 0);
+                          double tolerance = 0.0, unsigned threads = 0, const UntriedMaximum* known = nullptr);
 
 // Draws an untried point with probability ∝ max(score, 0) (one uniformUnit draw). Throws std::logic_error if
 // the untried mass is 0 (callers fall back first) or every point is tried.

@@ -24,6 +24,7 @@
 namespace infosearch::core {
 
 class Penalisation;
+struct UntriedMaximum;
 
 struct SelectionContext {
   const ParameterSpace& space;
@@ -36,6 +37,9 @@ struct SelectionContext {
   // Informed search's novelty factor per point (selection_novelty.h), or empty: no factor (selection novelty off,
   // or no success yet).
   std::span<const double> novelty = {};
+  // The scores' untried maximum when fillScoresAndMaximum() computed it with them (the default pick's arg-max then
+  // skips its own pass over the grid), else null. Valid only for the scores it was filled with.
+  const UntriedMaximum* scoresMaximum = nullptr;
 };
 
 // What a strategy hears after every counted trial.
@@ -63,6 +67,10 @@ public:
   std::vector<double> scores(const SelectionContext& context) const;
   // The same values written into `out` (length M); every entry is overwritten.
   virtual void fillScores(const SelectionContext& context, std::span<double> out) const = 0;
+  // fillScores(), and true if `maximum` was set to untriedMaximum() over the whole of `out` in the same pass
+  // (docs/method.md "Rows recomputed instead of stored"). Default: fillScores() alone, false.
+  virtual bool fillScoresAndMaximum(const SelectionContext& context, std::span<double> out,
+                                    UntriedMaximum& maximum) const;
 
   // One untried point. Default: arg-max with the exact seeded tie-break, or a draw ∝ scores (per the rule).
   virtual std::size_t pick(const SelectionContext& context, std::span<const double> scores, Rng& rng) const;
