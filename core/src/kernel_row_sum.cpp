@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <numeric>
 #include <utility>
 
@@ -71,6 +73,15 @@ void accumulateKernel(const KernelFormula& formula, double prefix, const double*
   for (std::size_t g = 0; g < length; ++g) acc[g] += c * value[g];
 }
 
+// acc[g] += c · table[index[g]] for one training cell along one run (a gather); compiled for AVX2 too.
+INFOSEARCH_AVX2_CLONES
+void accumulateTabulated(const double* table, const std::uint32_t* index, double c, double* acc, std::size_t length) {
+  for (std::size_t g = 0; g < length; ++g) acc[g] += c * table[index[g]];
+}
+
+// At most 2²² values (32 MiB): the 5-link preset at 25 values per dimension needs 57 625.
+constexpr std::size_t kMaxTableEntries = std::size_t{1} << 22;
+
 }  // namespace
 
 KernelRowSum::KernelRowSum(const KernelFormula& formula, std::vector<std::vector<double>> coords)
@@ -96,6 +107,10 @@ KernelRowSum::KernelRowSum(const KernelFormula& formula, std::vector<std::vector
       }
     }
   }
+  if (!separable) {
+    auto table = std::make_shared<KernelRowTable>(m_formula, m_coords, kMaxTableEntries);
+    if (!table->empty()) m_table = std::move(table);
+  }
 }
 
 KernelRowSum::KernelRowSum(const KernelRowSum& other)
@@ -103,7 +118,8 @@ KernelRowSum::KernelRowSum(const KernelRowSum& other)
       m_coords(other.m_coords),
       m_counts(other.m_counts),
       m_stride(other.m_stride),
-      m_factor(other.m_factor) {}
+      m_factor(other.m_factor),
+      m_table(other.m_table) {}
 
 KernelRowSum& KernelRowSum::operator=(const KernelRowSum& other) {
   if (this != &other) *this = KernelRowSum(other);
@@ -120,6 +136,7 @@ double KernelRowSum::between(std::span<const int> a, std::span<const int> b) con
     for (std::size_t d = 0; d + 1 < dims; ++d) prefix *= term(d);
     return prefix * term(dims - 1);
   }
+  if (m_table) return m_table->between(a, b);
   double prefix = 0.0;
   for (std::size_t d = 0; d + 1 < dims; ++d) prefix += term(d);
   const double squaredDistance = prefix + term(dims - 1);
@@ -131,6 +148,7 @@ double KernelRowSum::between(std::span<const int> a, std::span<const int> b) con
 double KernelRowSum::apply(std::span<const std::vector<int>> cells, std::span<const double> coefficients,
                            unsigned threads, const Visitor& visit) {
   if (m_formula.type == KernelType::SquaredExponential) return applyProduct(cells, coefficients, threads, visit);
+  if (m_table) return applyTable(cells, coefficients, threads, visit);
   return applyDirect(cells, coefficients, threads, visit);
 }
 
@@ -262,6 +280,44 @@ double KernelRowSum::applyDirect(std::span<const std::vector<int>> cells, std::s
         }
         const double* last = m_factor[dims - 1].data() + static_cast<std::size_t>(cells[j][dims - 1]) * nLast;
         accumulateKernel(m_formula, prefix, last, coefficients[j], squared.data(), value.data(), acc.data(), nLast);
+      }
+      partial[run] = visit(run * nLast, acc.data(), nLast);
+    }
+  });
+  return std::accumulate(partial.begin(), partial.end(), 0.0);
+}
+
+// applyDirect with the kernel values read from the table: per run and training cell the index of the run's first
+// value is the sum of the leading dimensions' terms, and the last dimension's mirrored terms, shifted by the
+// training cell's coordinate, index the run.
+double KernelRowSum::applyTable(std::span<const std::vector<int>> cells, std::span<const double> coefficients,
+                                unsigned threads, const Visitor& visit) {
+  const std::size_t dims = m_counts.size();
+  const std::size_t nLast = m_counts[dims - 1];
+  const std::size_t runs = m_stride[0] / nLast;
+  const std::size_t count = cells.size();
+  // The training cells' coordinates, one contiguous row each.
+  std::vector<int> at(count * dims);
+  for (std::size_t j = 0; j < count; ++j) std::copy(cells[j].begin(), cells[j].end(), at.begin() + j * dims);
+  const double* values = m_table->values();
+  const std::uint32_t* mirrored = m_table->mirrored(dims - 1);
+  std::vector<double> partial(runs, 0.0);
+  parallelFor(runs, threads, [&](std::size_t begin, std::size_t end) {
+    std::vector<double> acc(nLast);
+    std::vector<int> index(dims, 0);  // the run's cell in dimensions 0 … D−2
+    for (std::size_t run = begin; run < end; ++run) {
+      std::size_t rest = run;
+      for (std::size_t d = dims - 1; d > 0; --d) {
+        index[d - 1] = static_cast<int>(rest % m_counts[d - 1]);
+        rest /= m_counts[d - 1];
+      }
+      std::fill(acc.begin(), acc.end(), 0.0);
+      for (std::size_t j = 0; j < count; ++j) {
+        const int* t = at.data() + j * dims;
+        std::size_t base = 0;
+        for (std::size_t d = 0; d + 1 < dims; ++d) base += m_table->term(d)[std::abs(index[d] - t[d])];
+        const std::uint32_t* last = mirrored + (nLast - 1) - static_cast<std::size_t>(t[dims - 1]);
+        accumulateTabulated(values + base, last, coefficients[j], acc.data(), nLast);
       }
       partial[run] = visit(run * nLast, acc.data(), nLast);
     }

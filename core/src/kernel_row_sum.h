@@ -5,16 +5,20 @@
 // For SE the kernel is a product over dimensions, k(t, g) = σ_f² Π_d e_d(g_d, t_d), so the sum is the sparse
 // tensor of the c_j multiplied by one n_d × n_d matrix per dimension: grouped by prefix of the training cells'
 // coordinates it costs about (distinct first coordinates + N/n_0) · M operations and O(M) scratch, whatever N.
-// Other kernels (RQ, Matérn) are not products: each cell sums N kernel values, O(N · M), still without storage.
+// Other kernels (RQ, Matérn) are not products: each cell sums N kernel values, O(N · M), still without storage;
+// the values are read from a KernelRowTable (the kernel over the grid's offsets) where it fits, else evaluated.
 //
-// Kernel values are computed exactly as the GP's stored-row path computes them (the same per-dimension factors or
-// squared-distance terms, summed in the same order), so both paths combine the same numbers.
+// SE values (and the evaluated ones) are computed exactly as the GP's stored-row path computes them (the same
+// per-dimension factors or squared-distance terms, summed in the same order), so both paths combine the same
+// numbers; tabulated values differ from those only by the rounding of the squared distance (a few ulps).
 #pragma once
 
 #include "kernel_formula.h"
+#include "kernel_row_table.h"
 
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -44,11 +48,16 @@ public:
   double apply(std::span<const std::vector<int>> cells, std::span<const double> coefficients, unsigned threads,
                const Visitor& visit);
 
+  // Whether the non-separable kernel's values come from the table (false for SE, and where it would not fit).
+  bool tabulated() const { return m_table != nullptr; }
+
 private:
   double applyProduct(std::span<const std::vector<int>> cells, std::span<const double> coefficients, unsigned threads,
                       const Visitor& visit);
   double applyDirect(std::span<const std::vector<int>> cells, std::span<const double> coefficients, unsigned threads,
                      const Visitor& visit);
+  double applyTable(std::span<const std::vector<int>> cells, std::span<const double> coefficients, unsigned threads,
+                    const Visitor& visit);
 
   KernelFormula m_formula;
   std::vector<std::vector<double>> m_coords;
@@ -57,6 +66,8 @@ private:
   // SE: m_factor[d][i · n_d + v] = exp(−(x_i − x_v)² / (2σ_l²)), σ_f² folded into dimension 0. Others: the
   // squared coordinate differences (x_i − x_v)².
   std::vector<std::vector<double>> m_factor;
+  // Non-separable kernels: their values over the grid's offsets, shared by copies (never changed once built).
+  std::shared_ptr<const KernelRowTable> m_table;
   // Level buffers of the product path, kept between calls so that their pages are not faulted in every time.
   std::vector<double> m_levelA;
   std::vector<double> m_levelB;

@@ -15,5 +15,7 @@ target_include_directories(core_test_gp_oracle PRIVATE ${PROJECT_SOURCE_DIR}/cor
 target_include_directories(core_test_grid_gp_rows PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 # The parallel passes' test runs the UIDF field on 1, 2 and 3 threads; the field is private to core/src.
 target_include_directories(core_test_parallel_passes PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+# The kernel row table's test checks KernelRowTable and KernelRowSum, which are private to core/src.
+target_include_directories(core_test_kernel_row_table PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 # The fused passes' test runs the UIDF field on 1, 2 and 3 threads; the field is private to core/src.
 target_include_directories(core_test_fused_passes PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
