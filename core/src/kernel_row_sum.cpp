@@ -73,10 +73,17 @@ void accumulateKernel(const KernelFormula& formula, double prefix, const double*
   for (std::size_t g = 0; g < length; ++g) acc[g] += c * value[g];
 }
 
-// acc[g] += c · table[index[g]] for one training cell along one run (a gather); compiled for AVX2 too.
+// acc[p · nLast + g] += c · table[base + prev[|p − tPrev|] + last[g]] for one training cell over a plane of the
+// last two dimensions (a gather per value), one call per plane and training cell so that the loop overhead is
+// spread over n_{D−2} · n_{D−1} cells; compiled for AVX2 too, like combine().
 INFOSEARCH_AVX2_CLONES
-void accumulateTabulated(const double* table, const std::uint32_t* index, double c, double* acc, std::size_t length) {
-  for (std::size_t g = 0; g < length; ++g) acc[g] += c * table[index[g]];
+void accumulateTabulated(const double* table, std::size_t base, const std::uint32_t* prev, std::size_t nPrev, int tPrev,
+                         const std::uint32_t* last, std::size_t nLast, double c, double* acc) {
+  for (std::size_t p = 0; p < nPrev; ++p) {
+    const double* row = table + base + prev[std::abs(static_cast<int>(p) - tPrev)];
+    double* out = acc + p * nLast;
+    for (std::size_t g = 0; g < nLast; ++g) out[g] += c * row[last[g]];
+  }
 }
 
 // At most 2²² values (32 MiB): the 5-link preset at 25 values per dimension needs 57 625.
@@ -294,20 +301,25 @@ double KernelRowSum::applyTable(std::span<const std::vector<int>> cells, std::sp
                                 unsigned threads, const Visitor& visit) {
   const std::size_t dims = m_counts.size();
   const std::size_t nLast = m_counts[dims - 1];
-  const std::size_t runs = m_stride[0] / nLast;
+  // Planes over the last two dimensions (the last one alone on a 1-D grid), each a block of whole runs.
+  const std::size_t lead = dims >= 2 ? dims - 2 : 0;
+  const std::size_t nPrev = dims >= 2 ? m_counts[dims - 2] : 1;
+  const std::uint32_t zero = 0;
+  const std::uint32_t* prevTerm = dims >= 2 ? m_table->term(dims - 2) : &zero;
+  const std::size_t planes = m_stride[0] / (nPrev * nLast);
   const std::size_t count = cells.size();
   // The training cells' coordinates, one contiguous row each.
   std::vector<int> at(count * dims);
   for (std::size_t j = 0; j < count; ++j) std::copy(cells[j].begin(), cells[j].end(), at.begin() + j * dims);
   const double* values = m_table->values();
   const std::uint32_t* mirrored = m_table->mirrored(dims - 1);
-  std::vector<double> partial(runs, 0.0);
-  parallelFor(runs, threads, [&](std::size_t begin, std::size_t end) {
-    std::vector<double> acc(nLast);
-    std::vector<int> index(dims, 0);  // the run's cell in dimensions 0 … D−2
-    for (std::size_t run = begin; run < end; ++run) {
-      std::size_t rest = run;
-      for (std::size_t d = dims - 1; d > 0; --d) {
+  std::vector<double> partial(planes * nPrev, 0.0);  // one per run, in grid order
+  parallelFor(planes, threads, [&](std::size_t begin, std::size_t end) {
+    std::vector<double> acc(nPrev * nLast);
+    std::vector<int> index(lead + 1, 0);  // the plane's cell in dimensions 0 … D−3
+    for (std::size_t plane = begin; plane < end; ++plane) {
+      std::size_t rest = plane;
+      for (std::size_t d = lead; d > 0; --d) {
         index[d - 1] = static_cast<int>(rest % m_counts[d - 1]);
         rest /= m_counts[d - 1];
       }
@@ -315,11 +327,15 @@ double KernelRowSum::applyTable(std::span<const std::vector<int>> cells, std::sp
       for (std::size_t j = 0; j < count; ++j) {
         const int* t = at.data() + j * dims;
         std::size_t base = 0;
-        for (std::size_t d = 0; d + 1 < dims; ++d) base += m_table->term(d)[std::abs(index[d] - t[d])];
+        for (std::size_t d = 0; d < lead; ++d) base += m_table->term(d)[std::abs(index[d] - t[d])];
         const std::uint32_t* last = mirrored + (nLast - 1) - static_cast<std::size_t>(t[dims - 1]);
-        accumulateTabulated(values + base, last, coefficients[j], acc.data(), nLast);
+        accumulateTabulated(values, base, prevTerm, nPrev, dims >= 2 ? t[dims - 2] : 0, last, nLast, coefficients[j],
+                            acc.data());
       }
-      partial[run] = visit(run * nLast, acc.data(), nLast);
+      for (std::size_t p = 0; p < nPrev; ++p) {
+        const std::size_t run = plane * nPrev + p;
+        partial[run] = visit(run * nLast, acc.data() + p * nLast, nLast);
+      }
     }
   });
   return std::accumulate(partial.begin(), partial.end(), 0.0);
