@@ -42,6 +42,19 @@ bool InformedStrategy::fillScoresAndMaximum(const SelectionContext& context, std
   return true;
 }
 
+void InformedStrategy::fillScoreRange(const SelectionContext& context, std::span<double> out, std::size_t from,
+                                      std::size_t to, UntriedMaximum& maximum) const {
+  // The same products as fillRanges() (checked there; here per call would cost more than the range).
+  const double* penalty = context.penalisation->penalty().data();
+  const double* uncertainty = context.uncertainty.data();
+  for (std::size_t i = from; i < to; ++i) out[i] = (1.0 - penalty[i]) * uncertainty[i];
+  if (!context.novelty.empty()) {
+    const double* novelty = context.novelty.data();
+    for (std::size_t i = from; i < to; ++i) out[i] *= novelty[i];
+  }
+  maximum = untriedMaximum(out, context.tried, from, to);
+}
+
 void InformedStrategy::fillRanges(const SelectionContext& context, std::span<double> out,
                                   UntriedMaximum* maximum) const {
   if (context.penalisation == nullptr) throw std::logic_error("informed strategy: no penalisation maintained");

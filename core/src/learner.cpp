@@ -116,6 +116,11 @@ struct Learner::State {
   std::array<std::vector<double>, 2> achieved;
   std::vector<double> novelty;
   std::vector<double> scores;  // selectNext()'s buffer for the selection function, reused every trial
+  // Whether `scores` (and `scoresMaximum`, their untried maximum) already hold the next selection function: written
+  // by record() in the UIDF's refresh pass (refreshUncertainty()); false from the start of every counted record().
+  bool scoresReady = false;
+  UntriedMaximum scoresMaximum;
+  std::vector<UntriedMaximum> blockMaxima;  // refreshUncertainty()'s per-block maxima
   bool lastDegenerate = false;
   std::size_t degenerateCount = 0;
   // What the latest selectNext() drew from, until its trial is recorded: an unknown outcome (or a failed execute)
@@ -195,7 +200,26 @@ struct Learner::State {
   void refreshUncertainty(bool taskModelChanged) {
     const GridGp* source = uncertaintyModel ? &*uncertaintyModel : (taskModelChanged ? &taskModel : nullptr);
     if (source == nullptr) return;
-    uncertainty.refresh(source->variance(), source->lastChangedRuns());
+    if (!strategy->fillsScoreRanges() || !penalisation || !(novelty.empty() || novelty.size() == space.size())) {
+      uncertainty.refresh(source->variance(), source->lastChangedRuns());
+      meanUncertainty = uncertainty.mean();
+      return;
+    }
+    // When the refresh is one pass over a large grid (a GP add on the recomputed path), the next selection
+    // function and its untried maximum are written in that pass too, each block while its new values are in
+    // cache: the penalty, the tried mask and the novelty factor are final by now (docs/method.md "Rows
+    // recomputed instead of stored"). Each cell's score is the same product as fillScores()', and the blocks'
+    // maxima merge in block order exactly as one scan's, so selectNext() picks what it would have.
+    blockMaxima.resize((space.size() + detail::UncertaintyField::kBlock - 1) / detail::UncertaintyField::kBlock);
+    const auto fill = [this](std::size_t block, std::size_t begin, std::size_t end) {
+      // The context built here: the refresh may have replaced the UIDF's vector (copy on write) before the pass.
+      strategy->fillScoreRange(context(), scores, begin, end, blockMaxima[block]);
+    };
+    if (uncertainty.refresh(source->variance(), source->lastChangedRuns(), fill)) {
+      scoresMaximum = UntriedMaximum{};
+      for (const UntriedMaximum& block : blockMaxima) mergeUntriedMaximum(scoresMaximum, block);
+      scoresReady = true;
+    }
     meanUncertainty = uncertainty.mean();
   }
 
@@ -268,7 +292,12 @@ std::size_t Learner::selectNext() {
   // own pass over the grid, docs/method.md "Rows recomputed instead of stored").
   SelectionContext context = s.context();
   UntriedMaximum maximum;
-  if (s.strategy->fillScoresAndMaximum(context, s.scores, maximum)) context.scoresMaximum = &maximum;
+  if (s.scoresReady) {
+    maximum = s.scoresMaximum;
+    context.scoresMaximum = &maximum;
+  } else if (s.strategy->fillScoresAndMaximum(context, s.scores, maximum)) {
+    context.scoresMaximum = &maximum;
+  }
   s.lastDegenerate = !hasUntriedMass(s.scores, s.tried);
   if (s.lastDegenerate) {
     ++s.degenerateCount;
@@ -301,6 +330,7 @@ const TrialRecord& Learner::record(std::size_t index, const Outcome& outcome) {
   if (outcome.isUnknown() && s.rewindOnUnknown && s.pendingDraw && s.pendingDraw->picked == index) s.undoDraw();
   s.pendingDraw.reset();
   if (!outcome.isUnknown()) {
+    s.scoresReady = false;  // everything the scores depend on changes below
     const double before = s.meanUncertainty;
     s.tried[index] = 1;
     ++s.counted;

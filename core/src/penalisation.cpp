@@ -130,22 +130,32 @@ void Penalisation::applyBump(std::size_t index, std::span<const double> variance
       at[d - 1] = m_first[d - 1] + static_cast<int>(rest % extent);
       rest /= extent;
     }
-    for (std::size_t r = fromRun; r < toRun; ++r) {
-      std::size_t flat = static_cast<std::size_t>(m_first[lastDim]);
-      double prefix = 1.0;
-      for (std::size_t d = 0; d < lastDim; ++d) {
-        flat += static_cast<std::size_t>(at[d]) * m_strides[d];
-        prefix *= m_factors[d][static_cast<std::size_t>(at[d] - m_first[d])];
+    // The products 1·f_0·…·f_{d−1} and the flat offsets of dimensions 0 … d−1 (entry d), kept from run to run and
+    // recomputed only from the dimension the odometer turned: the same multiplications in the same order as
+    // forming the whole product per run, so the same bits, without its per-run cost on short runs.
+    std::vector<double> products(lastDim + 1, 1.0);
+    std::vector<std::size_t> offsets(lastDim + 1, static_cast<std::size_t>(m_first[lastDim]));
+    const auto update = [&](std::size_t from) {
+      for (std::size_t d = from; d < lastDim; ++d) {
+        offsets[d + 1] = offsets[d] + static_cast<std::size_t>(at[d]) * m_strides[d];
+        products[d + 1] = products[d] * m_factors[d][static_cast<std::size_t>(at[d] - m_first[d])];
       }
-      double* run = penalty + flat;
+    };
+    update(0);
+    for (std::size_t r = fromRun; r < toRun; ++r) {
+      const double prefix = products[lastDim];
+      double* run = penalty + offsets[lastDim];
       // min(max(v, lo), 1) is std::clamp(v, lo, 1) exactly (same comparisons), written so it vectorises.
       for (std::size_t j = 0; j < runLength; ++j) {
         run[j] = std::min(std::max(run[j] + sign * (prefix * inner[j]), lo), 1.0);
       }
+      std::size_t turned = lastDim;
       for (std::size_t d = lastDim; d > 0; --d) {
+        turned = d - 1;
         if (++at[d - 1] <= m_last[d - 1]) break;
         at[d - 1] = m_first[d - 1];
       }
+      update(turned);
     }
   };
   detail::parallelFor(runs, detail::passThreads(runs * runLength, m_threads), walk);

@@ -2,6 +2,8 @@
 
 #include "infosearch/core/selection_function.h"
 
+#include <stdexcept>
+
 namespace infosearch::core {
 
 std::vector<double> Strategy::scores(const SelectionContext& context) const {
@@ -15,6 +17,12 @@ bool Strategy::fillScoresAndMaximum(const SelectionContext& context, std::span<d
   (void)maximum;
   fillScores(context, out);
   return false;
+}
+
+void Strategy::fillScoreRange(const SelectionContext& context, std::span<double> out, std::size_t from, std::size_t to,
+                              UntriedMaximum& maximum) const {
+  (void)context, (void)out, (void)from, (void)to, (void)maximum;
+  throw std::logic_error("strategy: the scores cannot be filled a range at a time");
 }
 
 std::size_t Strategy::pick(const SelectionContext& context, std::span<const double> scores, Rng& rng) const {

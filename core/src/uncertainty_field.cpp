@@ -38,6 +38,11 @@ void UncertaintyField::reset(std::span<const double> variance, UncertaintyMeasur
 }
 
 void UncertaintyField::refresh(std::span<const double> variance, std::span<const GridGp::IndexRun> runs) {
+  refresh(variance, runs, BlockVisitor());
+}
+
+bool UncertaintyField::refresh(std::span<const double> variance, std::span<const GridGp::IndexRun> runs,
+                               const BlockVisitor& afterBlock) {
   // Copy on write: a snapshot still holding the values keeps them as they were (shared()).
   if (m_values.use_count() > 1) m_values = std::make_shared<std::vector<double>>(*m_values);
   const bool standardDeviation = m_measure == UncertaintyMeasure::StandardDeviation;
@@ -51,8 +56,9 @@ void UncertaintyField::refresh(std::span<const double> variance, std::span<const
     }
   };
   if (blocked() && runs.size() == 1) {
-    convertAndSumBlocks(runs[0], convert);
-    return;
+    const bool whole = runs[0].offset == 0 && runs[0].length == m_values->size();
+    convertAndSumBlocks(runs[0], convert, whole ? afterBlock : BlockVisitor());
+    return whole && afterBlock;
   }
   for (const GridGp::IndexRun& run : runs) {
     // Each value depends on its own variance only, so long runs split over threads give the same bits.
@@ -61,7 +67,7 @@ void UncertaintyField::refresh(std::span<const double> variance, std::span<const
   }
   if (blocked()) {
     sumBlocks(runs);
-    return;
+    return false;
   }
   // The sum only changes from the first changed cell on: resume from the checkpoint before it.
   for (const GridGp::IndexRun& run : runs) {
@@ -69,10 +75,12 @@ void UncertaintyField::refresh(std::span<const double> variance, std::span<const
     sumFrom(run.offset / kBlock);
     break;
   }
+  return false;
 }
 
 template <class Convert>
-void UncertaintyField::convertAndSumBlocks(const GridGp::IndexRun& run, const Convert& convert) {
+void UncertaintyField::convertAndSumBlocks(const GridGp::IndexRun& run, const Convert& convert,
+                                           const BlockVisitor& afterBlock) {
   // One pass instead of two (docs/method.md "Rows recomputed instead of stored"): each block the run touches has
   // its part of the run converted and is then summed left to right while it is still in cache. Every value is
   // converted by the same operations and every block summed in the same order as by the two passes, so the bits
@@ -90,6 +98,7 @@ void UncertaintyField::convertAndSumBlocks(const GridGp::IndexRun& run, const Co
       double sum = 0.0;
       for (std::size_t i = begin; i < end; ++i) sum += v[i];
       m_checkpoints[b] = sum;
+      if (afterBlock) afterBlock(b, begin, end);
     }
   };
   const std::size_t blocks = lastBlock - firstBlock + 1;

@@ -16,6 +16,7 @@
 #include "infosearch/core/learner_config.h"
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <span>
 #include <vector>
@@ -39,6 +40,13 @@ public:
   // Recomputes the values inside `runs` from `variance`, and the mean. Values outside the runs must not have
   // changed since the last reset()/refresh() (GridGp::lastChangedRuns() guarantees that for one add()).
   void refresh(std::span<const double> variance, std::span<const GridGp::IndexRun> runs);
+  // Called with (block, first cell, end) for a block of kBlock cells whose values are final, on whichever thread
+  // converted it (several at once).
+  using BlockVisitor = std::function<void(std::size_t, std::size_t, std::size_t)>;
+  // refresh(), and, when that is one pass over the whole of a blocked grid (a GP add on the recomputed path),
+  // afterBlock for every block in the same pass while its values are in cache; returns whether it was called.
+  bool refresh(std::span<const double> variance, std::span<const GridGp::IndexRun> runs,
+               const BlockVisitor& afterBlock);
 
   std::span<const double> values() const { return *m_values; }
   const std::vector<double>& vector() const { return *m_values; }
@@ -55,7 +63,7 @@ private:
   // Blocked grids, one run (a GP on the recomputed path changes the whole grid): converts the run and re-sums the
   // blocks it touches in one pass over them, the same bits as converting and then calling sumBlocks().
   template <class Convert>
-  void convertAndSumBlocks(const GridGp::IndexRun& run, const Convert& convert);
+  void convertAndSumBlocks(const GridGp::IndexRun& run, const Convert& convert, const BlockVisitor& afterBlock);
   bool blocked() const { return m_values->size() >= kBlockedCells; }
 
   UncertaintyMeasure m_measure = UncertaintyMeasure::StandardDeviation;

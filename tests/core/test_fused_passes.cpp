@@ -3,8 +3,10 @@
 // block-summed in one pass. Each must give the bits and the picks of the separate passes, on 1, 2 and 3 threads, on
 // a grid large enough to split (above 2²¹ cells).
 #include "infosearch/core/informed_strategy.h"
+#include "infosearch/core/learner.h"
 #include "infosearch/core/penalisation.h"
 #include "infosearch/core/selection_function.h"
+#include "infosearch/core/snapshot.h"
 
 #include "uncertainty_field.h"  // private to core/src (tests/core/CMakeLists.txt)
 
@@ -128,6 +130,39 @@ private slots:
     Rng given(5);
     QCOMPARE(argMaxUntried(scores, tried, given, 0.0, 2, &fused), argMaxUntried(scores, tried, separate, 0.0, 2));
     QVERIFY(separate == given);
+  }
+
+  // A learner on a large grid fills the next scores while it refreshes the UIDF (the GP past its row budget changes
+  // the whole grid): its pick is the one a snapshot computes with the separate passes, and a learner that takes no
+  // snapshots (no copy on write of the UIDF before the fused pass) makes the same trials.
+  void learnerPicksWhatTheSeparatePassesPick() {
+    // Ranges narrow for the kernel (as the robot's are), so that every row of the GP spans the grid.
+    std::vector<Dimension> dims;
+    for (int d = 0; d < 5; ++d) dims.push_back({std::string("q").append(std::to_string(d)), "m", -0.2, 0.2, 19});
+    const ParameterSpace space(dims);
+    LearnerConfig config = LearnerConfig::forProfile(Profile::Reference);
+    config.kernel = KernelConfig{KernelType::SquaredExponential, 1.0, 0.01, 5e-5};
+    config.penalisation.cov = 0.1;
+    config.stopping.maxTrials = 14;
+    config.seed = 7;
+    Learner watched(space, config);
+    Learner plain(space, config);
+    for (std::size_t t = 0; t < config.stopping.maxTrials; ++t) {
+      const SnapshotPtr snapshot = watched.snapshot();
+      const std::size_t index = watched.selectNext();
+      QVERIFY(snapshot->nextPick.has_value());
+      QCOMPARE(index, *snapshot->nextPick);
+      QCOMPARE(plain.selectNext(), index);
+      const Outcome outcome = t % 3 == 1 ? Outcome::success(0.1 * static_cast<double>(t), 20.0 - static_cast<double>(t))
+                                         : Outcome::failure(failure::kCollision);
+      watched.record(index, outcome);
+      plain.record(index, outcome);
+      QVERIFY(sameBits(watched.meanUncertainty(), plain.meanUncertainty()));
+    }
+    const SnapshotPtr a = watched.snapshot();
+    const SnapshotPtr b = plain.snapshot();
+    QVERIFY(identical(a->field(GridFunction::Uncertainty), b->field(GridFunction::Uncertainty)));
+    QVERIFY(identical(a->field(GridFunction::Selection), b->field(GridFunction::Selection)));
   }
 
   // The UIDF refreshed from one run (the whole grid, as a recomputed GP add reports, or part of it) in the fused

@@ -34,6 +34,9 @@ public:
   // The scores and their untried maximum in one pass over the grid; always true.
   bool fillScoresAndMaximum(const SelectionContext& context, std::span<double> out,
                             UntriedMaximum& maximum) const override;
+  bool fillsScoreRanges() const override { return true; }
+  void fillScoreRange(const SelectionContext& context, std::span<double> out, std::size_t from, std::size_t to,
+                      UntriedMaximum& maximum) const override;
   std::size_t pick(const SelectionContext& context, std::span<const double> scores, Rng& rng) const override;
   void observe(const TrialFeedback& feedback) override;
 

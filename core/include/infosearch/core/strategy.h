@@ -71,6 +71,13 @@ public:
   // (docs/method.md "Rows recomputed instead of stored"). Default: fillScores() alone, false.
   virtual bool fillScoresAndMaximum(const SelectionContext& context, std::span<double> out,
                                     UntriedMaximum& maximum) const;
+  // True if fillScoreRange() works: the scores are a function of each cell's context values alone (nothing of the
+  // strategy's own), so the learner may write them while it refreshes the UIDF, in the same pass. Default: false.
+  virtual bool fillsScoreRanges() const { return false; }
+  // The scores of [from, to) into out[from, to), and `maximum` set to untriedMaximum() over that range; may run on
+  // several threads at once for disjoint ranges. Only where fillsScoreRanges(); the default throws.
+  virtual void fillScoreRange(const SelectionContext& context, std::span<double> out, std::size_t from, std::size_t to,
+                              UntriedMaximum& maximum) const;
 
   // One untried point. Default: arg-max with the exact seeded tie-break, or a draw ∝ scores (per the rule).
   virtual std::size_t pick(const SelectionContext& context, std::span<const double> scores, Rng& rng) const;
