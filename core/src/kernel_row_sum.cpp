@@ -73,16 +73,39 @@ void accumulateKernel(const KernelFormula& formula, double prefix, const double*
   for (std::size_t g = 0; g < length; ++g) acc[g] += c * value[g];
 }
 
-// acc[p · nLast + g] += c · table[base + prev[|p − tPrev|] + last[g]] for one training cell over a plane of the
-// last two dimensions (a gather per value), one call per plane and training cell so that the loop overhead is
-// spread over n_{D−2} · n_{D−1} cells; compiled for AVX2 too, like combine().
+// acc[p · nLast + g] += Σ_k c_k · table[base_k + prev[|p − tPrev_k|] + last_k[g]] for `count` (1 to 4) training
+// cells over a plane of the last two dimensions (a gather per value): one call per plane and four cells spreads the
+// index and loop overhead over 4 · n_{D−2} · n_{D−1} values and loads and stores the accumulator once per four.
+// The grouping, ((c₀v₀ + c₁v₁) + (c₂v₂ + c₃v₃)), depends only on the cells' order, not on the thread. Compiled for
+// AVX2 too, like combine().
 INFOSEARCH_AVX2_CLONES
-void accumulateTabulated(const double* table, std::size_t base, const std::uint32_t* prev, std::size_t nPrev, int tPrev,
-                         const std::uint32_t* last, std::size_t nLast, double c, double* acc) {
+void accumulateTabulated(const double* table, const std::size_t* base, const std::uint32_t* prev, std::size_t nPrev,
+                         const int* tPrev, const std::uint32_t* const* last, std::size_t nLast, const double* c,
+                         std::size_t count, double* acc) {
   for (std::size_t p = 0; p < nPrev; ++p) {
-    const double* row = table + base + prev[std::abs(static_cast<int>(p) - tPrev)];
+    const auto row = [&](std::size_t k) { return table + base[k] + prev[std::abs(static_cast<int>(p) - tPrev[k])]; };
     double* out = acc + p * nLast;
-    for (std::size_t g = 0; g < nLast; ++g) out[g] += c * row[last[g]];
+    if (count == 4) {
+      const double* r0 = row(0);
+      const double* r1 = row(1);
+      const double* r2 = row(2);
+      const double* r3 = row(3);
+      const std::uint32_t* l0 = last[0];
+      const std::uint32_t* l1 = last[1];
+      const std::uint32_t* l2 = last[2];
+      const std::uint32_t* l3 = last[3];
+      const double c0 = c[0], c1 = c[1], c2 = c[2], c3 = c[3];
+      for (std::size_t g = 0; g < nLast; ++g) {
+        out[g] += (c0 * r0[l0[g]] + c1 * r1[l1[g]]) + (c2 * r2[l2[g]] + c3 * r3[l3[g]]);
+      }
+    } else {
+      for (std::size_t k = 0; k < count; ++k) {
+        const double* r = row(k);
+        const std::uint32_t* l = last[k];
+        const double ck = c[k];
+        for (std::size_t g = 0; g < nLast; ++g) out[g] += ck * r[l[g]];
+      }
+    }
   }
 }
 
@@ -324,12 +347,20 @@ double KernelRowSum::applyTable(std::span<const std::vector<int>> cells, std::sp
         rest /= m_counts[d - 1];
       }
       std::fill(acc.begin(), acc.end(), 0.0);
-      for (std::size_t j = 0; j < count; ++j) {
-        const int* t = at.data() + j * dims;
-        std::size_t base = 0;
-        for (std::size_t d = 0; d < lead; ++d) base += m_table->term(d)[std::abs(index[d] - t[d])];
-        const std::uint32_t* last = mirrored + (nLast - 1) - static_cast<std::size_t>(t[dims - 1]);
-        accumulateTabulated(values, base, prevTerm, nPrev, dims >= 2 ? t[dims - 2] : 0, last, nLast, coefficients[j],
+      // Four training cells at a time (the last group may hold fewer).
+      for (std::size_t first = 0; first < count; first += 4) {
+        const std::size_t group = std::min<std::size_t>(4, count - first);
+        std::size_t base[4];
+        int tPrev[4];
+        const std::uint32_t* last[4];
+        for (std::size_t k = 0; k < group; ++k) {
+          const int* t = at.data() + (first + k) * dims;
+          base[k] = 0;
+          for (std::size_t d = 0; d < lead; ++d) base[k] += m_table->term(d)[std::abs(index[d] - t[d])];
+          tPrev[k] = dims >= 2 ? t[dims - 2] : 0;
+          last[k] = mirrored + (nLast - 1) - static_cast<std::size_t>(t[dims - 1]);
+        }
+        accumulateTabulated(values, base, prevTerm, nPrev, tPrev, last, nLast, coefficients.data() + first, group,
                             acc.data());
       }
       for (std::size_t p = 0; p < nPrev; ++p) {
