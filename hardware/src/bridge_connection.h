@@ -5,7 +5,10 @@
 
 #include <asio.hpp>
 
+#include <sys/socket.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstddef>
 #include <cstdint>
 #include <deque>
@@ -25,6 +28,16 @@ struct BridgeConnection {
     const auto end = asio::buffers_end(buffer.data());
     const auto newline = std::find(begin, end, '\n');
     return newline == end ? 0 : static_cast<std::size_t>(newline - begin) + 1;
+  }
+
+  // Whether the client has closed its end and sent nothing that is still unread: the next read would be end of file.
+  // Lets a hello on a new connection be served when the holder has just gone but the io thread has not yet run the
+  // holder's end-of-file handler. A holder with unread bytes (an estop written just before closing, say) is not
+  // closed here: its lines are read and served first, as always. io thread only; never blocks.
+  bool peerClosedWithNothingUnread() {
+    char byte = 0;
+    const ssize_t n = ::recv(socket.native_handle(), &byte, 1, MSG_PEEK | MSG_DONTWAIT);
+    return n == 0 || (n < 0 && errno == ECONNRESET);  // a reset (a crashed client) leaves nothing to read either
   }
 
   asio::ip::tcp::socket socket;

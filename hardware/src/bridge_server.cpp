@@ -275,6 +275,12 @@ private:
       return;
     }
     if (std::holds_alternative<protocol::Hello>(message)) {
+      // A holder that closed a moment ago is closed now (as its own end-of-file handler would), so a client that
+      // reconnects at once is not told "busy" by a connection that no longer exists.
+      if (m_session && m_session != c && m_session->peerClosedWithNothingUnread()) {
+        const ConnectionPtr gone = m_session;  // closeConnection resets m_session: not a reference to it
+        closeConnection(gone, "the client closed the connection");
+      }
       if (m_session == c) {
         answer(c, protocol::Error{id, "bad_request", "hello was already answered on this connection"});
       } else if (m_session) {

@@ -2,7 +2,8 @@
 // session, on a clean close and on an abrupt drop, idle and mid-execute (then after the e-stop and after execute()
 // returned), on the thread of the backend's other calls, never for a connection that did not hold the robot, once
 // when stop() ends the session; and a backend that latches there makes the next welcome say "estopped" until a resume
-// (docs/robot-protocol.md "E-stop").
+// (docs/robot-protocol.md "E-stop"). A hello sent the moment the holder closed is served, not told "busy"; an estop
+// the holder wrote just before closing is still served.
 #include "fake_backend.h"
 #include "raw_protocol_client.h"
 
@@ -176,6 +177,58 @@ private slots:
     QCOMPARE(bench.backend.closes(), 0);
     session.close(false);
     QCOMPARE(bench.backend.waitCloses(1), 1);
+  }
+
+  // The holder closes and, at once, another connection says hello: the bridge must not answer "busy" for a
+  // connection that is gone because the io thread has not run its end-of-file handler yet. Many rounds, since the
+  // two events reach the io thread in either order.
+  void aHelloRightAfterTheHolderClosedIsServed_data() { idleSessionEndsOnce_data(); }
+  void aHelloRightAfterTheHolderClosedIsServed() {
+    QFETCH(bool, abrupt);
+    Bench bench;
+    constexpr int kRounds = 200;
+    for (int round = 0; round < kRounds; ++round) {
+      RawClient holder(bench.server->port());
+      holder.hello();
+      RawClient next(bench.server->port());
+      next.send(Ping{1});  // accepted and read by the bridge before the holder goes
+      QVERIFY(std::holds_alternative<Pong>(next.read()));
+      holder.close(abrupt);
+      next.send(Hello{2, kProtocolVersion, "next"});
+      const std::string answer = next.readLine();
+      QVERIFY2(std::holds_alternative<Welcome>(decode(answer)),
+               qPrintable(QString("round %1: %2").arg(round).arg(QString::fromStdString(answer))));
+      next.close(false);
+      QCOMPARE(bench.backend.waitCloses(2 * (round + 1)), 2 * (round + 1));
+    }
+  }
+
+  // An estop the holder wrote just before closing is read and served before its connection counts as closed.
+  void anEstopWrittenJustBeforeClosingIsServed() {
+    Bench bench;
+    for (int round = 0; round < 20; ++round) {
+      RawClient holder(bench.server->port());
+      QVERIFY(!holder.hello().info.estopped);
+      RawClient next(bench.server->port());
+      next.send(Ping{1});
+      QVERIFY(std::holds_alternative<Pong>(next.read()));
+      holder.send(EStop{2});
+      holder.close(false);
+      next.send(Hello{2, kProtocolVersion, "next"});
+      const Message answer = next.read();
+      if (std::holds_alternative<Error>(answer)) {  // the holder's lines were still unread: busy, as before
+        QCOMPARE(std::get<Error>(answer).code, std::string("busy"));
+        QCOMPARE(bench.backend.waitCloses(2 * round + 1), 2 * round + 1);
+        next.send(Hello{3, kProtocolVersion, "next"});
+        QVERIFY(std::get<Welcome>(next.read()).info.estopped);
+      } else {
+        QVERIFY(std::get<Welcome>(answer).info.estopped);
+      }
+      next.send(Resume{4});
+      QVERIFY(std::holds_alternative<Resumed>(next.read()));
+      next.close(false);
+      QCOMPARE(bench.backend.waitCloses(2 * (round + 1)), 2 * (round + 1));
+    }
   }
 
   void stopEndsTheSessionOnce() {

@@ -33,21 +33,6 @@ bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
-// link.connect(), again while the bridge still answers "busy": it notices a connection that was just closed on its
-// own thread, so a hello right behind the close can find the robot still held (docs/robot-protocol.md "Sessions and
-// connections"). Any other error, or busy for 2 s, is thrown.
-RobotInfo connectOnceFree(TcpRobotLink& link) {
-  const auto deadline = std::chrono::steady_clock::now() + 2s;
-  for (;;) {
-    try {
-      return link.connect();
-    } catch (const LinkError& e) {
-      if (!contains(e.what(), "error busy") || std::chrono::steady_clock::now() >= deadline) throw;
-    }
-    std::this_thread::sleep_for(20ms);
-  }
-}
-
 }  // namespace
 
 class TestTcpRobotLink : public QObject {
@@ -376,7 +361,7 @@ private slots:
     QVERIFY(bench.link->info().estopped);
     bench.link->disconnect();
     releaseEmergencyStop("127.0.0.1", bench.port, 2s);
-    QVERIFY(!connectOnceFree(*bench.link).estopped);
+    QVERIFY(!bench.link->connect().estopped);
     const std::uint16_t port = bench.port;
     bench.link.reset();
     bench.server->stop();
