@@ -1,7 +1,8 @@
 // OutcomeMapView (widgets): the outcome frame's convention (θ = 0 up, positive to the left, docs/environments.md)
 // checked on hand-placed points, equal scale, each point's pixel in its trial's colour, marks for prediction /
 // achieved / failed tests and the shown trial, the time cursor hiding later trials, hover text, and PNG / SVG
-// export (vector shapes, the right colour at the right pixel). Set INFOSEARCH_GRAB_DIR to keep the grabs.
+// export (vector shapes, the right colour at the right pixel), and grid labels that never overlap. Set
+// INFOSEARCH_GRAB_DIR to keep the grabs.
 #include "infosearch/widgets/colour_map.h"
 #include "infosearch/widgets/outcome_map_view.h"
 #include "infosearch/widgets/widget_export.h"
@@ -130,6 +131,52 @@ private slots:
     QVERIFY2(missedText.contains("test failed: unreachable"), qPrintable(missedText));
     QVERIFY2(missedText.contains("no prediction"), qPrintable(missedText));
     QCOMPARE(view.itemTextAt(view.plotRect().topLeft() + QPointF(2, 2)), QString());
+  }
+
+  // The rings' and rays' labels at every size a window gives the map, over the paper's 140 targets (θ −65…65°,
+  // L 5…40 cm, as the default session shows them): none overlaps another, each lies inside the plot, the straight
+  // ahead ray and at least two rings are labelled, and each label's text is painted inside its box.
+  void gridLabelsNeverOverlap() {
+    OutcomeMapData d;
+    for (int angle = -65; angle <= 65; angle += 10) {
+      for (int distance = 5; distance <= 40; distance += 5) {
+        d.targets.push_back({int(d.targets.size()) + 1,
+                             {double(angle), double(distance)},
+                             std::nullopt,
+                             std::nullopt,
+                             std::nullopt,
+                             false,
+                             ""});
+      }
+    }
+    for (const QSize size : {QSize(240, 220), QSize(420, 370), QSize(440, 420), QSize(700, 500), QSize(1200, 900)}) {
+      OutcomeMapView view;
+      view.resize(size);
+      view.setData(d);
+      const auto labels = view.gridLabels();
+      const QString at = QString("%1x%2").arg(size.width()).arg(size.height());
+      int rings = 0;
+      bool ahead = false;
+      for (std::size_t i = 0; i < labels.size(); ++i) {
+        QVERIFY2(view.plotRect().contains(labels[i].box), qPrintable(at + " " + labels[i].text));
+        for (std::size_t j = i + 1; j < labels.size(); ++j) {
+          QVERIFY2(!labels[i].box.intersects(labels[j].box),
+                   qPrintable(at + ": " + labels[i].text + " overlaps " + labels[j].text));
+        }
+        rings += labels[i].text.endsWith(" cm") ? 1 : 0;
+        ahead = ahead || labels[i].text == QStringLiteral("0°");
+      }
+      QVERIFY2(ahead, qPrintable(at));
+      QVERIFY2(rings >= 2, qPrintable(at + QString(": %1 ring labels").arg(rings)));
+      // Painted: some dark text pixels inside the 0° label's box.
+      const QImage image = grabOf(view, "outcome_map_labels");
+      const auto zero = std::find_if(labels.begin(), labels.end(), [](const auto& l) { return l.text == "0°"; });
+      int dark = 0;
+      for (int y = int(zero->box.top()); y < int(zero->box.bottom()); ++y) {
+        for (int x = int(zero->box.left()); x < int(zero->box.right()); ++x) dark += qGray(image.pixel(x, y)) < 100;
+      }
+      QVERIFY2(dark > 5, qPrintable(at + QString(": %1 dark pixels in the 0° label").arg(dark)));
+    }
   }
 
   void timeCursorHidesLaterTrials() {

@@ -313,52 +313,81 @@ QSize OutcomeMapView::minimumSizeHint() const {
   return {240, 220};
 }
 
-void OutcomeMapView::paintGrid(QPainter& p, const QRect& plot) const {
+OutcomeMapView::GridGeometry OutcomeMapView::gridGeometry() const {
   const QRectF e = tableExtent();
-  const QFontMetrics fm(font());
-  const QColor gridColour(0, 0, 0, 40);
-  const QColor labelColour = palette().color(QPalette::WindowText);
-  // Rings: L = k·step out to the farthest corner of the view.
-  double reach = 0.0;
+  GridGeometry g;
   for (const QPointF c : {e.topLeft(), e.topRight(), e.bottomLeft(), e.bottomRight()})
-    reach = std::max(reach, std::hypot(c.x(), c.y()));
+    g.reach = std::max(g.reach, std::hypot(c.x(), c.y()));
   const double near = (e.contains(QPointF(0, 0))) ? 0.0
                                                   : std::hypot(std::clamp(0.0, e.left(), e.right()) - 0.0,
                                                                std::clamp(0.0, e.top(), e.bottom()) - 0.0);
-  const double step = omv::niceStep(std::max(e.width(), e.height()) / 5.0);
+  g.ringStep = omv::niceStep(std::max(e.width(), e.height()) / 5.0);
+  g.firstRing = g.ringStep * std::max(1.0, std::floor(near / g.ringStep));
+  // Rays every 30° (every 15° when the view is narrow about the origin).
+  g.rayStep = g.reach < 3.0 * std::max(e.width(), e.height()) ? 30.0 : 15.0;
+  return g;
+}
+
+std::vector<OutcomeMapView::GridLabel> OutcomeMapView::gridLabels() const {
+  const QRectF plot = layout().plot;
+  const GridGeometry g = gridGeometry();
+  const QFontMetrics fm(font());
   const QPointF o = toWidget({0, 0});
-  const double s = pixelsPerCm();
-  const double first = step * std::max(1.0, std::floor(near / step));
-  // Each ring's label goes on the first ray in view of: straight back (180°, where pucks rarely go), then ever
-  // closer to straight ahead, so the labels keep off the targets ahead.
-  const QRectF labelArea = QRectF(plot).adjusted(2, fm.height(), -44, -2);
-  p.setBrush(Qt::NoBrush);
-  for (double r = first; r <= reach; r += step) {
-    p.setPen(QPen(gridColour, 1.0));
-    p.drawEllipse(o, r * s, r * s);
+  std::vector<GridLabel> labels;
+  // A label is drawn only where it overlaps none drawn before, so the most useful ones go first.
+  const auto place = [&](const QRectF& box, const QString& text) {
+    for (const GridLabel& l : labels) {
+      if (l.box.intersects(box)) return false;
+    }
+    labels.push_back({box, text});
+    return true;
+  };
+  const auto boxAt = [&](QPointF centre, const QString& text) {
+    const double w = fm.horizontalAdvance(text) + 4.0;
+    return QRectF(centre.x() - w / 2.0, centre.y() - fm.height() / 2.0, w, fm.height());
+  };
+  // Rays first, straight ahead first, then ever further round to straight back.
+  std::vector<double> rays;
+  for (double a = -180.0 + g.rayStep; a <= 180.0 + 1e-9; a += g.rayStep) rays.push_back(a);
+  std::stable_sort(rays.begin(), rays.end(), [](double a, double b) { return std::abs(a) < std::abs(b); });
+  const QRectF inner = plot.adjusted(16, fm.height(), -16, -fm.height());
+  for (const double a : rays) {
+    const QPointF end = toWidget(tablePosition({a, g.reach}));
+    if (const auto exit = omv::rayExit(o, end - o, inner)) {
+      if (std::hypot(exit->x() - o.x(), exit->y() - o.y()) < 30.0) continue;
+      const QString text = QStringLiteral("%1°").arg(a);
+      place(boxAt(*exit, text), text);
+    }
+  }
+  // Each ring's label on the first ray in view where it fits: straight back (180°, where pucks rarely go), then
+  // ever closer to straight ahead, so the labels keep off the targets ahead.
+  const QRectF labelArea = plot.adjusted(2, fm.height(), -44, -2);
+  for (double r = g.firstRing; r <= g.reach; r += g.ringStep) {
+    const QString text = QStringLiteral("%1 cm").arg(r);
     for (const double a : {180.0, 150.0, -150.0, 120.0, -120.0, 90.0, -90.0, 60.0, -60.0, 30.0, -30.0, 0.0}) {
       const QPointF at = toWidget(tablePosition({a, r}));
       if (!labelArea.contains(at)) continue;
-      p.setPen(labelColour);
-      p.drawText(at + QPointF(3, -2), QStringLiteral("%1 cm").arg(r));
-      break;
+      const double w = fm.horizontalAdvance(text) + 4.0;
+      if (place(QRectF(at.x() + 1.0, at.y() - 2.0 - fm.ascent(), w, fm.height()), text)) break;
     }
   }
-  // Rays every 30° (every 15° when the view is narrow about the origin).
-  const double rayStep = reach < 3.0 * std::max(e.width(), e.height()) ? 30.0 : 15.0;
-  const QRectF inner = QRectF(plot).adjusted(16, fm.height(), -16, -fm.height());
-  for (double a = -180.0 + rayStep; a <= 180.0 + 1e-9; a += rayStep) {
-    const QPointF end = toWidget(tablePosition({a, reach}));
+  return labels;
+}
+
+void OutcomeMapView::paintGrid(QPainter& p) const {
+  const GridGeometry g = gridGeometry();
+  const QColor gridColour(0, 0, 0, 40);
+  const QPointF o = toWidget({0, 0});
+  const double s = pixelsPerCm();
+  p.setBrush(Qt::NoBrush);
+  p.setPen(QPen(gridColour, 1.0));
+  for (double r = g.firstRing; r <= g.reach; r += g.ringStep) p.drawEllipse(o, r * s, r * s);
+  for (double a = -180.0 + g.rayStep; a <= 180.0 + 1e-9; a += g.rayStep) {
     p.setPen(QPen(gridColour, 1.0, a == 0.0 ? Qt::SolidLine : Qt::DotLine));
-    p.drawLine(o, end);
-    if (const auto exit = omv::rayExit(o, end - o, inner)) {
-      if (std::hypot(exit->x() - o.x(), exit->y() - o.y()) < 30.0) continue;
-      const QString label = QStringLiteral("%1°").arg(a);
-      const QRectF box(exit->x() - 30, exit->y() - fm.height() / 2.0, 60, fm.height());
-      p.setPen(labelColour);
-      p.drawText(box, Qt::AlignCenter, label);
-    }
+    p.drawLine(o, toWidget(tablePosition({a, g.reach})));
   }
+  p.setPen(palette().color(QPalette::WindowText));
+  for (const GridLabel& label : gridLabels()) p.drawText(label.box, Qt::AlignCenter, label.text);
 }
 
 void OutcomeMapView::paintMarks(QPainter& p) const {
@@ -481,7 +510,7 @@ void OutcomeMapView::paintEvent(QPaintEvent*) {
   p.fillRect(L.plot, pal.color(QPalette::Base));
   p.save();
   p.setClipRect(L.plot);
-  paintGrid(p, L.plot);
+  paintGrid(p);
   paintMarks(p);
   p.restore();
   p.setPen(QPen(pal.color(QPalette::Mid), 1.0));

@@ -85,6 +85,14 @@ public:
   QPointF toTable(QPointF widgetPos) const;
   double pixelsPerCm() const;
 
+  // The rings' and rays' labels at the current size, in widget coordinates: no two overlap (a label that would
+  // overlap one placed before it is left out; the rays straight ahead come first).
+  struct GridLabel {
+    QRectF box;
+    QString text;
+  };
+  std::vector<GridLabel> gridLabels() const;
+
   // Successes drawn under the time cursor.
   int drawnSuccessCount() const;
   // The text hover shows for the item nearest to `widgetPos` (within a few pixels), "" when there is none.
@@ -112,12 +120,19 @@ private:
     QRect legend;
     int legendRows = 0;
   };
+  struct GridGeometry {
+    double reach = 0.0;  // cm to the view's farthest corner
+    double ringStep = 1.0;
+    double firstRing = 1.0;
+    double rayStep = 30.0;  // degrees
+  };
+  GridGeometry gridGeometry() const;
   bool shown(int trial) const { return !m_cursor || trial <= *m_cursor; }
   void invalidate();
   const Layout& layout() const;
   Layout computeLayout() const;
   QRectF computeExtent() const;
-  void paintGrid(QPainter& p, const QRect& plot) const;
+  void paintGrid(QPainter& p) const;
   void paintMarks(QPainter& p) const;
   void paintColourBar(QPainter& p, const QRect& bar) const;
   void paintLegend(QPainter& p, const QRect& legend) const;
