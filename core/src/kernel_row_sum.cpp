@@ -317,9 +317,10 @@ double KernelRowSum::applyDirect(std::span<const std::vector<int>> cells, std::s
   return std::accumulate(partial.begin(), partial.end(), 0.0);
 }
 
-// applyDirect with the kernel values read from the table: per run and training cell the index of the run's first
-// value is the sum of the leading dimensions' terms, and the last dimension's mirrored terms, shifted by the
-// training cell's coordinate, index the run.
+// applyDirect with the kernel values read from the table, a plane of the last two dimensions at a time: per plane
+// and training cell the leading dimensions' terms give a base index, dimension D−2's term is added per run, and the
+// last dimension's mirrored terms, shifted by the training cell's coordinate, index the run. Each cell's sum over
+// the training cells is taken in the same order on every thread.
 double KernelRowSum::applyTable(std::span<const std::vector<int>> cells, std::span<const double> coefficients,
                                 unsigned threads, const Visitor& visit) {
   const std::size_t dims = m_counts.size();
