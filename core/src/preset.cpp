@@ -23,9 +23,11 @@ const std::vector<Preset>& presets() {
        RationalQuadratic, 0.01, 5.0, 300, 7, CovUnit::Raw, Profile::Reference, std::nullopt},
       {"paper-5link-bo", "5-link reacher, modified BO (reference config)", "reacher5", StrategyKind::Bo,
        SquaredExponential, 0.01, 0.1, 300, 7, CovUnit::Raw, Profile::Reference, std::nullopt},
+      // Success bumps of covariance 2·cov, √2 times as wide as failure bumps (the profile's 0.5: half as wide),
+      // chosen on 20 selection seeds (docs/RESULTS.md "Tried on 20 selection seeds"): a success opens a wider
+      // neighbourhood, so the successes spread instead of clustering.
       {"studio-2link", "2-link reacher, informed search, studio profile (docs/RESULTS.md)", "reacher2",
-       StrategyKind::Informed, SquaredExponential, 0.01, 0.0025, 150, 150, CovUnit::Range, Profile::Studio,
-       std::nullopt},
+       StrategyKind::Informed, SquaredExponential, 0.01, 0.0025, 150, 150, CovUnit::Range, Profile::Studio, 2.0},
       {"studio-5link", "5-link reacher, informed search, studio profile (docs/RESULTS.md)", "reacher5",
        StrategyKind::Informed, RationalQuadratic, 0.01, 0.028, 300, 7, CovUnit::Range, Profile::Studio, std::nullopt},
       {"paper-robot", "robot, informed search (2020 reference config)", "robot", StrategyKind::Informed,
