@@ -38,6 +38,11 @@ void InformedStrategy::fillScores(const SelectionContext& context, std::span<dou
 
 bool InformedStrategy::fillScoresAndMaximum(const SelectionContext& context, std::span<double> out,
                                             UntriedMaximum& maximum) const {
+  // Fused only on the fine grids: on smaller ones the separate scan measured faster (bench_core a_ and c_).
+  if (out.size() < detail::kBlockedSumCells) {
+    fillRanges(context, out, nullptr);
+    return false;
+  }
   fillRanges(context, out, &maximum);
   return true;
 }

@@ -103,6 +103,7 @@ void runCase(const Case& c) {
   // 1. The Learner: select + record (penalisation, uncertainty GP, task-model GP, selection state).
   std::vector<Trial> trials;
   std::vector<double> perTrial;
+  std::vector<double> perTrialCpu;
   double trialCpu = 0.0;
   {
     Learner learner(space, config);
@@ -114,13 +115,22 @@ void runCase(const Case& c) {
       const Outcome outcome = success ? outcomeAt(space, index) : Outcome::failure(failure::kCollision);
       learner.record(index, outcome);
       perTrial.push_back(secondsSince(start));
-      trialCpu += cpuSeconds() - cpuStart;
+      perTrialCpu.push_back(cpuSeconds() - cpuStart);
+      trialCpu += perTrialCpu.back();
       trials.push_back({index, outcome});
     }
     const double mean = std::accumulate(perTrial.begin(), perTrial.end(), 0.0) / static_cast<double>(c.trials);
     report(c.name, "trial_mean", mean * 1e3, "ms");
     report(c.name, "trial_last", perTrial.back() * 1e3, "ms");
     report(c.name, "trial_cpu_mean", trialCpu / static_cast<double>(c.trials) * 1e3, "ms");
+    // Medians and the fastest trial: on a machine other jobs share they move much less than the means do.
+    const auto median = [](std::vector<double> values) {
+      std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
+      return values[values.size() / 2];
+    };
+    report(c.name, "trial_median", median(perTrial) * 1e3, "ms");
+    report(c.name, "trial_min", *std::min_element(perTrial.begin(), perTrial.end()) * 1e3, "ms");
+    report(c.name, "trial_cpu_median", median(perTrialCpu) * 1e3, "ms");
     report(c.name, "peak_memory", peakMemoryMiB(), "MiB");
     report(c.name, "peak_memory_per_cell", peakMemoryMiB() * double(1 << 20) / double(space.size()), "B");
     // A snapshot after the last trial (the window takes one per trial): it shares the penalty and the UIDF.

@@ -31,7 +31,8 @@ public:
   bool usesPenalisation() const override { return true; }
   // Throws std::logic_error if the context carries no penalisation.
   void fillScores(const SelectionContext& context, std::span<double> out) const override;
-  // The scores and their untried maximum in one pass over the grid; always true.
+  // The scores and their untried maximum in one pass over the grid, on grids of 2²¹ cells or more (true); below
+  // that fillScores() alone (false).
   bool fillScoresAndMaximum(const SelectionContext& context, std::span<double> out,
                             UntriedMaximum& maximum) const override;
   bool fillsScoreRanges() const override { return true; }
