@@ -10,6 +10,8 @@
 
 #include "uncertainty_field.h"  // private to core/src (tests/core/CMakeLists.txt)
 
+#include "large_grid_bits.h"
+
 #include <QtTest/QtTest>
 
 #include <algorithm>
@@ -20,23 +22,9 @@
 #include <vector>
 
 using namespace infosearch::core;
+using namespace infosearch::test;  // large_grid_bits.h
 
 namespace {
-
-// 19⁵ = 2 476 099 cells: above the parallel and blocked-sum thresholds.
-ParameterSpace largeSpace() {
-  std::vector<Dimension> dims;
-  for (int d = 0; d < 5; ++d) dims.push_back({std::string("q").append(std::to_string(d)), "rad", -1.0, 1.0, 19});
-  return ParameterSpace(dims);
-}
-
-bool identical(std::span<const double> a, std::span<const double> b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-}
-
-bool sameBits(double a, double b) {
-  return std::memcmp(&a, &b, sizeof(double)) == 0;
-}
 
 // Values on a coarse lattice, so that the maximum is tied at many cells, some of them tried.
 std::vector<double> latticeValues(std::size_t count, std::uint64_t seed, int levels) {
@@ -45,14 +33,6 @@ std::vector<double> latticeValues(std::size_t count, std::uint64_t seed, int lev
   std::uniform_int_distribution<int> draw(0, levels);
   for (double& v : values) v = static_cast<double>(draw(rng)) / static_cast<double>(levels);
   return values;
-}
-
-std::vector<unsigned char> randomTried(std::size_t count, std::uint64_t seed) {
-  std::vector<unsigned char> tried(count, 0);
-  std::mt19937_64 rng(seed);
-  std::bernoulli_distribution draw(0.05);
-  for (unsigned char& t : tried) t = draw(rng) ? 1 : 0;
-  return tried;
 }
 
 void verifySameMaximum(const UntriedMaximum& a, const UntriedMaximum& b) {
@@ -71,20 +51,15 @@ private slots:
   // the arg-max given that maximum picks what it picks without it and leaves the RNG in the same state.
   void fusedScoresAndMaximumMatchTheSeparatePasses() {
     const ParameterSpace space = largeSpace();
-    PenalisationConfig config;
-    config.cov = 0.05;
-    Penalisation penalisation(space, config);
-    penalisation.addFailure(space.size() / 3);
+    const Penalisation penalisation = oneFailure(space);
     std::vector<double> uncertainty = latticeValues(space.size(), 9, 8);
     const std::vector<double> novelty = latticeValues(space.size(), 10, 4);
-    std::vector<unsigned char> tried = randomTried(space.size(), 11);
+    std::vector<unsigned char> tried = randomTried(space.size(), 11, 0.05);
     uncertainty[17] = std::numeric_limits<double>::quiet_NaN();  // NaN is never the maximum
     for (const bool withNovelty : {false, true}) {
-      const SelectionContext context{
-          space,       SelectionRule::ArgMax,
-          tried,       uncertainty,
-          uncertainty, &penalisation,
-          0.0,         withNovelty ? std::span<const double>(novelty) : std::span<const double>{}};
+      const SelectionContext context =
+          informedContext(space, tried, uncertainty, penalisation,
+                          withNovelty ? std::span<const double>(novelty) : std::span<const double>{});
       InformedStrategy plain;
       plain.setThreads(1);
       std::vector<double> expected(space.size());

@@ -7,6 +7,8 @@
 
 #include "uncertainty_field.h"  // private to core/src (tests/core/CMakeLists.txt)
 
+#include "large_grid_bits.h"
+
 #include <QtTest/QtTest>
 
 #include <algorithm>
@@ -17,23 +19,9 @@
 #include <vector>
 
 using namespace infosearch::core;
+using namespace infosearch::test;  // large_grid_bits.h
 
 namespace {
-
-// Above every threshold (2²¹ cells): 19⁵ = 2 476 099.
-ParameterSpace largeSpace() {
-  std::vector<Dimension> dims;
-  for (int d = 0; d < 5; ++d) dims.push_back({std::string("q").append(std::to_string(d)), "rad", -1.0, 1.0, 19});
-  return ParameterSpace(dims);
-}
-
-bool identical(std::span<const double> a, std::span<const double> b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-}
-
-bool sameBits(double a, double b) {
-  return std::memcmp(&a, &b, sizeof(double)) == 0;
-}
 
 std::vector<double> randomValues(std::size_t count, std::uint64_t seed) {
   std::vector<double> values(count);
@@ -41,14 +29,6 @@ std::vector<double> randomValues(std::size_t count, std::uint64_t seed) {
   std::uniform_real_distribution<double> draw(-0.1, 1.0);
   for (double& v : values) v = draw(rng);
   return values;
-}
-
-std::vector<unsigned char> randomTried(std::size_t count, std::uint64_t seed) {
-  std::vector<unsigned char> tried(count, 0);
-  std::mt19937_64 rng(seed);
-  std::bernoulli_distribution draw(0.01);
-  for (unsigned char& t : tried) t = draw(rng) ? 1 : 0;
-  return tried;
 }
 
 }  // namespace
@@ -62,7 +42,7 @@ private slots:
   void untriedMassIsBitIdenticalAcrossThreads() {
     const std::size_t cells = largeSpace().size();
     const std::vector<double> scores = randomValues(cells, 1);
-    const std::vector<unsigned char> tried = randomTried(cells, 2);
+    const std::vector<unsigned char> tried = randomTried(cells, 2, 0.01);
     double serial = 0.0;
     for (std::size_t i = 0; i < cells; ++i) serial += (!tried[i] && scores[i] > 0.0) ? scores[i] : 0.0;
     const double one = untriedMass(scores, tried, 1);
@@ -81,7 +61,7 @@ private slots:
   void normaliseIsBitIdenticalAcrossThreads() {
     const std::size_t cells = largeSpace().size();
     const std::vector<double> scores = randomValues(cells, 3);
-    const std::vector<unsigned char> tried = randomTried(cells, 4);
+    const std::vector<unsigned char> tried = randomTried(cells, 4, 0.01);
     const std::vector<double> one = normaliseOverUntried(scores, tried, 1);
     QVERIFY(identical(one, normaliseOverUntried(scores, tried, 2)));
     QVERIFY(identical(one, normaliseOverUntried(scores, tried, 3)));
@@ -94,7 +74,7 @@ private slots:
   void argMaxIsIdenticalAcrossThreads() {
     const std::size_t cells = largeSpace().size();
     std::vector<double> values = randomValues(cells, 5);
-    std::vector<unsigned char> tried = randomTried(cells, 6);
+    std::vector<unsigned char> tried = randomTried(cells, 6, 0.01);
     for (const std::size_t at : {std::size_t{11}, cells / 3 - 1, cells / 2, cells / 2 + 1, cells - 2}) values[at] = 2.0;
     tried[11] = 1;
     values[cells / 4] = std::numeric_limits<double>::quiet_NaN();
@@ -134,7 +114,7 @@ private slots:
   void sampleIsIdenticalAcrossThreads() {
     const std::size_t cells = largeSpace().size();
     const std::vector<double> scores = randomValues(cells, 7);
-    const std::vector<unsigned char> tried = randomTried(cells, 8);
+    const std::vector<unsigned char> tried = randomTried(cells, 8, 0.01);
     for (std::uint64_t seed = 0; seed < 5; ++seed) {
       Rng a(seed), b(seed), c(seed);
       const std::size_t one = sampleUntried(scores, tried, a, 1);
@@ -175,19 +155,14 @@ private slots:
   // Informed search's scores (with and without the novelty factor) and the proximity weighting.
   void informedScoresAreBitIdenticalAcrossThreads() {
     const ParameterSpace space = largeSpace();
-    PenalisationConfig config;
-    config.cov = 0.05;
-    Penalisation penalisation(space, config);
-    penalisation.addFailure(space.size() / 3);
+    const Penalisation penalisation = oneFailure(space);
     const std::vector<double> uncertainty = randomValues(space.size(), 9);
     const std::vector<double> novelty = randomValues(space.size(), 10);
-    const std::vector<unsigned char> tried = randomTried(space.size(), 11);
+    const std::vector<unsigned char> tried = randomTried(space.size(), 11, 0.01);
     for (const bool withNovelty : {false, true}) {
-      const SelectionContext context{
-          space,       SelectionRule::ArgMax,
-          tried,       uncertainty,
-          uncertainty, &penalisation,
-          0.0,         withNovelty ? std::span<const double>(novelty) : std::span<const double>{}};
+      const SelectionContext context =
+          informedContext(space, tried, uncertainty, penalisation,
+                          withNovelty ? std::span<const double>(novelty) : std::span<const double>{});
       std::vector<std::vector<double>> scores;
       for (const unsigned threads : {1U, 2U, 3U}) {
         InformedStrategy strategy;
