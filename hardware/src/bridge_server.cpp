@@ -153,7 +153,8 @@ private:
     });
   }
 
-  void closeConnection(const ConnectionPtr& c, const std::string& why) {
+  // By value: a caller may pass m_session itself, which this resets.
+  void closeConnection(ConnectionPtr c, const std::string& why) {
     if (!c->open) return;
     c->open = false;
     bool executing = false;
@@ -275,11 +276,9 @@ private:
       return;
     }
     if (std::holds_alternative<protocol::Hello>(message)) {
-      // A holder that closed a moment ago is closed now (as its own end-of-file handler would), so a client that
-      // reconnects at once is not told "busy" by a connection that no longer exists.
+      // A holder gone a moment ago is closed now, as its end-of-file handler would: not "busy" for a closed peer.
       if (m_session && m_session != c && m_session->peerClosedWithNothingUnread()) {
-        const ConnectionPtr gone = m_session;  // closeConnection resets m_session: not a reference to it
-        closeConnection(gone, "the client closed the connection");
+        closeConnection(m_session, "the client closed the connection");
       }
       if (m_session == c) {
         answer(c, protocol::Error{id, "bad_request", "hello was already answered on this connection"});
