@@ -4,6 +4,8 @@
 #include "infosearch/core/grid_gp.h"
 #include "uncertainty_field.h"
 
+#include "shuffled_cells.h"
+
 #include <QtTest/QtTest>
 
 #include <algorithm>
@@ -25,16 +27,6 @@ ParameterSpace space3d() {
 std::vector<double> outputsAt(const ParameterSpace& space, std::size_t index) {
   const std::vector<double> x = space.values(index);
   return {20.0 * std::sin(2.0 * x[0]) + 5.0 * x[2], 10.0 + 4.0 * std::cos(x[0] - x[1])};
-}
-
-// `count` distinct cells in a shuffled order, the same for every call.
-std::vector<std::size_t> trialOrder(const ParameterSpace& space, std::size_t count) {
-  std::vector<std::size_t> order(space.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::mt19937_64 rng(11);
-  std::shuffle(order.begin(), order.end(), rng);
-  order.resize(count);
-  return order;
 }
 
 GridGpOptions stored() {
@@ -82,7 +74,7 @@ private slots:
     QVERIFY(!b.rowsStored());
     double worstVariance = 0.0;
     double worstMean = 0.0;
-    for (const std::size_t index : trialOrder(space, 150)) {
+    for (const std::size_t index : infosearch::test::shuffledCells(space, 150, 11)) {
       const std::vector<double> y = outputsAt(space, index);
       a.add(index, y);
       b.add(index, y);
@@ -106,7 +98,7 @@ private slots:
       GridGp gp(space, kernel, 2, recomputed(2));
       std::vector<std::size_t> trained;
       std::vector<std::vector<double>> targets(2);
-      for (const std::size_t index : trialOrder(space, 80)) {
+      for (const std::size_t index : infosearch::test::shuffledCells(space, 80, 11)) {
         const std::vector<double> y = outputsAt(space, index);
         gp.add(index, y);
         trained.push_back(index);
@@ -127,7 +119,7 @@ private slots:
       GridGp one(space, kernel, 2, recomputed(1));
       GridGp two(space, kernel, 2, recomputed(2));
       GridGp three(space, kernel, 2, recomputed(3));
-      for (const std::size_t index : trialOrder(space, 60)) {
+      for (const std::size_t index : infosearch::test::shuffledCells(space, 60, 11)) {
         const std::vector<double> y = outputsAt(space, index);
         one.add(index, y);
         two.add(index, y);
@@ -150,7 +142,7 @@ private slots:
     GridGp a(space, kernel, 2, stored());
     GridGp b(space, kernel, 2, budget);
     std::size_t switchedAt = 0;
-    const std::vector<std::size_t> order = trialOrder(space, 40);
+    const std::vector<std::size_t> order = infosearch::test::shuffledCells(space, 40, 11);
     for (std::size_t t = 0; t < order.size(); ++t) {
       const std::vector<double> y = outputsAt(space, order[t]);
       a.add(order[t], y);

@@ -7,6 +7,8 @@
 #include "kernel_row_sum.h"
 #include "kernel_row_table.h"
 
+#include "shuffled_cells.h"
+
 #include <QtTest/QtTest>
 
 #include <algorithm>
@@ -41,15 +43,6 @@ double squaredDistance(const ParameterSpace& space, std::size_t a, std::size_t b
   double sum = 0.0;
   for (std::size_t d = 0; d < x.size(); ++d) sum += (x[d] - y[d]) * (x[d] - y[d]);
   return sum;
-}
-
-std::vector<std::size_t> someCells(const ParameterSpace& space, std::size_t count) {
-  std::vector<std::size_t> order(space.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::mt19937_64 rng(5);
-  std::shuffle(order.begin(), order.end(), rng);
-  order.resize(count);
-  return order;
 }
 
 const std::vector<KernelType> kAllTypes{KernelType::RationalQuadratic, KernelType::Matern52,
@@ -93,7 +86,7 @@ private slots:
   // Σ_j c_j k(t_j, ·) over the grid against the plain sum of Kernel values, and 1, 2 and 3 threads bit-identical.
   void sumsMatchPlainFormula() {
     const ParameterSpace space = space4d();
-    const std::vector<std::size_t> training = someCells(space, 23);
+    const std::vector<std::size_t> training = infosearch::test::shuffledCells(space, 23, 5);
     std::vector<std::vector<int>> cells;
     for (const std::size_t index : training) cells.push_back(space.multiIndex(index));
     std::vector<double> c(training.size());
@@ -143,7 +136,7 @@ private slots:
       GridGp gp(space, kernel, 1, GridGpOptions{0, 2});
       std::vector<std::size_t> trained;
       std::vector<std::vector<double>> targets(1);
-      for (const std::size_t index : someCells(space, 90)) {
+      for (const std::size_t index : infosearch::test::shuffledCells(space, 90, 5)) {
         const std::vector<double> x = space.values(index);
         const double y[1] = {10.0 * std::sin(x[0] + 2.0 * x[1]) + x[2] * x[3]};
         gp.add(index, y);
