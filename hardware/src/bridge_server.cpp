@@ -4,8 +4,8 @@
 
 #include "bridge_audit_log.h"
 #include "bridge_connection.h"
+#include "bridge_requests.h"
 #include "estop_latch.h"
-#include "execute_check.h"
 #include "owed_session_ends.h"
 #include "reply_slot.h"
 #include "serial_job_thread.h"
@@ -344,7 +344,16 @@ private:
         c->executing = alive && execute;
       }
       std::optional<protocol::Message> served;
-      if (alive) served = serve(c, message, readAt);
+      if (alive) {
+        served = m_requests.serve(c->number, message, readAt, [this, c] {
+          auto closed = std::make_shared<detail::ReplySlot<bool>>();
+          asio::post(m_io, [this, c, closed] {
+            closeConnection(c, "fault: dropped during execute");
+            closed->set(true);
+          });
+          closed->wait();
+        });
+      }
       {
         std::lock_guard lock(c->jobMutex);
         c->executing = false;
@@ -363,94 +372,6 @@ private:
         reply(c, *answer, false);  // its turn: the answers queued behind it come after
       });
     });
-  }
-
-  // On the worker thread: one request, checked against the latch and the welcome, then one backend call.
-  protocol::Message serve(const ConnectionPtr& c, const protocol::Message& message, std::uint64_t readAt) {
-    const std::uint64_t id = protocol::messageId(message).value_or(0);
-    const auto estopSince = [&] { return m_latch.epoch() != readAt; };
-    const protocol::Error refusedLatched{
-        id, "estopped",
-        std::string(protocol::typeName(message)) + ": the e-stop latch is set (send resume to release it)"};
-    try {
-      if (std::holds_alternative<protocol::Hello>(message)) return welcome(id);
-      if (std::holds_alternative<protocol::StateRequest>(message)) {
-        protocol::State reply{id, m_backend.state()};
-        const int corruptAt = faults().corruptStateAt;
-        if (++m_states == corruptAt && corruptAt > 0) reply.state.left[0] += 7.0;
-        return reply;
-      }
-      if (const auto* execute = std::get_if<protocol::Execute>(&message)) return serveExecute(c, *execute, readAt);
-      if (std::holds_alternative<protocol::FrameRequest>(message)) return protocol::Frame{id, m_backend.capture()};
-      if (std::holds_alternative<protocol::Reset>(message)) {
-        if (estopSince() || m_latch.latched()) return refusedLatched;
-        try {
-          m_backend.reset();
-        } catch (const std::exception&) {
-          if (estopSince()) return refusedLatched;  // the backend refused because of the estop
-          throw;
-        }
-        return protocol::ResetDone{id};
-      }
-      // resume: releases the estops read before it, not one read since (docs/robot-protocol.md "E-stop").
-      m_latch.releaseUnlessSetSince(readAt, [&](bool wasLatched) {
-        m_backend.resume();
-        if (wasLatched) m_log.write(c->number, {{"resumed", true}});
-      });
-      return protocol::Resumed{id};
-    } catch (const std::exception& e) {
-      return protocol::Error{id, "internal", std::string(protocol::typeName(message)) + " failed: " + e.what()};
-    }
-  }
-
-  protocol::Message welcome(std::uint64_t id) {
-    RobotInfo info = m_backend.welcome();
-    info.version = kProtocolVersion;
-    info.estopped = m_latch.latched();
-    protocol::Welcome reply{id, info};
-    try {
-      protocol::encode(reply);  // the limits are the backend's: refuse a welcome the protocol cannot carry
-    } catch (const ProtocolError& e) {
-      return protocol::Error{id, "internal", std::string("the backend's welcome: ") + e.what()};
-    }
-    m_info = std::move(info);
-    return reply;
-  }
-
-  protocol::Message serveExecute(const ConnectionPtr& c, const protocol::Execute& request, std::uint64_t readAt) {
-    if (!m_info) return protocol::Error{request.id, "internal", "execute: no welcome was sent"};
-    if (auto refused = detail::checkExecute(*m_info, request)) return *refused;
-    const auto aborted = [&](nlohmann::json debug = nlohmann::json::object()) {
-      return protocol::Result{request.id, SwingResult::unknown("aborted", std::move(debug))};
-    };
-    const detail::EstopLatch::State latch = m_latch.state();
-    if (latch.epoch != readAt) return aborted();  // an estop read after this execute: no motion starts
-    if (latch.latched) {
-      return protocol::Error{request.id, "estopped", "execute: the e-stop latch is set (send resume to release it)"};
-    }
-    const int dropAt = faults().dropDuringExecute;
-    if (++m_executes == dropAt && dropAt > 0) {
-      // The fault closes the connection with this execute under way (executing is set), so the robot is stopped
-      // as on any loss; the result is never sent.
-      auto closed = std::make_shared<detail::ReplySlot<bool>>();
-      asio::post(m_io, [this, c, closed] {
-        closeConnection(c, "fault: dropped during execute");
-        closed->set(true);
-      });
-      closed->wait();
-    }
-    SwingResult result;
-    try {
-      result = m_backend.execute(request.parameters);
-    } catch (const std::exception&) {
-      if (m_latch.epoch() != readAt) return aborted();
-      throw;
-    }
-    // A swing an estop was read during is aborted, whatever the backend said (docs/robot-protocol.md "E-stop").
-    if (m_latch.epoch() != readAt && !(result.status == SwingResult::Status::Unknown && result.reason == "aborted")) {
-      return aborted(result.debug.is_object() ? result.debug : nlohmann::json::object());
-    }
-    return protocol::Result{request.id, std::move(result)};
   }
 
   // --- writing ------------------------------------------------------------------------------------------------
@@ -560,12 +481,8 @@ private:
   std::size_t m_replies = 0;
   std::atomic<std::size_t> m_served{0};
 
-  // worker thread only
-  std::optional<RobotInfo> m_info;  // the last welcome sent: what an execute is checked against
-  int m_executes = 0;
-  int m_states = 0;
-
   detail::EstopLatch m_latch;
+  detail::BridgeRequests m_requests{m_backend, m_latch, m_log, [this] { return faults(); }};  // worker thread only
   detail::OwedSessionEnds m_owedSessionEnds;
   detail::SerialJobThread m_worker;  // the backend's calls, one at a time
 
