@@ -1,7 +1,7 @@
 // Benchmark of grid slicing (core/grid_slice.h): Cut / Max / Mean slices of a 150×150 and a 1000×1000 2-D field
-// and of a 7^5 field, for an axis order that reads rows sequentially (x = last dimension) and one that reads
-// across them (x = first dimension). Reports the median time per slice and the field bandwidth it implies.
-// Prints lines "bench: <case> <metric> = <value> <unit>".
+// and of 7^5, 25^5 and 15^6 fields, for an axis order that reads rows sequentially (x = last dimension) and one
+// that reads across them (x = first dimension). Reports the median time per slice and the field bandwidth it
+// implies. Prints lines "bench: <case> <metric> = <value> <unit>".
 #include "infosearch/core/grid_slice.h"
 
 #include <algorithm>
@@ -81,5 +81,10 @@ int main() {
   run("7^5", {7, 7, 7, 7, 7}, 0, 1);
   run("7^5", {7, 7, 7, 7, 7}, 3, 4);
   run("7^5", {7, 7, 7, 7, 7}, 4, 2);
+  // The fine grids of docs/method.md "Rows recomputed instead of stored": what a panel's slice costs at 10^7 cells.
+  run("25^5", {25, 25, 25, 25, 25}, 0, 1);
+  run("25^5", {25, 25, 25, 25, 25}, 3, 4);
+  run("15^6", {15, 15, 15, 15, 15, 15}, 0, 1);
+  run("15^6", {15, 15, 15, 15, 15, 15}, 4, 5);
   return 0;
 }
