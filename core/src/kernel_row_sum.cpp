@@ -30,6 +30,24 @@ std::size_t chunksOf(std::size_t length) {
   return (length + kChunk - 1) / kChunk;
 }
 
+// Cells of a level-2 block per tile of the fused pass (fusedLastLevels): its level-1 buffer, the tile's runs
+// times the level-1 prefixes, stays within a core's L2 cache for 15 values per dimension.
+constexpr std::size_t kTile = 2 * kChunk;
+
+// The parents (key / n) of sorted keys, each with the index of its first child; firstChild ends with keys.size().
+void groupByParent(const std::vector<std::size_t>& keys, std::size_t n, std::vector<std::size_t>& parents,
+                   std::vector<std::size_t>& firstChild) {
+  parents.clear();
+  firstChild.clear();
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    if (parents.empty() || parents.back() != keys[k] / n) {
+      parents.push_back(keys[k] / n);
+      firstChild.push_back(k);
+    }
+  }
+  firstChild.push_back(keys.size());
+}
+
 // dst[r] = Σ_k w[k] · src[k][r] (or dst[r] += that), four sources per pass so that dst is read and written once
 // per four: the sums are bound by arithmetic, not by the accumulator's loads and stores. The grouping depends only
 // on `count`, so every caller's values are the same whatever thread computes them.
@@ -149,7 +167,8 @@ KernelRowSum::KernelRowSum(const KernelRowSum& other)
       m_counts(other.m_counts),
       m_stride(other.m_stride),
       m_factor(other.m_factor),
-      m_table(other.m_table) {}
+      m_table(other.m_table),
+      m_fuseLastLevels(other.m_fuseLastLevels) {}
 
 KernelRowSum& KernelRowSum::operator=(const KernelRowSum& other) {
   if (this != &other) *this = KernelRowSum(other);
@@ -212,22 +231,21 @@ double KernelRowSum::applyProduct(std::span<const std::vector<int>> cells, std::
     }
   }
 
+  // With three or more dimensions levels 2 and 1 (each up to M values) are not stored either: the fused pass
+  // forms them a tile at a time from level 3 (fusedLastLevels).
+  const bool fused = m_fuseLastLevels && dims >= 3;
+  const std::size_t lowest = fused ? 4 : 2;
   std::size_t block = 1;  // Π_{d ≥ L} n_d
-  for (std::size_t level = dims; level >= 2; --level) {
+  for (std::size_t level = dims; level >= lowest; --level) {
     const std::size_t dim = level - 1;
     const std::size_t n = m_counts[dim];
     std::vector<std::size_t> parentKeys;
     std::vector<std::size_t> firstChild;
-    for (std::size_t k = 0; k < keys.size(); ++k) {
-      if (parentKeys.empty() || parentKeys.back() != keys[k] / n) {
-        parentKeys.push_back(keys[k] / n);
-        firstChild.push_back(k);
-      }
-    }
-    firstChild.push_back(keys.size());
+    groupByParent(keys, n, parentKeys, firstChild);
     const std::size_t parentBlock = n * block;
     std::vector<double>& next = m_levelB;
-    next.resize(parentKeys.size() * parentBlock);
+    // Every value is written below (combine overwrites each parent's n · block values), so no zero fill.
+    if (next.size() < parentKeys.size() * parentBlock) next.resize(parentKeys.size() * parentBlock);
     const std::size_t chunks = chunksOf(block);
     const double* factor = m_factor[dim].data();
     const double* in = current.data();
@@ -257,6 +275,7 @@ double KernelRowSum::applyProduct(std::span<const std::vector<int>> cells, std::
     keys = std::move(parentKeys);
     block = parentBlock;
   }
+  if (fused) return fusedLastLevels(keys, block, threads, visit);
 
   // Level 0, a run of kChunk cells at a time for every value of dimension 0: its partial results go in slots
   // ordered by (run, value), summed in that order at the end.
@@ -277,6 +296,143 @@ double KernelRowSum::applyProduct(std::span<const std::vector<int>> cells, std::
         for (std::size_t k = 0; k < keys.size(); ++k) weights[k] = factor[i * n0 + keys[k]];
         combine(values.data(), true, sources.data(), weights.data(), keys.size(), length);
         partial[chunk * n0 + i] = visit(i * block + lo, values.data(), length);
+      }
+    }
+  });
+  return std::accumulate(partial.begin(), partial.end(), 0.0);
+}
+
+// Levels 2, 1 and 0 of applyProduct without storing levels 2 and 1 (M values each on the robot's 15⁶ grid, written
+// and read back once per add: most of the pass's memory traffic). The grid's level-0 runs (kChunk cells of a
+// level-1 block, one per value of dimension 0) are grouped into tiles by where they start within a level-2 block;
+// per tile and level-1 prefix, the level-2 values the tile's runs need (kTile + kChunk of each child block, plus
+// the head of the blocks where a run crosses into the next value of dimension 1) are formed from level 3 into a
+// small buffer and combined into the runs' level-1 values, which level 0 then combines as before. Every value is
+// formed by combine() from the same sources with the same weights as the stored levels', and the visits and their
+// partial results are the same, so the results are bit for bit those of the stored levels (for any thread count).
+double KernelRowSum::fusedLastLevels(const std::vector<std::size_t>& keys3, std::size_t block3, unsigned threads,
+                                     const Visitor& visit) {
+  const std::size_t n0 = m_counts[0];
+  const std::size_t n1 = m_counts[1];
+  const std::size_t n2 = m_counts[2];
+  const std::size_t block2 = n2 * block3;
+  const std::size_t block1 = n1 * block2;
+  std::vector<std::size_t> keys2;
+  std::vector<std::size_t> first2;
+  groupByParent(keys3, n2, keys2, first2);
+  std::vector<std::size_t> keys1;
+  std::vector<std::size_t> first1;
+  groupByParent(keys2, n1, keys1, first1);
+  std::size_t widest = 0;  // the most level-2 children of one level-1 prefix
+  for (std::size_t k = 0; k < keys1.size(); ++k) widest = std::max(widest, first1[k + 1] - first1[k]);
+
+  const std::size_t chunks = chunksOf(block1);
+  const std::size_t tiles = (block2 + kTile - 1) / kTile;
+  const std::size_t prefixes = keys1.size();
+  std::vector<double> partial(chunks * n0, 0.0);
+  const double* level3 = m_levelA.data();
+  const double* factor0 = m_factor[0].data();
+  const double* factor1 = m_factor[1].data();
+  const double* factor2 = m_factor[2].data();
+  parallelFor(tiles, threads, [&](std::size_t begin, std::size_t end) {
+    // A run's part within one level-2 block: run `local` of the tile, value i1 of dimension 1, cells [r, r + length)
+    // of the block, at offset `at` of the run.
+    struct Piece {
+      std::size_t local;
+      std::size_t i1;
+      std::size_t r;
+      std::size_t length;
+      std::size_t at;
+    };
+    std::vector<Piece> pieces;
+    std::vector<std::size_t> runs;  // the tile's level-0 runs (their chunk numbers)
+    std::vector<double> level1;     // [run][level-1 prefix][kChunk]
+    std::vector<double> level2;     // [child][main range, then head range]
+    std::vector<double> values(kChunk);
+    std::vector<const double*> sources;
+    std::vector<double> weights;
+    // Level 2's values of child `q` over cells [from, to) of its block, into out[0 … to − from).
+    const auto formLevel2 = [&](std::size_t q, std::size_t from, std::size_t to, double* out) {
+      for (std::size_t r = from; r < to;) {
+        const std::size_t i2 = r / block3;
+        const std::size_t within = r % block3;
+        const std::size_t length = std::min(to - r, block3 - within);
+        sources.clear();
+        weights.clear();
+        for (std::size_t child = first2[q]; child < first2[q + 1]; ++child) {
+          sources.push_back(level3 + child * block3 + within);
+          weights.push_back(factor2[i2 * n2 + keys3[child] % n2]);
+        }
+        combine(out + (r - from), true, sources.data(), weights.data(), sources.size(), length);
+        r += length;
+      }
+    };
+    for (std::size_t tile = begin; tile < end; ++tile) {
+      const std::size_t lo = tile * kTile;
+      const std::size_t hi = std::min(block2, lo + kTile);
+      pieces.clear();
+      runs.clear();
+      std::size_t mainEnd = lo;  // level-2 cells [lo, mainEnd) and [0, headEnd) are needed
+      std::size_t headEnd = 0;
+      for (std::size_t i1 = 0; i1 < n1; ++i1) {
+        const std::size_t from = i1 * block2 + lo;
+        const std::size_t to = std::min(block1, i1 * block2 + hi);
+        for (std::size_t start = (from + kChunk - 1) / kChunk * kChunk; start < to; start += kChunk) {
+          const std::size_t local = runs.size();
+          runs.push_back(start / kChunk);
+          const std::size_t length = std::min(kChunk, block1 - start);
+          for (std::size_t at = 0; at < length;) {
+            const std::size_t p = start + at;
+            const std::size_t r = p % block2;
+            const std::size_t piece = std::min(length - at, block2 - r);
+            pieces.push_back(Piece{local, p / block2, r, piece, at});
+            if (at == 0) {
+              mainEnd = std::max(mainEnd, r + piece);
+            } else {
+              headEnd = std::max(headEnd, piece);  // a continuation starts a block: r == 0
+            }
+            at += piece;
+          }
+        }
+      }
+      if (runs.empty()) continue;
+      const std::size_t mainLength = mainEnd - lo;
+      const std::size_t span = mainLength + headEnd;
+      // Each run's cells [0, length) of every prefix are written by its pieces before level 0 reads them.
+      if (level1.size() < runs.size() * prefixes * kChunk) level1.resize(runs.size() * prefixes * kChunk);
+      if (level2.size() < widest * span) level2.resize(widest * span);
+      for (std::size_t k = 0; k < prefixes; ++k) {
+        const std::size_t qFirst = first1[k];
+        const std::size_t qEnd = first1[k + 1];
+        for (std::size_t q = qFirst; q < qEnd; ++q) {
+          double* out = level2.data() + (q - qFirst) * span;
+          formLevel2(q, lo, mainEnd, out);
+          if (headEnd > 0) formLevel2(q, 0, headEnd, out + mainLength);
+        }
+        for (const Piece& piece : pieces) {
+          sources.clear();
+          weights.clear();
+          for (std::size_t q = qFirst; q < qEnd; ++q) {
+            const double* base = level2.data() + (q - qFirst) * span;
+            sources.push_back(piece.at == 0 ? base + (piece.r - lo) : base + mainLength + piece.r);
+            weights.push_back(factor1[piece.i1 * n1 + keys2[q] % n1]);
+          }
+          combine(level1.data() + (piece.local * prefixes + k) * kChunk + piece.at, true, sources.data(),
+                  weights.data(), sources.size(), piece.length);
+        }
+      }
+      sources.resize(prefixes);
+      weights.resize(prefixes);
+      for (std::size_t local = 0; local < runs.size(); ++local) {
+        const std::size_t chunk = runs[local];
+        const std::size_t start = chunk * kChunk;
+        const std::size_t length = std::min(kChunk, block1 - start);
+        for (std::size_t k = 0; k < prefixes; ++k) sources[k] = level1.data() + (local * prefixes + k) * kChunk;
+        for (std::size_t i = 0; i < n0; ++i) {
+          for (std::size_t k = 0; k < prefixes; ++k) weights[k] = factor0[i * n0 + keys1[k]];
+          combine(values.data(), true, sources.data(), weights.data(), prefixes, length);
+          partial[chunk * n0 + i] = visit(i * block1 + start, values.data(), length);
+        }
       }
     }
   });

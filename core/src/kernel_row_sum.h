@@ -51,9 +51,15 @@ public:
   // Whether the non-separable kernel's values come from the table (false for SE, and where it would not fit).
   bool tabulated() const { return m_table != nullptr; }
 
+  // SE on three or more dimensions: whether levels 2 and 1 of the product are formed a tile at a time instead of
+  // stored (the default; the same bits). False stores them, for tests comparing the two.
+  void setFuseLastLevels(bool fuse) { m_fuseLastLevels = fuse; }
+
 private:
   double applyProduct(std::span<const std::vector<int>> cells, std::span<const double> coefficients, unsigned threads,
                       const Visitor& visit);
+  double fusedLastLevels(const std::vector<std::size_t>& keys3, std::size_t block3, unsigned threads,
+                         const Visitor& visit);
   double applyDirect(std::span<const std::vector<int>> cells, std::span<const double> coefficients, unsigned threads,
                      const Visitor& visit);
   double applyTable(std::span<const std::vector<int>> cells, std::span<const double> coefficients, unsigned threads,
@@ -71,6 +77,7 @@ private:
   // Level buffers of the product path, kept between calls so that their pages are not faulted in every time.
   std::vector<double> m_levelA;
   std::vector<double> m_levelB;
+  bool m_fuseLastLevels = true;
 };
 
 }  // namespace infosearch::core::detail

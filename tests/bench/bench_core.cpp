@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
@@ -34,6 +35,13 @@ double secondsSince(Clock::time_point start) {
 
 // CPU time of the whole process (every thread), for figures on a machine other jobs share: wall time there
 // counts the waits for a core too.
+// FNV-1a over bytes: a fingerprint of the trials and of the GPs' fields, so two builds can be compared bit for bit.
+std::uint64_t fingerprint(const void* data, std::size_t bytes, std::uint64_t hash = 1469598103934665603ULL) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < bytes; ++i) hash = (hash ^ p[i]) * 1099511628211ULL;
+  return hash;
+}
+
 double cpuSeconds() {
   return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
 }
@@ -183,6 +191,18 @@ void runCase(const Case& c) {
       if (trial.outcome.isSuccess()) count(task, 2);
     }
     stored = all.lastAddWork().storedValues + task.lastAddWork().storedValues;
+    // The picks and the fields after the last add: equal fingerprints mean the same trials and the same bits.
+    std::uint64_t picks = fingerprint(nullptr, 0);
+    for (const Trial& trial : trials) picks = fingerprint(&trial.index, sizeof(trial.index), picks);
+    std::uint64_t fields = fingerprint(all.variance().data(), all.variance().size_bytes());
+    fields = fingerprint(task.variance().data(), task.variance().size_bytes(), fields);
+    for (std::size_t o = 0; o < task.outputs(); ++o) {
+      fields = fingerprint(task.mean(o).data(), task.mean(o).size_bytes(), fields);
+    }
+    const double sums[2] = {all.meanVariance(), task.meanVariance()};
+    fields = fingerprint(sums, sizeof(sums), fields);
+    std::printf("bench: %s fingerprint = %016llx picks, %016llx gp fields\n", c.name.c_str(),
+                static_cast<unsigned long long>(picks), static_cast<unsigned long long>(fields));
   }
   report(c.name, "gp_update_mean", gpSeconds / static_cast<double>(trials.size()) * 1e3, "ms");
   report(c.name, "gp_update_last", lastGpSeconds * 1e3, "ms");

@@ -19,3 +19,5 @@ target_include_directories(core_test_parallel_passes PRIVATE ${PROJECT_SOURCE_DI
 target_include_directories(core_test_kernel_row_table PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 # The fused passes' test runs the UIDF field on 1, 2 and 3 threads; the field is private to core/src.
 target_include_directories(core_test_fused_passes PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+# The fused last levels' test compares KernelRowSum's two product paths, which are private to core/src.
+target_include_directories(core_test_kernel_row_sum_fused PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
