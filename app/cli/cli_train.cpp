@@ -13,6 +13,7 @@
 #include "infosearch/core/learner_options.h"
 #include "infosearch/core/preset.h"
 #include "infosearch/core/session.h"
+#include "infosearch/core/snapshot_file.h"
 #include "infosearch/core/test_set.h"
 #include "infosearch/core/training_loop.h"
 #include "infosearch/experiments/outcome_tables.h"
@@ -121,6 +122,16 @@ int trainOn(core::Session& session, core::Learner& learner, const VerbParser& ve
                             learner.config().stopping.maxTrials, learner.countedTrials());
   const InterruptGuard interrupts(*environment);
   const core::TrainingResult outcome = runTraining(session, learner, *environment, progress, threads);
+  // A large grid's state beside its log, so the window opens the session at once (docs/sessions.md
+  // "snapshot.bin"); a cache: a failed write is said and costs nothing.
+  if (core::SnapshotFile::worthCaching(learner.space().size())) {
+    try {
+      core::SnapshotFile::write(session.directory(), *learner.snapshot());
+    } catch (const std::exception& error) {
+      QTextStream(stderr) << "infosearch-cli: snapshot.bin not written (the session is intact): " << error.what()
+                          << "\n";
+    }
+  }
   if (outcome.degenerateSelections > 0) {
     progress.message(QString("degenerate selections in this run: %1 (fell back to the highest uncertainty)")
                          .arg(outcome.degenerateSelections));

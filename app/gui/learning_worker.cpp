@@ -12,6 +12,7 @@
 #include "infosearch/sim/rollout.h"
 #include "infosearch/sim/striker_environment.h"
 
+#include <QElapsedTimer>
 #include <QTimer>
 
 #include <algorithm>
@@ -92,7 +93,14 @@ void LearningWorker::sendFrames(const QVector<ArenaFrame>& frames) {
 
 void LearningWorker::setState(State state, const QString& message) {
   m_state = state;
-  if (!shuttingDown()) emit stateChanged(state, message);
+  QString line = message;
+  // A run ended (paused, stopped, finished, budget, an outage) or the session is ready: snapshot.bin is brought up
+  // to date if the learner changed since it was written (never per trial; docs/sessions.md "snapshot.bin").
+  if (!m_running && state != State::Running && state != State::Rebuilding && m_session && m_learner &&
+      !m_cache.save(*m_session, *m_learner)) {
+    line += " · " + m_cache.lastNote();
+  }
+  if (!shuttingDown()) emit stateChanged(state, line);
 }
 
 LearningWorker::State LearningWorker::stoppedState() const {
@@ -111,11 +119,10 @@ bool LearningWorker::requireSession() {
   return false;
 }
 
-void LearningWorker::adopt(core::Session session, std::unique_ptr<core::Learner> learner,
-                           std::unique_ptr<core::Environment> environment, std::unique_ptr<SessionEnvironment> view) {
+void LearningWorker::install(core::Session session, std::unique_ptr<core::Environment> environment,
+                             std::unique_ptr<SessionEnvironment> view) {
   closeSession();
   m_session.emplace(std::move(session));
-  m_learner = std::move(learner);
   m_environment = std::move(environment);
   m_view = std::move(view);
   m_latch = std::make_unique<AbortLatchEnvironment>(*m_environment);
@@ -123,23 +130,57 @@ void LearningWorker::adopt(core::Session session, std::unique_ptr<core::Learner>
     const std::lock_guard lock(m_abortMutex);
     m_abortTarget = m_latch.get();
   }
-  m_loop = std::make_unique<core::TrainingLoop>(*m_session, *m_learner, *m_latch);
   m_started = false;
   m_estopIntent.store(false);
   m_arena = std::make_unique<SessionArena>(
       *m_view, m_session->config(), [this](const QVector<ArenaFrame>& frames) { sendFrames(frames); },
       [this] { return m_learner ? m_learner->trials().size() + 1 : 0; });
   m_link.set(m_view->link());
+}
+
+bool LearningWorker::announce(const core::SnapshotPtr& snapshot) {
   const SessionInfo info = SessionInfo::of(*m_session, m_arena->geometry());
-  if (shuttingDown()) return;
+  if (shuttingDown()) return false;
   emit sessionOpened(info);
-  publishSnapshot();
-  m_history.add(m_learner->snapshot());  // a new session's state before its first trial
+  m_publishedTrials = snapshot->trials.size();
+  emit snapshotReady(snapshot);
   // The arena shows the scene at rest until a trial runs.
   m_arena->showAtRest(
       QString("%1 · %2 logged").arg(QString::fromStdString(m_environment->name())).arg(info.counts.describe()));
-  setState(m_learner->stopReason() ? State::Finished : State::Idle,
-           m_learner->stopReason() ? QString::fromStdString(core::toString(*m_learner->stopReason())) : "ready");
+  return true;
+}
+
+void LearningWorker::settle(const QString& note) {
+  QString message =
+      m_learner->stopReason() ? QString::fromStdString(core::toString(*m_learner->stopReason())) : QString("ready");
+  if (!note.isEmpty()) message += " · " + note;
+  setState(m_learner->stopReason() ? State::Finished : State::Idle, message);
+}
+
+void LearningWorker::adopt(core::Session session, std::unique_ptr<core::Learner> learner,
+                           std::unique_ptr<core::Environment> environment, std::unique_ptr<SessionEnvironment> view,
+                           bool cacheStale) {
+  install(std::move(session), std::move(environment), std::move(view));
+  m_cache.begin(cacheStale);  // a stale cache is written by settle() below
+  m_learner = std::move(learner);
+  m_loop = std::make_unique<core::TrainingLoop>(*m_session, *m_learner, *m_latch);
+  if (!announce(m_learner->snapshot())) return;
+  // A new session's state before its first trial (an opened one's history comes from its replay).
+  if (m_learner->trials().empty() && m_history.accepting(m_learner->space().size())) {
+    m_history.add(m_learner->snapshot());
+  }
+  settle({});
+}
+
+SessionLoader::Progress LearningWorker::rebuildProgress(State state, const QString& prefix) {
+  auto clock = std::make_shared<QElapsedTimer>();
+  return [this, state, prefix, clock](std::size_t k, std::size_t total) {
+    // The window closing stops the replay between two trials (its next trial at 10⁷ cells is ~0.3 s away).
+    if (m_shutdown.load()) throw std::runtime_error("the window is closing");
+    if (clock->isValid() && clock->elapsed() < 200 && k < total) return;
+    clock->start();
+    setState(state, QString("%1rebuilding the learner from the log: %2 / %3").arg(prefix).arg(k).arg(total));
+  };
 }
 
 void LearningWorker::openSession(const QString& directory) {
@@ -150,16 +191,52 @@ void LearningWorker::openSession(const QString& directory) {
       emit sessionDamaged(directory, damage);  // the user's choice: repairAndOpen()
       return;
     }
-    SnapshotHistory history;
     std::unique_ptr<SessionEnvironment> view;
-    auto loaded = SessionLoader::open(
-        directory, [this, &view](const auto& config) { return makeEnvironment(config, view); },
-        [&history](const core::Learner& learner) { history.add(learner.snapshot()); });
-    adopt(std::move(loaded.session), std::move(loaded.learner), std::move(loaded.environment), std::move(view));
+    auto loaded =
+        SessionLoader::open(directory, [this, &view](const auto& config) { return makeEnvironment(config, view); });
+    const core::SnapshotPtr cached = m_cache.load(loaded.session);
+    if (cached) {
+      openBehindCache(std::move(loaded), std::move(view), cached);
+      return;
+    }
+    // No usable cache: the replay first, as before; on a large grid the status line says how far it is (the
+    // state of any session still open stays as it is until this one replaces it).
+    const bool large = m_cache.worthCaching(loaded.session.config());
+    const QString note = m_cache.lastNote();
+    SnapshotHistory history;
+    auto learner = SessionLoader::rebuild(
+        loaded.session, history,
+        large ? rebuildProgress(m_state, QString("opening %1: ").arg(directory)) : SessionLoader::Progress{});
+    // On a large grid the file is written at once: it is missing, stale or damaged (`note`).
+    adopt(std::move(loaded.session), std::move(learner), std::move(loaded.environment), std::move(view), large);
     m_history = std::move(history);
+    if (large && !note.isEmpty() && !shuttingDown()) setState(m_state, note + ": rebuilt from the log and replaced");
   } catch (const std::exception& error) {
+    if (m_session && !m_learner) {  // shown from its cache, not rebuilt: nothing half-open stays
+      closeSession();
+      if (!shuttingDown()) setState(State::NoSession, "not opened");
+    }
     fail(QString("cannot open %1: %2").arg(directory, error.what()));
   }
+}
+
+void LearningWorker::openBehindCache(SessionLoader::Loaded loaded, std::unique_ptr<SessionEnvironment> view,
+                                     const core::SnapshotPtr& cached) {
+  install(std::move(loaded.session), std::move(loaded.environment), std::move(view));
+  m_cache.begin(false);
+  if (!announce(cached)) return;
+  const std::size_t total = m_session->loggedTrials().size();
+  setState(State::Rebuilding, QString("rebuilding the learner from the log: 0 / %1").arg(total));
+  SnapshotHistory history;
+  auto learner = SessionLoader::rebuild(*m_session, history, rebuildProgress(State::Rebuilding, {}));
+  m_learner = std::move(learner);
+  m_loop = std::make_unique<core::TrainingLoop>(*m_session, *m_learner, *m_latch);
+  m_history = std::move(history);
+  // The live learner must be the state shown: on a difference (a build that changed the numbers) it replaces the
+  // cached state on screen and in the file.
+  const QString difference = m_cache.verify(*m_session, *m_learner, *cached);
+  if (!difference.isEmpty()) publishSnapshot();
+  settle(difference);
 }
 
 void LearningWorker::repairAndOpen(const QString& directory) {
@@ -187,6 +264,7 @@ void LearningWorker::createSession(const QString& directory, const core::Session
 
 void LearningWorker::closeSession() {
   m_running = false;
+  if (m_session && m_learner) (void)m_cache.save(*m_session, *m_learner);  // at closing, if it changed
   m_publishedTrials = static_cast<std::size_t>(-1);
   m_arena.reset();  // removes its observers; its renderer's model copy belongs to this environment
   m_link.reset();
@@ -280,9 +358,12 @@ void LearningWorker::setTrialBudget(int trials) {
   core::StoppingConfig stopping = m_learner->config().stopping;
   stopping.maxTrials = static_cast<std::size_t>(trials);
   m_learner->setStopping(stopping);
+  m_cache.markChanged();  // config.json changed: the file's digest no longer matches
   // The kept states say when the budget stops the learner: rebuilt under the new one.
   m_history.clear();
-  (void)m_session->replay(std::nullopt, [this](const core::Learner& learner) { m_history.add(learner.snapshot()); });
+  (void)m_session->replay(std::nullopt, [this](const core::Learner& learner) {
+    if (m_history.accepting(learner.space().size())) m_history.add(learner.snapshot());
+  });
   publishSnapshot();
   State state = m_state;
   if (m_learner->stopReason()) {
@@ -324,7 +405,8 @@ void LearningWorker::afterTrial(const core::TrainingResult& result) {
   }
   int animationMs = 0;
   if (result.steps > 0) {
-    m_history.add(m_learner->snapshot());
+    m_cache.markChanged();
+    if (m_history.accepting(m_learner->space().size())) m_history.add(m_learner->snapshot());
     animationMs = m_arena->showTrialRun(m_learner->trials().back(), m_speed == Speed::RealTime,
                                         [this] { return m_frameWanted.exchange(false); });
     publishPending();

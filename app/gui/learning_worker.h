@@ -11,7 +11,10 @@
 // States: NoSession; Idle (a session is open and has not been started since it was opened); Running; Paused
 // (pause(), or the worker paused itself: a grid beyond the robot's limits); Stopped (stop(), an abort, an error,
 // trials without an outcome); EStopped (emergencyStop(), or the robot reports its e-stop latched); LinkLost (the
-// robot cannot be reached); Finished (a stop rule fired; raising the budget leaves it). stop() works in every state.
+// robot cannot be reached); Finished (a stop rule fired; raising the budget leaves it); Rebuilding (a large session
+// was opened showing its stored snapshot.bin while the learner is replayed from the log: no command is served until
+// the learner is ready, they wait in the worker's queue; docs/gui.md "Opening a large session"). stop() works in
+// every state.
 //
 // The environment is whatever the session names, behind one interface (session_environment.h, made by
 // makeViewedSessionEnvironment): what the arena shows of it (session_arena.h: a MuJoCo scene's rendered frames and
@@ -41,7 +44,9 @@
 #include "loop_end.h"
 #include "robot_link_status.h"
 #include "session_info.h"
+#include "session_loader.h"
 #include "session_transfer.h"
+#include "snapshot_cache.h"
 #include "snapshot_history.h"
 #include "test_report.h"
 #include "trial_counts.h"
@@ -79,7 +84,7 @@ class LearningWorker : public QObject {
 public:
   enum class Speed { Fast, RealTime };
   Q_ENUM(Speed)
-  enum class State { NoSession, Idle, Running, Finished, Paused, Stopped, EStopped, LinkLost };
+  enum class State { NoSession, Idle, Running, Finished, Paused, Stopped, EStopped, LinkLost, Rebuilding };
   Q_ENUM(State)
 
   // Arena images are rendered at this size.
@@ -118,6 +123,9 @@ public:
 
   // How the operator environment asks its questions (the application's dialog). Call before the thread starts.
   void setOperatorPrompt(std::shared_ptr<hardware::OperatorPrompt> prompt) { m_operatorPrompt = std::move(prompt); }
+  // Grids from `cells` on keep a snapshot.bin (snapshot_cache.h); for tests, on small grids. Call before the thread
+  // starts or on the worker's thread.
+  void setSnapshotCacheMinCells(std::size_t cells) { m_cache.setMinCells(cells); }
 
 public slots:
   // A session whose log ends in a damaged line (core::Session::damage(): torn or garbage) is not opened: the worker
@@ -180,8 +188,22 @@ private:
   void publishSnapshot();
   void publishPending();
   void publishIfNew();  // when the GUI has not yet been sent the latest trial
+  // `cacheStale`: snapshot.bin does not hold this learner's state (written once the session is ready).
   void adopt(core::Session session, std::unique_ptr<core::Learner> learner,
-             std::unique_ptr<core::Environment> environment, std::unique_ptr<SessionEnvironment> view);
+             std::unique_ptr<core::Environment> environment, std::unique_ptr<SessionEnvironment> view,
+             bool cacheStale = false);
+  // adopt()'s first half: everything but the learner (closes the open session first).
+  void install(core::Session session, std::unique_ptr<core::Environment> environment,
+               std::unique_ptr<SessionEnvironment> view);
+  // sessionOpened() and `snapshot` shown, the arena at rest; false when shutting down.
+  bool announce(const core::SnapshotPtr& snapshot);
+  // A large session with a usable snapshot.bin: shown at once, then the learner rebuilt behind it.
+  void openBehindCache(SessionLoader::Loaded loaded, std::unique_ptr<SessionEnvironment> view,
+                       const core::SnapshotPtr& cached);
+  // The replay's progress as a status line (throttled), and its stop when the window closes.
+  SessionLoader::Progress rebuildProgress(State state, const QString& prefix);
+  // The state once the learner is ready, with `note` after its message.
+  void settle(const QString& note);
   // For SessionLoader: the environment `config` names; its view is kept in `view` for adopt().
   std::unique_ptr<core::Environment> makeEnvironment(const core::SessionConfig& config,
                                                      std::unique_ptr<SessionEnvironment>& view) const;
@@ -221,6 +243,7 @@ private:
   std::atomic<bool> m_shutdown{false};
   RobotLinkStatus m_link;     // the robot's, for linkStatus()
   SnapshotHistory m_history;  // the state after each logged trial, for scrubTo()
+  SnapshotCache m_cache;      // snapshot.bin: written when a run ends and at closing, read on opening
 };
 
 }  // namespace infosearch::app

@@ -485,7 +485,8 @@ void MainWindow::onState(LearningWorker::State state, const QString& message) {
   m_controls->setState(state, m_info && isRobotEnvironmentName(m_info->config.environment));
   const bool session = state != LearningWorker::State::NoSession;
   const bool running = state == LearningWorker::State::Running;
-  m_files->setSessionState(session, running);
+  // Save as and Transfer need the learner: while it is rebuilt they are off as during a run.
+  m_files->setSessionState(session, running || state == LearningWorker::State::Rebuilding);
   if (running) m_worker->requestFrame();
   if (!message.isEmpty()) statusBar()->showMessage(message, 10000);
   updateStatus();

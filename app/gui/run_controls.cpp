@@ -2,8 +2,8 @@
 
 #include <QAction>
 #include <QComboBox>
-#include <QLabel>
 #include <QGuiApplication>
+#include <QLabel>
 #include <QMainWindow>
 #include <QMessageBox>
 #include <QSpinBox>
@@ -124,6 +124,8 @@ QString RunControls::stateName(LearningWorker::State state) {
       return "e-stopped";
     case State::LinkLost:
       return "link lost";
+    case State::Rebuilding:
+      return "rebuilding the learner";
   }
   return "?";
 }
@@ -133,15 +135,18 @@ void RunControls::setState(LearningWorker::State state, bool robot) {
   const bool session = state != State::NoSession;
   const bool running = state == State::Running;
   const bool finished = state == State::Finished;
-  m_start->setEnabled(session && !running && !finished);
+  // While the learner is rebuilt behind a stored state nothing that needs it can run (docs/gui.md "Opening a large
+  // session"): the views, slicing and hover work; tests and scrubbing wait for it.
+  const bool ready = session && state != State::Rebuilding;
+  m_start->setEnabled(ready && !running && !finished);
   m_pause->setEnabled(running);
-  m_step->setEnabled(session && !running && !finished);
+  m_step->setEnabled(ready && !running && !finished);
   // Stop also from a pause: it ends the run (Stopped) rather than leaving it to be resumed by Start.
   m_stop->setEnabled(running || state == State::Paused);
-  m_restart->setEnabled(session && !running);
-  m_testSet->setEnabled(session && !running);
+  m_restart->setEnabled(ready && !running);
+  m_testSet->setEnabled(ready && !running);
   m_testMode->setEnabled(session);
-  m_budget->setEnabled(session);
+  m_budget->setEnabled(ready);
   m_speed->setEnabled(session);
   if (!session) {
     const QSignalBlocker block(m_budget);

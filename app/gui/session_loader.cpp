@@ -18,12 +18,21 @@ QString SessionLoader::damage(const QString& directory) {
       .arg(directory, lines.join("; "));
 }
 
-SessionLoader::Loaded SessionLoader::open(const QString& directory, const MakeEnvironment& make,
-                                          const std::function<void(const core::Learner&)>& afterEach) {
+SessionLoader::Loaded SessionLoader::open(const QString& directory, const MakeEnvironment& make) {
   core::Session session = core::Session::open(directory.toStdString());
   auto environment = make(session.config());
-  auto learner = session.replay(std::nullopt, afterEach);
-  return Loaded{std::move(session), std::move(learner), std::move(environment)};
+  return Loaded{std::move(session), nullptr, std::move(environment)};
+}
+
+std::unique_ptr<core::Learner> SessionLoader::rebuild(const core::Session& session, SnapshotHistory& history,
+                                                      const Progress& progress) {
+  const std::size_t total = session.loggedTrials().size();
+  return session.replay(std::nullopt, [&](const core::Learner& learner) {
+    // Asked first: at 10⁷ cells a snapshot's field copies cost more than the trial's replay, and a full history
+    // would throw them away (docs/gui.md "Opening a large session").
+    if (history.accepting(learner.space().size())) history.add(learner.snapshot());
+    if (progress) progress(learner.trials().size(), total);
+  });
 }
 
 SessionLoader::Loaded SessionLoader::create(const QString& directory, const core::SessionConfig& requested,

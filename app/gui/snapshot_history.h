@@ -18,6 +18,11 @@ public:
   explicit SnapshotHistory(std::size_t byteBudget = kDefaultBudget) : m_budget(byteBudget) {}
 
   void clear();
+  // Whether a snapshot of a `cells`-cell grid could still be kept: false once the budget cannot take even one more
+  // field (each trial changes the uncertainty at least), so a caller asks before paying Learner::snapshot()'s O(M)
+  // copies — at 10⁷ cells the budget is full after the first (docs/gui.md "Opening a large session"). Once false it
+  // stays false until clear().
+  bool accepting(std::size_t cells) const { return !m_full && m_bytes + cells * sizeof(double) <= m_budget; }
   // Keeps `snapshot` as the state after `snapshot->trials.size()` logged trials, if that is the next one missing
   // (the history has no gaps) and the budget allows.
   void add(const core::SnapshotPtr& snapshot);

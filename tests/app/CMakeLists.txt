@@ -147,3 +147,7 @@ add_dependencies(app_test_preset_configs infosearch-cli)
 add_test(NAME app_test_reevaluate_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_reevaluate_sweep.sh
          $<TARGET_FILE:infosearch-cli> ${PROJECT_SOURCE_DIR}/scripts/reevaluate-sweep)
 set_tests_properties(app_test_reevaluate_sweep PROPERTIES LABELS app TIMEOUT 600)
+
+# Opening through snapshot.bin: its last case trains with infosearch-cli (the cache the CLI writes, the worker uses).
+target_compile_definitions(app_test_gui_snapshot_cache PRIVATE INFOSEARCH_CLI="$<TARGET_FILE:infosearch-cli>")
+add_dependencies(app_test_gui_snapshot_cache infosearch-cli)
