@@ -1,8 +1,8 @@
 // Opening and creating the learning worker's sessions: the session, the learner replayed from its log (or new) and
 // the environment it names, made together so that a failure leaves nothing half-open. Opening reads the log and makes
 // the environment; the learner is replayed by rebuild(), so the worker can show a stored state first
-// (docs/ARCHITECTURE.md "Opening a session"). A log ending in a damaged line
-// is not opened without the user's word (docs/sessions.md "trials.jsonl"): damage() explains, repair() mends.
+// (docs/gui.md "Opening a large session"). A log ending in a damaged line is not opened without the user's word
+// (docs/sessions.md "trials.jsonl"): damage() explains, repair() mends.
 #pragma once
 
 #include "infosearch/core/environment.h"

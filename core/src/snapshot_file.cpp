@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -172,6 +173,15 @@ private:
   bool m_renamed = false;
 };
 
+// A 10⁷-cell field is 80 MB: faulted in by 2 MB pages rather than 4 kB ones, the zero fill and the copy from the
+// file cost a fraction (a hint: without transparent huge pages nothing changes).
+void adviseHugePages(void* data, std::size_t bytes) {
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
+  if (end > begin) (void)::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
+
 SnapshotFile::Loaded cacheNotUsable(std::string reason) {
   return SnapshotFile::Loaded{nullptr, std::move(reason)};
 }
@@ -281,6 +291,8 @@ SnapshotFile::Loaded SnapshotFile::read(const std::filesystem::path& directory,
   checksum.add(reinterpret_cast<const unsigned char*>(lengths.data()), lengths.size());
   std::array<std::vector<double>, kFieldCount> fields;
   for (std::size_t f = 0; f < kFieldCount; ++f) {
+    fields[f].reserve(lengths[f]);
+    adviseHugePages(fields[f].data(), lengths[f] * sizeof(double));
     fields[f].resize(lengths[f]);
     if (!file.read(fields[f].data(), lengths[f] * sizeof(double))) {
       return cacheNotUsable(std::string(kFileName) + " is truncated");
