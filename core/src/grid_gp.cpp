@@ -380,6 +380,14 @@ void GridGp::State::addRecomputed(std::span<const int> cell, std::span<const dou
         // The update itself as one vectorisable loop; its change summed by four running sums (position mod 4), so
         // the sum is not bound by one addition chain. Visits are at most a few hundred cells long.
         double* var = variance.data() + offset;
+        // SE's fused pass (kernel_row_sum.cpp, fusedLastLevels) mostly visits this run's neighbour along the grid
+        // n_0 visits later: fetch its lines now, so that they arrive while the visits between are combined instead
+        // of stalling that visit.
+        const std::size_t ahead = std::min(length, space.size() - std::min(space.size(), offset + length));
+        for (std::size_t k = 0; k < ahead; k += 8) {
+          __builtin_prefetch(var + length + k, 1);
+          for (std::size_t o = 0; o < outputs; ++o) __builtin_prefetch(means[o].data() + offset + length + k, 1);
+        }
         double delta[512];
         double change[4] = {0.0, 0.0, 0.0, 0.0};
         for (std::size_t from = 0; from < length; from += 512) {

@@ -32,7 +32,7 @@ std::size_t chunksOf(std::size_t length) {
 
 // Cells of a level-2 block per tile of the fused pass (fusedLastLevels): its level-1 buffer, the tile's runs
 // times the level-1 prefixes, stays within a core's L2 cache for 15 values per dimension.
-constexpr std::size_t kTile = 2 * kChunk;
+constexpr std::size_t kTile = 4 * kChunk;
 
 // The parents (key / n) of sorted keys, each with the index of its first child; firstChild ends with keys.size().
 void groupByParent(const std::vector<std::size_t>& keys, std::size_t n, std::vector<std::size_t>& parents,

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <fstream>
 #include <limits>
@@ -160,6 +161,9 @@ void runCase(const Case& c) {
     for (const Trial& trial : trials) successes += trial.outcome.isSuccess() ? 1 : 0;
     report(c.name, "successes", static_cast<double>(successes), "trials");
   }
+
+  // BENCH_LEARNER_ONLY=1: the trials only (for profiling them apart from the GP replays below).
+  if (const char* only = std::getenv("BENCH_LEARNER_ONLY"); only != nullptr && only[0] == '1') return;
 
   // 2. The two GP updates alone, replaying the same trials, and the bytes they touch: rows of A read, the new
   //    row written, and the grid vectors (variance, each output's mean) read and written over its box.
