@@ -4,6 +4,8 @@
 // mid-rebuild leaves the log byte-identical and the thread gone; infosearch-cli train writes a cache the worker then
 // uses. The threshold is lowered with the worker's setter on small grids; the CLI's case trains above the default.
 #include "gui_test_support.h"
+#include "session_loader.h"
+#include "snapshot_history.h"
 #include "worker_thread.h"
 
 #include "infosearch/core/session.h"
@@ -200,6 +202,26 @@ private slots:
     const core::Session reopened = core::Session::open(dir);
     QVERIFY(reopened.warnings().empty());
     QCOMPARE(reopened.loggedTrials().size(), std::size_t{60});
+  }
+
+  void aFullHistoryTakesNoMoreSnapshots() {
+    // The replay asks the history before paying for a snapshot: with room for one state only, the learner's
+    // snapshots are numbered 1 (trial 0) and then 2 (the one taken here), not one per replayed trial.
+    QTemporaryDir tmp;
+    const QString directory = tmp.filePath("run");
+    trainSession(directory, test::smallSession("reacher2", 30, 12), false);
+    const core::Session session = core::Session::open(directory.toStdString());
+    const std::size_t cells = session.config().space.size();
+    app::SnapshotHistory history(cells * sizeof(double) * 7);
+    const auto learner = app::SessionLoader::rebuild(session, history);
+    QCOMPARE(history.size(), std::size_t{1});
+    QVERIFY(!history.accepting(cells));
+    QCOMPARE(learner->snapshot()->sequence, std::uint64_t{2});
+    // With room for all, every state is kept (the scrubber's history) and each was one snapshot.
+    app::SnapshotHistory roomy;
+    const auto again = app::SessionLoader::rebuild(session, roomy);
+    QCOMPARE(roomy.size(), std::size_t{13});
+    QCOMPARE(again->snapshot()->sequence, std::uint64_t{14});
   }
 
   void cliTrainWritesACacheTheWorkerUses() {
