@@ -105,8 +105,8 @@ struct GridGp::State {
   }
 
   void fillKernelRow(const detail::GridBox& box, std::span<const int> cell, double* out);
-  void addStored(std::span<const int> cell, std::span<const double> targets);
-  void addRecomputed(std::span<const int> cell, std::span<const double> targets);
+  void addStored(std::span<const int> cell, std::span<const double> targets, const RunHook& hook);
+  void addRecomputed(std::span<const int> cell, std::span<const double> targets, const RunHook& hook);
   void appendCholeskyRow(std::span<const double> row, double pivot);
   // z_new = (y − l·z) / pivot for each output.
   std::vector<double> nextZ(std::span<const double> targets, double inverse) const;
@@ -202,6 +202,10 @@ GridGp& GridGp::operator=(const GridGp& other) {
 }
 
 void GridGp::add(std::size_t gridIndex, std::span<const double> targets) {
+  add(gridIndex, targets, RunHook{});
+}
+
+void GridGp::add(std::size_t gridIndex, std::span<const double> targets, const RunHook& hook) {
   State& s = *m_state;
   if (gridIndex >= s.space.size()) {
     throw std::invalid_argument("GridGp::add: grid index " + std::to_string(gridIndex) + " outside the grid of " +
@@ -213,15 +217,15 @@ void GridGp::add(std::size_t gridIndex, std::span<const double> targets) {
   }
   const std::vector<int> cell = s.space.multiIndex(gridIndex);
   if (s.storing) {
-    s.addStored(cell, targets);
+    s.addStored(cell, targets, hook);
   } else {
-    s.addRecomputed(cell, targets);
+    s.addRecomputed(cell, targets, hook);
   }
   s.cells.push_back(cell);
   s.training.push_back(gridIndex);
 }
 
-void GridGp::State::addStored(std::span<const int> cell, std::span<const double> targets) {
+void GridGp::State::addStored(std::span<const int> cell, std::span<const double> targets, const RunHook& hook) {
   const std::size_t n = rows.size();
 
   // New row of L: l = L⁻¹ k(train, x) is column x of A, i.e. entry x of every stored row (0 outside its box).
@@ -309,6 +313,7 @@ void GridGp::State::addStored(std::span<const int> cell, std::span<const double>
       const double zo = zNew[o];
       for (std::size_t j = 0; j < length; ++j) mean[j] += zo * in[j];
     }
+    if (hook) hook(offset, length);
     return true;
   });
   varianceSum += varianceChange;
@@ -316,19 +321,11 @@ void GridGp::State::addStored(std::span<const int> cell, std::span<const double>
   appendCholeskyRow(l, pivot);
   for (std::size_t o = 0; o < outputs; ++o) z[o].push_back(zNew[o]);
 
-  // Store the row over the box of its non-negligible entries only, or, past the budget, no row any more.
+  // Store the row over the box of its non-negligible entries only, or, past the budget, no row any more (checked
+  // before the row is copied: on a fine grid the row that crosses the budget is the grid's size).
   Row row;
   row.box = shrink(box, a);
-  if (row.box == box) {
-    row.values.assign(a, a + newRow.size());
-  } else {
-    row.values.resize(row.box.volume());
-    detail::forEachRun(box, row.box, [&](std::size_t offset, std::size_t subOffset, std::size_t length) {
-      std::copy(a + offset, a + offset + length, row.values.begin() + static_cast<std::ptrdiff_t>(subOffset));
-      return true;
-    });
-  }
-  if ((work.storedValues + row.values.size()) * sizeof(double) > options.storedRowBudget) {
+  if ((work.storedValues + row.box.volume()) * sizeof(double) > options.storedRowBudget) {
     rows.clear();
     rows.shrink_to_fit();
     newRow.clear();
@@ -338,6 +335,15 @@ void GridGp::State::addStored(std::span<const int> cell, std::span<const double>
     rowSum.emplace(formula, coords);
     return;
   }
+  if (row.box == box) {
+    row.values.assign(a, a + newRow.size());
+  } else {
+    row.values.resize(row.box.volume());
+    detail::forEachRun(box, row.box, [&](std::size_t offset, std::size_t subOffset, std::size_t length) {
+      std::copy(a + offset, a + offset + length, row.values.begin() + static_cast<std::ptrdiff_t>(subOffset));
+      return true;
+    });
+  }
   for (const double v : row.values) row.maxAbs = std::max(row.maxAbs, std::abs(v));
   work.storedValues += row.values.size();
   rows.push_back(std::move(row));
@@ -346,7 +352,7 @@ void GridGp::State::addStored(std::span<const int> cell, std::span<const double>
 // The same update with the new row of A computed from the kernel (docs/method.md "Rows recomputed instead of
 // stored"): l = L⁻¹ k(train, x) by forward substitution, the new row of L⁻¹ is c = (−L⁻ᵀ l, 1) / pivot, and
 // a_new = Σ_j c_j k(x_j, ·) is formed a run at a time and applied to variance and means at once.
-void GridGp::State::addRecomputed(std::span<const int> cell, std::span<const double> targets) {
+void GridGp::State::addRecomputed(std::span<const int> cell, std::span<const double> targets, const RunHook& hook) {
   const std::size_t n = training.size();
   l.assign(n, 0.0);
   double lDotL = 0.0;
@@ -413,6 +419,7 @@ void GridGp::State::addRecomputed(std::span<const int> cell, std::span<const dou
           const double zo = zNew[o];
           for (std::size_t k = 0; k < length; ++k) mean[k] += zo * in[k];
         }
+        if (hook) hook(offset, length);
         return (change[0] + change[1]) + (change[2] + change[3]);
       });
   cells.pop_back();  // add() appends it for both paths

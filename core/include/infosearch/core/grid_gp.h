@@ -18,6 +18,7 @@
 #include "infosearch/core/parameter_space.h"
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <span>
 #include <vector>
@@ -45,6 +46,15 @@ public:
   // Adds one observation at grid point `gridIndex`; targets.size() must equal outputs().
   // Throws std::invalid_argument on a bad index or wrong number of targets.
   void add(std::size_t gridIndex, std::span<const double> targets);
+
+  // Called by add() for each run of cells [offset, offset + length) as soon as its variance and means are final
+  // (runs at most a few hundred cells, together the cells lastChangedRuns() lists, each once), so that a caller can
+  // derive its own values from them while they are still in cache instead of in a pass of its own. On the recomputed
+  // path it runs on the pass's threads, concurrently for disjoint runs and in no fixed order: it may write only
+  // values of its own run (docs/method.md "Rows recomputed instead of stored"). The GP's results are the same bits
+  // with or without it.
+  using RunHook = std::function<void(std::size_t offset, std::size_t length)>;
+  void add(std::size_t gridIndex, std::span<const double> targets, const RunHook& hook);
 
   std::size_t size() const;     // number of training points
   std::size_t outputs() const;
