@@ -159,7 +159,7 @@ void LearningWorker::settle(const QString& note) {
 
 void LearningWorker::adopt(core::Session session, std::unique_ptr<core::Learner> learner,
                            std::unique_ptr<core::Environment> environment, std::unique_ptr<SessionEnvironment> view,
-                           bool cacheStale) {
+                           bool cacheStale, const QString& note) {
   install(std::move(session), std::move(environment), std::move(view));
   m_cache.begin(cacheStale);  // a stale cache is written by settle() below
   m_learner = std::move(learner);
@@ -169,7 +169,7 @@ void LearningWorker::adopt(core::Session session, std::unique_ptr<core::Learner>
   if (m_learner->trials().empty() && m_history.accepting(m_learner->space().size())) {
     m_history.add(m_learner->snapshot());
   }
-  settle({});
+  settle(note);
 }
 
 SessionLoader::Progress LearningWorker::rebuildProgress(State state, const QString& prefix) {
@@ -208,9 +208,9 @@ void LearningWorker::openSession(const QString& directory) {
         loaded.session, history,
         large ? rebuildProgress(m_state, QString("opening %1: ").arg(directory)) : SessionLoader::Progress{});
     // On a large grid the file is written at once: it is missing, stale or damaged (`note`).
-    adopt(std::move(loaded.session), std::move(learner), std::move(loaded.environment), std::move(view), large);
+    adopt(std::move(loaded.session), std::move(learner), std::move(loaded.environment), std::move(view), large,
+          large && !note.isEmpty() ? note + " (ignored: rebuilt from the log, the file rewritten)" : QString());
     m_history = std::move(history);
-    if (large && !note.isEmpty() && !shuttingDown()) setState(m_state, note + ": rebuilt from the log and replaced");
   } catch (const std::exception& error) {
     if (m_session && !m_learner) {  // shown from its cache, not rebuilt: nothing half-open stays
       closeSession();

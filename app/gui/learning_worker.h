@@ -188,10 +188,11 @@ private:
   void publishSnapshot();
   void publishPending();
   void publishIfNew();  // when the GUI has not yet been sent the latest trial
-  // `cacheStale`: snapshot.bin does not hold this learner's state (written once the session is ready).
+  // `cacheStale`: snapshot.bin does not hold this learner's state (written once the session is ready); `note`
+  // follows the ready state's message.
   void adopt(core::Session session, std::unique_ptr<core::Learner> learner,
              std::unique_ptr<core::Environment> environment, std::unique_ptr<SessionEnvironment> view,
-             bool cacheStale = false);
+             bool cacheStale = false, const QString& note = {});
   // adopt()'s first half: everything but the learner (closes the open session first).
   void install(core::Session session, std::unique_ptr<core::Environment> environment,
                std::unique_ptr<SessionEnvironment> view);

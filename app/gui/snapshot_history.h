@@ -18,11 +18,15 @@ public:
   explicit SnapshotHistory(std::size_t byteBudget = kDefaultBudget) : m_budget(byteBudget) {}
 
   void clear();
-  // Whether a snapshot of a `cells`-cell grid could still be kept: false once the budget cannot take even one more
-  // field (each trial changes the uncertainty at least), so a caller asks before paying Learner::snapshot()'s O(M)
-  // copies — at 10⁷ cells the budget is full after the first (docs/gui.md "Opening a large session"). Once false it
-  // stays false until clear().
-  bool accepting(std::size_t cells) const { return !m_full && m_bytes + cells * sizeof(double) <= m_budget; }
+  // Whether a snapshot of a `cells`-cell grid could still be kept, asked before paying Learner::snapshot()'s O(M)
+  // copies: false once the budget cannot take even one more field (each trial changes the uncertainty at least), and
+  // from the start when it cannot take a first state (six fields and the tried mask) and one field more — a history
+  // of the state before the first trial alone is not worth 0.5 GB at 10⁷ cells (docs/gui.md "Opening a large
+  // session"). Once false it stays false until clear().
+  bool accepting(std::size_t cells) const {
+    const std::size_t needed = m_snapshots.empty() ? cells * (7 * sizeof(double) + 1) : cells * sizeof(double);
+    return !m_full && m_bytes + needed <= m_budget;
+  }
   // Keeps `snapshot` as the state after `snapshot->trials.size()` logged trials, if that is the next one missing
   // (the history has no gaps) and the budget allows.
   void add(const core::SnapshotPtr& snapshot);

@@ -140,7 +140,7 @@ private slots:
     QVERIFY(ready(heard));
     QVERIFY(!heard.sawState(State::Rebuilding));
     QVERIFY(heard.snapshots.front()->sequence > 0);  // the learner's own, not the file's
-    QVERIFY2(heard.messages.back().contains("stale") && heard.messages.back().contains("replaced"),
+    QVERIFY2(heard.messages.back().contains("stale") && heard.messages.back().contains("ignored"),
              qPrintable(heard.messages.back()));
     const core::SnapshotFile::Loaded loaded = cacheOf(directory);
     QVERIFY2(loaded.snapshot, loaded.reason.c_str());
@@ -212,11 +212,15 @@ private slots:
     trainSession(directory, test::smallSession("reacher2", 30, 12), false);
     const core::Session session = core::Session::open(directory.toStdString());
     const std::size_t cells = session.config().space.size();
-    app::SnapshotHistory history(cells * sizeof(double) * 7);
+    app::SnapshotHistory history(cells * (7 * sizeof(double) + 1) + 100);  // the first state and not one field more
     const auto learner = app::SessionLoader::rebuild(session, history);
     QCOMPARE(history.size(), std::size_t{1});
     QVERIFY(!history.accepting(cells));
     QCOMPARE(learner->snapshot()->sequence, std::uint64_t{2});
+    // Without room for a first state and one more field, none is taken at all.
+    app::SnapshotHistory small(cells * 7 * sizeof(double));
+    QCOMPARE(app::SessionLoader::rebuild(session, small)->snapshot()->sequence, std::uint64_t{1});
+    QCOMPARE(small.size(), std::size_t{0});
     // With room for all, every state is kept (the scrubber's history) and each was one snapshot.
     app::SnapshotHistory roomy;
     const auto again = app::SessionLoader::rebuild(session, roomy);

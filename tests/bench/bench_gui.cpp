@@ -3,6 +3,8 @@
 // (the event loop's longest stall) and how many snapshots were shown; then scrubbing the finished session to trials
 // across the run (every view follows: panels, outcome map, time cursors), each timed from the request until every
 // view shows it; then how long quitting mid-training takes.
+// `bench_gui --open DIR` instead times opening the session in DIR (a copy: the window may rewrite its snapshot.bin):
+// from the request until every view shows it, and until the learner is ready (docs/gui.md "Opening a large session").
 #include "heatmap_panel.h"
 #include "main_window.h"
 
@@ -17,6 +19,7 @@
 #include <cstdio>
 #include <fstream>
 #include <random>
+#include <string>
 
 using infosearch::app::LearningWorker;
 using infosearch::app::MainWindow;
@@ -36,6 +39,30 @@ std::size_t loggedLines(const QString& directory) {
   return lines;
 }
 
+// Opening a session from its snapshot.bin (or by replay, without one): time to shown and to ready.
+int openLarge(const QString& directory) {
+  MainWindow window;
+  window.resize(1600, 1000);
+  window.show();
+  QElapsedTimer clock;
+  clock.start();
+  window.openSession(directory);
+  waitUntil([&] { return window.liveSnapshot() != nullptr && window.settled(); }, 1800000);
+  const double shownSeconds = clock.nsecsElapsed() / 1e9;
+  const bool rebuilding = window.workerState() == LearningWorker::State::Rebuilding;
+  waitUntil(
+      [&] {
+        return window.workerState() == LearningWorker::State::Idle ||
+               window.workerState() == LearningWorker::State::Finished;
+      },
+      1800000);
+  const double readySeconds = clock.nsecsElapsed() / 1e9;
+  std::printf("bench: gui_open_large shown = %.2f s (%s)\n", shownSeconds,
+              rebuilding ? "from snapshot.bin, learner still rebuilding" : "after the replay");
+  std::printf("bench: gui_open_large ready = %.2f s\n", readySeconds);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -45,6 +72,7 @@ int main(int argc, char** argv) {
   QTemporaryDir tmp;
   qputenv("XDG_CONFIG_HOME", tmp.filePath("config").toUtf8());
   QApplication app(argc, argv);
+  if (argc == 3 && std::string(argv[1]) == "--open") return openLarge(argv[2]);
   const infosearch::core::SessionConfig config = infosearch::core::defaultSessionConfig();
 
   MainWindow window;
