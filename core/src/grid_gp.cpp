@@ -313,10 +313,13 @@ void GridGp::State::addStored(std::span<const int> cell, std::span<const double>
       const double zo = zNew[o];
       for (std::size_t j = 0; j < length; ++j) mean[j] += zo * in[j];
     }
-    if (hook) hook(offset, length);
     return true;
   });
   varianceSum += varianceChange;
+  // This path is serial and its runs short: the hook is called afterwards, out of the update's loop.
+  if (hook) {
+    for (const IndexRun& run : changedRuns) hook(run.offset, run.length);
+  }
 
   appendCholeskyRow(l, pivot);
   for (std::size_t o = 0; o < outputs; ++o) z[o].push_back(zNew[o]);
