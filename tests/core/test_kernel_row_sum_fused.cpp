@@ -84,6 +84,9 @@ private slots:
     QTest::newRow("4-D, runs cross level-2 blocks") << std::vector<int>{5, 6, 40, 9} << 60;
     QTest::newRow("5-D, level-2 block below a run") << std::vector<int>{9, 8, 7, 6, 5} << 120;
     QTest::newRow("6-D, several tiles") << std::vector<int>{8, 7, 9, 6, 5, 7} << 150;
+    QTest::newRow("dimensions of one value") << std::vector<int>{1, 6, 1, 300} << 30;
+    QTest::newRow("3-D, one value in dimension 1") << std::vector<int>{4, 1, 700} << 20;
+    QTest::newRow("3-D, one value in dimension 2") << std::vector<int>{30, 40, 1} << 25;
     QTest::newRow("5-D 12^5, one training cell") << std::vector<int>{12, 12, 12, 12, 12} << 1;
     QTest::newRow("5-D 12^5") << std::vector<int>{12, 12, 12, 12, 12} << 200;
   }
