@@ -4,6 +4,8 @@
 // mid-rebuild leaves the log byte-identical and the thread gone; infosearch-cli train writes a cache the worker then
 // uses. The threshold is lowered with the worker's setter on small grids; the CLI's case trains above the default.
 #include "gui_test_support.h"
+#include "main_window.h"
+#include "run_controls.h"
 #include "session_loader.h"
 #include "snapshot_history.h"
 #include "worker_thread.h"
@@ -13,7 +15,9 @@
 #include "infosearch/core/training_loop.h"
 #include "infosearch/sim/environment_factory.h"
 
+#include <QAction>
 #include <QProcess>
+#include <QSpinBox>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -176,8 +180,7 @@ private slots:
   void closingMidRebuildLeavesTheLogWhole() {
     QTemporaryDir tmp;
     const QString directory = tmp.filePath("run");
-    // Large enough that the rebuild is still going when the close comes right after its first progress line.
-    trainSession(directory, test::smallSession("reacher2", 400, 60), true);
+    trainSession(directory, test::smallSession("reacher2", 40, 30), true);
     const fs::path dir = directory.toStdString();
     const std::string log = bytesOf(dir / "trials.jsonl");
     const std::string config = bytesOf(dir / "config.json");
@@ -186,10 +189,19 @@ private slots:
     {
       WorkerThread w;
       w.onWorker([worker = w.worker] { worker->setSnapshotCacheMinCells(1); });
+      // The window closing, from the worker's own thread at its second progress line: inside the replay, whatever
+      // the machine's speed (then closeSession() and quit, joined, as the window does).
+      auto progressLines = std::make_shared<int>(0);
+      QObject::connect(
+          w.worker, &LearningWorker::stateChanged, w.worker,
+          [worker = w.worker, progressLines](State state, const QString&) {
+            if (state == State::Rebuilding && ++*progressLines == 2) worker->requestShutdown();
+          },
+          Qt::DirectConnection);
       w.call("openSession", Q_ARG(QString, directory));
       QVERIFY(test::waitFor(
-          w, [](const Heard& h) { return h.sawState(State::Rebuilding); }, kTimeout));
-      w.worker->requestShutdown();  // the window closing: then closeSession() and quit, joined
+          w, [](const Heard& h) { return h.sawState(State::Rebuilding) && h.messages.size() >= 2; }, kTimeout));
+      QVERIFY(w.worker->shutdownRequested());
       w.join();
       QVERIFY(w.thread.isFinished());
       heard = w.heard();
@@ -201,7 +213,7 @@ private slots:
     QCOMPARE(bytesOf(core::SnapshotFile::pathIn(dir)), cache);
     const core::Session reopened = core::Session::open(dir);
     QVERIFY(reopened.warnings().empty());
-    QCOMPARE(reopened.loggedTrials().size(), std::size_t{60});
+    QCOMPARE(reopened.loggedTrials().size(), std::size_t{30});
   }
 
   void aFullHistoryTakesNoMoreSnapshots() {
@@ -226,6 +238,36 @@ private slots:
     const auto again = app::SessionLoader::rebuild(session, roomy);
     QCOMPARE(roomy.size(), std::size_t{13});
     QCOMPARE(again->snapshot()->sequence, std::uint64_t{14});
+  }
+
+  void windowShowsTheCacheWithTheLearnerActionsOff() {
+    QTemporaryDir tmp;
+    const QString directory = tmp.filePath("run");
+    trainSession(directory, test::smallSession("reacher2", 40, 30), true);
+    app::MainWindow window;
+    window.resize(1200, 800);
+    window.show();
+    QMetaObject::invokeMethod(
+        window.worker(), [worker = window.worker()] { worker->setSnapshotCacheMinCells(1); }, Qt::QueuedConnection);
+    // What the window offers when it hears Rebuilding (connected after the window's own slot, so it runs after it),
+    // however quickly the rebuild ends.
+    const app::RunControls& controls = *window.controls();
+    std::vector<bool> offered;
+    std::uint64_t shownSequence = 99;
+    QObject::connect(window.worker(), &LearningWorker::stateChanged, &window, [&](State state, const QString&) {
+      if (state != State::Rebuilding || !offered.empty()) return;
+      offered = {controls.start()->isEnabled(),   controls.step()->isEnabled(),   controls.testSet()->isEnabled(),
+                 controls.restart()->isEnabled(), controls.budget()->isEnabled(), controls.testMode()->isEnabled()};
+      if (window.liveSnapshot()) shownSequence = window.liveSnapshot()->sequence;
+    });
+    window.openSession(directory);
+    QTRY_COMPARE_WITH_TIMEOUT(window.workerState(), State::Finished, kTimeout);
+    // The stored state was on screen while the learner was rebuilt; what needs the learner was off.
+    QCOMPARE(shownSequence, std::uint64_t{0});
+    QCOMPARE(offered, (std::vector<bool>{false, false, false, false, false, true}));
+    QVERIFY(controls.testSet()->isEnabled());
+    QVERIFY(controls.budget()->isEnabled());
+    QCOMPARE(window.liveSnapshot()->sequence, std::uint64_t{0});  // equal bits: the stored state stays shown
   }
 
   void cliTrainWritesACacheTheWorkerUses() {
