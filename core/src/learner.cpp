@@ -298,7 +298,10 @@ std::size_t Learner::selectNext() {
   } else if (s.strategy->fillScoresAndMaximum(context, s.scores, maximum)) {
     context.scoresMaximum = &maximum;
   }
-  s.lastDegenerate = !hasUntriedMass(s.scores, s.tried);
+  // A positive finite untried maximum is mass already; only otherwise does the scan decide (the same answer).
+  const bool massKnown = context.scoresMaximum != nullptr && context.scoresMaximum->count > 0 &&
+                         context.scoresMaximum->best > 0.0 && std::isfinite(context.scoresMaximum->best);
+  s.lastDegenerate = !massKnown && !hasUntriedMass(s.scores, s.tried);
   if (s.lastDegenerate) {
     ++s.degenerateCount;
     if (s.log) {

@@ -140,6 +140,27 @@ private slots:
     QVERIFY(identical(a->field(GridFunction::Selection), b->field(GridFunction::Selection)));
   }
 
+  // On a large grid selectNext() takes "the selection has mass" from the fused maximum when it is positive; a
+  // selection that is 0 everywhere (a penalty of 1 from the start) must still count as degenerate, and one with
+  // mass must not.
+  void degenerateSelectionOnALargeGrid() {
+    const ParameterSpace space = largeSpace();
+    for (const double initialPenalty : {1.0, 0.0}) {
+      LearnerConfig config = LearnerConfig::forProfile(Profile::Reference);
+      config.kernel = KernelConfig{KernelType::SquaredExponential, 1.0, 0.01, 5e-5};
+      config.penalisation.cov = 0.1;
+      config.penalisation.initialPenalty = initialPenalty;
+      config.stopping.maxTrials = 3;
+      Learner learner(space, config);
+      for (std::size_t t = 0; t < config.stopping.maxTrials; ++t) {
+        const std::size_t index = learner.selectNext();
+        QCOMPARE(learner.lastSelectionDegenerate(), initialPenalty == 1.0);
+        learner.record(index, Outcome::failure(failure::kCollision));
+      }
+      QCOMPARE(learner.degenerateSelections(), initialPenalty == 1.0 ? std::size_t{3} : std::size_t{0});
+    }
+  }
+
   // The UIDF refreshed from one run (the whole grid, as a recomputed GP add reports, or part of it) in the fused
   // pass: the values are the scalar square root's, the mean the block sums' in block order, for any threads.
   void fusedUncertaintyRefreshMatchesItsDefinition() {
