@@ -5,8 +5,11 @@
 #include "kernel_row_sum.h"
 #include "parallel_for.h"
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -23,6 +26,20 @@ constexpr double kKernelCutoff = 1e-17;
 constexpr double kRowTolerance = 1e-17;
 // Guard for the Cholesky pivot²: only rounding can bring it this low (it is ≥ σ_ε² in exact arithmetic).
 constexpr double kPivotFloor = 1e-15;
+
+// Makes room for `count` values in `v`, which must be empty, asking for its pages to be faulted in 2 MB at a time
+// where the kernel has transparent huge pages (a hint; nothing changes without them): a grid-sized vector on 10⁷
+// cells is 80 MB, and faulting it in 4 kB pages cost more than filling it (docs/method.md "Rows recomputed instead
+// of stored"). Values are not touched, so results are the same.
+void reserveGridSized(std::vector<double>& v, std::size_t count) {
+  constexpr std::size_t kHugePage = std::size_t{2} << 20;
+  if (!v.empty() || v.capacity() >= count || count * sizeof(double) < 2 * kHugePage) return;
+  v.reserve(count);
+  const auto start = reinterpret_cast<std::uintptr_t>(v.data());
+  const std::uintptr_t begin = (start + kHugePage - 1) & ~std::uintptr_t{kHugePage - 1};
+  const std::uintptr_t end = (start + count * sizeof(double)) & ~std::uintptr_t{kHugePage - 1};
+  if (end > begin) (void)::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
 
 // One row j of A = L⁻¹ K(train, grid), stored over its support box only.
 struct Row {
@@ -75,9 +92,14 @@ struct GridGp::State {
         threads(opts.threads > 0 ? opts.threads : detail::defaultThreadCount()),
         storing(opts.storedRowBudget > 0),
         z(outs),
-        variance(s.size(), k.config().signalVariance),
-        means(outs, std::vector<double>(s.size(), 0.0)),
+        means(outs),
         varianceSum(k.config().signalVariance * static_cast<double>(s.size())) {
+    reserveGridSized(variance, s.size());
+    variance.assign(s.size(), k.config().signalVariance);
+    for (std::vector<double>& mean : means) {
+      reserveGridSized(mean, s.size());
+      mean.assign(s.size(), 0.0);
+    }
     const std::size_t dims = s.dimensions();
     grid.lo.assign(dims, 0);
     grid.hi.resize(dims);
@@ -251,6 +273,7 @@ void GridGp::State::addStored(std::span<const int> cell, std::span<const double>
       box.merge(rows[i].box);
     }
   }
+  reserveGridSized(newRow, box.volume());
   newRow.resize(box.volume());
   double* a = newRow.data();
   fillKernelRow(box, cell, a);
@@ -338,6 +361,7 @@ void GridGp::State::addStored(std::span<const int> cell, std::span<const double>
     rowSum.emplace(formula, coords);
     return;
   }
+  reserveGridSized(row.values, row.box.volume());
   if (row.box == box) {
     row.values.assign(a, a + newRow.size());
   } else {

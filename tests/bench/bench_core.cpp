@@ -131,6 +131,9 @@ void runCase(const Case& c) {
     const double mean = std::accumulate(perTrial.begin(), perTrial.end(), 0.0) / static_cast<double>(c.trials);
     report(c.name, "trial_mean", mean * 1e3, "ms");
     report(c.name, "trial_last", perTrial.back() * 1e3, "ms");
+    // The first trials: on the fine grids each GP's first two adds still store (and then drop) a grid-sized row.
+    report(c.name, "trial_first", perTrial.front() * 1e3, "ms");
+    if (perTrial.size() > 1) report(c.name, "trial_second", perTrial[1] * 1e3, "ms");
     report(c.name, "trial_cpu_mean", trialCpu / static_cast<double>(c.trials) * 1e3, "ms");
     // Medians and the fastest trial: on a machine other jobs share they move much less than the means do.
     const auto median = [](std::vector<double> values) {
@@ -171,6 +174,7 @@ void runCase(const Case& c) {
   double gpSeconds = 0.0;
   double gpCpu = 0.0;
   double lastGpSeconds = 0.0;
+  double firstGpSeconds = 0.0;
   double bytes = 0.0;
   std::size_t stored = 0;
   {
@@ -185,6 +189,7 @@ void runCase(const Case& c) {
         task.add(trial.index, y);
       }
       lastGpSeconds = secondsSince(start);
+      if (&trial == &trials.front()) firstGpSeconds = lastGpSeconds;
       gpCpu += cpuSeconds() - cpuStart;
       gpSeconds += lastGpSeconds;
       const auto count = [&](const GridGp& gp, std::size_t outputs) {
@@ -210,6 +215,7 @@ void runCase(const Case& c) {
   }
   report(c.name, "gp_update_mean", gpSeconds / static_cast<double>(trials.size()) * 1e3, "ms");
   report(c.name, "gp_update_last", lastGpSeconds * 1e3, "ms");
+  report(c.name, "gp_update_first", firstGpSeconds * 1e3, "ms");
   report(c.name, "gp_update_cpu_mean", gpCpu / static_cast<double>(trials.size()) * 1e3, "ms");
   report(c.name, "gp_bandwidth", bytes / gpSeconds / 1e9, "GB/s");
   report(c.name, "gp_stored_rows", double(stored) * 8.0 / double(1 << 20), "MiB");
