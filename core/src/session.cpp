@@ -208,25 +208,48 @@ std::unique_ptr<Learner> Session::replay(std::optional<std::size_t> upToTrial,
     throw SessionError((m_state->directory / kConfigFile).string() + ": " + e.what());
   }
   learner->setRewindOnUnknown(config.formatVersion >= 2);
+  if (afterEach) afterEach(*learner);
+  replayFurther(*learner, upToTrial.value_or(m_state->trials.size()), afterEach);
+  return learner;
+}
+
+void Session::replayFurther(Learner& learner, std::size_t upToTrial,
+                            const std::function<void(const Learner&)>& afterEach) const {
   const std::vector<TrialRecord>& trials = m_state->trials;
-  const std::size_t count = upToTrial ? std::min(*upToTrial, trials.size()) : trials.size();
+  const std::size_t count = std::min(upToTrial, trials.size());
+  const std::size_t done = learner.trials().size();
+  if (done > count) {
+    throw SessionError("replay: the learner is at trial " + std::to_string(done) + ", past trial " +
+                       std::to_string(count));
+  }
+  for (std::size_t k = 0; k < done; ++k) {
+    if (learner.trials()[k].index != trials[k].index) {
+      throw SessionError("replay: the learner's trial " + std::to_string(k + 1) + " is not the log's");
+    }
+  }
   // A transferred session starts with trials replayed from its source rather than selected (docs/method.md
   // "Transfer"); they are recorded as logged. Only the leading run of them counts, so a later line cannot skip the
   // check.
-  bool inTransferPrefix = config.transfer.has_value();
-  if (afterEach) afterEach(*learner);
-  for (std::size_t k = 0; k < count; ++k) {
+  const auto isManual = [](const TrialRecord& t) {
+    return t.outcome.extras.value(Session::kManualTrialExtra, false) == true;
+  };
+  const auto isTransferred = [](const TrialRecord& t) {
+    return t.outcome.extras.contains(TransferOrigin::kSourceTrialExtra);
+  };
+  bool inTransferPrefix = m_state->config.transfer.has_value();
+  for (std::size_t k = 0; k < done && inTransferPrefix; ++k) {
+    if (!isTransferred(trials[k]) && !isManual(trials[k])) inTransferPrefix = false;
+  }
+  for (std::size_t k = done; k < count; ++k) {
     const TrialRecord& logged = trials[k];
-    const bool transferred =
-        inTransferPrefix && logged.outcome.extras.contains(TransferOrigin::kSourceTrialExtra);
+    const bool transferred = inTransferPrefix && isTransferred(logged);
     // A manual trial (a user's "run this trial") was chosen by hand, not by the selection, so it is recorded as
     // logged; the selection's RNG was not used for it either.
-    const bool manual = logged.outcome.extras.value(Session::kManualTrialExtra, false) == true;
-    if (!transferred && !manual) {
+    if (!transferred && !isManual(logged)) {
       inTransferPrefix = false;
       std::size_t picked = 0;
       try {
-        picked = learner->selectNext();
+        picked = learner.selectNext();
       } catch (const std::exception& e) {
         throw SessionError("session diverged at trial " + std::to_string(logged.trial) +
                            ": selection failed (" + e.what() + "), log has index " + std::to_string(logged.index));
@@ -237,14 +260,13 @@ std::unique_ptr<Learner> Session::replay(std::optional<std::size_t> upToTrial,
       }
     }
     try {
-      learner->record(logged.index, logged.outcome);
+      learner.record(logged.index, logged.outcome);
     } catch (const std::invalid_argument& e) {
       throw SessionError(m_state->trialsLog.path.string() + " trial " + std::to_string(logged.trial) +
                          ": cannot be replayed: " + e.what());
     }
-    if (afterEach) afterEach(*learner);
+    if (afterEach) afterEach(learner);
   }
-  return learner;
 }
 
 void Session::setTrialBudget(std::size_t maxTrials) {

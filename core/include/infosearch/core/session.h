@@ -75,6 +75,12 @@ public:
   // the state after every trial for its scrubber).
   std::unique_ptr<Learner> replay(std::optional<std::size_t> upToTrial,
                                   const std::function<void(const Learner&)>& afterEach) const;
+  // Replays further into `learner`, one of this session's replays (its trials the log's first ones), up to
+  // `upToTrial` logged trials: a scrubber moving forward costs the trials between, not the whole log. The learner
+  // is left after a complete trial whatever `afterEach` throws (it may throw to stop early). Throws SessionError as
+  // replay() does, and when the learner is past `upToTrial` or its trials are not the log's.
+  void replayFurther(Learner& learner, std::size_t upToTrial,
+                     const std::function<void(const Learner&)>& afterEach = {}) const;
 
   // Changes the trial budget (learner.stopping.max_trials): config.json is rewritten through a temporary file,
   // fsync'd and renamed, with every other field as it was (an absent field stays absent, format_version is kept:
