@@ -233,7 +233,7 @@ double KernelRowSum::applyProduct(std::span<const std::vector<int>> cells, std::
 
   // With three or more dimensions levels 2 and 1 (each up to M values) are not stored either: the fused pass
   // forms them a tile at a time from level 3 (fusedLastLevels).
-  const bool fused = m_fuseLastLevels && dims >= 3;
+  const bool fused = m_fuseLastLevels && dims >= 3 && fusedScratchFits();
   const std::size_t lowest = fused ? 4 : 2;
   std::size_t block = 1;  // Π_{d ≥ L} n_d
   for (std::size_t level = dims; level >= lowest; --level) {
@@ -300,6 +300,18 @@ double KernelRowSum::applyProduct(std::span<const std::vector<int>> cells, std::
     }
   });
   return std::accumulate(partial.begin(), partial.end(), 0.0);
+}
+
+// Whether the fused pass's buffers stay small per thread: its level-1 buffer holds up to n_1 · (kTile / kChunk + 1)
+// runs times n_0 prefixes, its level-2 buffer up to n_1 children over kTile + 2 · kChunk cells. On grids whose first
+// two dimensions are both long (1000 × 1000 × …) that would exceed the stored levels themselves.
+bool KernelRowSum::fusedScratchFits() const {
+  constexpr std::size_t kMaxValues = std::size_t{1} << 22;  // 32 MiB per thread
+  const std::size_t n0 = m_counts[0];
+  const std::size_t n1 = m_counts[1];
+  const std::size_t level1 = n1 * (kTile / kChunk + 1) * n0 * kChunk;
+  const std::size_t level2 = n1 * (kTile + 2 * kChunk);
+  return level1 + level2 <= kMaxValues;
 }
 
 // Levels 2, 1 and 0 of applyProduct without storing levels 2 and 1 (M values each on the robot's 15⁶ grid, written

@@ -52,12 +52,13 @@ public:
   bool tabulated() const { return m_table != nullptr; }
 
   // SE on three or more dimensions: whether levels 2 and 1 of the product are formed a tile at a time instead of
-  // stored (the default; the same bits). False stores them, for tests comparing the two.
+  // stored (the default where its buffers stay small; the same bits). False stores them, for tests comparing the two.
   void setFuseLastLevels(bool fuse) { m_fuseLastLevels = fuse; }
 
 private:
   double applyProduct(std::span<const std::vector<int>> cells, std::span<const double> coefficients, unsigned threads,
                       const Visitor& visit);
+  bool fusedScratchFits() const;
   double fusedLastLevels(const std::vector<std::size_t>& keys3, std::size_t block3, unsigned threads,
                          const Visitor& visit);
   double applyDirect(std::span<const std::vector<int>> cells, std::span<const double> coefficients, unsigned threads,

@@ -87,6 +87,7 @@ private slots:
     QTest::newRow("dimensions of one value") << std::vector<int>{1, 6, 1, 300} << 30;
     QTest::newRow("3-D, one value in dimension 1") << std::vector<int>{4, 1, 700} << 20;
     QTest::newRow("3-D, one value in dimension 2") << std::vector<int>{30, 40, 1} << 25;
+    QTest::newRow("3-D, long first dimensions (stored levels)") << std::vector<int>{300, 300, 2} << 40;
     QTest::newRow("5-D 12^5, one training cell") << std::vector<int>{12, 12, 12, 12, 12} << 1;
     QTest::newRow("5-D 12^5") << std::vector<int>{12, 12, 12, 12, 12} << 200;
   }
