@@ -203,7 +203,7 @@ void LearningWorker::openSession(const QString& directory) {
     // state of any session still open stays as it is until this one replaces it).
     const bool large = m_cache.worthCaching(loaded.session.config());
     const QString note = m_cache.lastNote();
-    SnapshotHistory history;
+    SnapshotHistory history(m_historyBudget);
     auto learner = SessionLoader::rebuild(
         loaded.session, history,
         large ? rebuildProgress(m_state, QString("opening %1: ").arg(directory)) : SessionLoader::Progress{});
@@ -227,7 +227,7 @@ void LearningWorker::openBehindCache(SessionLoader::Loaded loaded, std::unique_p
   if (!announce(cached)) return;
   const std::size_t total = m_session->loggedTrials().size();
   setState(State::Rebuilding, QString("rebuilding the learner from the log: 0 / %1").arg(total));
-  SnapshotHistory history;
+  SnapshotHistory history(m_historyBudget);
   auto learner = SessionLoader::rebuild(*m_session, history, rebuildProgress(State::Rebuilding, {}));
   m_learner = std::move(learner);
   m_loop = std::make_unique<core::TrainingLoop>(*m_session, *m_learner, *m_latch);
@@ -279,6 +279,7 @@ void LearningWorker::closeSession() {
   m_environment.reset();
   m_session.reset();  // releases the log's lock; every finished trial is already fsync'd
   m_history.clear();
+  m_scrub.clear();
   m_state = State::NoSession;
 }
 
@@ -360,6 +361,7 @@ void LearningWorker::setTrialBudget(int trials) {
   m_learner->setStopping(stopping);
   m_cache.markChanged();  // config.json changed: the file's digest no longer matches
   // The kept states say when the budget stops the learner: rebuilt under the new one.
+  m_scrub.clear();
   m_history.clear();
   (void)m_session->replay(std::nullopt, [this](const core::Learner& learner) {
     if (m_history.accepting(learner.space().size())) m_history.add(learner.snapshot());
@@ -553,10 +555,16 @@ void LearningWorker::scrubTo(int trial) {
   try {
     const auto& logged = m_session->loggedTrials();
     const int k = std::clamp(trial, 0, static_cast<int>(logged.size()));
+    if (!m_scrub.wanted(k)) return;  // the window asked for another trial since: latest wins
     core::SnapshotPtr snapshot = m_history.at(static_cast<std::size_t>(k));
-    emit scrubbed(snapshot ? snapshot : m_session->replay(static_cast<std::size_t>(k))->snapshot(), k);
+    if (!snapshot) {
+      snapshot = m_scrub.at(*m_session, static_cast<std::size_t>(k),
+                            [this, k] { return shuttingDown() || !m_scrub.wanted(k); });
+    }
+    emit scrubbed(snapshot, k);
     // After the snapshot, so the heat maps are not kept waiting for a render: the arena shows trial k at rest.
     m_arena->showLogged(k == 0 ? nullptr : &logged[static_cast<std::size_t>(k - 1)], false);
+  } catch (const ScrubReplay::Superseded&) {
   } catch (const std::exception& error) {
     fail(QString("scrub: %1").arg(error.what()));
   }

@@ -43,6 +43,7 @@
 #include "arena_renderer.h"
 #include "loop_end.h"
 #include "robot_link_status.h"
+#include "scrub_replay.h"
 #include "session_info.h"
 #include "session_loader.h"
 #include "session_transfer.h"
@@ -126,6 +127,12 @@ public:
   // Grids from `cells` on keep a snapshot.bin (snapshot_cache.h); for tests, on small grids. Call before the thread
   // starts or on the worker's thread.
   void setSnapshotCacheMinCells(std::size_t cells) { m_cache.setMinCells(cells); }
+  // The scrubber's kept states may take `bytes` (SnapshotHistory); for tests, 0 makes every scrub a replay. Call
+  // before the thread starts or on the worker's thread.
+  void setHistoryBudget(std::size_t bytes) {
+    m_historyBudget = bytes;
+    m_history = SnapshotHistory(bytes);
+  }
 
 public slots:
   // A session whose log ends in a damaged line (core::Session::damage(): torn or garbage) is not opened: the worker
@@ -154,6 +161,11 @@ public slots:
   // The state after logged trial `trial` (0 = before any), rebuilt by replay: sent as scrubbed(), then (a MuJoCo
   // scene) trial `trial`'s last frame as a still by framesReady(), so the arena shows the scrubbed trial too.
   void scrubTo(int trial);
+  // From any thread, before queueing scrubTo(trial) (ScrubReplay::kNone: back to live): a scrub replay for
+  // another trial stops between trials, and one queued for another trial is skipped.
+  void wantScrub(int trial) { m_scrub.want(trial); }
+  // Back to live: the scrubber's learner is let go (on a fine grid it holds as much as the live one).
+  void leaveScrub() { m_scrub.clear(); }
   // Transfers this (finished) session into environment `environment`: replays its successful trials there into a
   // new session in `directory` (docs/method.md, transfer), then opens it.
   void transferTo(const QString& environment, const QString& directory);
@@ -243,7 +255,9 @@ private:
   std::atomic<bool> m_estopIntent{false};
   std::atomic<bool> m_shutdown{false};
   RobotLinkStatus m_link;     // the robot's, for linkStatus()
+  std::size_t m_historyBudget = SnapshotHistory::kDefaultBudget;
   SnapshotHistory m_history;  // the state after each logged trial, for scrubTo()
+  ScrubReplay m_scrub;        // scrubTo()'s learner where the history keeps no state
   SnapshotCache m_cache;      // snapshot.bin: written when a run ends and at closing, read on opening
 };
 

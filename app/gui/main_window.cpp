@@ -346,6 +346,10 @@ void MainWindow::scrubTo(int trial) {
     m_scrubbing = false;
     m_scrubPending = -1;
     m_scrubLabel->setText(QString("live · trial %1").arg(logged));
+    if (wasScrubbing) {
+      m_worker->wantScrub(ScrubReplay::kNone);  // a scrub replay under way stops
+      toWorker([](LearningWorker& worker) { worker.leaveScrub(); });
+    }
     display(m_live);
     // Back to the present: the arena shows the last trial again (while training, the next one arrives anyway).
     if (wasScrubbing && logged > 0 && m_state != LearningWorker::State::Running) showTrialInArena(logged);
@@ -356,6 +360,7 @@ void MainWindow::scrubTo(int trial) {
     const QSignalBlocker block(m_scrubber);
     m_scrubber->setValue(trial);
   }
+  m_worker->wantScrub(trial);  // now, not queued: the worker skips or stops a scrub for an earlier request
   toWorker([trial](LearningWorker& worker) { worker.scrubTo(trial); });
 }
 

@@ -37,6 +37,7 @@ struct Heard {
   std::vector<app::SessionInfo> opened;
   std::vector<std::pair<QString, QString>> damaged;
   std::vector<int> scrubbed;
+  std::vector<core::SnapshotPtr> scrubbedStates;  // what each scrubbed() carried
   std::vector<app::TestReport> tests;
   std::size_t total = 0;           // every signal above and any other
   std::vector<std::string> order;  // the signals' names, as heard
@@ -69,7 +70,10 @@ public:
     hear("failed", &W::failed, [](Heard& h, const QString& m) { h.failures.push_back(m); });
     hear("sessionDamaged", &W::sessionDamaged,
          [](Heard& h, const QString& d, const QString& e) { h.damaged.emplace_back(d, e); });
-    hear("scrubbed", &W::scrubbed, [](Heard& h, const core::SnapshotPtr&, int k) { h.scrubbed.push_back(k); });
+    hear("scrubbed", &W::scrubbed, [](Heard& h, const core::SnapshotPtr& state, int k) {
+      h.scrubbed.push_back(k);
+      h.scrubbedStates.push_back(state);
+    });
     hear("testDone", &W::testDone, [](Heard& h, const app::TestReport& r) { h.tests.push_back(r); });
     hear("robotUnavailable", &W::robotUnavailable, [](Heard&, const QString&, const QString&) {});
     hear("evaluationIncomplete", &W::evaluationIncomplete, [](Heard&, qulonglong, const QString&) {});

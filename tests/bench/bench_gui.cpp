@@ -5,8 +5,11 @@
 // view shows it; then how long quitting mid-training takes.
 // `bench_gui --open DIR` instead times opening the session in DIR (a copy: the window may rewrite its snapshot.bin):
 // from the request until every view shows it, and until the learner is ready (docs/gui.md "Opening a large session").
+// `bench_gui --scrub DIR` times the scrubber's replay where no states are kept (scrub_replay.h): to ten trials
+// before the end from nothing, then → one trial three times, then back to the middle.
 #include "heatmap_panel.h"
 #include "main_window.h"
+#include "scrub_replay.h"
 
 #include "infosearch/core/default_session.h"
 
@@ -63,6 +66,28 @@ int openLarge(const QString& directory) {
   return 0;
 }
 
+// The scrubber's replay on a session whose states the history cannot keep (10⁷ cells).
+int scrubLarge(const QString& directory) {
+  const infosearch::core::Session session = infosearch::core::Session::open(directory.toStdString());
+  const std::size_t logged = session.loggedTrials().size();
+  if (logged < 12) {
+    std::fprintf(stderr, "bench_gui --scrub: %s has %zu trials; 12 or more wanted\n", qPrintable(directory), logged);
+    return 2;
+  }
+  infosearch::app::ScrubReplay scrub;
+  const auto timed = [&](const char* what, std::size_t trial) {
+    QElapsedTimer clock;
+    clock.start();
+    const infosearch::core::SnapshotPtr state = scrub.at(session, trial, {});
+    std::printf("bench: gui_scrub_large %s = %.1f ms (to trial %zu, %zu trials replayed)\n", what,
+                clock.nsecsElapsed() / 1e6, state->trials.size(), scrub.lastReplayed());
+  };
+  timed("from_start", logged - 10);
+  for (const char* step : {"forward_1", "forward_2", "forward_3"}) timed(step, scrub.keptAt() + 1);
+  timed("back_to_middle", logged / 2);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -73,6 +98,7 @@ int main(int argc, char** argv) {
   qputenv("XDG_CONFIG_HOME", tmp.filePath("config").toUtf8());
   QApplication app(argc, argv);
   if (argc == 3 && std::string(argv[1]) == "--open") return openLarge(argv[2]);
+  if (argc == 3 && std::string(argv[1]) == "--scrub") return scrubLarge(argv[2]);
   const infosearch::core::SessionConfig config = infosearch::core::defaultSessionConfig();
 
   MainWindow window;

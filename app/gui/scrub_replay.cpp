@@ -1,0 +1,29 @@
+#include "scrub_replay.h"
+
+namespace infosearch::app {
+
+core::SnapshotPtr ScrubReplay::at(const core::Session& session, std::size_t trials,
+                                  const std::function<bool()>& superseded) {
+  m_lastReplayed = 0;
+  const auto stopWhenSuperseded = [this, &superseded](const core::Learner&) {
+    ++m_lastReplayed;
+    if (superseded && superseded()) throw Superseded{};
+  };
+  if (!m_learner || m_learner->trials().size() > trials) {
+    m_learner.reset();
+    // The fresh learner is kept only once built: replay() owns it until it returns.
+    std::unique_ptr<core::Learner> fresh = session.replay(std::size_t{0});
+    m_learner = std::move(fresh);
+  }
+  try {
+    session.replayFurther(*m_learner, trials, stopWhenSuperseded);
+  } catch (const Superseded&) {
+    throw;
+  } catch (...) {
+    m_learner.reset();  // a log the learner no longer matches: the next scrub starts afresh
+    throw;
+  }
+  return m_learner->snapshot();
+}
+
+}  // namespace infosearch::app
