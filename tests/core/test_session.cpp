@@ -13,10 +13,12 @@
 
 using namespace infosearch::core;
 using infosearch::test::AnalyticStriker;
+using infosearch::test::errorOf;
 using infosearch::test::makeConfig;
+using infosearch::test::pathOf;
 using infosearch::test::readBytes;
-using infosearch::test::writeBytes;
 using infosearch::test::snapshotDifference;
+using infosearch::test::writeBytes;
 using nlohmann::json;
 namespace fs = std::filesystem;
 
@@ -63,17 +65,6 @@ std::unique_ptr<Learner> writeSession(const fs::path& dir, Environment& environm
   for (std::size_t k = 0; k < trials; ++k) session.appendTrial(learner->step(environment));
   return learner;
 }
-
-QString errorOf(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const SessionError& e) {
-    return QString::fromStdString(e.what());
-  }
-  return {};
-}
-
-fs::path pathOf(const QTemporaryDir& tmp) { return fs::path(tmp.path().toStdString()); }
 
 }  // namespace
 
@@ -352,7 +343,6 @@ private slots:
     QVERIFY(back.rows[1].unreachable && back.rows[1].failed && !back.rows[1].choice.reachable);
     QCOMPARE(back.rows[1].target.angle, 30.0);
   }
-
 
   // An evaluation on another test set (`evaluate --targets FILE --save`) is kept apart: curves, summaries and
   // the evaluation schedule read only the session's own set. A line without "test_set" is on the own set.

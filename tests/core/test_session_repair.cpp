@@ -14,10 +14,12 @@
 
 using namespace infosearch::core;
 using infosearch::test::AnalyticStriker;
+using infosearch::test::errorOf;
 using infosearch::test::makeConfig;
+using infosearch::test::pathOf;
 using infosearch::test::readBytes;
-using infosearch::test::writeBytes;
 using infosearch::test::snapshotDifference;
+using infosearch::test::writeBytes;
 using nlohmann::json;
 namespace fs = std::filesystem;
 
@@ -30,17 +32,6 @@ void writeSession(const fs::path& dir, std::size_t trials, std::size_t budget) {
   Learner learner(session.config().space, session.config().learner);
   for (std::size_t k = 0; k < trials && !learner.stopReason(); ++k) session.appendTrial(learner.step(striker));
 }
-
-QString errorOf(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const SessionError& e) {
-    return QString::fromStdString(e.what());
-  }
-  return {};
-}
-
-fs::path pathOf(const QTemporaryDir& tmp) { return fs::path(tmp.path().toStdString()); }
 
 }  // namespace
 

@@ -12,15 +12,13 @@
 
 using namespace infosearch::core;
 using infosearch::test::AnalyticStriker;
+using infosearch::test::errorOf;
 using infosearch::test::makeConfig;
+using infosearch::test::pathOf;
 using infosearch::test::snapshotDifference;
 namespace fs = std::filesystem;
 
 namespace {
-
-fs::path pathOf(const QTemporaryDir& tmp) {
-  return fs::path(tmp.path().toStdString());
-}
 
 // 24 logged trials of the analytic striker: every 5th selection answered unknown (a lost link), trial 12 chosen by
 // hand.
@@ -52,15 +50,6 @@ void verifyFurther(const Session& session, std::size_t j, std::size_t k) {
   QVERIFY2(difference.empty(), (std::to_string(j) + " -> " + std::to_string(k) + ": " + difference).c_str());
   QCOMPARE(stepped->trials().size(), straight->trials().size());
   if (!straight->stopReason()) QCOMPARE(stepped->selectNext(), straight->selectNext());
-}
-
-QString errorOf(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const SessionError& e) {
-    return QString::fromStdString(e.what());
-  }
-  return {};
 }
 
 }  // namespace

@@ -21,16 +21,13 @@
 using namespace infosearch::core;
 using infosearch::test::AnalyticStriker;
 using infosearch::test::makeConfig;
+using infosearch::test::pathOf;
 using infosearch::test::readBytes;
 using infosearch::test::snapshotDifference;
 using infosearch::test::writeBytes;
 namespace fs = std::filesystem;
 
 namespace {
-
-fs::path pathOf(const QTemporaryDir& tmp) {
-  return fs::path(tmp.path().toStdString());
-}
 
 // A session of `trials` trials of the analytic striker in `dir`, its learner kept, its cache written.
 struct Written {

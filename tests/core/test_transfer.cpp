@@ -3,6 +3,7 @@
 #include "infosearch/core/transfer.h"
 
 #include "analytic_striker.h"
+#include "session_files.h"
 #include "snapshot_equality.h"
 
 #include <QtTest/QtTest>
@@ -12,6 +13,9 @@
 
 using namespace infosearch::core;
 using infosearch::test::AnalyticStriker;
+using infosearch::test::errorOf;
+using infosearch::test::pathOf;
+using infosearch::test::readBytes;
 using infosearch::test::snapshotDifference;
 namespace fs = std::filesystem;
 
@@ -41,7 +45,7 @@ private:
   int m_executions = 0;
 };
 
-SessionConfig makeConfig(const Environment& environment) {
+SessionConfig hardwoodConfig(const Environment& environment) {
   SessionConfig config;
   config.environment = environment.name();
   config.environmentOptions = {{"floor", "hardwood"}};
@@ -50,22 +54,6 @@ SessionConfig makeConfig(const Environment& environment) {
   config.learner.penalisation.cov = 0.1;
   config.learner.seed = 42;
   return config;
-}
-
-std::string readBytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-fs::path pathOf(const QTemporaryDir& tmp) { return fs::path(tmp.path().toStdString()); }
-
-QString errorOf(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const SessionError& e) {
-    return QString::fromStdString(e.what());
-  }
-  return {};
 }
 
 }  // namespace
@@ -82,7 +70,7 @@ private slots:
     QVERIFY(m_tmp.isValid());
     m_source = pathOf(m_tmp) / "source";
     AnalyticStriker striker(20, 20);
-    Session session = Session::create(m_source, makeConfig(striker));
+    Session session = Session::create(m_source, hardwoodConfig(striker));
     Learner learner(session.config().space, session.config().learner);
     for (int k = 0; k < 60; ++k) session.appendTrial(learner.step(striker));
   }

@@ -1,12 +1,17 @@
-// Shared by the session tests: a small session config for an environment, and a file's bytes read and written
-// exactly (the tests compare logs byte for byte).
+// Shared by the session tests: a small session config for an environment, a file's bytes read and written exactly
+// (the tests compare logs byte for byte), a temporary directory's path and the SessionError an action throws.
 #pragma once
 
 #include "infosearch/core/environment.h"
+#include "infosearch/core/session.h"
 #include "infosearch/core/session_config.h"
+
+#include <QString>
+#include <QTemporaryDir>
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <string>
 
@@ -33,6 +38,20 @@ inline std::string readBytes(const std::filesystem::path& path) {
 inline void writeBytes(const std::filesystem::path& path, const std::string& bytes) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out << bytes;
+}
+
+inline std::filesystem::path pathOf(const QTemporaryDir& tmp) {
+  return std::filesystem::path(tmp.path().toStdString());
+}
+
+// What SessionError `action` throws; empty when it throws none.
+inline QString errorOf(const std::function<void()>& action) {
+  try {
+    action();
+  } catch (const core::SessionError& e) {
+    return QString::fromStdString(e.what());
+  }
+  return {};
 }
 
 }  // namespace infosearch::test
