@@ -10,10 +10,8 @@ core::SnapshotPtr ScrubReplay::at(const core::Session& session, std::size_t tria
     if (superseded && superseded()) throw Superseded{};
   };
   if (!m_learner || m_learner->trials().size() > trials) {
-    m_learner.reset();
-    // The fresh learner is kept only once built: replay() owns it until it returns.
-    std::unique_ptr<core::Learner> fresh = session.replay(std::size_t{0});
-    m_learner = std::move(fresh);
+    m_learner.reset();  // the old one's memory goes before the new one is built
+    m_learner = session.replay(std::size_t{0});
   }
   try {
     session.replayFurther(*m_learner, trials, stopWhenSuperseded);

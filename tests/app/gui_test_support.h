@@ -7,6 +7,9 @@
 #include "main_window.h"
 
 #include "infosearch/core/grid_slice.h"
+#include "infosearch/core/session.h"
+#include "infosearch/core/training_loop.h"
+#include "infosearch/sim/environment_factory.h"
 #include "infosearch/widgets/colour_map.h"
 #include "infosearch/widgets/heatmap_view.h"
 
@@ -16,6 +19,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <memory>
 #include <set>
 #include <string>
 #include <system_error>
@@ -79,6 +84,23 @@ inline std::size_t loggedLines(const QString& directory) {
   std::size_t lines = 0;
   for (std::string line; std::getline(in, line);) lines += line.empty() ? 0 : 1;
   return lines;
+}
+
+// A file's bytes, exactly (the tests compare logs byte for byte).
+inline std::string readBytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// A session trained headless in `directory` (the training loop without a worker); returns the learner that ran it.
+inline std::unique_ptr<core::Learner> trainHeadless(const QString& directory, const core::SessionConfig& requested) {
+  core::SessionConfig config = requested;
+  auto environment = sim::EnvironmentFactory::create(config);
+  config.space = environment->space();
+  core::Session session = core::Session::create(directory.toStdString(), config);
+  auto learner = std::make_unique<core::Learner>(config.space, config.learner);
+  core::TrainingLoop(session, *learner, *environment).run();
+  return learner;
 }
 
 // The window's action whose text, without its mnemonic '&', is `text` (null if none).

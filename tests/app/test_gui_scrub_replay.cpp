@@ -42,13 +42,8 @@ class TestScrubReplay : public QObject {
 private slots:
   void initTestCase() {
     QVERIFY(m_tmp.isValid());
-    core::SessionConfig config = test::smallSession("reacher2", 30, 20);
-    auto environment = sim::EnvironmentFactory::create(config);
-    config.space = environment->space();
-    core::Session session = core::Session::create(m_tmp.path().toStdString(), config);
-    core::Learner learner(config.space, config.learner);
-    core::TrainingLoop(session, learner, *environment).run();
-    QCOMPARE(session.loggedTrials().size(), std::size_t{20});
+    QCOMPARE(test::trainHeadless(m_tmp.path(), test::smallSession("reacher2", 30, 20))->trials().size(),
+             std::size_t{20});
   }
 
   void forwardTakesTheKeptLearnerOnBackStartsAfresh() {

@@ -38,18 +38,8 @@ constexpr int kTimeout = 120000;
 
 // A session trained headless in `directory`; with `cache`, its snapshot.bin written as the CLI would.
 void trainSession(const QString& directory, const core::SessionConfig& requested, bool cache) {
-  core::SessionConfig config = requested;
-  auto environment = sim::EnvironmentFactory::create(config);
-  config.space = environment->space();
-  core::Session session = core::Session::create(directory.toStdString(), config);
-  core::Learner learner(config.space, config.learner);
-  core::TrainingLoop(session, learner, *environment).run();
-  if (cache) core::SnapshotFile::write(directory.toStdString(), *learner.snapshot());
-}
-
-std::string bytesOf(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const std::unique_ptr<core::Learner> learner = test::trainHeadless(directory, requested);
+  if (cache) core::SnapshotFile::write(directory.toStdString(), *learner->snapshot());
 }
 
 // The state replayed from the log by core alone: what the worker's cache must hold.
@@ -78,7 +68,7 @@ Heard openAndWait(const QString& directory, std::size_t minCells) {
 }
 
 std::string flipOneByte(const fs::path& path) {
-  std::string bytes = bytesOf(path);
+  std::string bytes = test::readBytes(path);
   bytes[bytes.size() - 5] = static_cast<char>(bytes[bytes.size() - 5] ^ 0x01);
   std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
   return bytes;
@@ -93,7 +83,7 @@ private slots:
     QTemporaryDir tmp;
     const QString directory = tmp.filePath("run");
     trainSession(directory, test::smallSession("reacher2", 30, 20), true);
-    const std::string log = bytesOf(fs::path(directory.toStdString()) / "trials.jsonl");
+    const std::string log = test::readBytes(fs::path(directory.toStdString()) / "trials.jsonl");
     const Heard heard = openAndWait(directory, 1);
     QVERIFY2(heard.failures.empty(), heard.failures.empty() ? "" : qPrintable(heard.failures.front()));
     QVERIFY(ready(heard));
@@ -110,7 +100,7 @@ private slots:
     QVERIFY2(!heard.messages.back().contains("differs"), qPrintable(heard.messages.back()));
     // Independent of the worker: core's replay of the same log, bit for bit.
     QCOMPARE(core::SnapshotFile::difference(*replayed(directory), *heard.snapshots.front()), std::string());
-    QCOMPARE(bytesOf(fs::path(directory.toStdString()) / "trials.jsonl"), log);
+    QCOMPARE(test::readBytes(fs::path(directory.toStdString()) / "trials.jsonl"), log);
   }
 
   void aRunThenClosingRewritesTheCache() {
@@ -162,7 +152,7 @@ private slots:
     QVERIFY(heard.failures.empty());
     QVERIFY(!heard.sawState(State::Rebuilding));
     QVERIFY2(heard.messages.back().contains("checksum"), qPrintable(heard.messages.back()));
-    QVERIFY(bytesOf(file) != corrupt);
+    QVERIFY(test::readBytes(file) != corrupt);
     QVERIFY2(cacheOf(directory).snapshot, cacheOf(directory).reason.c_str());
   }
 
@@ -170,11 +160,11 @@ private slots:
     QTemporaryDir tmp;
     const QString directory = tmp.filePath("run");
     trainSession(directory, test::smallSession("reacher2", 30, 8), true);
-    const std::string before = bytesOf(core::SnapshotFile::pathIn(directory.toStdString()));
+    const std::string before = test::readBytes(core::SnapshotFile::pathIn(directory.toStdString()));
     const Heard heard = openAndWait(directory, core::SnapshotFile::kDefaultMinCells);  // 900 cells: below it
     QVERIFY(ready(heard));
     QVERIFY(!heard.sawState(State::Rebuilding));
-    QCOMPARE(bytesOf(core::SnapshotFile::pathIn(directory.toStdString())), before);
+    QCOMPARE(test::readBytes(core::SnapshotFile::pathIn(directory.toStdString())), before);
   }
 
   void closingMidRebuildLeavesTheLogWhole() {
@@ -182,9 +172,9 @@ private slots:
     const QString directory = tmp.filePath("run");
     trainSession(directory, test::smallSession("reacher2", 40, 30), true);
     const fs::path dir = directory.toStdString();
-    const std::string log = bytesOf(dir / "trials.jsonl");
-    const std::string config = bytesOf(dir / "config.json");
-    const std::string cache = bytesOf(core::SnapshotFile::pathIn(dir));
+    const std::string log = test::readBytes(dir / "trials.jsonl");
+    const std::string config = test::readBytes(dir / "config.json");
+    const std::string cache = test::readBytes(core::SnapshotFile::pathIn(dir));
     Heard heard;
     {
       WorkerThread w;
@@ -208,9 +198,9 @@ private slots:
     }
     // Cut short: the worker never said it was ready (nothing is said after the shutdown).
     QVERIFY(!ready(heard));
-    QCOMPARE(bytesOf(dir / "trials.jsonl"), log);
-    QCOMPARE(bytesOf(dir / "config.json"), config);
-    QCOMPARE(bytesOf(core::SnapshotFile::pathIn(dir)), cache);
+    QCOMPARE(test::readBytes(dir / "trials.jsonl"), log);
+    QCOMPARE(test::readBytes(dir / "config.json"), config);
+    QCOMPARE(test::readBytes(core::SnapshotFile::pathIn(dir)), cache);
     const core::Session reopened = core::Session::open(dir);
     QVERIFY(reopened.warnings().empty());
     QCOMPARE(reopened.loggedTrials().size(), std::size_t{30});

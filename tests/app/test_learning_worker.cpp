@@ -32,13 +32,7 @@ constexpr int kTimeout = 120000;
 
 // The indices the same config gives when trained in one go, headless.
 std::vector<std::size_t> referenceRun(const core::SessionConfig& requested, const QString& directory) {
-  core::SessionConfig config = requested;
-  auto environment = sim::EnvironmentFactory::create(config);
-  config.space = environment->space();
-  core::Session session = core::Session::create(directory.toStdString(), config);
-  core::Learner learner(config.space, config.learner);
-  core::TrainingLoop(session, learner, *environment).run();
-  return countedIndices(learner.trials());
+  return countedIndices(test::trainHeadless(directory, requested)->trials());
 }
 
 // Until the worker says Finished (or any state but Running, when `idleToo`) after `from` states heard, calls every

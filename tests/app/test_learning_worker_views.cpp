@@ -27,15 +27,11 @@ using namespace infosearch;
 using app::LearningWorker;
 using State = LearningWorker::State;
 using test::Heard;
+using test::readBytes;
 using test::WorkerThread;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string readBytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 void appendBytes(const fs::path& path, const std::string& bytes) {
   std::ofstream out(path, std::ios::binary | std::ios::app);

@@ -52,8 +52,10 @@ SnapshotFile::Loaded readBack(const fs::path& dir) {
                             std::make_shared<const LearnerConfig>(session.config().learner), session.loggedTrials());
 }
 
-QString reasonOf(const SnapshotFile::Loaded& loaded) {
-  return QString::fromStdString(loaded.reason);
+// Why the cache in `dir` is not usable; "usable" when it is, so that a test expecting a reason fails on it.
+QString refusalOf(const fs::path& dir) {
+  const SnapshotFile::Loaded loaded = readBack(dir);
+  return loaded.snapshot ? QString("usable") : QString::fromStdString(loaded.reason);
 }
 
 }  // namespace
@@ -114,9 +116,8 @@ private slots:
     AnalyticStriker striker(12, 10);
     (void)writeSession(pathOf(tmp), striker, 4);
     fs::remove(SnapshotFile::pathIn(pathOf(tmp)));
-    const SnapshotFile::Loaded loaded = readBack(pathOf(tmp));
-    QVERIFY(!loaded.snapshot);
-    QVERIFY2(reasonOf(loaded).contains("missing"), loaded.reason.c_str());
+    const QString why = refusalOf(pathOf(tmp));
+    QVERIFY2(why.contains("missing"), qPrintable(why));
   }
 
   void oneMoreTrialMakesItStale() {
@@ -125,9 +126,8 @@ private slots:
     Written w = writeSession(pathOf(tmp), striker, 5);
     w.session->appendTrial(w.learner->step(striker));
     w.session.reset();
-    const SnapshotFile::Loaded loaded = readBack(pathOf(tmp));
-    QVERIFY(!loaded.snapshot);
-    QVERIFY2(reasonOf(loaded).contains("after 5 trials, the log has 6"), loaded.reason.c_str());
+    const QString why = refusalOf(pathOf(tmp));
+    QVERIFY2(why.contains("after 5 trials, the log has 6"), qPrintable(why));
   }
 
   void changedLogBytesMakeItStale() {
@@ -137,9 +137,8 @@ private slots:
     Written w = writeSession(pathOf(tmp), striker, 5);
     w.session->setTrialBudget(50);
     w.session.reset();
-    const SnapshotFile::Loaded loaded = readBack(pathOf(tmp));
-    QVERIFY(!loaded.snapshot);
-    QVERIFY2(reasonOf(loaded).contains("stale"), loaded.reason.c_str());
+    const QString why = refusalOf(pathOf(tmp));
+    QVERIFY2(why.contains("stale"), qPrintable(why));
   }
 
   void truncatedFileIsNotUsable() {
@@ -150,9 +149,8 @@ private slots:
     const std::string bytes = readBytes(file);
     for (const std::size_t keep : {std::size_t{0}, std::size_t{20}, std::size_t{100}, bytes.size() - 1}) {
       writeBytes(file, bytes.substr(0, keep));
-      const SnapshotFile::Loaded loaded = readBack(pathOf(tmp));
-      QVERIFY(!loaded.snapshot);
-      QVERIFY2(reasonOf(loaded).contains("truncated"), loaded.reason.c_str());
+      const QString why = refusalOf(pathOf(tmp));
+      QVERIFY2(why.contains("truncated"), qPrintable(why));
     }
   }
 
@@ -167,9 +165,8 @@ private slots:
       std::string flipped = bytes;
       flipped[at] = static_cast<char>(flipped[at] ^ 0x10);
       writeBytes(file, flipped);
-      const SnapshotFile::Loaded loaded = readBack(pathOf(tmp));
-      QVERIFY(!loaded.snapshot);
-      QVERIFY2(reasonOf(loaded).contains("checksum"), loaded.reason.c_str());
+      const QString why = refusalOf(pathOf(tmp));
+      QVERIFY2(why.contains("checksum"), qPrintable(why));
     }
   }
 
@@ -183,7 +180,7 @@ private slots:
         SnapshotFile::read(pathOf(tmp), std::make_shared<const ParameterSpace>(other.space()),
                            std::make_shared<const LearnerConfig>(session.config().learner), session.loggedTrials());
     QVERIFY(!loaded.snapshot);
-    QVERIFY2(reasonOf(loaded).contains("for 120 cells, the session has 110"), loaded.reason.c_str());
+    QVERIFY2(loaded.reason.find("for 120 cells, the session has 110") != std::string::npos, loaded.reason.c_str());
   }
 
   void failedWriteKeepsTheOldFile() {
@@ -234,7 +231,7 @@ private slots:
     QCOMPARE(readBytes(file), before);
     QCOMPARE(std::distance(fs::directory_iterator(pathOf(tmp)), fs::directory_iterator()), 4);  // no temporary left
     // The old file is still the old state's: not usable for the longer log, and it says why.
-    QVERIFY2(reasonOf(readBack(pathOf(tmp))).contains("after 5 trials"), "expected the old file, whole");
+    QVERIFY2(refusalOf(pathOf(tmp)).contains("after 5 trials"), "expected the old file, whole");
   }
 };
 
