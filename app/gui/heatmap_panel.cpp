@@ -41,7 +41,21 @@ void HeatmapPanel::setFunction(core::GridFunction function) {
 
 void HeatmapPanel::show(core::SnapshotPtr snapshot, const core::SliceSpec& spec, std::optional<std::size_t> selected,
                         std::vector<std::size_t> tests) {
-  const bool sameData = snapshot == m_snapshot && spec == m_spec;
+  take(std::move(snapshot), nullptr, spec, selected, std::move(tests));
+}
+
+void HeatmapPanel::showPreview(std::shared_ptr<const ScrubPreview> preview, const core::SliceSpec& spec,
+                               std::optional<std::size_t> selected, std::vector<std::size_t> tests) {
+  if (!preview) return;
+  core::SnapshotPtr snapshot = preview->snapshot;
+  take(std::move(snapshot), std::move(preview), spec, selected, std::move(tests));
+}
+
+void HeatmapPanel::take(core::SnapshotPtr snapshot, std::shared_ptr<const ScrubPreview> preview,
+                        const core::SliceSpec& spec, std::optional<std::size_t> selected,
+                        std::vector<std::size_t> tests) {
+  const bool sameData = snapshot == m_snapshot && preview == m_preview && spec == m_spec;
+  m_preview = std::move(preview);
   m_snapshot = std::move(snapshot);
   m_spec = spec;
   m_selected = selected;
@@ -69,10 +83,13 @@ void HeatmapPanel::launch() {
   m_inFlight = true;
   m_running = m_snapshot;
   m_runningSpec = m_spec;
-  m_watcher.setFuture(QtConcurrent::run(
-      [snapshot = m_snapshot, function = m_function, spec = m_spec, selected = m_selected, tests = m_tests] {
-        return PanelContent::compute(*snapshot, function, spec, selected, tests);
-      }));
+  m_watcher.setFuture(QtConcurrent::run([snapshot = m_snapshot, preview = m_preview, function = m_function,
+                                         spec = m_spec, selected = m_selected, tests = m_tests] {
+    if (!preview) return PanelContent::compute(*snapshot, function, spec, selected, tests);
+    const std::vector<double>* values = preview->valuesOf({function, spec});
+    return PanelContent::fromSlice(*snapshot, function, spec, values ? *values : std::vector<double>{}, selected, tests,
+                                   "being replayed");
+  }));
 }
 
 void HeatmapPanel::finished() {

@@ -3,6 +3,8 @@
 // a 1000×1000 grid never stalls the GUI. Clicking a cell reports its grid index. GUI thread only.
 #pragma once
 
+#include "slice_trail.h"
+
 #include "infosearch/widgets/panel_content.h"
 
 #include "infosearch/core/snapshot.h"
@@ -25,6 +27,10 @@ public:
   // Shows `snapshot` sliced by `spec`; the work runs in the background, updated() fires when it is on screen.
   void show(core::SnapshotPtr snapshot, const core::SliceSpec& spec, std::optional<std::size_t> selected,
             std::vector<std::size_t> tests);
+  // Shows a scrub's preview (slice_trail.h): its slice for this panel's function and `spec`, or, when the preview
+  // has none, empty cells saying the state is being replayed.
+  void showPreview(std::shared_ptr<const ScrubPreview> preview, const core::SliceSpec& spec,
+                   std::optional<std::size_t> selected, std::vector<std::size_t> tests);
   // Recomputes with the last inputs (e.g. after a function change).
   void refresh();
   // True while a computation is pending.
@@ -41,6 +47,9 @@ signals:
   void updated();
 
 private:
+  // show()'s and showPreview()'s inputs (`preview` null for a snapshot of its own).
+  void take(core::SnapshotPtr snapshot, std::shared_ptr<const ScrubPreview> preview, const core::SliceSpec& spec,
+            std::optional<std::size_t> selected, std::vector<std::size_t> tests);
   void launch();
   void finished();
 
@@ -51,6 +60,7 @@ private:
   bool m_inFlight = false;  // a computation is running
   bool m_pending = false;   // a newer request arrived while one was running
   core::SnapshotPtr m_snapshot;
+  std::shared_ptr<const ScrubPreview> m_preview;  // m_snapshot's, when it is a preview's
   core::SliceSpec m_spec;
   std::optional<std::size_t> m_selected;
   std::vector<std::size_t> m_tests;

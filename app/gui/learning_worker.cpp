@@ -39,6 +39,7 @@ LearningWorker::LearningWorker(QObject* parent)
   connect(m_nextTrial, &QTimer::timeout, this, &LearningWorker::runNext);
   qRegisterMetaType<SessionInfo>();
   qRegisterMetaType<core::SnapshotPtr>();
+  qRegisterMetaType<std::shared_ptr<const ScrubPreview>>();
   qRegisterMetaType<core::EvaluationSummary>();
   qRegisterMetaType<core::SessionConfig>();
   qRegisterMetaType<QVector<ArenaFrame>>();
@@ -53,7 +54,8 @@ LearningWorker::~LearningWorker() {
 void LearningWorker::requestSnapshot() {
   if (m_shutdown.load()) return;
   m_snapshotWanted.store(true);
-  QMetaObject::invokeMethod(this, &LearningWorker::publishPending, Qt::QueuedConnection);
+  QMetaObject::invokeMethod(
+      this, [this] { publishPending(); }, Qt::QueuedConnection);
 }
 
 void LearningWorker::abortTrial() {
@@ -204,13 +206,16 @@ void LearningWorker::openSession(const QString& directory) {
     const bool large = m_cache.worthCaching(loaded.session.config());
     const QString note = m_cache.lastNote();
     SnapshotHistory history(m_historyBudget);
+    SliceTrail trail;
     auto learner = SessionLoader::rebuild(
         loaded.session, history,
-        large ? rebuildProgress(m_state, QString("opening %1: ").arg(directory)) : SessionLoader::Progress{});
+        large ? rebuildProgress(m_state, QString("opening %1: ").arg(directory)) : SessionLoader::Progress{},
+        [this, &trail, &history](const core::Learner& replayed) { (void)recordTrail(replayed, trail, history); });
     // On a large grid the file is written at once: it is missing, stale or damaged (`note`).
     adopt(std::move(loaded.session), std::move(learner), std::move(loaded.environment), std::move(view), large,
           large && !note.isEmpty() ? note + " (ignored: rebuilt from the log, the file rewritten)" : QString());
     m_history = std::move(history);
+    m_trail = std::move(trail);
   } catch (const std::exception& error) {
     if (m_session && !m_learner) {  // shown from its cache, not rebuilt: nothing half-open stays
       closeSession();
@@ -228,7 +233,10 @@ void LearningWorker::openBehindCache(SessionLoader::Loaded loaded, std::unique_p
   const std::size_t total = m_session->loggedTrials().size();
   setState(State::Rebuilding, QString("rebuilding the learner from the log: 0 / %1").arg(total));
   SnapshotHistory history(m_historyBudget);
-  auto learner = SessionLoader::rebuild(*m_session, history, rebuildProgress(State::Rebuilding, {}));
+  // Recorded into the open session's trail: a scrub waits in the queue until the learner is ready, then finds it.
+  auto learner = SessionLoader::rebuild(
+      *m_session, history, rebuildProgress(State::Rebuilding, {}),
+      [this, &history](const core::Learner& replayed) { (void)recordTrail(replayed, m_trail, history); });
   m_learner = std::move(learner);
   m_loop = std::make_unique<core::TrainingLoop>(*m_session, *m_learner, *m_latch);
   m_history = std::move(history);
@@ -280,6 +288,7 @@ void LearningWorker::closeSession() {
   m_session.reset();  // releases the log's lock; every finished trial is already fsync'd
   m_history.clear();
   m_scrub.clear();
+  m_trail.clear();
   m_state = State::NoSession;
 }
 
@@ -363,8 +372,10 @@ void LearningWorker::setTrialBudget(int trials) {
   // The kept states say when the budget stops the learner: rebuilt under the new one.
   m_scrub.clear();
   m_history.clear();
+  m_trail.clear();
   (void)m_session->replay(std::nullopt, [this](const core::Learner& learner) {
     if (m_history.accepting(learner.space().size())) m_history.add(learner.snapshot());
+    (void)recordTrail(learner, m_trail, m_history);
   });
   publishSnapshot();
   State state = m_state;
@@ -409,9 +420,10 @@ void LearningWorker::afterTrial(const core::TrainingResult& result) {
   if (result.steps > 0) {
     m_cache.markChanged();
     if (m_history.accepting(m_learner->space().size())) m_history.add(m_learner->snapshot());
+    const core::SnapshotPtr taken = recordTrail(*m_learner, m_trail, m_history);
     animationMs = m_arena->showTrialRun(m_learner->trials().back(), m_speed == Speed::RealTime,
                                         [this] { return m_frameWanted.exchange(false); });
-    publishPending();
+    publishPending(taken);
   }
   const LoopEnd::Verdict end = m_loopEnd.after(result, *m_learner);
   switch (end.next) {
@@ -461,20 +473,31 @@ void LearningWorker::pauseUnavailable(const std::string& code, const std::string
   emit robotUnavailable(QString::fromStdString(code), QString::fromStdString(message));
 }
 
-void LearningWorker::publishPending() {
+void LearningWorker::publishPending(const core::SnapshotPtr& taken) {
   // A request stays open until there is something new to show (no snapshot ping-pong while idle).
   if (!m_learner || m_learner->trials().size() == m_publishedTrials) return;
-  if (m_snapshotWanted.exchange(false)) publishSnapshot();
+  if (m_snapshotWanted.exchange(false)) publishSnapshot(taken);
+}
+
+core::SnapshotPtr LearningWorker::recordTrail(const core::Learner& learner, SliceTrail& trail,
+                                              const SnapshotHistory& history) const {
+  const std::size_t trials = learner.trials().size();
+  if (history.at(trials)) return nullptr;
+  const std::vector<TrailView> views = m_trailViews.get();
+  if (!trail.wants(trials, views)) return nullptr;
+  core::SnapshotPtr snapshot = learner.snapshot();
+  trail.record(*snapshot, views);
+  return snapshot;
 }
 
 void LearningWorker::publishIfNew() {
   if (m_learner && m_learner->trials().size() != m_publishedTrials) publishSnapshot();
 }
 
-void LearningWorker::publishSnapshot() {
+void LearningWorker::publishSnapshot(core::SnapshotPtr taken) {
   if (!m_learner || shuttingDown()) return;
   m_publishedTrials = m_learner->trials().size();
-  emit snapshotReady(m_learner->snapshot());
+  emit snapshotReady(taken ? std::move(taken) : m_learner->snapshot());
 }
 
 void LearningWorker::runTestSet() {
@@ -558,8 +581,16 @@ void LearningWorker::scrubTo(int trial) {
     if (!m_scrub.wanted(k)) return;  // the window asked for another trial since: latest wins
     core::SnapshotPtr snapshot = m_history.at(static_cast<std::size_t>(k));
     if (!snapshot) {
-      snapshot = m_scrub.at(*m_session, static_cast<std::size_t>(k),
-                            [this, k] { return shuttingDown() || !m_scrub.wanted(k); });
+      // The panels from the trail at once (unless the kept learner is there already), the full state when replayed.
+      if (m_scrub.keptAt() != static_cast<std::size_t>(k) || k == 0) {
+        if (auto preview = m_trail.preview(static_cast<std::size_t>(k), logged, m_trailViews.get())) {
+          if (shuttingDown()) return;
+          emit scrubPreview(std::make_shared<const ScrubPreview>(std::move(*preview)), k);
+        }
+      }
+      snapshot = m_scrub.at(
+          *m_session, static_cast<std::size_t>(k), [this, k] { return shuttingDown() || !m_scrub.wanted(k); },
+          [this](const core::Learner& replayed) { (void)recordTrail(replayed, m_trail, m_history); });
     }
     emit scrubbed(snapshot, k);
     // After the snapshot, so the heat maps are not kept waiting for a render: the arena shows trial k at rest.

@@ -34,8 +34,8 @@
 // thread, and never calls the worker again.
 //
 // Thread rule: requestSnapshot(), requestFrame(), abortTrial(), emergencyStop(), requestShutdown(), linkStatus(),
-// linkHealth() and transferTargets() may be called from any thread; setOperatorPrompt() before the worker's
-// thread starts; every other member runs on the worker's thread (call the slots queued).
+// linkHealth(), setTrailViews() and transferTargets() may be called from any thread; setOperatorPrompt() before the
+// worker's thread starts; every other member runs on the worker's thread (call the slots queued).
 #pragma once
 
 #include "arena_frame.h"
@@ -47,6 +47,7 @@
 #include "session_info.h"
 #include "session_loader.h"
 #include "session_transfer.h"
+#include "slice_trail.h"
 #include "snapshot_cache.h"
 #include "snapshot_history.h"
 #include "test_report.h"
@@ -133,6 +134,9 @@ public:
     m_historyBudget = bytes;
     m_history = SnapshotHistory(bytes);
   }
+  // Thread-safe: what the window's panels show, recorded after every trial whose state the history does not keep,
+  // so a scrub there shows them at once (slice_trail.h; scrubPreview()).
+  void setTrailViews(std::vector<TrailView> views) { m_trailViews.set(std::move(views)); }
 
 public slots:
   // A session whose log ends in a damaged line (core::Session::damage(): torn or garbage) is not opened: the worker
@@ -159,7 +163,8 @@ public slots:
   // Executes grid point `index` as a manual trial, logged as such (docs/sessions.md).
   void runTrial(qulonglong index);
   // The state after logged trial `trial` (0 = before any), rebuilt by replay: sent as scrubbed(), then (a MuJoCo
-  // scene) trial `trial`'s last frame as a still by framesReady(), so the arena shows the scrubbed trial too.
+  // scene) trial `trial`'s last frame as a still by framesReady(), so the arena shows the scrubbed trial too. Where
+  // the state must be replayed and the slice trail holds the panels' views there, scrubPreview() sends those first.
   void scrubTo(int trial);
   // From any thread, before queueing scrubTo(trial) (ScrubReplay::kNone: back to live): a scrub replay for
   // another trial stops between trials, and one queued for another trial is skipped.
@@ -176,6 +181,8 @@ signals:
   void sessionOpened(const infosearch::app::SessionInfo& info);
   void snapshotReady(const infosearch::core::SnapshotPtr& snapshot);
   void scrubbed(const infosearch::core::SnapshotPtr& snapshot, int trial);
+  // The panels after logged trial `trial` from the slice trail, before its replayed state follows by scrubbed().
+  void scrubPreview(const std::shared_ptr<const infosearch::app::ScrubPreview>& preview, int trial);
   void framesReady(const QVector<infosearch::app::ArenaFrame>& frames);
   void evaluationReady(const infosearch::core::EvaluationSummary& summary);
   void testDone(const infosearch::app::TestReport& report);
@@ -197,8 +204,11 @@ private:
   void afterTrial(const core::TrainingResult& result);
   // `incomplete`: the line already sent by evaluationIncomplete(), if any, for the state's message.
   void pauseUnavailable(const std::string& code, const std::string& message, QString incomplete = {});
-  void publishSnapshot();
-  void publishPending();
+  // `taken`, when given, is the learner's snapshot after its latest trial (not taken twice).
+  void publishSnapshot(core::SnapshotPtr taken = nullptr);
+  void publishPending(const core::SnapshotPtr& taken = nullptr);
+  // The learner's state into `trail` when `history` does not keep it; the snapshot it took, if any.
+  core::SnapshotPtr recordTrail(const core::Learner& learner, SliceTrail& trail, const SnapshotHistory& history) const;
   void publishIfNew();  // when the GUI has not yet been sent the latest trial
   // `cacheStale`: snapshot.bin does not hold this learner's state (written once the session is ready); `note`
   // follows the ready state's message.
@@ -258,6 +268,8 @@ private:
   std::size_t m_historyBudget = SnapshotHistory::kDefaultBudget;
   SnapshotHistory m_history;  // the state after each logged trial, for scrubTo()
   ScrubReplay m_scrub;        // scrubTo()'s learner where the history keeps no state
+  TrailViews m_trailViews;    // the window's panels, for m_trail
+  SliceTrail m_trail;         // their slices after each trial the history does not keep, for scrubPreview()
   SnapshotCache m_cache;      // snapshot.bin: written when a run ends and at closing, read on opening
 };
 
@@ -265,5 +277,6 @@ private:
 
 Q_DECLARE_METATYPE(infosearch::app::SessionInfo)
 Q_DECLARE_METATYPE(infosearch::core::SnapshotPtr)
+Q_DECLARE_METATYPE(std::shared_ptr<const infosearch::app::ScrubPreview>)
 Q_DECLARE_METATYPE(infosearch::core::EvaluationSummary)
 Q_DECLARE_METATYPE(infosearch::core::SessionConfig)

@@ -47,6 +47,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(m_worker, &LearningWorker::sessionOpened, this, &MainWindow::onSessionOpened);
   connect(m_worker, &LearningWorker::snapshotReady, this, &MainWindow::onSnapshot);
   connect(m_worker, &LearningWorker::scrubbed, this, &MainWindow::onScrubbed);
+  connect(m_worker, &LearningWorker::scrubPreview, this, &MainWindow::onScrubPreview);
   connect(m_worker, &LearningWorker::framesReady, this, &MainWindow::onFrames);
   connect(m_worker, &LearningWorker::evaluationReady, this, &MainWindow::onEvaluation);
   connect(m_worker, &LearningWorker::testDone, this, &MainWindow::onTest);
@@ -168,6 +169,7 @@ void MainWindow::buildLayout() {
   m_scrubLabel = top->scrubLabel();
   for (HeatmapPanel* panel : m_panels) {
     connect(panel, &HeatmapPanel::cellChosen, this, &MainWindow::selectIndex);
+    connect(panel, &HeatmapPanel::functionChanged, this, &MainWindow::pushTrailViews);
     connect(panel, &HeatmapPanel::updated, this, [this] {
       if (m_displayed && !settled()) return;
       if (m_displayed) emit snapshotShown(m_displayed->sequence);
@@ -268,10 +270,19 @@ void MainWindow::createSession(const QString& directory, const core::SessionConf
 void MainWindow::buildSliceControls(const core::ParameterSpace& space) {
   m_sliceControls = m_space->showSpace(space);
   m_spec = m_sliceControls->spec();
+  pushTrailViews();
   connect(m_sliceControls, &widgets::SliceControls::sliceChanged, this, [this](const core::SliceSpec& spec) {
     m_spec = spec;
+    pushTrailViews();
     refreshPanels();
   });
+}
+
+void MainWindow::pushTrailViews() {
+  if (m_closing || !m_sliceControls) return;
+  std::vector<TrailView> views;
+  for (const HeatmapPanel* panel : m_panels) views.push_back({panel->function(), m_spec});
+  m_worker->setTrailViews(std::move(views));  // thread-safe: read by the worker between trials
 }
 
 void MainWindow::onSessionOpened(const SessionInfo& info) {
@@ -364,6 +375,16 @@ void MainWindow::scrubTo(int trial) {
   toWorker([trial](LearningWorker& worker) { worker.scrubTo(trial); });
 }
 
+void MainWindow::onScrubPreview(const std::shared_ptr<const ScrubPreview>& preview, int trial) {
+  if (m_closing || trial != m_scrubPending) return;
+  // Still pending: the replayed state follows and replaces it (settled() waits for that one).
+  m_scrubbing = true;
+  m_preview = preview;
+  m_scrubLabel->setText(
+      QString("after trial %1 of %2 · replaying the full state").arg(trial).arg(m_live ? m_live->trials.size() : 0));
+  display(preview->snapshot);
+}
+
 void MainWindow::onScrubbed(const core::SnapshotPtr& snapshot, int trial) {
   if (m_closing) return;
   if (trial != m_scrubPending) return;  // a later request is on its way
@@ -374,6 +395,7 @@ void MainWindow::onScrubbed(const core::SnapshotPtr& snapshot, int trial) {
 }
 
 void MainWindow::display(const core::SnapshotPtr& snapshot) {
+  if (m_preview && m_preview->snapshot != snapshot) m_preview.reset();
   m_displayed = snapshot;
   if (!m_scrubbing) m_scrubLabel->setText(QString("live · trial %1").arg(snapshot->trials.size()));
   // The scrubber is the window's clock: at "after trial k" every view shows trial k and nothing later.
@@ -413,7 +435,13 @@ void MainWindow::refreshOutcomeMap() {
 
 void MainWindow::refreshPanels() {
   if (!m_displayed) return;
-  for (HeatmapPanel* panel : m_panels) panel->show(m_displayed, m_spec, m_selected, m_testIndices);
+  for (HeatmapPanel* panel : m_panels) {
+    if (m_preview) {
+      panel->showPreview(m_preview, m_spec, m_selected, m_testIndices);
+    } else {
+      panel->show(m_displayed, m_spec, m_selected, m_testIndices);
+    }
+  }
 }
 
 bool MainWindow::settled() const {

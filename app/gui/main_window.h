@@ -122,6 +122,9 @@ private:
   void onSessionOpened(const SessionInfo& info);
   void onSnapshot(const core::SnapshotPtr& snapshot);
   void onScrubbed(const core::SnapshotPtr& snapshot, int trial);
+  void onScrubPreview(const std::shared_ptr<const ScrubPreview>& preview, int trial);
+  // The panels' functions and the slice, to the worker's slice trail (slice_trail.h).
+  void pushTrailViews();
   void onFrames(const QVector<ArenaFrame>& frames);
   void onEvaluation(const core::EvaluationSummary& summary);
   void onTest(const TestReport& report);
@@ -150,6 +153,7 @@ private:
   std::shared_ptr<const ArenaGeometry> m_geometry;
   core::SnapshotPtr m_live;
   core::SnapshotPtr m_displayed;
+  std::shared_ptr<const ScrubPreview> m_preview;  // m_displayed's panels while its state is replayed
   bool m_scrubbing = false;
   int m_scrubPending = -1;  // trial asked for, -1 when none
   core::SliceSpec m_spec;

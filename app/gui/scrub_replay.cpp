@@ -3,10 +3,12 @@
 namespace infosearch::app {
 
 core::SnapshotPtr ScrubReplay::at(const core::Session& session, std::size_t trials,
-                                  const std::function<bool()>& superseded) {
+                                  const std::function<bool()>& superseded,
+                                  const std::function<void(const core::Learner&)>& afterEach) {
   m_lastReplayed = 0;
-  const auto stopWhenSuperseded = [this, &superseded](const core::Learner&) {
+  const auto stopWhenSuperseded = [this, &superseded, &afterEach](const core::Learner& learner) {
     ++m_lastReplayed;
+    if (afterEach) afterEach(learner);
     if (superseded && superseded()) throw Superseded{};
   };
   if (!m_learner || m_learner->trials().size() > trials) {

@@ -33,8 +33,10 @@ public:
     return w == kAny || w == trial;
   }
 
-  // The state after `trials` logged trials of `session`. Throws Superseded, or what Session::replay throws.
-  core::SnapshotPtr at(const core::Session& session, std::size_t trials, const std::function<bool()>& superseded);
+  // The state after `trials` logged trials of `session`; `afterEach` (may be empty) sees the learner after each
+  // trial it replays (the worker records its slice trail). Throws Superseded, or what Session::replay throws.
+  core::SnapshotPtr at(const core::Session& session, std::size_t trials, const std::function<bool()>& superseded,
+                       const std::function<void(const core::Learner&)>& afterEach = {});
   // Forgets the learner: the session changed other than by appending trials (another one, a new budget).
   void clear() { m_learner.reset(); }
   // Trials replayed by the last at() (for tests and the status line).

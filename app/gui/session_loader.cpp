@@ -25,12 +25,14 @@ SessionLoader::Loaded SessionLoader::open(const QString& directory, const MakeEn
 }
 
 std::unique_ptr<core::Learner> SessionLoader::rebuild(const core::Session& session, SnapshotHistory& history,
-                                                      const Progress& progress) {
+                                                      const Progress& progress,
+                                                      const std::function<void(const core::Learner&)>& unkept) {
   const std::size_t total = session.loggedTrials().size();
   return session.replay(std::nullopt, [&](const core::Learner& learner) {
     // Asked first: at 10⁷ cells a snapshot's field copies cost more than the trial's replay, and a full history
     // would throw them away (docs/gui.md "Opening a large session").
     if (history.accepting(learner.space().size())) history.add(learner.snapshot());
+    if (unkept && !history.at(learner.trials().size())) unkept(learner);
     if (progress) progress(learner.trials().size(), total);
   });
 }

@@ -39,9 +39,12 @@ public:
   // throw.
   static Loaded open(const QString& directory, const MakeEnvironment& make);
   // The learner replayed from `session`'s log; `history` keeps the state after each trial while it accepts one
-  // (snapshot_history.h: no snapshot is taken once it is full). Throws what Session::replay and `progress` throw.
+  // (snapshot_history.h: no snapshot is taken once it is full), and `unkept` (may be empty) is called with the
+  // learner at each state it does not keep (the worker's slice trail). Throws what Session::replay, `progress` and
+  // `unkept` throw.
   static std::unique_ptr<core::Learner> rebuild(const core::Session& session, SnapshotHistory& history,
-                                                const Progress& progress = {});
+                                                const Progress& progress = {},
+                                                const std::function<void(const core::Learner&)>& unkept = {});
   // The config's space becomes the environment's; every option is validated before anything is written.
   static Loaded create(const QString& directory, const core::SessionConfig& requested, const MakeEnvironment& make);
   // A directory beside `old` that does not exist yet: old-2, old-3, …

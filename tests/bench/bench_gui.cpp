@@ -7,6 +7,9 @@
 // from the request until every view shows it, and until the learner is ready (docs/gui.md "Opening a large session").
 // `bench_gui --scrub DIR` times the scrubber's replay where no states are kept (scrub_replay.h): to ten trials
 // before the end from nothing, then → one trial three times, then back to the middle.
+// `bench_gui --open-scrub DIR` opens as --open does, then scrubs the window to trials across the session, each timed
+// from the request until the three panels show it (from the slice trail where no states are kept: slice_trail.h),
+// going back to live between them.
 #include "heatmap_panel.h"
 #include "main_window.h"
 #include "scrub_replay.h"
@@ -42,8 +45,19 @@ std::size_t loggedLines(const QString& directory) {
   return lines;
 }
 
-// Opening a session from its snapshot.bin (or by replay, without one): time to shown and to ready.
-int openLarge(const QString& directory) {
+// Until every panel shows what the window displays, and that is the state after `trial` trials.
+bool panelsShow(const MainWindow& window, std::size_t trial) {
+  const auto& shown = window.displayedSnapshot();
+  if (!shown || shown->trials.size() != trial) return false;
+  for (int i = 0; i < 3; ++i) {
+    if (window.panel(i)->busy() || window.panel(i)->shownSnapshot() != shown) return false;
+  }
+  return true;
+}
+
+// Opening a session from its snapshot.bin (or by replay, without one): time to shown and to ready; with `scrub`,
+// then the scrubs.
+int openLarge(const QString& directory, bool scrub) {
   MainWindow window;
   window.resize(1600, 1000);
   window.show();
@@ -63,6 +77,19 @@ int openLarge(const QString& directory) {
   std::printf("bench: gui_open_large shown = %.2f s (%s)\n", shownSeconds,
               rebuilding ? "from snapshot.bin, learner still rebuilding" : "after the replay");
   std::printf("bench: gui_open_large ready = %.2f s\n", readySeconds);
+  if (!scrub) return 0;
+  const std::size_t logged = window.liveSnapshot()->trials.size();
+  for (const std::size_t trial : {logged / 2, logged - 1, std::size_t{10}, logged - 2, logged / 3}) {
+    QElapsedTimer timer;
+    timer.start();
+    window.scrubTo(static_cast<int>(trial));
+    waitUntil([&] { return panelsShow(window, trial); }, 1800000);
+    const bool preview = window.displayedSnapshot()->field(infosearch::core::GridFunction::Selection).empty();
+    std::printf("bench: gui_open_large scrub_to_%zu = %.1f ms (%s)\n", trial, timer.nsecsElapsed() / 1e6,
+                preview ? "the panels from the slice trail" : "the full state");
+    window.scrubTo(static_cast<int>(logged));  // live again: the replay behind the preview stops
+    waitUntil([&] { return panelsShow(window, logged); });
+  }
   return 0;
 }
 
@@ -97,7 +124,8 @@ int main(int argc, char** argv) {
   QTemporaryDir tmp;
   qputenv("XDG_CONFIG_HOME", tmp.filePath("config").toUtf8());
   QApplication app(argc, argv);
-  if (argc == 3 && std::string(argv[1]) == "--open") return openLarge(argv[2]);
+  if (argc == 3 && std::string(argv[1]) == "--open") return openLarge(argv[2], false);
+  if (argc == 3 && std::string(argv[1]) == "--open-scrub") return openLarge(argv[2], true);
   if (argc == 3 && std::string(argv[1]) == "--scrub") return scrubLarge(argv[2]);
   const infosearch::core::SessionConfig config = infosearch::core::defaultSessionConfig();
 

@@ -2,6 +2,8 @@
 
 #include "infosearch/widgets/colour_map.h"
 
+#include <stdexcept>
+
 namespace infosearch::widgets {
 
 namespace {
@@ -39,6 +41,16 @@ std::vector<HeatmapMarker> PanelContent::markersFor(const core::Snapshot& snapsh
 PanelContent PanelContent::compute(const core::Snapshot& snapshot, core::GridFunction function,
                                    const core::SliceSpec& spec, std::optional<std::size_t> selected,
                                    const std::vector<std::size_t>& tests) {
+  std::vector<double> values;
+  const core::SharedField& field = snapshot.field(function);
+  if (!field.empty()) core::sliceField(*snapshot.space, spec, field, values);
+  return fromSlice(snapshot, function, spec, std::move(values), selected, tests, "not kept by this strategy");
+}
+
+PanelContent PanelContent::fromSlice(const core::Snapshot& snapshot, core::GridFunction function,
+                                     const core::SliceSpec& spec, std::vector<double> values,
+                                     std::optional<std::size_t> selected, const std::vector<std::size_t>& tests,
+                                     const QString& missing) {
   const core::ParameterSpace& space = *snapshot.space;
   PanelContent out;
   const core::SliceShape shape = core::sliceShape(space, spec);
@@ -51,13 +63,13 @@ PanelContent PanelContent::compute(const core::Snapshot& snapshot, core::GridFun
               QString(" · after trial %1%2").arg(snapshot.trials.size()).arg(space.dimensions() > 2 ? mode : "");
   out.valueName = QString::fromStdString(core::toString(function));
   out.markers = markersFor(snapshot, spec, selected, tests);
-  const core::SharedField& field = snapshot.field(function);
-  if (field.empty()) {
+  if (values.empty()) {
     out.empty = true;
     out.values.assign(shape.cells(), std::numeric_limits<double>::quiet_NaN());
-    out.title += " · not kept by this strategy";
+    out.title += " · " + missing;
   } else {
-    core::sliceField(space, spec, field, out.values);
+    if (values.size() != shape.cells()) throw std::invalid_argument("panel content: the slice has the wrong size");
+    out.values = std::move(values);
   }
   if (const auto range = core::finiteRange(out.values)) {
     out.lo = range->lo;

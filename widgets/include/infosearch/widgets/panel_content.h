@@ -31,6 +31,13 @@ struct PanelContent {
   // `selected`: a cell the user picked (trial table, click); `tests`: grid points chosen by tests.
   static PanelContent compute(const core::Snapshot& snapshot, core::GridFunction function, const core::SliceSpec& spec,
                               std::optional<std::size_t> selected, const std::vector<std::size_t>& tests);
+  // The same from a slice cut already (sliceField's layout; a scrub's preview): the snapshot gives the title and the
+  // markers only. Empty `values` show NaN cells with `missing` after the title (compute(): "not kept by this
+  // strategy").
+  static PanelContent fromSlice(const core::Snapshot& snapshot, core::GridFunction function,
+                                const core::SliceSpec& spec, std::vector<double> values,
+                                std::optional<std::size_t> selected, const std::vector<std::size_t>& tests,
+                                const QString& missing);
   // The markers only (cheap): for a change of selection without re-slicing.
   static std::vector<HeatmapMarker> markersFor(const core::Snapshot& snapshot, const core::SliceSpec& spec,
                                                std::optional<std::size_t> selected,

@@ -1,0 +1,210 @@
+// The scrubber's slice trail (slice_trail.h): what it keeps after a trial is the slice of that trial's state, bit for
+// bit, for the views it was given (views that do not fit the space give way to the panels' defaults); a preview
+// carries the trials, counts and next pick of that state; past its budget it keeps nothing more. The worker without
+// kept states sends a scrub's preview before the replayed state, equal to that state's slices; a panel shows the
+// preview's slice, or says the state is being replayed.
+#include "gui_test_support.h"
+#include "heatmap_panel.h"
+#include "slice_trail.h"
+#include "worker_thread.h"
+
+#include "infosearch/core/session.h"
+
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <cmath>
+#include <cstring>
+
+using namespace infosearch;
+using app::ScrubPreview;
+using app::SliceTrail;
+using app::TrailView;
+
+namespace {
+
+std::vector<double> sliceOf(const core::Snapshot& state, const TrailView& view) {
+  std::vector<double> out;
+  core::sliceField(*state.space, view.spec, state.field(view.function), out);
+  return out;
+}
+
+bool sameBits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+
+// What a heat map holds, in the slice's layout.
+std::vector<double> valuesOf(const widgets::HeatmapView& view) {
+  std::vector<double> out;
+  for (int row = 0; row < view.rows(); ++row) {
+    for (int column = 0; column < view.columns(); ++column) out.push_back(view.valueAt(column, row));
+  }
+  return out;
+}
+
+// A cut through the middle of dimensions 1 and 2 and the maximum over dimension 0 of the same pair.
+std::vector<TrailView> threeViews(const core::ParameterSpace& space) {
+  core::SliceSpec cut = core::defaultSliceSpec(space);
+  cut.xDim = 1;
+  cut.yDim = 2;
+  cut.fixed[0] = 1;
+  core::SliceSpec max = cut;
+  max.mode = core::SliceMode::Max;
+  return {{core::GridFunction::Uncertainty, cut},
+          {core::GridFunction::Selection, max},
+          {core::GridFunction::Distance, cut}};
+}
+
+}  // namespace
+
+class TestSliceTrail : public QObject {
+  Q_OBJECT
+
+private slots:
+  void initTestCase() {
+    QVERIFY(m_tmp.isValid());
+    QCOMPARE(test::trainHeadless(m_tmp.path(), test::smallSession("reacher5", 4, 16))->trials().size(),
+             std::size_t{16});
+  }
+
+  void keepsEachTrialsSlicesBitForBit() {
+    const core::Session session = core::Session::open(m_tmp.path().toStdString());
+    const core::ParameterSpace& space = session.config().space;
+    const std::vector<TrailView> views = threeViews(space);
+    SliceTrail trail;
+    std::vector<core::SnapshotPtr> states;
+    (void)session.replay(std::nullopt, [&](const core::Learner& learner) {
+      QVERIFY(trail.wants(learner.trials().size(), views));
+      states.push_back(learner.snapshot());
+      trail.record(*states.back(), views);
+      QVERIFY(!trail.wants(learner.trials().size(), views));
+    });
+    QCOMPARE(states.size(), std::size_t{17});
+    const auto& logged = session.loggedTrials();
+    for (std::size_t k = 0; k < states.size(); ++k) {
+      const std::optional<ScrubPreview> preview = trail.preview(k, logged, views);
+      QVERIFY(preview);
+      const core::Snapshot& state = *states[k];
+      for (std::size_t i = 0; i < views.size(); ++i) {
+        QVERIFY2(sameBits(preview->values[i], sliceOf(state, views[i])),
+                 qPrintable(QString("trial %1 view %2").arg(k).arg(i)));
+        QCOMPARE(preview->valuesOf(views[i]), &preview->values[i]);
+      }
+      const core::Snapshot& shown = *preview->snapshot;
+      QCOMPARE(shown.trials.size(), k);
+      QCOMPARE(shown.counted, state.counted);
+      QCOMPARE(shown.successes, state.successes);
+      QCOMPARE(shown.failures, state.failures);
+      QCOMPARE(shown.lastIndex, state.lastIndex);
+      QCOMPARE(shown.nextPick, state.nextPick);
+      QCOMPARE(shown.meanUncertainty, state.meanUncertainty);
+      QVERIFY(shown.space && *shown.space == *state.space);
+      QVERIFY(shown.field(core::GridFunction::Selection).empty());  // no grid-sized field in a preview
+    }
+    // Another function or another cut was not recorded; one view of the three is enough.
+    std::vector<TrailView> other = views;
+    other[0].function = core::GridFunction::Penalisation;
+    QVERIFY(!trail.preview(5, logged, other));
+    other = {views[1]};
+    QVERIFY(trail.preview(5, logged, other));
+    QVERIFY(!trail.preview(17, logged, views));
+  }
+
+  void viewsOfAnotherSpaceGiveWayToTheDefaults() {
+    const core::Session session = core::Session::open(m_tmp.path().toStdString());
+    const core::ParameterSpace& space = session.config().space;
+    core::SliceSpec foreign = core::defaultSliceSpec(space);
+    foreign.fixed.resize(2);  // a 2-D session's cut
+    const std::vector<TrailView> fitting = SliceTrail::fitting(space, {{core::GridFunction::Angle, foreign}});
+    QCOMPARE(fitting.size(), std::size_t{3});
+    QVERIFY(fitting[0].function == core::GridFunction::Penalisation);
+    QVERIFY(fitting[2].function == core::GridFunction::Selection);
+    QVERIFY(fitting[1].spec == core::defaultSliceSpec(space));
+    SliceTrail trail;
+    const core::SnapshotPtr state = session.replay(4)->snapshot();
+    trail.record(*state, {{core::GridFunction::Angle, foreign}});
+    const std::optional<ScrubPreview> preview = trail.preview(4, session.loggedTrials(), fitting);
+    QVERIFY(preview);
+    QVERIFY(sameBits(preview->values[1], sliceOf(*state, fitting[1])));
+  }
+
+  void keepsNothingPastItsBudget() {
+    const core::Session session = core::Session::open(m_tmp.path().toStdString());
+    const std::vector<TrailView> views = threeViews(session.config().space);
+    SliceTrail trail(2500);  // a few entries of three 4×4 slices
+    std::size_t kept = 0;
+    (void)session.replay(std::nullopt, [&](const core::Learner& learner) {
+      const bool wanted = trail.wants(learner.trials().size(), views);
+      trail.record(*learner.snapshot(), views);
+      if (trail.preview(learner.trials().size(), session.loggedTrials(), views)) {
+        QVERIFY(wanted);
+        ++kept;
+      }
+    });
+    QVERIFY(kept > 0 && kept < 17);
+    QCOMPARE(trail.size(), kept);
+    QVERIFY(trail.bytes() <= 2500);
+    QVERIFY(!trail.wants(16, views));
+    trail.clear();
+    QVERIFY(trail.wants(16, views));
+  }
+
+  void theWorkerSendsThePreviewBeforeTheReplayedState() {
+    const core::Session session = core::Session::open(m_tmp.path().toStdString());
+    const std::vector<TrailView> views = threeViews(session.config().space);
+    test::WorkerThread w;
+    w.onWorker([worker = w.worker, views] {
+      worker->setHistoryBudget(0);
+      worker->setTrailViews(views);
+    });
+    w.call("openSession", Q_ARG(QString, m_tmp.path()));
+    QVERIFY(test::waitFor(w, [](const test::Heard& h) { return !h.opened.empty() && !h.states.empty(); }));
+    for (const int k : {9, 3, 12}) {
+      const std::size_t before = w.heard().scrubbed.size();
+      const std::size_t previews = w.heard().previews.size();
+      w.worker->wantScrub(k);
+      w.call("scrubTo", Q_ARG(int, k));
+      QVERIFY(test::waitFor(w, [&](const test::Heard& h) { return h.scrubbed.size() > before; }));
+      const test::Heard heard = w.heard();
+      QCOMPARE(heard.previews.size(), previews + 1);
+      QCOMPARE(heard.previews.back().first, k);
+      // Heard first: the preview is sent before the replay starts.
+      const auto preview = std::find(heard.order.rbegin(), heard.order.rend(), std::string("scrubPreview"));
+      const auto scrubbed = std::find(heard.order.rbegin(), heard.order.rend(), std::string("scrubbed"));
+      QVERIFY(preview > scrubbed);
+      const core::Snapshot& state = *heard.scrubbedStates.back();
+      for (std::size_t i = 0; i < views.size(); ++i) {
+        QVERIFY2(sameBits(heard.previews.back().second->values[i], sliceOf(state, views[i])),
+                 qPrintable(QString("trial %1 view %2").arg(k).arg(i)));
+      }
+      QCOMPARE(heard.previews.back().second->snapshot->nextPick, state.nextPick);
+    }
+  }
+
+  void aPanelShowsThePreviewsSlice() {
+    const core::Session session = core::Session::open(m_tmp.path().toStdString());
+    const std::vector<TrailView> views = threeViews(session.config().space);
+    SliceTrail trail;
+    const core::SnapshotPtr state = session.replay(7)->snapshot();
+    trail.record(*state, views);
+    const auto preview = std::make_shared<const ScrubPreview>(*trail.preview(7, session.loggedTrials(), views));
+    app::HeatmapPanel panel(views[2].function);
+    QSignalSpy updated(&panel, &app::HeatmapPanel::updated);
+    panel.showPreview(preview, views[2].spec, std::nullopt, {});
+    QVERIFY(updated.wait(10000));
+    QCOMPARE(panel.shownSnapshot(), preview->snapshot);
+    QVERIFY(sameBits(valuesOf(*panel.view()), sliceOf(*state, views[2])));
+    // A function the preview has not: empty cells, saying so.
+    panel.setFunction(core::GridFunction::ModelVariance);
+    QVERIFY(updated.wait(10000));
+    QVERIFY(panel.view()->title().contains("being replayed"));
+    for (const double v : valuesOf(*panel.view())) QVERIFY(std::isnan(v));
+  }
+
+private:
+  QTemporaryDir m_tmp;
+};
+
+QTEST_MAIN(TestSliceTrail)
+#include "test_gui_slice_trail.moc"
