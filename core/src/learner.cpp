@@ -121,6 +121,11 @@ struct Learner::State {
   bool scoresReady = false;
   UntriedMaximum scoresMaximum;
   std::vector<UntriedMaximum> blockMaxima;  // refreshUncertainty()'s per-block maxima
+  // The UIDF's own untried maximum, for the degenerate fallback's arg-max (choose()): written in the same fused pass
+  // when the selection just made was degenerate (the next one most likely is too); otherwise that arg-max scans.
+  bool uncertaintyMaximumReady = false;
+  UntriedMaximum uncertaintyMaximum;
+  std::vector<UntriedMaximum> uncertaintyBlockMaxima;
   bool lastDegenerate = false;
   std::size_t degenerateCount = 0;
   // What the latest selectNext() drew from, until its trial is recorded: an unknown outcome (or a failed execute)
@@ -210,23 +215,36 @@ struct Learner::State {
     // cache: the penalty, the tried mask and the novelty factor are final by now (docs/method.md "Rows
     // recomputed instead of stored"). Each cell's score is the same product as fillScores()', and the blocks'
     // maxima merge in block order exactly as one scan's, so selectNext() picks what it would have.
-    blockMaxima.resize((space.size() + detail::UncertaintyField::kBlock - 1) / detail::UncertaintyField::kBlock);
-    const auto fill = [this](std::size_t block, std::size_t begin, std::size_t end) {
+    const std::size_t blocks = (space.size() + detail::UncertaintyField::kBlock - 1) / detail::UncertaintyField::kBlock;
+    blockMaxima.resize(blocks);
+    const bool withUncertaintyMaximum = lastDegenerate && config.degenerateFallback == DegenerateFallback::Uncertainty;
+    if (withUncertaintyMaximum) uncertaintyBlockMaxima.resize(blocks);
+    const auto fill = [this, withUncertaintyMaximum](std::size_t block, std::size_t begin, std::size_t end) {
       // The context built here: the refresh may have replaced the UIDF's vector (copy on write) before the pass.
-      strategy->fillScoreRange(context(), scores, begin, end, blockMaxima[block]);
+      const SelectionContext selection = context();
+      strategy->fillScoreRange(selection, scores, begin, end, blockMaxima[block]);
+      if (withUncertaintyMaximum) {
+        uncertaintyBlockMaxima[block] = untriedMaximum(selection.uncertainty, tried, begin, end);
+      }
     };
     if (uncertainty.refresh(source->variance(), source->lastChangedRuns(), fill)) {
       scoresMaximum = UntriedMaximum{};
       for (const UntriedMaximum& block : blockMaxima) mergeUntriedMaximum(scoresMaximum, block);
       scoresReady = true;
+      if (withUncertaintyMaximum) {
+        uncertaintyMaximum = UntriedMaximum{};
+        for (const UntriedMaximum& block : uncertaintyBlockMaxima) mergeUntriedMaximum(uncertaintyMaximum, block);
+        uncertaintyMaximumReady = true;
+      }
     }
     meanUncertainty = uncertainty.mean();
   }
 
   // The pick from the selection scores, or — when they have no mass on untried points (degenerate selection,
-  // docs/method.md "Degenerate selection") — the configured fallback. Draws from `random` only.
-  std::size_t choose(const SelectionContext& selection, std::span<const double> values, bool degenerate,
-                     Rng& random) const {
+  // docs/method.md "Degenerate selection") — the configured fallback. Draws from `random` only. `uncertaintyKnown`:
+  // the UIDF's untried maximum as it is now, when known (the fallback's arg-max then skips its scan, same pick).
+  std::size_t choose(const SelectionContext& selection, std::span<const double> values, bool degenerate, Rng& random,
+                     const UntriedMaximum* uncertaintyKnown = nullptr) const {
     if (!degenerate) return strategy->pick(selection, values, random);
     switch (config.degenerateFallback) {
       case DegenerateFallback::Uncertainty:
@@ -237,7 +255,7 @@ struct Learner::State {
         if (penalisation) return leastPenalisedUntried(penalisation->penalty(), uncertainty.values(), tried, random);
         break;
     }
-    return argMaxUntried(uncertainty.values(), tried, random, config.tieTolerance);
+    return argMaxUntried(uncertainty.values(), tried, random, config.tieTolerance, 0, uncertaintyKnown);
   }
 
   SelectionContext context() const {
@@ -298,10 +316,12 @@ std::size_t Learner::selectNext() {
   } else if (s.strategy->fillScoresAndMaximum(context, s.scores, maximum)) {
     context.scoresMaximum = &maximum;
   }
-  // A positive finite untried maximum is mass already; only otherwise does the scan decide (the same answer).
-  const bool massKnown = context.scoresMaximum != nullptr && context.scoresMaximum->count > 0 &&
-                         context.scoresMaximum->best > 0.0 && std::isfinite(context.scoresMaximum->best);
-  s.lastDegenerate = !massKnown && !hasUntriedMass(s.scores, s.tried);
+  // The untried maximum answers whether the selection has mass (the same answer as the scan): a positive finite one
+  // is mass; one of 0 or below means no untried score is positive. Only +inf or no untried value at all leaves it
+  // to the scan, which looks for a positive finite score.
+  const UntriedMaximum* known = context.scoresMaximum;
+  const bool decided = known != nullptr && known->count > 0 && known->best < std::numeric_limits<double>::infinity();
+  s.lastDegenerate = decided ? !(known->best > 0.0) : !hasUntriedMass(s.scores, s.tried);
   if (s.lastDegenerate) {
     ++s.degenerateCount;
     if (s.log) {
@@ -309,7 +329,8 @@ std::size_t Learner::selectNext() {
             ": falling back to the highest uncertainty among untried points");
     }
   }
-  draw.picked = s.choose(context, s.scores, s.lastDegenerate, s.rng);
+  draw.picked =
+      s.choose(context, s.scores, s.lastDegenerate, s.rng, s.uncertaintyMaximumReady ? &s.uncertaintyMaximum : nullptr);
   s.pendingDraw = draw;
   return draw.picked;
 }
@@ -334,6 +355,7 @@ const TrialRecord& Learner::record(std::size_t index, const Outcome& outcome) {
   s.pendingDraw.reset();
   if (!outcome.isUnknown()) {
     s.scoresReady = false;  // everything the scores depend on changes below
+    s.uncertaintyMaximumReady = false;
     const double before = s.meanUncertainty;
     s.tried[index] = 1;
     ++s.counted;

@@ -4,8 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
+
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 namespace infosearch::core {
 
@@ -94,12 +100,101 @@ void mergeUntriedMaximum(UntriedMaximum& into, const UntriedMaximum& next) {
   }
 }
 
+namespace {
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define INFOSEARCH_UNTRIED_MAXIMUM_AVX2 1
+// Cells [i, i + 8) as two quadruples, each value or NaN where the cell is tried: NaN fails every comparison, so tried
+// cells never count (as the portable loop's `tried[i] ? NaN : values[i]`).
+__attribute__((target("avx2"))) inline void untriedQuads(const double* values, const unsigned char* tried,
+                                                         std::size_t i, __m256d& low, __m256d& high) {
+  const __m256d nan = _mm256_set1_pd(std::numeric_limits<double>::quiet_NaN());
+  std::uint32_t bytes[2];
+  std::memcpy(bytes, tried + i, sizeof(bytes));
+  const __m256i zero = _mm256_setzero_si256();
+  // All bits set in the 64-bit lane of an untried cell: blendv takes the value there, NaN elsewhere.
+  const __m256i lowUntried =
+      _mm256_cmpeq_epi64(_mm256_cvtepu8_epi64(_mm_cvtsi32_si128(static_cast<int>(bytes[0]))), zero);
+  const __m256i highUntried =
+      _mm256_cmpeq_epi64(_mm256_cvtepu8_epi64(_mm_cvtsi32_si128(static_cast<int>(bytes[1]))), zero);
+  low = _mm256_blendv_pd(nan, _mm256_loadu_pd(values + i), _mm256_castsi256_pd(lowUntried));
+  high = _mm256_blendv_pd(nan, _mm256_loadu_pd(values + i + 4), _mm256_castsi256_pd(highUntried));
+}
+
+// untriedMaximum() with AVX2, in two passes over the range (a block of the fused pass is still in cache for the
+// second): the maximum, where vmaxpd(v, m) is exactly `v > m ? v : m` (NaN and equal values keep m), then how
+// often it occurs (exact ==, −inf too) and where first.
+__attribute__((target("avx2"))) UntriedMaximum untriedMaximumAvx2(const double* v, const unsigned char* t,
+                                                                  std::size_t from, std::size_t to, std::size_t none) {
+  constexpr double kLowest = -std::numeric_limits<double>::infinity();
+  double top = kLowest;
+  std::size_t i = from;
+  __m256d m0 = _mm256_set1_pd(kLowest);
+  __m256d m1 = m0;
+  for (; i + 8 <= to; i += 8) {
+    __m256d low, high;
+    untriedQuads(v, t, i, low, high);
+    m0 = _mm256_max_pd(low, m0);
+    m1 = _mm256_max_pd(high, m1);
+  }
+  alignas(32) double lanes[8];
+  _mm256_store_pd(lanes, m0);
+  _mm256_store_pd(lanes + 4, m1);
+  for (const double lane : lanes) top = lane > top ? lane : top;
+  for (; i < to; ++i) top = !t[i] && v[i] > top ? v[i] : top;
+
+  const __m256d target = _mm256_set1_pd(top);
+  std::size_t count = 0;
+  std::size_t first = none;
+  // Until the first occurrence: one branch per eight cells on the comparisons' bits.
+  for (i = from; first == none && i + 8 <= to; i += 8) {
+    __m256d low, high;
+    untriedQuads(v, t, i, low, high);
+    const unsigned bits = static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(low, target, _CMP_EQ_OQ))) |
+                          static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(high, target, _CMP_EQ_OQ))) << 4;
+    if (bits == 0) continue;
+    first = i + static_cast<std::size_t>(__builtin_ctz(bits));
+    count = static_cast<std::size_t>(__builtin_popcount(bits));
+  }
+  // Then the count alone: each equal lane subtracts −1 (all bits set) from its counter.
+  __m256i counters = _mm256_setzero_si256();
+  for (; i + 8 <= to; i += 8) {
+    __m256d low, high;
+    untriedQuads(v, t, i, low, high);
+    counters = _mm256_sub_epi64(counters, _mm256_castpd_si256(_mm256_cmp_pd(low, target, _CMP_EQ_OQ)));
+    counters = _mm256_sub_epi64(counters, _mm256_castpd_si256(_mm256_cmp_pd(high, target, _CMP_EQ_OQ)));
+  }
+  alignas(32) std::uint64_t sums[4];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(sums), counters);
+  count += static_cast<std::size_t>(sums[0] + sums[1] + sums[2] + sums[3]);
+  for (; i < to; ++i) {
+    if (t[i] || !(v[i] == top)) continue;
+    if (first == none) first = i;
+    ++count;
+  }
+  if (count == 0) return UntriedMaximum{};
+  return UntriedMaximum{top, count, first};
+}
+
+bool hasAvx2() {
+  static const bool supported = __builtin_cpu_supports("avx2");
+  return supported;
+}
+#endif
+
+}  // namespace
+
 UntriedMaximum untriedMaximum(std::span<const double> values, std::span<const unsigned char> tried, std::size_t from,
                               std::size_t to) {
+  const std::size_t none = values.size();
+#if defined(INFOSEARCH_UNTRIED_MAXIMUM_AVX2)
+  // Where the CPU has AVX2 (checked once): about a sixth of the portable loop's instructions per cell, the same
+  // maximum, count and first index (docs/method.md "Rows recomputed instead of stored").
+  if (hasAvx2()) return untriedMaximumAvx2(values.data(), tried.data(), from, to, none);
+#endif
   // Four interleaved lanes (i mod 4) each keep their own (max, count, first index) so the loop is branch-free
   // and not one long dependency chain. NaN and tried points fail both comparisons.
   constexpr std::size_t kLanes = 4;
-  const std::size_t none = values.size();
   double best[kLanes];
   std::size_t count[kLanes] = {};
   std::size_t first[kLanes];

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
+#if defined(__x86_64__)
+#include <immintrin.h>
 #endif
 
 namespace infosearch::core::detail {
@@ -15,14 +15,69 @@ namespace {
 
 // out[j] = sqrt(max(in[j], 0)) for j in [from, to). The compiler keeps std::sqrt scalar (errno); SSE2's sqrtpd is
 // the same correctly rounded square root two at a time, and max(0, x) in that operand order returns x for NaN and
-// −0, as std::max(x, 0.0) does, so the bits are those of the scalar loop.
-void standardDeviations(const double* in, double* out, std::size_t from, std::size_t to) {
+// −0, as std::max(x, 0.0) does, so the bits are those of the scalar loop. AVX2's and AVX-512's wider vsqrtpd and
+// vmaxpd are the same operations on four and eight values (on the robot's 15⁶ grid the square roots were most of
+// the refresh: 1.06 ns per cell two at a time, 0.27 eight at a time), picked once by what the CPU supports.
+void standardDeviationsPortable(const double* in, double* out, std::size_t from, std::size_t to) {
   std::size_t j = from;
 #if defined(__SSE2__)
   const __m128d zero = _mm_setzero_pd();
   for (; j + 2 <= to; j += 2) _mm_storeu_pd(out + j, _mm_sqrt_pd(_mm_max_pd(zero, _mm_loadu_pd(in + j))));
 #endif
   for (; j < to; ++j) out[j] = std::sqrt(std::max(in[j], 0.0));
+}
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define INFOSEARCH_WIDE_SQRT 1
+__attribute__((target("avx2"))) void standardDeviationsAvx2(const double* in, double* out, std::size_t from,
+                                                            std::size_t to) {
+  std::size_t j = from;
+  const __m256d zero = _mm256_setzero_pd();
+  for (; j + 4 <= to; j += 4) _mm256_storeu_pd(out + j, _mm256_sqrt_pd(_mm256_max_pd(zero, _mm256_loadu_pd(in + j))));
+  standardDeviationsPortable(in, out, j, to);
+}
+
+__attribute__((target("avx512f"))) void standardDeviationsAvx512(const double* in, double* out, std::size_t from,
+                                                                 std::size_t to) {
+  std::size_t j = from;
+  const __m512d zero = _mm512_setzero_pd();
+  // The masked forms with every lane set: the plain ones pass an undefined source GCC 12 warns about.
+  constexpr __mmask8 kAll = 0xff;
+  for (; j + 8 <= to; j += 8) {
+    const __m512d x = _mm512_mask_max_pd(zero, kAll, zero, _mm512_loadu_pd(in + j));
+    _mm512_storeu_pd(out + j, _mm512_mask_sqrt_pd(zero, kAll, x));
+  }
+  standardDeviationsPortable(in, out, j, to);
+}
+
+using StandardDeviations = void (*)(const double*, double*, std::size_t, std::size_t);
+StandardDeviations widestStandardDeviations() {
+  if (__builtin_cpu_supports("avx512f")) return standardDeviationsAvx512;
+  if (__builtin_cpu_supports("avx2")) return standardDeviationsAvx2;
+  return standardDeviationsPortable;
+}
+#endif
+
+void standardDeviations(const double* in, double* out, std::size_t from, std::size_t to) {
+#if defined(INFOSEARCH_WIDE_SQRT)
+  static const StandardDeviations widest = widestStandardDeviations();
+  widest(in, out, from, to);
+#else
+  standardDeviationsPortable(in, out, from, to);
+#endif
+}
+
+// The sums of kGroup consecutive whole blocks, each left to right from 0 as one block's loop would add it: the
+// blocks' additions interleaved, so that kGroup independent chains run at once instead of one chain of dependent
+// additions at a time (the same bits per block, about a third of the time on the 15⁶ grid).
+constexpr std::size_t kGroup = 8;
+void sumBlockGroup(const double* v, double* sums) {
+  constexpr std::size_t kBlock = UncertaintyField::kBlock;
+  double s[kGroup] = {};
+  for (std::size_t i = 0; i < kBlock; ++i) {
+    for (std::size_t b = 0; b < kGroup; ++b) s[b] += v[b * kBlock + i];
+  }
+  for (std::size_t b = 0; b < kGroup; ++b) sums[b] = s[b];
 }
 
 }  // namespace
@@ -91,14 +146,26 @@ void UncertaintyField::convertAndSumBlocks(const GridGp::IndexRun& run, const Co
   const std::size_t lastBlock = (run.offset + run.length - 1) / kBlock;
   const double* v = m_values->data();
   const auto work = [&](std::size_t from, std::size_t to) {
-    for (std::size_t b = firstBlock + from; b < firstBlock + to; ++b) {
-      const std::size_t begin = b * kBlock;
-      const std::size_t end = std::min(size, begin + kBlock);
-      convert(run, std::max(begin, run.offset) - run.offset, std::min(end, run.offset + run.length) - run.offset);
-      double sum = 0.0;
-      for (std::size_t i = begin; i < end; ++i) sum += v[i];
-      m_checkpoints[b] = sum;
-      if (afterBlock) afterBlock(b, begin, end);
+    // kGroup blocks at a time: converted, summed together (sumBlockGroup) and then visited, each block still in
+    // cache; a group with a partial block (the grid's last) sums block by block.
+    for (std::size_t g = firstBlock + from; g < firstBlock + to; g += kGroup) {
+      const std::size_t groupEnd = std::min(firstBlock + to, g + kGroup);
+      for (std::size_t b = g; b < groupEnd; ++b) {
+        const std::size_t begin = b * kBlock;
+        const std::size_t end = std::min(size, begin + kBlock);
+        convert(run, std::max(begin, run.offset) - run.offset, std::min(end, run.offset + run.length) - run.offset);
+      }
+      if (groupEnd - g == kGroup && groupEnd * kBlock <= size) {
+        sumBlockGroup(v + g * kBlock, m_checkpoints.data() + g);
+      } else {
+        for (std::size_t b = g; b < groupEnd; ++b) {
+          double sum = 0.0;
+          for (std::size_t i = b * kBlock; i < std::min(size, (b + 1) * kBlock); ++i) sum += v[i];
+          m_checkpoints[b] = sum;
+        }
+      }
+      if (!afterBlock) continue;
+      for (std::size_t b = g; b < groupEnd; ++b) afterBlock(b, b * kBlock, std::min(size, (b + 1) * kBlock));
     }
   };
   const std::size_t blocks = lastBlock - firstBlock + 1;

@@ -163,6 +163,8 @@ void runCase(const Case& c) {
     std::size_t successes = 0;
     for (const Trial& trial : trials) successes += trial.outcome.isSuccess() ? 1 : 0;
     report(c.name, "successes", static_cast<double>(successes), "trials");
+    // Degenerate selections fall back to the UIDF's own arg-max, a pass the fused scores do not cover.
+    report(c.name, "degenerate_selections", static_cast<double>(learner.degenerateSelections()), "trials");
   }
 
   // BENCH_LEARNER_ONLY=1: the trials only (for profiling them apart from the GP replays below).
