@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -182,6 +183,29 @@ void adviseHugePages(void* data, std::size_t bytes) {
   if (end > begin) (void)::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
 }
 
+// Temporary files a writer that died mid-write left beside `target` ("<name>.tmp.<pid>.<n>" of a process that no
+// longer exists): the session's writer lock means no one else writes here, so they are only litter (a live
+// process's, this one's included, is left alone).
+void removeLeftoverTemporaries(const std::filesystem::path& target) {
+  const std::string prefix = target.filename().string() + ".tmp.";
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(target.parent_path(), error)) {
+    const std::string name = entry.path().filename().string();
+    if (!name.starts_with(prefix)) continue;
+    const std::string rest = name.substr(prefix.size());
+    const std::size_t dot = rest.find('.');
+    if (dot == 0 || dot == std::string::npos) continue;
+    pid_t pid = 0;
+    try {
+      pid = static_cast<pid_t>(std::stol(rest.substr(0, dot)));
+    } catch (const std::exception&) {
+      continue;
+    }
+    if (pid <= 0 || pid == ::getpid() || ::kill(pid, 0) == 0 || errno != ESRCH) continue;
+    std::filesystem::remove(entry.path(), error);
+  }
+}
+
 SnapshotFile::Loaded cacheNotUsable(std::string reason) {
   return SnapshotFile::Loaded{nullptr, std::move(reason)};
 }
@@ -230,6 +254,7 @@ void SnapshotFile::write(const std::filesystem::path& directory, const Snapshot&
   header[5] = checksum.value();
 
   const std::filesystem::path target = pathIn(directory);
+  removeLeftoverTemporaries(target);
   StreamedTemporary temporary(target);
   temporary.write(header.data(), sizeof header);
   temporary.write(state.data(), sizeof state);

@@ -16,6 +16,7 @@
 
 #include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 using namespace infosearch::core;
@@ -232,6 +233,28 @@ private slots:
     QCOMPARE(std::distance(fs::directory_iterator(pathOf(tmp)), fs::directory_iterator()), 4);  // no temporary left
     // The old file is still the old state's: not usable for the longer log, and it says why.
     QVERIFY2(refusalOf(pathOf(tmp)).contains("after 5 trials"), "expected the old file, whole");
+  }
+
+  void writeRemovesADeadWritersTemporaryOnly() {
+    QTemporaryDir tmp;
+    AnalyticStriker striker(12, 10);
+    Written w = writeSession(pathOf(tmp), striker, 3);
+    // A process that has exited: its pid is free (reuse within this test is not a concern on a 2²² pid space).
+    const pid_t child = ::fork();
+    if (child == 0) ::_exit(0);
+    QVERIFY(child > 0);
+    int status = 0;
+    QVERIFY(::waitpid(child, &status, 0) == child);
+    const fs::path dead = pathOf(tmp) / ("snapshot.bin.tmp." + std::to_string(child) + ".0");
+    const fs::path live = pathOf(tmp) / ("snapshot.bin.tmp." + std::to_string(::getppid()) + ".3");
+    const fs::path other = pathOf(tmp) / ("other.bin.tmp." + std::to_string(child) + ".0");
+    for (const fs::path& p : {dead, live, other}) writeBytes(p, "partial");
+    w.session->appendTrial(w.learner->step(striker));
+    SnapshotFile::write(pathOf(tmp), *w.learner->snapshot());
+    QVERIFY(!fs::exists(dead));
+    QVERIFY(fs::exists(live));   // a writer still running (here: this test's parent) keeps its file
+    QVERIFY(fs::exists(other));  // not the cache's
+    QCOMPARE(refusalOf(pathOf(tmp)), QString("usable"));
   }
 };
 

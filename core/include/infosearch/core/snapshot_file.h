@@ -52,7 +52,8 @@ public:
   // either cannot be read.
   static std::uint64_t logDigest(const std::filesystem::path& directory);
 
-  // Writes `snapshot` (the state after every logged trial of the session in `directory`) as snapshot.bin. Throws
+  // Writes `snapshot` (the state after every logged trial of the session in `directory`) as snapshot.bin, first
+  // removing the temporary files of writers that died mid-write (named for a process that no longer exists). Throws
   // DurableWriteError (durable_file.h) or std::runtime_error; snapshot.bin then keeps its old content (or stays
   // absent).
   static void write(const std::filesystem::path& directory, const Snapshot& snapshot);
