@@ -1,6 +1,7 @@
 // Informed search (informed_strategy.h, docs/method.md "Selection", "Goal-directed steps").
 #include "infosearch/core/informed_strategy.h"
 
+#include "infosearch/core/outcome_density.h"
 #include "infosearch/core/penalisation.h"
 #include "infosearch/core/selection_function.h"
 
@@ -23,6 +24,17 @@ InformedStrategy::InformedStrategy(GoalDirectedConfig goalDirected, double goalM
     throw std::invalid_argument("learner.goal_babbling.goal_margin: must be a number >= 0, got " +
                                 std::to_string(m_goalMargin));
   }
+  checkOutcomeDensityConfig(m_goalDirected.outcomeDensity);
+}
+
+std::span<const double> InformedStrategy::densityFactor(const ParameterSpace& space) const {
+  if (!dampsByOutcomeDensity() || m_achieved.empty()) return {};
+  if (m_densityFrom != m_achieved.size() || m_densityFactor.size() != space.size()) {
+    m_densityFactor.resize(space.size());
+    fillOutcomeDensityFactor(space, m_achieved, m_goalDirected.outcomeDensity, m_densityFactor, m_threads);
+    m_densityFrom = m_achieved.size();
+  }
+  return m_densityFactor;
 }
 
 namespace {
@@ -49,7 +61,11 @@ bool InformedStrategy::fillScoresAndMaximum(const SelectionContext& context, std
 
 void InformedStrategy::fillScoreRange(const SelectionContext& context, std::span<double> out, std::size_t from,
                                       std::size_t to, UntriedMaximum& maximum) const {
-  // The same products as fillRanges() (checked there; here per call would cost more than the range).
+  // The same products as fillRanges() (checked there; here per call would cost more than the range). Never with the
+  // outcome-density factor, which is the strategy's own (fillsScoreRanges()).
+  if (dampsByOutcomeDensity()) {
+    throw std::logic_error("informed strategy: no score ranges with outcome-density damping");
+  }
   const double* penalty = context.penalisation->penalty().data();
   const double* uncertainty = context.uncertainty.data();
   for (std::size_t i = from; i < to; ++i) out[i] = (1.0 - penalty[i]) * uncertainty[i];
@@ -73,6 +89,12 @@ void InformedStrategy::fillRanges(const SelectionContext& context, std::span<dou
   if (maximum != nullptr && context.tried.size() != out.size()) {
     throw std::logic_error("informed strategy: tried mask size mismatch");
   }
+  // The outcome-density factor, with damping on and a success logged (docs/method.md "Outcome-density damping").
+  const std::span<const double> densitySpan = densityFactor(context.space);
+  const double* density = densitySpan.empty() ? nullptr : densitySpan.data();
+  if (density != nullptr && densitySpan.size() != out.size()) {
+    throw std::logic_error("informed strategy: outcome-density factor size mismatch");
+  }
   // Per cell, the same two products in the same order whatever range holds it: bit-identical for any split. With
   // `maximum`, each chunk is scanned right after it is written, and the chunks' maxima merge exactly as one scan's.
   const std::size_t n = out.size();
@@ -86,6 +108,9 @@ void InformedStrategy::fillRanges(const SelectionContext& context, std::span<dou
         for (std::size_t i = from; i < to; ++i) out[i] = (1.0 - penalty[i]) * uncertainty[i];
         if (novelty != nullptr) {
           for (std::size_t i = from; i < to; ++i) out[i] *= novelty[i];
+        }
+        if (density != nullptr) {
+          for (std::size_t i = from; i < to; ++i) out[i] *= density[i];
         }
         if (maximum != nullptr) mergeUntriedMaximum(ranges[part], untriedMaximum(out, context.tried, from, to));
       }
@@ -116,7 +141,7 @@ std::size_t InformedStrategy::pick(const SelectionContext& context, std::span<co
 
 void InformedStrategy::observe(const TrialFeedback& feedback) {
   ++m_counted;
-  if (m_goalDirected.every > 0 && feedback.succeeded) {
+  if ((m_goalDirected.every > 0 || dampsByOutcomeDensity()) && feedback.succeeded) {
     m_achieved.push_back(AchievedOutcome{feedback.index, feedback.angle, feedback.distance});
   }
 }

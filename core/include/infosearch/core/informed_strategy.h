@@ -8,6 +8,10 @@
 // task: it is drawn at random in what has been achieved, so nothing is optimised towards a test set. If the weighted
 // scores have no mass on untried cells (the Gaussian underflows), the pick is the plain one.
 //
+// With outcome-density damping (GoalDirectedConfig::outcomeDensity, docs/method.md "Outcome-density damping") every
+// score is also multiplied by fillOutcomeDensityFactor()'s factor of the successes so far, recomputed after each
+// success (the scores then depend on the strategy's own state, so fillsScoreRanges() is false).
+//
 // Thread rule: used by the learner's thread only.
 #pragma once
 
@@ -35,7 +39,7 @@ public:
   // that fillScores() alone (false).
   bool fillScoresAndMaximum(const SelectionContext& context, std::span<double> out,
                             UntriedMaximum& maximum) const override;
-  bool fillsScoreRanges() const override { return true; }
+  bool fillsScoreRanges() const override { return !dampsByOutcomeDensity(); }
   void fillScoreRange(const SelectionContext& context, std::span<double> out, std::size_t from, std::size_t to,
                       UntriedMaximum& maximum) const override;
   std::size_t pick(const SelectionContext& context, std::span<const double> scores, Rng& rng) const override;
@@ -48,6 +52,7 @@ public:
   // Whether the next pick is a goal-directed step.
   bool goalStepNext() const;
   const std::vector<AchievedOutcome>& achieved() const { return m_achieved; }
+  bool dampsByOutcomeDensity() const { return m_goalDirected.outcomeDensity.weight > 0.0; }
 
   // The scores times the Gaussian of `width` (range fraction per dimension) around the parameters of `centre`.
   static void weightByProximity(const ParameterSpace& space, std::size_t centre, double width,
@@ -61,7 +66,13 @@ private:
   double m_goalMargin = 0.0;
   std::size_t m_counted = 0;
   unsigned m_threads = 0;
-  std::vector<AchievedOutcome> m_achieved;  // the successes in trial order, kept only with goal-directed steps
+  // The successes in trial order, kept only with goal-directed steps or outcome-density damping.
+  std::vector<AchievedOutcome> m_achieved;
+  // The outcome-density factor and how many successes it was computed from (filled on first use after a success).
+  mutable std::vector<double> m_densityFactor;
+  mutable std::size_t m_densityFrom = 0;
+  // The factor for the current successes, over `space`; empty while there is none (no damping, or no success).
+  std::span<const double> densityFactor(const ParameterSpace& space) const;
 };
 
 }  // namespace infosearch::core
