@@ -201,11 +201,23 @@ struct Learner::State {
     return uncertaintyModel ? uncertaintyModel->variance() : taskModel.variance();
   }
 
+  // The trial's penalisation bump, prepared by record(), added now unless the fused pass adds it.
+  void applyPreparedBump() {
+    if (!penalisation || !penalisation->hasPrepared()) return;
+    penalisation->applyPrepared();
+    penalisation->finishPrepared();
+  }
+
   // After a trial's GP adds: the UIDF changed only where the GP it comes from changed.
   void refreshUncertainty(bool taskModelChanged) {
     const GridGp* source = uncertaintyModel ? &*uncertaintyModel : (taskModelChanged ? &taskModel : nullptr);
-    if (source == nullptr) return;
-    if (!strategy->fillsScoreRanges() || !penalisation || !(novelty.empty() || novelty.size() == space.size())) {
+    if (source == nullptr) {
+      applyPreparedBump();
+      return;
+    }
+    if (!strategy->fillsScoreRanges() || !penalisation || !(novelty.empty() || novelty.size() == space.size()) ||
+        !uncertainty.fusesBlocks(source->lastChangedRuns())) {
+      applyPreparedBump();
       uncertainty.refresh(source->variance(), source->lastChangedRuns());
       meanUncertainty = uncertainty.mean();
       return;
@@ -219,7 +231,11 @@ struct Learner::State {
     blockMaxima.resize(blocks);
     const bool withUncertaintyMaximum = lastDegenerate && config.degenerateFallback == DegenerateFallback::Uncertainty;
     if (withUncertaintyMaximum) uncertaintyBlockMaxima.resize(blocks);
-    const auto fill = [this, withUncertaintyMaximum](std::size_t block, std::size_t begin, std::size_t end) {
+    // The penalisation's bump too, block by block just before the block's scores read it (its separate pass read
+    // and wrote the whole penalty once more): the same cells by the same operations (Penalisation, the same bits).
+    const bool withBump = penalisation->hasPrepared();
+    const auto fill = [this, withUncertaintyMaximum, withBump](std::size_t block, std::size_t begin, std::size_t end) {
+      if (withBump) penalisation->applyPreparedRange(begin, end);
       // The context built here: the refresh may have replaced the UIDF's vector (copy on write) before the pass.
       const SelectionContext selection = context();
       strategy->fillScoreRange(selection, scores, begin, end, blockMaxima[block]);
@@ -236,7 +252,9 @@ struct Learner::State {
         for (const UntriedMaximum& block : uncertaintyBlockMaxima) mergeUntriedMaximum(uncertaintyMaximum, block);
         uncertaintyMaximumReady = true;
       }
+      if (withBump) penalisation->finishPrepared();
     }
+    applyPreparedBump();  // (only if the pass did not run after all)
     meanUncertainty = uncertainty.mean();
   }
 
@@ -364,12 +382,13 @@ const TrialRecord& Learner::record(std::size_t index, const Outcome& outcome) {
       s.succeeded[index] = 1;
       s.addSuccessToTaskModel(index, outcome.angle, outcome.distance);
       s.refreshNovelty(outcome.angle, outcome.distance);
-      if (s.penalisation) s.penalisation->addSuccess(index);
+      if (s.penalisation) s.penalisation->prepareSuccess(index);
     } else {
       ++s.failures;
       s.failed[index] = 1;
-      if (s.penalisation) s.penalisation->addFailure(index);
+      if (s.penalisation) s.penalisation->prepareFailure(index);
     }
+    // The bump is added in refreshUncertainty(): the GP adds below do not read the penalty.
     if (s.uncertaintyModel) s.uncertaintyModel->add(index, std::span<const double>{});
     s.refreshUncertainty(outcome.isSuccess());
     s.strategy->observe(TrialFeedback{index, outcome.isFailure(), before, s.meanUncertainty, outcome.isSuccess(),

@@ -63,15 +63,27 @@ double Penalisation::unitScale(std::size_t d) const {
 }
 
 void Penalisation::addFailure(std::size_t index) {
+  prepareFailure(index);
+  applyPrepared();
+  finishPrepared();
+}
+
+void Penalisation::addSuccess(std::size_t index) {
+  prepareSuccess(index);
+  applyPrepared();
+  finishPrepared();
+}
+
+void Penalisation::prepareFailure(std::size_t index) {
   if (index >= m_space.size()) throw std::invalid_argument("penalisation: grid index out of range");
   const std::vector<int> multi = m_space.multiIndex(index);
   for (std::size_t d = 0; d < multi.size(); ++d) ++m_counters[d][static_cast<std::size_t>(multi[d])];
   std::vector<double> variances = failureShape();
   for (std::size_t d = 0; d < variances.size(); ++d) variances[d] *= m_config.cov * unitScale(d);
-  applyBump(index, variances, +1.0);
+  prepareBump(index, variances, +1.0);
 }
 
-void Penalisation::addSuccess(std::size_t index) {
+void Penalisation::prepareSuccess(std::size_t index) {
   if (index >= m_space.size()) throw std::invalid_argument("penalisation: grid index out of range");
   if (m_config.counterRule == CounterRule::DecrementOnSuccess) {
     const std::vector<int> multi = m_space.multiIndex(index);
@@ -82,10 +94,10 @@ void Penalisation::addSuccess(std::size_t index) {
   }
   std::vector<double> variances(m_space.dimensions(), m_config.successCovScale * m_config.cov);
   for (std::size_t d = 0; d < variances.size(); ++d) variances[d] *= unitScale(d);
-  applyBump(index, variances, -1.0);
+  prepareBump(index, variances, -1.0);
 }
 
-void Penalisation::applyBump(std::size_t index, std::span<const double> variances, double sign) {
+void Penalisation::prepareBump(std::size_t index, std::span<const double> variances, double sign) {
   const std::size_t dims = m_space.dimensions();
   const std::vector<int> centre = m_space.multiIndex(index);
   // Per dimension: the index window where the factor is non-negligible, and the factor at each index in it.
@@ -108,6 +120,15 @@ void Penalisation::applyBump(std::size_t index, std::span<const double> variance
       factors.push_back(std::exp(-0.5 * delta * delta / variances[d]));
     }
   }
+  m_sign = sign;
+  m_prepared = true;
+  // Copy on write: a snapshot (or a copy of this object) still holding P keeps it as it was.
+  if (m_penalty.use_count() > 1) m_penalty = std::make_shared<std::vector<double>>(*m_penalty);
+}
+
+void Penalisation::applyPrepared() {
+  const std::size_t dims = m_space.dimensions();
+  const double sign = m_sign;
   // Walk the box as contiguous runs along the last dimension (the flat index order). The product is formed
   // left to right, 1·f_0·…·f_{D−2} once per run and then ·f_{D−1} per cell, which is the same sequence of
   // multiplications as a per-cell product over d, so P comes out bit-identical to evaluating cell by cell. Each
@@ -118,8 +139,6 @@ void Penalisation::applyBump(std::size_t index, std::span<const double> variance
   std::size_t runs = 1;
   for (std::size_t d = 0; d < lastDim; ++d) runs *= static_cast<std::size_t>(m_last[d] - m_first[d] + 1);
   const double lo = m_floor;
-  // Copy on write: a snapshot (or a copy of this object) still holding P keeps it as it was.
-  if (m_penalty.use_count() > 1) m_penalty = std::make_shared<std::vector<double>>(*m_penalty);
   double* penalty = m_penalty->data();
   const auto walk = [&](std::size_t fromRun, std::size_t toRun) {
     // The odometer's position at run `fromRun` (the dimension before the last turns fastest).
@@ -159,6 +178,71 @@ void Penalisation::applyBump(std::size_t index, std::span<const double> variance
     }
   };
   detail::parallelFor(runs, detail::passThreads(runs * runLength, m_threads), walk);
+}
+
+}  // namespace infosearch::core
+
+namespace infosearch::core {
+
+void Penalisation::applyPreparedRange(std::size_t begin, std::size_t end) {
+  // The rows along the last dimension that meet [begin, end), the leading dimensions' odometer turned from row to
+  // row. As in applyPrepared(), the products 1·f_0·…·f_{d−1} (entry d) are kept from row to row and recomputed only
+  // from the dimension the odometer turned, and each cell of a row inside the box gets the same expression: the
+  // same multiplications in the same order, so the same bits.
+  const std::size_t lastDim = m_space.dimensions() - 1;
+  const auto rowLength = static_cast<std::size_t>(m_space.dimension(lastDim).count);
+  const std::vector<double>& inner = m_factors[lastDim];
+  const auto innerFirst = static_cast<std::size_t>(m_first[lastDim]);
+  const auto innerLast = static_cast<std::size_t>(m_last[lastDim]);
+  const double sign = m_sign;
+  const double lo = m_floor;
+  double* penalty = m_penalty->data();
+  // On the stack for grids of up to 16 dimensions (this runs once per block of a pass).
+  constexpr std::size_t kStack = 16;
+  int atStack[kStack];
+  double productsStack[kStack + 1];
+  unsigned char inBoxStack[kStack + 1];
+  const bool heap = lastDim > kStack;
+  std::vector<int> atHeap(heap ? lastDim : 0);
+  std::vector<double> productsHeap(heap ? lastDim + 1 : 0);
+  std::vector<unsigned char> inBoxHeap(heap ? lastDim + 1 : 0);
+  int* at = heap ? atHeap.data() : atStack;
+  double* products = heap ? productsHeap.data() : productsStack;
+  unsigned char* inBox = heap ? inBoxHeap.data() : inBoxStack;
+  const std::size_t row = begin / rowLength;
+  std::size_t rest = row;
+  for (std::size_t d = lastDim; d > 0; --d) {
+    const auto count = m_counters[d - 1].size();
+    at[d - 1] = static_cast<int>(rest % count);
+    rest /= count;
+  }
+  products[0] = 1.0;
+  inBox[0] = 1;
+  const auto update = [&](std::size_t from) {
+    for (std::size_t d = from; d < lastDim; ++d) {
+      inBox[d + 1] = inBox[d] && at[d] >= m_first[d] && at[d] <= m_last[d];
+      products[d + 1] = inBox[d + 1] ? products[d] * m_factors[d][static_cast<std::size_t>(at[d] - m_first[d])] : 0.0;
+    }
+  };
+  update(0);
+  for (std::size_t rowStart = row * rowLength; rowStart < end; rowStart += rowLength) {
+    if (inBox[lastDim]) {
+      const double prefix = products[lastDim];
+      const std::size_t from = std::max(begin, rowStart + innerFirst);
+      const std::size_t to = std::min(end, rowStart + innerLast + 1);
+      const std::size_t base = rowStart + innerFirst;  // the cell of inner[0]
+      for (std::size_t c = from; c < to; ++c) {
+        penalty[c] = std::min(std::max(penalty[c] + sign * (prefix * inner[c - base]), lo), 1.0);
+      }
+    }
+    std::size_t turned = lastDim;
+    for (std::size_t d = lastDim; d > 0; --d) {
+      turned = d - 1;
+      if (static_cast<std::size_t>(++at[d - 1]) < m_counters[d - 1].size()) break;
+      at[d - 1] = 0;
+    }
+    update(turned);
+  }
 }
 
 }  // namespace infosearch::core

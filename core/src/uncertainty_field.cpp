@@ -111,7 +111,7 @@ bool UncertaintyField::refresh(std::span<const double> variance, std::span<const
     }
   };
   if (blocked() && runs.size() == 1) {
-    const bool whole = runs[0].offset == 0 && runs[0].length == m_values->size();
+    const bool whole = fusesBlocks(runs);
     convertAndSumBlocks(runs[0], convert, whole ? afterBlock : BlockVisitor());
     return whole && afterBlock;
   }

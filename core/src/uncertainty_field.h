@@ -48,6 +48,11 @@ public:
   bool refresh(std::span<const double> variance, std::span<const GridGp::IndexRun> runs,
                const BlockVisitor& afterBlock);
 
+  // Whether refresh(variance, runs, afterBlock) will call afterBlock: one run over the whole of a blocked grid.
+  bool fusesBlocks(std::span<const GridGp::IndexRun> runs) const {
+    return blocked() && runs.size() == 1 && runs[0].offset == 0 && runs[0].length == m_values->size();
+  }
+
   std::span<const double> values() const { return *m_values; }
   const std::vector<double>& vector() const { return *m_values; }
   // The values themselves, shared: the next refresh() copies them first while anyone else still holds them, so a

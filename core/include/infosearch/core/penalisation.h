@@ -46,6 +46,17 @@ public:
 
   void addFailure(std::size_t index);
   void addSuccess(std::size_t index);
+  // addFailure()/addSuccess() in two steps, so that a caller can apply the bump inside a pass of its own over the
+  // grid while the cells are in cache (docs/method.md "Rows recomputed instead of stored"): prepare*() updates the
+  // counters and forms the bump (P unchanged), then either applyPrepared() or applyPreparedRange() over ranges that
+  // together cover the grid once (disjoint ranges from any threads at once) and finishPrepared(). P comes out the
+  // same bits either way.
+  void prepareFailure(std::size_t index);
+  void prepareSuccess(std::size_t index);
+  void applyPrepared();
+  void applyPreparedRange(std::size_t begin, std::size_t end);
+  void finishPrepared() { m_prepared = false; }
+  bool hasPrepared() const { return m_prepared; }
 
   std::span<const double> penalty() const { return *m_penalty; }  // P, length M, in [1/M, 1]
   double penalty(std::size_t index) const { return (*m_penalty)[index]; }
@@ -67,8 +78,9 @@ public:
   void setThreads(unsigned threads) { m_threads = threads; }
 
 private:
-  // Adds sign·bump with per-dimension variances `variances` centred on grid point `index`, then clips.
-  void applyBump(std::size_t index, std::span<const double> variances, double sign);
+  // Forms sign·bump with per-dimension variances `variances` centred on grid point `index` (its box and factors),
+  // for applyPrepared*() to add and clip.
+  void prepareBump(std::size_t index, std::span<const double> variances, double sign);
 
   ParameterSpace m_space;
   PenalisationConfig m_config;
@@ -80,6 +92,8 @@ private:
   // 1-D bump factors over the box.
   std::vector<int> m_first, m_last;
   std::vector<std::vector<double>> m_factors;
+  double m_sign = 1.0;
+  bool m_prepared = false;
   unsigned m_threads = 0;
 };
 
