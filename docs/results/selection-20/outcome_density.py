@@ -5,7 +5,8 @@ at trials 30 and 50 (a run with no success yet has no mean and is left out: `(k 
 difference (reading - shipped) over the seeds where both have a mean with a 95 % percentile bootstrap over those
 seeds (2000 resamples, random.Random(1)), the seeds where the reading is better, the mean successes and the runs
 with no success yet. First the 20 selection seeds (1-5, 26-40), then the one reading also run on 41-60 over all 40.
-`python3 outcome_density.py` prints both Markdown tables."""
+Last, the long run (folder l5, 300 trials, shipped as weight 0 beside weight 1, the 20 selection seeds).
+`python3 outcome_density.py` prints the three Markdown tables."""
 import csv
 import os
 import random
@@ -87,3 +88,18 @@ for label, opts41 in (('β 1, h 3, w 0.15', o(weight='1', bandwidth='3')),
     opts20 = o(weight='1') if 'h 3' in label else o(weight='1', bandwidth='1.5')
     folder20 = 'd5w' if 'h 3' in label else 'd5h15'
     print(row(label, {**load(folder20, opts20), **load('x5d', opts41)}, base40, S40))
+base300 = load('l5', o(weight='0'))
+print('\n300 trials, 20 selection seeds (l5): mean test error shipped / β 1 (h 3, w 0.15), paired difference, '
+      'successes:\n')
+print('| trial | shipped | β 1 | paired [95 %] | better | successes shipped / β 1 |\n|---|---|---|---|---|---|')
+on300 = load('l5', o(weight='1'))
+for t in (50, 100, 150, 200, 250, 300):
+    ma = [err(base300[s][t]) for s in S20 if err(base300[s][t]) is not None]
+    mb = [err(on300[s][t]) for s in S20 if err(on300[s][t]) is not None]
+    d = [err(on300[s][t]) - err(base300[s][t]) for s in S20
+         if err(on300[s][t]) is not None and err(base300[s][t]) is not None]
+    lo, hi = boot(d)
+    print('| %d | %.2f%s | %.2f%s | %+.2f [%+.2f, %+.2f] | %d of %d | %.1f / %.1f |' % (
+        t, sum(ma) / len(ma), '' if len(ma) == 20 else '†', sum(mb) / len(mb), '' if len(mb) == 20 else '†',
+        sum(d) / len(d), lo, hi, sum(x < 0 for x in d), len(d),
+        sum(int(base300[s][t]['successes']) for s in S20) / 20, sum(int(on300[s][t]['successes']) for s in S20) / 20))
