@@ -4,6 +4,8 @@
 #include "infosearch/core/informed_strategy.h"
 #include "infosearch/core/learner.h"
 #include "infosearch/core/outcome_density.h"
+#include "infosearch/core/penalisation.h"
+#include "infosearch/core/selection_function.h"
 
 #include "analytic_striker.h"
 
@@ -120,6 +122,48 @@ private slots:
     bool damped = false;
     for (double f : one) damped = damped || f < 0.9;
     QVERIFY(damped);
+  }
+
+  // Informed search's own scores with the factor: (1 − P)·σ·f cell by cell; on a grid of 2²¹ cells or more the fused
+  // scores-and-maximum pass gives the same scores and the maximum of a plain scan; never the learner's score ranges.
+  void strategyScoresCarryTheFactor() {
+    const ParameterSpace space({Dimension{"a", "", 0.0, 1.0, 39}, Dimension{"b", "", 0.0, 2.0, 39},
+                                Dimension{"c", "", -1.0, 1.0, 39}, Dimension{"d", "", 0.0, 1.0, 39}});
+    QVERIFY(space.size() >= (std::size_t{1} << 21));
+    const OutcomeDensityConfig config{1.5, 3.0, 0.1};
+    InformedStrategy strategy(GoalDirectedConfig{0, 0.1, config}, 0.1);
+    QVERIFY(!strategy.fillsScoreRanges());
+    QVERIFY(InformedStrategy().fillsScoreRanges());
+    Penalisation penalisation(
+        space, PenalisationConfig{0.01, 0.5, FailureShape::Reference, CounterRule::FailuresOnly, CovUnit::Range, 0.99});
+    std::vector<unsigned char> tried(space.size(), 0);
+    const std::vector<AchievedOutcome> achieved{{space.index(std::vector<int>{10, 10, 10, 10}), 0.0, 10.0},
+                                                {space.index(std::vector<int>{11, 10, 10, 10}), 0.0, 11.0},
+                                                {space.index(std::vector<int>{30, 5, 20, 9}), 60.0, 25.0}};
+    for (const AchievedOutcome& a : achieved) {
+      penalisation.addSuccess(a.index);
+      tried[a.index] = 1;
+      strategy.observe(TrialFeedback{a.index, false, 0.0, 0.0, true, a.angle, a.distance});
+    }
+    std::vector<double> uncertainty(space.size());
+    for (std::size_t i = 0; i < uncertainty.size(); ++i) uncertainty[i] = 0.5 + 0.25 * static_cast<double>(i % 7);
+    const SelectionContext context{space, SelectionRule::ArgMax, tried, uncertainty, uncertainty, &penalisation};
+    std::vector<double> factor(space.size()), plain(space.size()), fused(space.size());
+    fillOutcomeDensityFactor(space, achieved, config, factor);
+    strategy.fillScores(context, plain);
+    for (std::size_t i = 0; i < space.size(); i += 997) {
+      QCOMPARE(plain[i], (1.0 - penalisation.penalty()[i]) * uncertainty[i] * factor[i]);
+    }
+    UntriedMaximum maximum;
+    QVERIFY(strategy.fillScoresAndMaximum(context, fused, maximum));
+    QVERIFY(fused == plain);
+    const UntriedMaximum scan = untriedMaximum(plain, tried, 0, plain.size());
+    QCOMPARE(maximum.best, scan.best);
+    QCOMPARE(maximum.count, scan.count);
+    QCOMPARE(maximum.first, scan.first);
+    // The maximum sits next to the lone success (60°, 25 cm), not next to the crowded pair.
+    const std::vector<int> at = space.multiIndex(scan.first);
+    QVERIFY2(std::abs(at[0] - 30) <= 2 && std::abs(at[1] - 5) <= 2, qPrintable(QString::number(scan.first)));
   }
 
   // A learner's selection function is (1 − P)·σ·f normalised over untried points, f built here by brute force from
