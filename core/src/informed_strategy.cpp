@@ -14,8 +14,9 @@
 
 namespace infosearch::core {
 
-InformedStrategy::InformedStrategy(GoalDirectedConfig goalDirected, double goalMargin)
-    : m_goalDirected(goalDirected), m_goalMargin(goalMargin) {
+InformedStrategy::InformedStrategy(GoalDirectedConfig goalDirected, double goalMargin,
+                                   OutcomeDensityConfig outcomeDensity)
+    : m_goalDirected(goalDirected), m_outcomeDensity(outcomeDensity), m_goalMargin(goalMargin) {
   if (!(std::isfinite(m_goalDirected.width) && m_goalDirected.width > 0.0)) {
     throw std::invalid_argument("learner.goal_directed.width: must be a number > 0, got " +
                                 std::to_string(m_goalDirected.width));
@@ -24,14 +25,14 @@ InformedStrategy::InformedStrategy(GoalDirectedConfig goalDirected, double goalM
     throw std::invalid_argument("learner.goal_babbling.goal_margin: must be a number >= 0, got " +
                                 std::to_string(m_goalMargin));
   }
-  checkOutcomeDensityConfig(m_goalDirected.outcomeDensity);
+  checkOutcomeDensityConfig(m_outcomeDensity);
 }
 
 std::span<const double> InformedStrategy::densityFactor(const ParameterSpace& space) const {
   if (!dampsByOutcomeDensity() || m_achieved.empty()) return {};
   if (m_densityFrom != m_achieved.size() || m_densityFactor.size() != space.size()) {
     m_densityFactor.resize(space.size());
-    fillOutcomeDensityFactor(space, m_achieved, m_goalDirected.outcomeDensity, m_densityFactor, m_threads);
+    fillOutcomeDensityFactor(space, m_achieved, m_outcomeDensity, m_densityFactor, m_threads);
     m_densityFrom = m_achieved.size();
   }
   return m_densityFactor;

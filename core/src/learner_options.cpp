@@ -202,21 +202,21 @@ std::vector<LearnerOption> buildTable() {
        .help = "Informed search: divide the selection function by 1 + weight x the crowding, in outcome space, of "
                "the successes near each cell in parameter space (0: off).",
        .advanced = true},
-      RealRule::NonNegative, [](auto& c) -> auto& { return c.goalDirected.outcomeDensity.weight; }));
+      RealRule::NonNegative, [](auto& c) -> auto& { return c.outcomeDensity.weight; }));
   t.push_back(real(
       {.path = {"outcome_density", "bandwidth"},
        .label = "Outcome-density bandwidth",
        .help = "Informed search's outcome-density damping: the distance in cm between two achieved puck positions "
                "at which each counts exp(-1/2) towards the other's crowding.",
        .advanced = true},
-      RealRule::Positive, [](auto& c) -> auto& { return c.goalDirected.outcomeDensity.bandwidth; }));
+      RealRule::Positive, [](auto& c) -> auto& { return c.outcomeDensity.bandwidth; }));
   t.push_back(real(
       {.path = {"outcome_density", "width"},
        .label = "Outcome-density width",
        .help = "Informed search's outcome-density damping: the width of the Gaussian around each success in "
                "parameter space, as a fraction of each dimension's range.",
        .advanced = true},
-      RealRule::Positive, [](auto& c) -> auto& { return c.goalDirected.outcomeDensity.width; }));
+      RealRule::Positive, [](auto& c) -> auto& { return c.outcomeDensity.width; }));
   t.push_back(real(
       {.path = {"inverse", "delta"},
        .label = "Inverse δ",

@@ -14,7 +14,8 @@ namespace infosearch::core {
 std::unique_ptr<Strategy> makeStrategy(const ParameterSpace& space, const LearnerConfig& config) {
   switch (config.strategy) {
     case StrategyKind::Informed:
-      return std::make_unique<InformedStrategy>(config.goalDirected, config.goalBabbling.goalMargin);
+      return std::make_unique<InformedStrategy>(config.goalDirected, config.goalBabbling.goalMargin,
+                                                config.outcomeDensity);
     case StrategyKind::Random:
       return std::make_unique<RandomStrategy>();
     case StrategyKind::Uncertainty:

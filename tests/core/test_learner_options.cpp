@@ -47,6 +47,7 @@ LearnerConfig everyOptionChanged() {
   c.degenerateFallback = DegenerateFallback::LeastPenalised;
   c.taskPriorMean = TaskPriorMean::Successes;
   c.goalBabbling = {0.1 + 0.2, 0.35, 4};
+  c.outcomeDensity = {0.1 + 0.2, 2.5, 0.125};
   c.selectionNovelty = {SelectionNovelty::PredictedOutcome, 0.1 + 0.7};
   c.stopping.maxTrials = 321;
   c.stopping.meanUncertaintyBelow = 0.0042;
@@ -74,6 +75,7 @@ std::vector<LearnerConfig> sampleConfigs() {
   other.goalBabbling = {0.02, 0.0, 0};
   other.selectionNovelty = {SelectionNovelty::Off, 2.5};
   other.goalDirected = {4, 0.3};
+  other.outcomeDensity = {0.5, 1.5, 0.3};
   other.inverse = {0.77, 0.3, 0.02, 0.3, 0.61, true};
   other.stopping.maxTrials = 7;
   other.stopping.meanUncertaintyBelow.reset();

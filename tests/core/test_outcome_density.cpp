@@ -33,7 +33,7 @@ ParameterSpace line() {
 LearnerConfig dampedConfig(double weight, std::uint64_t seed = 3) {
   LearnerConfig config = LearnerConfig::forProfile(Profile::Studio);
   config.kernel.lengthscaleSq = 0.05;
-  config.goalDirected.outcomeDensity = {weight, 3.0, 0.1};
+  config.outcomeDensity = {weight, 3.0, 0.1};
   config.stopping.maxTrials = 40;
   config.seed = seed;
   return config;
@@ -100,7 +100,7 @@ private slots:
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
                              fillOutcomeDensityFactor(space, achieved, OutcomeDensityConfig{1.0, 3.0, 0.0}, out));
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
-                             InformedStrategy(GoalDirectedConfig{0, 0.1, OutcomeDensityConfig{1.0, -2.0, 0.125}}, 0.1));
+                             InformedStrategy(GoalDirectedConfig{0, 0.1}, 0.1, OutcomeDensityConfig{1.0, -2.0, 0.125}));
   }
 
   // On a grid above the parallel threshold (2¹⁶ cells) 1, 2 and 3 threads give the same bits.
@@ -131,7 +131,7 @@ private slots:
                                 Dimension{"c", "", -1.0, 1.0, 39}, Dimension{"d", "", 0.0, 1.0, 39}});
     QVERIFY(space.size() >= (std::size_t{1} << 21));
     const OutcomeDensityConfig config{1.5, 3.0, 0.1};
-    InformedStrategy strategy(GoalDirectedConfig{0, 0.1, config}, 0.1);
+    InformedStrategy strategy(GoalDirectedConfig{0, 0.1}, 0.1, config);
     QVERIFY(!strategy.fillsScoreRanges());
     QVERIFY(InformedStrategy().fillsScoreRanges());
     Penalisation penalisation(
@@ -210,8 +210,8 @@ private slots:
   // on, the same seed gives the same trials, different from off, and a replay of the log the same selection.
   void offBitIdenticalOnDeterministic() {
     LearnerConfig plain = dampedConfig(0.0);
-    plain.goalDirected.outcomeDensity = {};
-    QCOMPARE(LearnerConfig::forProfile(Profile::Studio).goalDirected.outcomeDensity.weight, 0.0);
+    plain.outcomeDensity = {};
+    QCOMPARE(LearnerConfig::forProfile(Profile::Studio).outcomeDensity.weight, 0.0);
     const std::vector<std::size_t> off = pickedCells(plain);
     QCOMPARE(pickedCells(dampedConfig(0.0)), off);
     const std::vector<std::size_t> on = pickedCells(dampedConfig(2.0));

@@ -8,7 +8,7 @@
 // task: it is drawn at random in what has been achieved, so nothing is optimised towards a test set. If the weighted
 // scores have no mass on untried cells (the Gaussian underflows), the pick is the plain one.
 //
-// With outcome-density damping (GoalDirectedConfig::outcomeDensity, docs/method.md "Outcome-density damping") every
+// With outcome-density damping (LearnerConfig::outcomeDensity, docs/method.md "Outcome-density damping") every
 // score is also multiplied by fillOutcomeDensityFactor()'s factor of the successes so far, recomputed after each
 // success (the scores then depend on the strategy's own state, so fillsScoreRanges() is false).
 //
@@ -29,7 +29,7 @@ public:
   // No goal-directed steps: the selection function's own picks.
   InformedStrategy() = default;
   // Throws std::invalid_argument for a width that is not finite and > 0 or a margin that is not finite and >= 0.
-  InformedStrategy(GoalDirectedConfig goalDirected, double goalMargin);
+  InformedStrategy(GoalDirectedConfig goalDirected, double goalMargin, OutcomeDensityConfig outcomeDensity = {});
 
   StrategyKind kind() const override { return StrategyKind::Informed; }
   bool usesPenalisation() const override { return true; }
@@ -52,7 +52,7 @@ public:
   // Whether the next pick is a goal-directed step.
   bool goalStepNext() const;
   const std::vector<AchievedOutcome>& achieved() const { return m_achieved; }
-  bool dampsByOutcomeDensity() const { return m_goalDirected.outcomeDensity.weight > 0.0; }
+  bool dampsByOutcomeDensity() const { return m_outcomeDensity.weight > 0.0; }
 
   // The scores times the Gaussian of `width` (range fraction per dimension) around the parameters of `centre`.
   static void weightByProximity(const ParameterSpace& space, std::size_t centre, double width,
@@ -63,6 +63,7 @@ private:
   void fillRanges(const SelectionContext& context, std::span<double> out, UntriedMaximum* maximum) const;
 
   GoalDirectedConfig m_goalDirected;
+  OutcomeDensityConfig m_outcomeDensity;
   double m_goalMargin = 0.0;
   std::size_t m_counted = 0;
   unsigned m_threads = 0;

@@ -124,23 +124,17 @@ struct SelectionNoveltyConfig {
 // margin, GoalBabblingConfig::goalMargin), and the pick is the arg-max of the selection function times a Gaussian of
 // width `width` (a fraction of each dimension's range) around the success nearest that goal. 0: never (default;
 // the picks stay bit-identical).
-//
-// It also carries the outcome-density damping (OutcomeDensityConfig, docs/method.md "Outcome-density damping"), the
-// other informed-search reading that steers towards new outcomes: the strategy factory hands this struct to informed
-// search. The constructors keep `{every, width}` meaning what it always has.
+struct GoalDirectedConfig {
+  std::size_t every = 0;
+  double width = 0.1;  // > 0
+};
+
+// Informed search's outcome-density damping (docs/method.md "Outcome-density damping"): the selection divided by
+// 1 + weight × the outcome-space crowding of the successes near each cell.
 struct OutcomeDensityConfig {
   double weight = 0.0;     // β ≥ 0: the factor is 1 / (1 + β·D(x)); 0: off (default; scores stay bit-identical)
   double bandwidth = 3.0;  // h > 0, cm: two achieved puck positions h apart count exp(−½) towards each other's crowding
   double width = 0.15;     // w > 0: the Gaussian around each success in parameter space, a fraction of each range
-};
-
-struct GoalDirectedConfig {
-  GoalDirectedConfig() = default;
-  GoalDirectedConfig(std::size_t everyK, double widthW, OutcomeDensityConfig density = {})
-      : every(everyK), width(widthW), outcomeDensity(density) {}
-  std::size_t every = 0;
-  double width = 0.1;  // > 0
-  OutcomeDensityConfig outcomeDensity;
 };
 
 struct StoppingConfig {
@@ -171,6 +165,7 @@ struct LearnerConfig {
   GoalBabblingConfig goalBabbling;
   SelectionNoveltyConfig selectionNovelty;
   GoalDirectedConfig goalDirected;
+  OutcomeDensityConfig outcomeDensity;
   InverseConfig inverse;
   StoppingConfig stopping;
   std::uint64_t seed = 1;
