@@ -39,7 +39,6 @@ LearningWorker::LearningWorker(QObject* parent)
   connect(m_nextTrial, &QTimer::timeout, this, &LearningWorker::runNext);
   qRegisterMetaType<SessionInfo>();
   qRegisterMetaType<core::SnapshotPtr>();
-  qRegisterMetaType<std::shared_ptr<const ScrubPreview>>();
   qRegisterMetaType<core::EvaluationSummary>();
   qRegisterMetaType<core::SessionConfig>();
   qRegisterMetaType<QVector<ArenaFrame>>();
@@ -215,6 +214,7 @@ void LearningWorker::openSession(const QString& directory) {
     adopt(std::move(loaded.session), std::move(learner), std::move(loaded.environment), std::move(view), large,
           large && !note.isEmpty() ? note + " (ignored: rebuilt from the log, the file rewritten)" : QString());
     m_history = std::move(history);
+    const std::lock_guard lock(m_trailMutex);
     m_trail = std::move(trail);
   } catch (const std::exception& error) {
     if (m_session && !m_learner) {  // shown from its cache, not rebuilt: nothing half-open stays
@@ -288,7 +288,10 @@ void LearningWorker::closeSession() {
   m_session.reset();  // releases the log's lock; every finished trial is already fsync'd
   m_history.clear();
   m_scrub.clear();
-  m_trail.clear();
+  {
+    const std::lock_guard lock(m_trailMutex);
+    m_trail.clear();
+  }
   m_state = State::NoSession;
 }
 
@@ -372,7 +375,10 @@ void LearningWorker::setTrialBudget(int trials) {
   // The kept states say when the budget stops the learner: rebuilt under the new one.
   m_scrub.clear();
   m_history.clear();
-  m_trail.clear();
+  {
+    const std::lock_guard lock(m_trailMutex);
+    m_trail.clear();
+  }
   (void)m_session->replay(std::nullopt, [this](const core::Learner& learner) {
     if (m_history.accepting(learner.space().size())) m_history.add(learner.snapshot());
     (void)recordTrail(learner, m_trail, m_history);
@@ -484,10 +490,21 @@ core::SnapshotPtr LearningWorker::recordTrail(const core::Learner& learner, Slic
   const std::size_t trials = learner.trials().size();
   if (history.at(trials)) return nullptr;
   const std::vector<TrailView> views = m_trailViews.get();
-  if (!trail.wants(trials, views)) return nullptr;
-  core::SnapshotPtr snapshot = learner.snapshot();
+  {
+    const std::lock_guard lock(m_trailMutex);
+    if (!trail.wants(trials, views)) return nullptr;
+  }
+  core::SnapshotPtr snapshot = learner.snapshot();  // outside the lock: the window's preview() never waits for it
+  const std::lock_guard lock(m_trailMutex);
   trail.record(*snapshot, views);
   return snapshot;
+}
+
+std::optional<ScrubPreview> LearningWorker::preview(std::size_t trial,
+                                                    std::span<const core::TrialRecord> logged) const {
+  const std::vector<TrailView> views = m_trailViews.get();
+  const std::lock_guard lock(m_trailMutex);
+  return m_trail.preview(trial, logged, views);
 }
 
 void LearningWorker::publishIfNew() {
@@ -581,13 +598,6 @@ void LearningWorker::scrubTo(int trial) {
     if (!m_scrub.wanted(k)) return;  // the window asked for another trial since: latest wins
     core::SnapshotPtr snapshot = m_history.at(static_cast<std::size_t>(k));
     if (!snapshot) {
-      // The panels from the trail at once (unless the kept learner is there already), the full state when replayed.
-      if (m_scrub.keptAt() != static_cast<std::size_t>(k) || k == 0) {
-        if (auto preview = m_trail.preview(static_cast<std::size_t>(k), logged, m_trailViews.get())) {
-          if (shuttingDown()) return;
-          emit scrubPreview(std::make_shared<const ScrubPreview>(std::move(*preview)), k);
-        }
-      }
       snapshot = m_scrub.at(
           *m_session, static_cast<std::size_t>(k), [this, k] { return shuttingDown() || !m_scrub.wanted(k); },
           [this](const core::Learner& replayed) { (void)recordTrail(replayed, m_trail, m_history); });

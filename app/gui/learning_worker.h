@@ -34,8 +34,8 @@
 // thread, and never calls the worker again.
 //
 // Thread rule: requestSnapshot(), requestFrame(), abortTrial(), emergencyStop(), requestShutdown(), linkStatus(),
-// linkHealth(), setTrailViews() and transferTargets() may be called from any thread; setOperatorPrompt() before the
-// worker's thread starts; every other member runs on the worker's thread (call the slots queued).
+// linkHealth(), setTrailViews(), preview() and transferTargets() may be called from any thread; setOperatorPrompt()
+// before the worker's thread starts; every other member runs on the worker's thread (call the slots queued).
 #pragma once
 
 #include "arena_frame.h"
@@ -135,8 +135,12 @@ public:
     m_history = SnapshotHistory(bytes);
   }
   // Thread-safe: what the window's panels show, recorded after every trial whose state the history does not keep,
-  // so a scrub there shows them at once (slice_trail.h; scrubPreview()).
+  // so a scrub there shows them at once (slice_trail.h; preview()).
   void setTrailViews(std::vector<TrailView> views) { m_trailViews.set(std::move(views)); }
+  // Thread-safe (the window asks when it scrubs, however busy the worker is): the panels after logged trial `trial`
+  // of `logged` from the slice trail, for the views last given to setTrailViews(); nullopt where none was recorded
+  // (the history keeps that state, or the panels showed something else then).
+  std::optional<ScrubPreview> preview(std::size_t trial, std::span<const core::TrialRecord> logged) const;
 
 public slots:
   // A session whose log ends in a damaged line (core::Session::damage(): torn or garbage) is not opened: the worker
@@ -163,8 +167,7 @@ public slots:
   // Executes grid point `index` as a manual trial, logged as such (docs/sessions.md).
   void runTrial(qulonglong index);
   // The state after logged trial `trial` (0 = before any), rebuilt by replay: sent as scrubbed(), then (a MuJoCo
-  // scene) trial `trial`'s last frame as a still by framesReady(), so the arena shows the scrubbed trial too. Where
-  // the state must be replayed and the slice trail holds the panels' views there, scrubPreview() sends those first.
+  // scene) trial `trial`'s last frame as a still by framesReady(), so the arena shows the scrubbed trial too.
   void scrubTo(int trial);
   // From any thread, before queueing scrubTo(trial) (ScrubReplay::kNone: back to live): a scrub replay for
   // another trial stops between trials, and one queued for another trial is skipped.
@@ -181,8 +184,6 @@ signals:
   void sessionOpened(const infosearch::app::SessionInfo& info);
   void snapshotReady(const infosearch::core::SnapshotPtr& snapshot);
   void scrubbed(const infosearch::core::SnapshotPtr& snapshot, int trial);
-  // The panels after logged trial `trial` from the slice trail, before its replayed state follows by scrubbed().
-  void scrubPreview(const std::shared_ptr<const infosearch::app::ScrubPreview>& preview, int trial);
   void framesReady(const QVector<infosearch::app::ArenaFrame>& frames);
   void evaluationReady(const infosearch::core::EvaluationSummary& summary);
   void testDone(const infosearch::app::TestReport& report);
@@ -269,7 +270,8 @@ private:
   SnapshotHistory m_history;  // the state after each logged trial, for scrubTo()
   ScrubReplay m_scrub;        // scrubTo()'s learner where the history keeps no state
   TrailViews m_trailViews;    // the window's panels, for m_trail
-  SliceTrail m_trail;         // their slices after each trial the history does not keep, for scrubPreview()
+  mutable std::mutex m_trailMutex;  // guards m_trail: preview() reads it from the window's thread
+  SliceTrail m_trail;               // their slices after each trial the history does not keep, for preview()
   SnapshotCache m_cache;      // snapshot.bin: written when a run ends and at closing, read on opening
 };
 
@@ -277,6 +279,5 @@ private:
 
 Q_DECLARE_METATYPE(infosearch::app::SessionInfo)
 Q_DECLARE_METATYPE(infosearch::core::SnapshotPtr)
-Q_DECLARE_METATYPE(std::shared_ptr<const infosearch::app::ScrubPreview>)
 Q_DECLARE_METATYPE(infosearch::core::EvaluationSummary)
 Q_DECLARE_METATYPE(infosearch::core::SessionConfig)

@@ -47,7 +47,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(m_worker, &LearningWorker::sessionOpened, this, &MainWindow::onSessionOpened);
   connect(m_worker, &LearningWorker::snapshotReady, this, &MainWindow::onSnapshot);
   connect(m_worker, &LearningWorker::scrubbed, this, &MainWindow::onScrubbed);
-  connect(m_worker, &LearningWorker::scrubPreview, this, &MainWindow::onScrubPreview);
   connect(m_worker, &LearningWorker::framesReady, this, &MainWindow::onFrames);
   connect(m_worker, &LearningWorker::evaluationReady, this, &MainWindow::onEvaluation);
   connect(m_worker, &LearningWorker::testDone, this, &MainWindow::onTest);
@@ -350,7 +349,7 @@ void MainWindow::onSnapshot(const core::SnapshotPtr& snapshot) {
 }
 
 void MainWindow::scrubTo(int trial) {
-  if (!m_live) return;
+  if (!m_live || m_closing) return;
   const int logged = static_cast<int>(m_live->trials.size());
   if (trial >= logged) {
     const bool wasScrubbing = m_scrubbing || m_scrubPending >= 0;
@@ -373,9 +372,15 @@ void MainWindow::scrubTo(int trial) {
   }
   m_worker->wantScrub(trial);  // now, not queued: the worker skips or stops a scrub for an earlier request
   toWorker([trial](LearningWorker& worker) { worker.scrubTo(trial); });
+  // Where the state must be replayed, the panels the worker recorded then, at once (however busy it is).
+  if (auto preview = m_worker->preview(static_cast<std::size_t>(trial), m_live->trials)) {
+    if (m_info && preview->snapshot->space && *preview->snapshot->space == m_info->config.space) {
+      showScrubPreview(std::make_shared<const ScrubPreview>(std::move(*preview)), trial);
+    }
+  }
 }
 
-void MainWindow::onScrubPreview(const std::shared_ptr<const ScrubPreview>& preview, int trial) {
+void MainWindow::showScrubPreview(const std::shared_ptr<const ScrubPreview>& preview, int trial) {
   if (m_closing || trial != m_scrubPending) return;
   // Still pending: the replayed state follows and replaces it (settled() waits for that one).
   m_scrubbing = true;

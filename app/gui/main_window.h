@@ -122,7 +122,7 @@ private:
   void onSessionOpened(const SessionInfo& info);
   void onSnapshot(const core::SnapshotPtr& snapshot);
   void onScrubbed(const core::SnapshotPtr& snapshot, int trial);
-  void onScrubPreview(const std::shared_ptr<const ScrubPreview>& preview, int trial);
+  void showScrubPreview(const std::shared_ptr<const ScrubPreview>& preview, int trial);
   // The panels' functions and the slice, to the worker's slice trail (slice_trail.h).
   void pushTrailViews();
   void onFrames(const QVector<ArenaFrame>& frames);

@@ -1,10 +1,11 @@
 // The scrubber's slice trail (slice_trail.h): what it keeps after a trial is the slice of that trial's state, bit for
 // bit, for the views it was given (views that do not fit the space give way to the panels' defaults); a preview
 // carries the trials, counts and next pick of that state; past its budget it keeps nothing more. The worker without
-// kept states sends a scrub's preview before the replayed state, equal to that state's slices; a panel shows the
-// preview's slice, or says the state is being replayed.
+// kept states answers a preview, from any thread, equal to the replayed state's slices; the window shows it at once,
+// then the replayed state; a panel shows the preview's slice, or says the state is being replayed.
 #include "gui_test_support.h"
 #include "heatmap_panel.h"
+#include "main_window.h"
 #include "slice_trail.h"
 #include "worker_thread.h"
 
@@ -18,6 +19,7 @@
 #include <cstring>
 
 using namespace infosearch;
+using app::MainWindow;
 using app::ScrubPreview;
 using app::SliceTrail;
 using app::TrailView;
@@ -150,7 +152,7 @@ private slots:
     QVERIFY(trail.wants(16, views));
   }
 
-  void theWorkerSendsThePreviewBeforeTheReplayedState() {
+  void theWorkersPreviewIsTheReplayedStatesSlices() {
     const core::Session session = core::Session::open(m_tmp.path().toStdString());
     const std::vector<TrailView> views = threeViews(session.config().space);
     test::WorkerThread w;
@@ -160,25 +162,46 @@ private slots:
     });
     w.call("openSession", Q_ARG(QString, m_tmp.path()));
     QVERIFY(test::waitFor(w, [](const test::Heard& h) { return !h.opened.empty() && !h.states.empty(); }));
-    for (const int k : {9, 3, 12}) {
-      const std::size_t before = w.heard().scrubbed.size();
-      const std::size_t previews = w.heard().previews.size();
-      w.worker->wantScrub(k);
-      w.call("scrubTo", Q_ARG(int, k));
-      QVERIFY(test::waitFor(w, [&](const test::Heard& h) { return h.scrubbed.size() > before; }));
-      const test::Heard heard = w.heard();
-      QCOMPARE(heard.previews.size(), previews + 1);
-      QCOMPARE(heard.previews.back().first, k);
-      // Heard first: the preview is sent before the replay starts.
-      const auto preview = std::find(heard.order.rbegin(), heard.order.rend(), std::string("scrubPreview"));
-      const auto scrubbed = std::find(heard.order.rbegin(), heard.order.rend(), std::string("scrubbed"));
-      QVERIFY(preview > scrubbed);
-      const core::Snapshot& state = *heard.scrubbedStates.back();
+    const auto& logged = session.loggedTrials();
+    for (const int k : {9, 3, 12, 0, 16}) {
+      // Asked from this thread, as the window does.
+      const std::optional<ScrubPreview> preview = w.worker->preview(static_cast<std::size_t>(k), logged);
+      QVERIFY2(preview, qPrintable(QString("trial %1").arg(k)));
+      const core::SnapshotPtr state = session.replay(static_cast<std::size_t>(k))->snapshot();
       for (std::size_t i = 0; i < views.size(); ++i) {
-        QVERIFY2(sameBits(heard.previews.back().second->values[i], sliceOf(state, views[i])),
+        QVERIFY2(sameBits(preview->values[i], sliceOf(*state, views[i])),
                  qPrintable(QString("trial %1 view %2").arg(k).arg(i)));
       }
-      QCOMPARE(heard.previews.back().second->snapshot->nextPick, state.nextPick);
+      QCOMPARE(preview->snapshot->nextPick, state->nextPick);
+    }
+    std::vector<TrailView> other = views;
+    other[1].spec.fixed[0] = 2;  // another cut than was shown
+    w.worker->setTrailViews(other);
+    QVERIFY(!w.worker->preview(9, logged));
+  }
+
+  void theWindowShowsThePreviewAtOnceThenTheState() {
+    MainWindow window;
+    window.resize(1500, 950);
+    window.show();
+    QVERIFY(QMetaObject::invokeMethod(
+        window.worker(), [worker = window.worker()] { worker->setHistoryBudget(0); }, Qt::BlockingQueuedConnection));
+    window.openSession(m_tmp.path());
+    QTRY_VERIFY_WITH_TIMEOUT(window.liveSnapshot() != nullptr && window.settled(), 60000);
+    for (const int k : {9, 2}) {
+      window.scrubTo(k);
+      // Before the worker answers: the panels' preview (no grid field), then the replayed state.
+      const core::SnapshotPtr preview = window.displayedSnapshot();
+      QCOMPARE(preview->trials.size(), static_cast<std::size_t>(k));
+      QVERIFY(preview->field(core::GridFunction::Selection).empty());
+      QTRY_VERIFY_WITH_TIMEOUT(window.settled(), 60000);
+      const core::Snapshot& state = *window.displayedSnapshot();
+      QCOMPARE(state.trials.size(), static_cast<std::size_t>(k));
+      QVERIFY(!state.field(core::GridFunction::Selection).empty());
+      for (int p = 0; p < 3; ++p) {
+        const TrailView view{window.panel(p)->function(), window.sliceSpec()};
+        QVERIFY(sameBits(valuesOf(*window.panel(p)->view()), sliceOf(state, view)));
+      }
     }
   }
 

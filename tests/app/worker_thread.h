@@ -38,7 +38,6 @@ struct Heard {
   std::vector<std::pair<QString, QString>> damaged;
   std::vector<int> scrubbed;
   std::vector<core::SnapshotPtr> scrubbedStates;  // what each scrubbed() carried
-  std::vector<std::pair<int, std::shared_ptr<const app::ScrubPreview>>> previews;  // scrubPreview()'s
   std::vector<app::TestReport> tests;
   std::size_t total = 0;           // every signal above and any other
   std::vector<std::string> order;  // the signals' names, as heard
@@ -75,8 +74,6 @@ public:
       h.scrubbed.push_back(k);
       h.scrubbedStates.push_back(state);
     });
-    hear("scrubPreview", &W::scrubPreview,
-         [](Heard& h, const std::shared_ptr<const app::ScrubPreview>& p, int k) { h.previews.emplace_back(k, p); });
     hear("testDone", &W::testDone, [](Heard& h, const app::TestReport& r) { h.tests.push_back(r); });
     hear("robotUnavailable", &W::robotUnavailable, [](Heard&, const QString&, const QString&) {});
     hear("evaluationIncomplete", &W::evaluationIncomplete, [](Heard&, qulonglong, const QString&) {});
