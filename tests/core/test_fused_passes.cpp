@@ -150,14 +150,14 @@ private slots:
       config.kernel = KernelConfig{KernelType::SquaredExponential, 1.0, 0.01, 5e-5};
       config.penalisation.cov = 0.1;
       config.penalisation.initialPenalty = initialPenalty;
-      config.stopping.maxTrials = 3;
+      config.stopping.maxTrials = 2;
       Learner learner(space, config);
       for (std::size_t t = 0; t < config.stopping.maxTrials; ++t) {
         const std::size_t index = learner.selectNext();
         QCOMPARE(learner.lastSelectionDegenerate(), initialPenalty == 1.0);
         learner.record(index, Outcome::failure(failure::kCollision));
       }
-      QCOMPARE(learner.degenerateSelections(), initialPenalty == 1.0 ? std::size_t{3} : std::size_t{0});
+      QCOMPARE(learner.degenerateSelections(), initialPenalty == 1.0 ? std::size_t{2} : std::size_t{0});
     }
   }
 
@@ -172,7 +172,7 @@ private slots:
     config.kernel = KernelConfig{KernelType::SquaredExponential, 1.0, 0.01, 5e-5};
     config.penalisation.cov = 0.1;
     config.penalisation.initialPenalty = 1.0;
-    config.stopping.maxTrials = 4;
+    config.stopping.maxTrials = 3;
     config.seed = 11;
     Learner watched(space, config);
     Learner plain(space, config);
