@@ -53,8 +53,7 @@ LearningWorker::~LearningWorker() {
 void LearningWorker::requestSnapshot() {
   if (m_shutdown.load()) return;
   m_snapshotWanted.store(true);
-  QMetaObject::invokeMethod(
-      this, [this] { publishPending(); }, Qt::QueuedConnection);
+  QMetaObject::invokeMethod(this, &LearningWorker::publishPending, Qt::QueuedConnection);
 }
 
 void LearningWorker::abortTrial() {
@@ -209,7 +208,7 @@ void LearningWorker::openSession(const QString& directory) {
     auto learner = SessionLoader::rebuild(
         loaded.session, history,
         large ? rebuildProgress(m_state, QString("opening %1: ").arg(directory)) : SessionLoader::Progress{},
-        [this, &trail, &history](const core::Learner& replayed) { (void)recordTrail(replayed, trail, history); });
+        [this, &trail, &history](const core::Learner& replayed) { recordTrail(replayed, trail, history); });
     // On a large grid the file is written at once: it is missing, stale or damaged (`note`).
     adopt(std::move(loaded.session), std::move(learner), std::move(loaded.environment), std::move(view), large,
           large && !note.isEmpty() ? note + " (ignored: rebuilt from the log, the file rewritten)" : QString());
@@ -236,7 +235,7 @@ void LearningWorker::openBehindCache(SessionLoader::Loaded loaded, std::unique_p
   // Recorded into the open session's trail: a scrub waits in the queue until the learner is ready, then finds it.
   auto learner = SessionLoader::rebuild(
       *m_session, history, rebuildProgress(State::Rebuilding, {}),
-      [this, &history](const core::Learner& replayed) { (void)recordTrail(replayed, m_trail, history); });
+      [this, &history](const core::Learner& replayed) { recordTrail(replayed, m_trail, history); });
   m_learner = std::move(learner);
   m_loop = std::make_unique<core::TrainingLoop>(*m_session, *m_learner, *m_latch);
   m_history = std::move(history);
@@ -381,7 +380,7 @@ void LearningWorker::setTrialBudget(int trials) {
   }
   (void)m_session->replay(std::nullopt, [this](const core::Learner& learner) {
     if (m_history.accepting(learner.space().size())) m_history.add(learner.snapshot());
-    (void)recordTrail(learner, m_trail, m_history);
+    recordTrail(learner, m_trail, m_history);
   });
   publishSnapshot();
   State state = m_state;
@@ -426,10 +425,10 @@ void LearningWorker::afterTrial(const core::TrainingResult& result) {
   if (result.steps > 0) {
     m_cache.markChanged();
     if (m_history.accepting(m_learner->space().size())) m_history.add(m_learner->snapshot());
-    const core::SnapshotPtr taken = recordTrail(*m_learner, m_trail, m_history);
+    recordTrail(*m_learner, m_trail, m_history);
     animationMs = m_arena->showTrialRun(m_learner->trials().back(), m_speed == Speed::RealTime,
                                         [this] { return m_frameWanted.exchange(false); });
-    publishPending(taken);
+    publishPending();
   }
   const LoopEnd::Verdict end = m_loopEnd.after(result, *m_learner);
   switch (end.next) {
@@ -479,25 +478,19 @@ void LearningWorker::pauseUnavailable(const std::string& code, const std::string
   emit robotUnavailable(QString::fromStdString(code), QString::fromStdString(message));
 }
 
-void LearningWorker::publishPending(const core::SnapshotPtr& taken) {
+void LearningWorker::publishPending() {
   // A request stays open until there is something new to show (no snapshot ping-pong while idle).
   if (!m_learner || m_learner->trials().size() == m_publishedTrials) return;
-  if (m_snapshotWanted.exchange(false)) publishSnapshot(taken);
+  if (m_snapshotWanted.exchange(false)) publishSnapshot();
 }
 
-core::SnapshotPtr LearningWorker::recordTrail(const core::Learner& learner, SliceTrail& trail,
-                                              const SnapshotHistory& history) const {
-  const std::size_t trials = learner.trials().size();
-  if (history.at(trials)) return nullptr;
-  const std::vector<TrailView> views = m_trailViews.get();
-  {
-    const std::lock_guard lock(m_trailMutex);
-    if (!trail.wants(trials, views)) return nullptr;
-  }
-  core::SnapshotPtr snapshot = learner.snapshot();  // outside the lock: the window's preview() never waits for it
+void LearningWorker::recordTrail(const core::Learner& learner, SliceTrail& trail,
+                                 const SnapshotHistory& history) const {
+  if (history.at(learner.trials().size())) return;
+  // Under the lock, but a cut is a few thousand reads and the selection's sum one O(M) pass: the window's preview()
+  // waits for at most that (a maximum or mean view, which takes a snapshot, rather more).
   const std::lock_guard lock(m_trailMutex);
-  trail.record(*snapshot, views);
-  return snapshot;
+  trail.record(learner, m_trailViews.get());
 }
 
 std::optional<ScrubPreview> LearningWorker::preview(std::size_t trial,
@@ -511,10 +504,10 @@ void LearningWorker::publishIfNew() {
   if (m_learner && m_learner->trials().size() != m_publishedTrials) publishSnapshot();
 }
 
-void LearningWorker::publishSnapshot(core::SnapshotPtr taken) {
+void LearningWorker::publishSnapshot() {
   if (!m_learner || shuttingDown()) return;
   m_publishedTrials = m_learner->trials().size();
-  emit snapshotReady(taken ? std::move(taken) : m_learner->snapshot());
+  emit snapshotReady(m_learner->snapshot());
 }
 
 void LearningWorker::runTestSet() {
@@ -600,7 +593,7 @@ void LearningWorker::scrubTo(int trial) {
     if (!snapshot) {
       snapshot = m_scrub.at(
           *m_session, static_cast<std::size_t>(k), [this, k] { return shuttingDown() || !m_scrub.wanted(k); },
-          [this](const core::Learner& replayed) { (void)recordTrail(replayed, m_trail, m_history); });
+          [this](const core::Learner& replayed) { recordTrail(replayed, m_trail, m_history); });
     }
     emit scrubbed(snapshot, k);
     // After the snapshot, so the heat maps are not kept waiting for a render: the arena shows trial k at rest.

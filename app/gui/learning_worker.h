@@ -205,11 +205,10 @@ private:
   void afterTrial(const core::TrainingResult& result);
   // `incomplete`: the line already sent by evaluationIncomplete(), if any, for the state's message.
   void pauseUnavailable(const std::string& code, const std::string& message, QString incomplete = {});
-  // `taken`, when given, is the learner's snapshot after its latest trial (not taken twice).
-  void publishSnapshot(core::SnapshotPtr taken = nullptr);
-  void publishPending(const core::SnapshotPtr& taken = nullptr);
-  // The learner's state into `trail` when `history` does not keep it; the snapshot it took, if any.
-  core::SnapshotPtr recordTrail(const core::Learner& learner, SliceTrail& trail, const SnapshotHistory& history) const;
+  void publishSnapshot();
+  void publishPending();
+  // The learner's state into `trail` when `history` does not keep it.
+  void recordTrail(const core::Learner& learner, SliceTrail& trail, const SnapshotHistory& history) const;
   void publishIfNew();  // when the GUI has not yet been sent the latest trial
   // `cacheStale`: snapshot.bin does not hold this learner's state (written once the session is ready); `note`
   // follows the ready state's message.

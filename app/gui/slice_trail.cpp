@@ -40,27 +40,73 @@ void SliceTrail::record(const core::Snapshot& snapshot, const std::vector<TrailV
   Entry entry;
   entry.views = views;
   entry.values.resize(views.size());
-  entry.bytes = sizeof(Entry) + views.size() * sizeof(TrailView);
   for (std::size_t i = 0; i < views.size(); ++i) {
     const core::SharedField& field = snapshot.field(views[i].function);
     // A function this strategy keeps none of (a baseline's penalisation) stays empty, as the panel shows it.
     if (!field.empty()) core::sliceField(*snapshot.space, views[i].spec, field, entry.values[i]);
-    entry.bytes += entry.values[i].size() * sizeof(double);
   }
+  entry.nextPick = snapshot.nextPick;
+  entry.meanUncertainty = snapshot.meanUncertainty;
+  entry.selectionDegenerate = snapshot.selectionDegenerate;
+  entry.stopReason = snapshot.stopReason;
+  if (!m_space) m_space = snapshot.space;
+  if (!m_config) m_config = snapshot.config;
+  keep(trials, std::move(entry));
+}
+
+void SliceTrail::record(const core::Learner& learner, const std::vector<TrailView>& requested) {
+  if (m_full) return;
+  const core::ParameterSpace& space = learner.space();
+  const std::vector<TrailView> views = fitting(space, requested);
+  const std::size_t trials = learner.trials().size();
+  if (find(trials, views)) return;
+  Entry entry;
+  entry.views = views;
+  entry.values.resize(views.size());
+  core::SnapshotPtr whole;  // taken only for a view that needs the whole field
+  std::vector<std::size_t> cells;
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    const TrailView& view = views[i];
+    if (view.spec.mode != core::SliceMode::Cut) {
+      if (!whole) whole = learner.snapshot();
+      const core::SharedField& field = whole->field(view.function);
+      if (!field.empty()) core::sliceField(space, view.spec, field, entry.values[i]);
+      continue;
+    }
+    // The cut's grid points in sliceField's layout: row-major, column = x's value index, row = y's.
+    const core::SliceShape shape = core::sliceShape(space, view.spec);
+    std::vector<int> multi = view.spec.fixed;
+    cells.clear();
+    for (int row = 0; row < shape.rows; ++row) {
+      for (int column = 0; column < shape.columns; ++column) {
+        multi[view.spec.xDim] = column;
+        if (space.dimensions() > 1) multi[view.spec.yDim] = row;
+        cells.push_back(space.index(multi));
+      }
+    }
+    entry.values[i].resize(cells.size());
+    if (!learner.sampleField(view.function, cells, entry.values[i])) entry.values[i].clear();
+  }
+  entry.nextPick = learner.nextPick();
+  entry.meanUncertainty = learner.meanUncertainty();
+  entry.selectionDegenerate = learner.lastSelectionDegenerate();
+  entry.stopReason = learner.stopReason();
+  if (!m_space) m_space = std::make_shared<const core::ParameterSpace>(space);
+  if (!m_config) m_config = std::make_shared<const core::LearnerConfig>(learner.config());
+  keep(trials, std::move(entry));
+}
+
+void SliceTrail::keep(std::size_t trials, Entry entry) {
+  entry.bytes = sizeof(Entry) + entry.views.size() * sizeof(TrailView);
+  for (const std::vector<double>& values : entry.values) entry.bytes += values.size() * sizeof(double);
   const auto old = m_entries.find(trials);
   const std::size_t freed = old == m_entries.end() ? 0 : old->second.bytes;
   if (m_bytes - freed + entry.bytes > m_budget) {
     m_full = true;
     return;
   }
-  entry.nextPick = snapshot.nextPick;
-  entry.meanUncertainty = snapshot.meanUncertainty;
-  entry.selectionDegenerate = snapshot.selectionDegenerate;
-  entry.stopReason = snapshot.stopReason;
   m_bytes = m_bytes - freed + entry.bytes;
   m_entries[trials] = std::move(entry);
-  if (!m_space) m_space = snapshot.space;
-  if (!m_config) m_config = snapshot.config;
 }
 
 const SliceTrail::Entry* SliceTrail::find(std::size_t trials, const std::vector<TrailView>& views) const {

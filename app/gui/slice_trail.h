@@ -1,8 +1,8 @@
 // What the panels showed after each trial, kept where the scrubber keeps no states (docs/gui.md "The scrubber is the
 // window's clock"): on a grid of 10⁷ cells a state is hundreds of MB, but the three slices the panels show are a few
 // thousand numbers. The worker records them after every trial it trains or replays (its open's rebuild, a scrub's
-// replay), cut from the learner's own snapshot, so a scrub to a recorded trial shows those panels at once, bit for
-// bit what the replay will show, while the replay of the full state runs behind.
+// replay), read from the learner in place (Learner::sampleField: no grid-sized copy), so a scrub to a recorded trial
+// shows those panels at once, bit for bit what the replay will show, while the replay of the full state runs behind.
 //
 // Recorded for the views the window shows (a function and a slice per panel, trail_views.h); views that do not fit
 // the snapshot's space are left out, and when none fits, the panels' defaults are recorded (what a window opening
@@ -12,6 +12,7 @@
 
 #include "trail_views.h"
 
+#include "infosearch/core/learner.h"
 #include "infosearch/core/snapshot.h"
 #include "infosearch/core/trial_record.h"
 
@@ -50,6 +51,9 @@ public:
   // (replacing what was kept there), unless the budget is spent. Reads the snapshot's fields: a lazy selection is
   // computed here.
   void record(const core::Snapshot& snapshot, const std::vector<TrailView>& views);
+  // The same from `learner`'s state after its trials: a cut is read in place, a maximum or mean over the other
+  // dimensions needs the whole field, so for those the learner's snapshot is taken.
+  void record(const core::Learner& learner, const std::vector<TrailView>& views);
   // The preview of the state after `trials` of the `logged` trials for `views`; nullopt unless every one of them
   // was recorded there.
   std::optional<ScrubPreview> preview(std::size_t trials, std::span<const core::TrialRecord> logged,
@@ -70,6 +74,8 @@ private:
     std::size_t bytes = 0;
   };
   const Entry* find(std::size_t trials, const std::vector<TrailView>& views) const;
+  // Keeps `entry` (its views and values filled) as the state after `trials`, unless the budget is spent.
+  void keep(std::size_t trials, Entry entry);
 
   std::size_t m_budget;
   bool m_full = false;

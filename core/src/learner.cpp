@@ -518,6 +518,72 @@ SnapshotPtr Learner::snapshot() const {
   return snapshot;
 }
 
+bool Learner::sampleField(GridFunction function, std::span<const std::size_t> cells, std::span<double> out) const {
+  const State& s = *m_state;
+  const std::size_t m = s.space.size();
+  if (out.size() != cells.size()) throw std::invalid_argument("learner: sampleField needs one value per cell");
+  for (const std::size_t cell : cells) {
+    if (cell >= m)
+      throw std::invalid_argument("learner: sampleField cell " + std::to_string(cell) + " is off the grid");
+  }
+  const auto gather = [&](std::span<const double> field) {
+    for (std::size_t i = 0; i < cells.size(); ++i) out[i] = field[cells[i]];
+    return true;
+  };
+  switch (function) {
+    case GridFunction::Penalisation:
+      return s.penalisation ? gather(s.penalisation->penalty()) : false;
+    case GridFunction::Uncertainty:
+      return gather(s.uncertainty.values());
+    case GridFunction::Angle:
+      return gather(s.taskMean(0));
+    case GridFunction::Distance:
+      return gather(s.taskMean(1));
+    case GridFunction::ModelVariance:
+      return gather(s.taskModel.variance());
+    case GridFunction::Selection:
+      break;
+  }
+  std::fill(out.begin(), out.end(), 0.0);
+  if (s.counted >= m) return true;
+  // snapshot()'s selection: the next selectNext()'s scores over their untried sum (normaliseOverUntried, cell by cell).
+  std::vector<double> fresh;
+  std::span<const double> scores = s.scores;
+  if (!s.scoresReady) {
+    fresh.resize(m);
+    UntriedMaximum unused;
+    (void)s.strategy->fillScoresAndMaximum(s.context(), fresh, unused);
+    scores = fresh;
+  }
+  const double mass = untriedMass(scores, s.tried);
+  if (!(mass > 0.0) || !std::isfinite(mass)) return true;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const double v = scores[cells[i]];
+    if (!s.tried[cells[i]] && std::isfinite(v) && v > 0.0) out[i] = v / mass;
+  }
+  return true;
+}
+
+std::optional<std::size_t> Learner::nextPick() const {
+  const State& s = *m_state;
+  const std::size_t m = s.space.size();
+  if (s.counted >= m || s.stopReason) return std::nullopt;
+  SelectionContext context = s.context();
+  UntriedMaximum maximum;
+  std::vector<double> fresh;
+  std::span<const double> scores = s.scores;
+  if (s.scoresReady) {
+    maximum = s.scoresMaximum;
+    context.scoresMaximum = &maximum;
+  } else {
+    fresh.resize(m);
+    if (s.strategy->fillScoresAndMaximum(context, fresh, maximum)) context.scoresMaximum = &maximum;
+    scores = fresh;
+  }
+  Rng rng = s.rng;  // a copy: the learner's sequence is untouched, as in snapshot()
+  return s.choose(context, scores, !hasUntriedMass(scores, s.tried), rng);
+}
+
 InverseResult Learner::invert(const Target& target) const {
   const State& s = *m_state;
   const std::span<const double> penalty = s.penalisation ? s.penalisation->penalty() : std::span<const double>{};

@@ -78,9 +78,9 @@ private slots:
     std::vector<core::SnapshotPtr> states;
     (void)session.replay(std::nullopt, [&](const core::Learner& learner) {
       QVERIFY(trail.wants(learner.trials().size(), views));
-      states.push_back(learner.snapshot());
-      trail.record(*states.back(), views);
+      trail.record(learner, views);  // read in place, before the snapshot it is compared with
       QVERIFY(!trail.wants(learner.trials().size(), views));
+      states.push_back(learner.snapshot());
     });
     QCOMPARE(states.size(), std::size_t{17});
     const auto& logged = session.loggedTrials();
@@ -111,6 +111,32 @@ private slots:
     other = {views[1]};
     QVERIFY(trail.preview(5, logged, other));
     QVERIFY(!trail.preview(17, logged, views));
+  }
+
+  void aBaselineKeepsNoPenalisationAndItsSelectionIsTheSnapshots() {
+    QTemporaryDir tmp;
+    core::SessionConfig config = test::smallSession("reacher2", 12, 9);
+    config.learner.strategy = core::StrategyKind::Random;
+    QCOMPARE(test::trainHeadless(tmp.path(), config)->trials().size(), std::size_t{9});
+    const core::Session session = core::Session::open(tmp.path().toStdString());
+    const core::SliceSpec spec = core::defaultSliceSpec(session.config().space);
+    const std::vector<TrailView> views{{core::GridFunction::Penalisation, spec},
+                                       {core::GridFunction::Selection, spec},
+                                       {core::GridFunction::ModelVariance, spec}};
+    SliceTrail trail;
+    std::vector<core::SnapshotPtr> states;
+    (void)session.replay(std::nullopt, [&](const core::Learner& learner) {
+      trail.record(learner, views);
+      states.push_back(learner.snapshot());
+    });
+    for (std::size_t k = 0; k < states.size(); ++k) {
+      const std::optional<ScrubPreview> preview = trail.preview(k, session.loggedTrials(), views);
+      QVERIFY(preview);
+      QVERIFY(preview->values[0].empty());  // as the panel shows it: "not kept by this strategy"
+      QVERIFY2(sameBits(preview->values[1], sliceOf(*states[k], views[1])), qPrintable(QString::number(k)));
+      QVERIFY(sameBits(preview->values[2], sliceOf(*states[k], views[2])));
+      QCOMPARE(preview->snapshot->nextPick, states[k]->nextPick);
+    }
   }
 
   void viewsOfAnotherSpaceGiveWayToTheDefaults() {

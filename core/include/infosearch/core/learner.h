@@ -59,6 +59,15 @@ public:
   // The current state. Grid fields that did not change since this learner's previous snapshot are shared with
   // it; the others are copied (O(M) each), so call this only when someone will look at the result.
   SnapshotPtr snapshot() const;
+  // What snapshot() would hold, read in place without its copies of grid fields (for a view that keeps a few cells
+  // of every trial's state: the window's slice trail, docs/gui.md "The scrubber is the window's clock").
+  // sampleField() writes `function`'s values at grid points `cells` into `out` (one per cell, bit for bit
+  // snapshot()->field(function)'s); false, writing nothing, when the learner keeps no such function (a baseline's
+  // penalisation). The selection costs an O(M) pass for its normalising sum, and one more for its scores unless the
+  // last record() left them ready. nextPick() is snapshot()->nextPick (O(M)). Throws std::invalid_argument for a
+  // cell outside the grid or `out` of another size.
+  bool sampleField(GridFunction function, std::span<const std::size_t> cells, std::span<double> out) const;
+  std::optional<std::size_t> nextPick() const;
   // Chooses parameters for a target from the current models (docs/method.md "Inverting the model").
   InverseResult invert(const Target& target) const;
 
