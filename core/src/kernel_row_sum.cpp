@@ -16,12 +16,15 @@ namespace {
 // Cells per inner run: a few kB per operand, so that one run of every block being combined stays in L1/L2.
 constexpr std::size_t kChunk = 256;
 
-// A function compiled for AVX2 too and picked at load time (an IFUNC; see combine()). Not under the sanitizers: the
-// resolver runs while the dynamic loader relocates, before their runtimes start, and TSan's instrumented resolver
-// crashes there (every threaded test died at load in the TSan stage).
+// A function compiled for AVX-512 and AVX2 too and picked at load time (an IFUNC; see combine()). Not under the
+// sanitizers: the resolver runs while the dynamic loader relocates, before their runtimes start, and TSan's
+// instrumented resolver crashes there (every threaded test died at load in the TSan stage). GCC's avx512f target
+// brings FMA with it, which would contract w · s + d into one rounding: fp-contract=off keeps every multiplication
+// and addition rounded apart, as in the default clone, so every clone gives the same bits (bench_core e_ and f_
+// print the same fingerprints; about 5 % off the GP's updates on 15⁶).
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_THREAD__) && \
     !defined(__SANITIZE_ADDRESS__)
-#define INFOSEARCH_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
+#define INFOSEARCH_AVX2_CLONES __attribute__((target_clones("avx512f", "avx2", "default"), optimize("fp-contract=off")))
 #else
 #define INFOSEARCH_AVX2_CLONES
 #endif
@@ -51,8 +54,9 @@ void groupByParent(const std::vector<std::size_t>& keys, std::size_t n, std::vec
 // dst[r] = Σ_k w[k] · src[k][r] (or dst[r] += that), four sources per pass so that dst is read and written once
 // per four: the sums are bound by arithmetic, not by the accumulator's loads and stores. The grouping depends only
 // on `count`, so every caller's values are the same whatever thread computes them.
-// Where the compiler can, also compiled for AVX2 and picked at load time: four doubles per instruction instead of
-// two, with the same multiplications and additions in the same order (AVX2 without FMA), hence the same bits.
+// Where the compiler can, also compiled for AVX-512 and AVX2 and picked at load time: eight or four doubles per
+// instruction instead of two, with the same multiplications and additions in the same order (no FMA), hence the
+// same bits.
 INFOSEARCH_AVX2_CLONES
 void combine(double* dst, bool overwrite, const double* const* src, const double* w, std::size_t count,
              std::size_t length) {
