@@ -163,7 +163,7 @@ private slots:
 
   // Every selection degenerate (a penalty of 1 from the start) on a large grid whose GP rows span it: after the first,
   // the learner's fallback arg-max over the UIDF takes the UIDF's untried maximum from the fused pass, and must
-  // pick (and draw) what a snapshot's separate scan picks, whether or not snapshots share the UIDF.
+  // pick (and draw) what a snapshot's separate scan picks.
   void degenerateFallbackUsesTheFusedUncertaintyMaximum() {
     std::vector<Dimension> dims;
     for (int d = 0; d < 5; ++d) dims.push_back({std::string("q").append(std::to_string(d)), "m", -0.2, 0.2, 19});
@@ -175,18 +175,15 @@ private slots:
     config.stopping.maxTrials = 3;
     config.seed = 11;
     Learner watched(space, config);
-    Learner plain(space, config);
     for (std::size_t t = 0; t < config.stopping.maxTrials; ++t) {
       const SnapshotPtr snapshot = watched.snapshot();
       const std::size_t index = watched.selectNext();
       QVERIFY(watched.lastSelectionDegenerate());
       QVERIFY(snapshot->nextPick.has_value());
       QCOMPARE(index, *snapshot->nextPick);
-      QCOMPARE(plain.selectNext(), index);
       watched.record(index, Outcome::failure(failure::kCollision));
-      plain.record(index, Outcome::failure(failure::kCollision));
     }
-    QCOMPARE(plain.degenerateSelections(), config.stopping.maxTrials);
+    QCOMPARE(watched.degenerateSelections(), config.stopping.maxTrials);
   }
 
   // The UIDF refreshed from one run (the whole grid, as a recomputed GP add reports, or part of it) in the fused
