@@ -9,7 +9,7 @@
 // before the end from nothing, then → one trial three times, then back to the middle.
 // `bench_gui --open-scrub DIR` opens as --open does, then scrubs the window to trials across the session, each timed
 // from the request until the three panels show it (from the slice trail where no states are kept: slice_trail.h),
-// going back to live between them.
+// going back to live between them; with INFOSEARCH_BENCH_GRAB=FILE.png it saves the window as the first is shown.
 #include "heatmap_panel.h"
 #include "main_window.h"
 #include "scrub_replay.h"
@@ -87,6 +87,8 @@ int openLarge(const QString& directory, bool scrub) {
     const bool preview = window.displayedSnapshot()->field(infosearch::core::GridFunction::Selection).empty();
     std::printf("bench: gui_open_large scrub_to_%zu = %.1f ms (%s)\n", trial, timer.nsecsElapsed() / 1e6,
                 preview ? "the panels from the slice trail" : "the full state");
+    const QString grab = qEnvironmentVariable("INFOSEARCH_BENCH_GRAB");
+    if (!grab.isEmpty() && trial == logged / 2) (void)window.grab().save(grab);
     window.scrubTo(static_cast<int>(logged));  // live again: the replay behind the preview stops
     waitUntil([&] { return panelsShow(window, logged); });
   }

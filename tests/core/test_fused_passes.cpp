@@ -111,15 +111,8 @@ private slots:
   // the whole grid): its pick is the one a snapshot computes with the separate passes, and a learner that takes no
   // snapshots (no copy on write of the UIDF before the fused pass) makes the same trials.
   void learnerPicksWhatTheSeparatePassesPick() {
-    // Ranges narrow for the kernel (as the robot's are), so that every row of the GP spans the grid.
-    std::vector<Dimension> dims;
-    for (int d = 0; d < 5; ++d) dims.push_back({std::string("q").append(std::to_string(d)), "m", -0.2, 0.2, 19});
-    const ParameterSpace space(dims);
-    LearnerConfig config = LearnerConfig::forProfile(Profile::Reference);
-    config.kernel = KernelConfig{KernelType::SquaredExponential, 1.0, 0.01, 5e-5};
-    config.penalisation.cov = 0.1;
-    config.stopping.maxTrials = 14;
-    config.seed = 7;
+    const ParameterSpace space = narrowLargeSpace();
+    const LearnerConfig config = fusedLearnerConfig(14, 7);
     Learner watched(space, config);
     Learner plain(space, config);
     for (std::size_t t = 0; t < config.stopping.maxTrials; ++t) {
@@ -165,15 +158,8 @@ private slots:
   // the learner's fallback arg-max over the UIDF takes the UIDF's untried maximum from the fused pass, and must
   // pick (and draw) what a snapshot's separate scan picks.
   void degenerateFallbackUsesTheFusedUncertaintyMaximum() {
-    std::vector<Dimension> dims;
-    for (int d = 0; d < 5; ++d) dims.push_back({std::string("q").append(std::to_string(d)), "m", -0.2, 0.2, 19});
-    const ParameterSpace space(dims);
-    LearnerConfig config = LearnerConfig::forProfile(Profile::Reference);
-    config.kernel = KernelConfig{KernelType::SquaredExponential, 1.0, 0.01, 5e-5};
-    config.penalisation.cov = 0.1;
-    config.penalisation.initialPenalty = 1.0;
-    config.stopping.maxTrials = 3;
-    config.seed = 11;
+    const ParameterSpace space = narrowLargeSpace();
+    const LearnerConfig config = fusedLearnerConfig(3, 11, 1.0);
     Learner watched(space, config);
     for (std::size_t t = 0; t < config.stopping.maxTrials; ++t) {
       const SnapshotPtr snapshot = watched.snapshot();

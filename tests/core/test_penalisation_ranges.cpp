@@ -2,6 +2,8 @@
 // instead of stored"), as the learner's fused pass applies it block by block: the same bits as the whole bump at
 // once, for ranges that cut the rows anywhere, boxes smaller than the grid and the whole grid, failures and
 // successes; and a learner on a large grid, whose pass adds the bump, against a penalisation fed the same trials.
+#include "large_grid_bits.h"
+
 #include "infosearch/core/learner.h"
 #include "infosearch/core/penalisation.h"
 
@@ -69,14 +71,8 @@ private slots:
 
   // The learner's fused pass (a GP past its row budget changes the whole 19⁵ grid) adds each bump block by block.
   void learnerPenaltyIsThePenalisationsOwn() {
-    std::vector<Dimension> dims;
-    for (int d = 0; d < 5; ++d) dims.push_back({std::string("q").append(std::to_string(d)), "m", -0.2, 0.2, 19});
-    const ParameterSpace space(dims);
-    LearnerConfig config = LearnerConfig::forProfile(Profile::Reference);
-    config.kernel = KernelConfig{KernelType::SquaredExponential, 1.0, 0.01, 5e-5};
-    config.penalisation.cov = 0.1;
-    config.stopping.maxTrials = 5;
-    config.seed = 3;
+    const ParameterSpace space = infosearch::test::narrowLargeSpace();
+    const LearnerConfig config = infosearch::test::fusedLearnerConfig(5, 3);
     Learner learner(space, config);
     Penalisation reference(space, config.penalisation);
     for (std::size_t t = 0; t < config.stopping.maxTrials; ++t) {

@@ -2,6 +2,7 @@
 // every threshold of those passes, bit-for-bit comparisons, and a seeded tried mask.
 #pragma once
 
+#include "infosearch/core/learner_config.h"
 #include "infosearch/core/parameter_space.h"
 #include "infosearch/core/penalisation.h"
 #include "infosearch/core/strategy.h"
@@ -20,6 +21,23 @@ inline core::ParameterSpace largeSpace() {
   std::vector<core::Dimension> dims;
   for (int d = 0; d < 5; ++d) dims.push_back({std::string("q").append(std::to_string(d)), "rad", -1.0, 1.0, 19});
   return core::ParameterSpace(dims);
+}
+
+// The same 19⁵ grid with ranges narrow for the kernel (as the robot's are), and a reference-profile learner config
+// whose GP rows then span the whole grid: a learner on it runs the fused passes from its first trial.
+inline core::ParameterSpace narrowLargeSpace() {
+  std::vector<core::Dimension> dims;
+  for (int d = 0; d < 5; ++d) dims.push_back({std::string("q").append(std::to_string(d)), "m", -0.2, 0.2, 19});
+  return core::ParameterSpace(dims);
+}
+inline core::LearnerConfig fusedLearnerConfig(std::size_t trials, std::uint64_t seed, double initialPenalty = 0.0) {
+  core::LearnerConfig config = core::LearnerConfig::forProfile(core::Profile::Reference);
+  config.kernel = core::KernelConfig{core::KernelType::SquaredExponential, 1.0, 0.01, 5e-5};
+  config.penalisation.cov = 0.1;
+  config.penalisation.initialPenalty = initialPenalty;
+  config.stopping.maxTrials = trials;
+  config.seed = seed;
+  return config;
 }
 
 inline bool identical(std::span<const double> a, std::span<const double> b) {
