@@ -9,7 +9,7 @@ Last, the long run (folder l5, 300 trials, shipped as weight 0 beside weight 1, 
 `python3 outcome_density.py` prints the three Markdown tables."""
 import csv
 import os
-import random
+from paired_stats import boot, err
 
 root = os.path.dirname(os.path.abspath(__file__))
 S20 = list(range(1, 6)) + list(range(26, 41))
@@ -24,15 +24,6 @@ def load(folder, opts):
             out.setdefault(int(r['seed']), {})[int(r['trial'])] = r
     return out
 
-
-def err(r):
-    return float(r['mean_error']) if r['mean_error'] not in ('', 'nan') else None
-
-
-def boot(d):
-    rng = random.Random(1)
-    bs = sorted(sum(d[rng.randrange(len(d))] for _ in d) / len(d) for _ in range(2000))
-    return bs[50], bs[1949]
 
 
 def o(**kv):

@@ -6,7 +6,7 @@ runs with no success yet, other failed tests per run, and the per-seed paired di
 `python3 reacher5_40.py` prints the Markdown table; `--csv` prints the per-seed differences."""
 import csv
 import os
-import random
+from paired_stats import boot, err
 import sys
 
 root = os.path.dirname(os.path.abspath(__file__))
@@ -41,15 +41,6 @@ def runs(sources):
     assert sorted(merged) == SEEDS, sorted(set(SEEDS) ^ set(merged))
     return merged
 
-
-def err(r):
-    return float(r['mean_error']) if r['mean_error'] not in ('', 'nan') else None
-
-
-def boot(d):
-    rng = random.Random(1)
-    bs = sorted(sum(d[rng.randrange(len(d))] for _ in d) / len(d) for _ in range(2000))
-    return bs[50], bs[1949]
 
 
 def o(*kv):
