@@ -7,7 +7,8 @@
 // Recorded for the views the window shows (a function and a slice per panel, trail_views.h); views that do not fit
 // the snapshot's space are left out, and when none fits, the panels' defaults are recorded (what a window opening
 // the session shows first). A scrub with other views finds nothing and waits for the replay. Past `byteBudget`
-// nothing more is kept. One thread at a time (the worker's).
+// nothing more is kept. Not thread-safe: the worker records on its thread and guards the trail with a mutex, since the
+// window reads previews from its own (LearningWorker::preview()).
 #pragma once
 
 #include "trail_views.h"
