@@ -124,8 +124,14 @@ widgets::OutcomeMapData OutcomeMapContent::build(const core::Snapshot& snapshot,
   if (shown) out.current = currentOf(snapshot, *shown);
 
   out.title = QStringLiteral("outcome map · after trial %1").arg(snapshot.trials.size());
+  // A scrub's preview has no model fields (slice_trail.h): its predictions come with the replayed state.
   QString subtitle =
-      QStringLiteral("%1 successes · %2 targets, %3 predicted").arg(out.successes.size()).arg(count).arg(predicted);
+      hasModel || m == 0
+          ? QStringLiteral("%1 successes · %2 targets, %3 predicted")
+                .arg(out.successes.size())
+                .arg(count)
+                .arg(predicted)
+          : QStringLiteral("%1 successes · %2 targets, predicted once replayed").arg(out.successes.size()).arg(count);
   if (evaluation) {
     subtitle += QStringLiteral(" · test after %1: mean %2, %3 failed")
                     .arg(evaluation->trial)

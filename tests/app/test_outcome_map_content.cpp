@@ -119,7 +119,17 @@ private slots:
       }
       QCOMPARE(data.lastTrial, 40);
       QVERIFY(data.subtitle.contains("not evaluated yet"));
+      QVERIFY2(data.subtitle.contains(QString("%1 predicted").arg(reachable)), qPrintable(data.subtitle));
     }
+    // A scrub's preview (the trials without the grid fields): its successes, no predictions, and it says when.
+    core::Snapshot preview;
+    preview.space = snap.space;
+    preview.config = snap.config;
+    preview.trials = snap.trials;
+    const widgets::OutcomeMapData data = OutcomeMapContent::build(preview, nullptr, tests);
+    QCOMPARE(data.successes.size(), successesOf(snap));
+    for (const widgets::OutcomeMapTarget& mark : data.targets) QVERIFY(!mark.predicted);
+    QVERIFY2(data.subtitle.contains("predicted once replayed"), qPrintable(data.subtitle));
   }
 
   void achievedAreTheEvaluationRows() {
